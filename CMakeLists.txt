@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.25)
+project(tactus VERSION 0.1.0 DESCRIPTION "Blind haptic shape perception with a wrist F/T sensor"
+        LANGUAGES C CXX ASM)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TACTUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(TactusBuild)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+enable_testing()
+
+# The rooms of the architecture, one target each (docs/architecture.md):
+#   tactus_common        common/             shared by firmware and host
+#   tactus_core          firmware/core/      the allocation-free control core
+#   tactus_board_*       firmware/boards/    board support (startup, console, counters)
+#   tactus_hal_*         hal/                device interfaces, drivers and backends
+#   tactus (host app)    host/               arrives with the host issue
+add_subdirectory(common)
+add_subdirectory(firmware)
+add_subdirectory(tests)

@@ -1,0 +1,14 @@
+# tactus_core: the deterministic, allocation-free control core. Links nothing that
+# touches an OS: only tactus_common and Eigen's fixed-size types.
+add_library(tactus_core STATIC
+  contact/contact_detector.cc
+  contact/fusion_solver.cc
+  contact/gravity_calibration.cc
+  contact/paper_rule.cc
+  contact/solver_config.cc
+  contact/tip_contact_model.cc
+  contact/tool_geometry.cc
+  contact/wrench_conditioner.cc
+  contact/wrench_solver.cc)
+target_link_libraries(tactus_core PUBLIC tactus_common PRIVATE tactus_build_flags)
+tactus_core_rules(tactus_core)

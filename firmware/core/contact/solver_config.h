@@ -1,0 +1,29 @@
+// Configuration shared by the contact solvers.
+#pragma once
+
+#include "common/math.h"
+#include "firmware/core/contact/tool_geometry.h"
+#include "firmware/core/contact/wrench_noise.h"
+
+namespace tactus::contact {
+
+struct SolverConfig {
+  ToolGeometry tool;
+  WrenchNoise noise;              // of the wrench handed to the solver
+  double min_force_n = 0.1;       // below this no contact is solved
+  double friction_cone_mu = 0.8;  // a force tilted beyond atan(mu) is flagged
+  // Sensor range (ATI Mini45 SI-145-5: Fxy 145 N, Fz 290 N, T 5 N*m); an axis at or
+  // beyond it reads as saturated.
+  Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();
+  int max_iterations = 5;  // fusion: Gauss-Newton / Levenberg-Marquardt cap
+  // Fusion: a weighted residual above this (chi-square, at most 3 degrees of freedom)
+  // means the wrench is not one contact on the tip.
+  double chi2_gate = 40.0;
+
+  Status Validate() const;
+};
+
+// The checks every solver makes first: finite, not saturated, strong enough.
+Status CheckWrench(const SolverConfig& config, const Wrench& wrench);
+
+}  // namespace tactus::contact

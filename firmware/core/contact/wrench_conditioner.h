@@ -1,0 +1,53 @@
+// Turns raw sensor wrenches into contact wrenches: removes the tool's weight for the
+// current orientation and the sensor's bias, low-pass filters, and flags saturation.
+// Bias drifts (a Mini45's Fz zero moved 0.17 N in 10 min), so it is re-zeroed on
+// command: the mean of (raw - weight) over a window with the tip free of contact.
+#pragma once
+
+#include <cstdint>
+
+#include "common/math.h"
+#include "common/status.h"
+#include "firmware/core/contact/tool_gravity.h"
+
+namespace tactus::contact {
+
+struct ConditionerConfig {
+  ToolGravity gravity;  // from calibration; its offsets are the initial bias
+  Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();  // raw, per axis
+  double saturation_fraction = 0.98;  // |raw| >= fraction * range reads as saturated
+  // First-order low-pass y += alpha (x - y); 1 passes samples through unfiltered.
+  double lowpass_alpha = 1.0;
+
+  Status Validate() const;
+};
+
+struct ConditionedWrench {
+  Wrench wrench;                // contact wrench in the sensor frame
+  Status status = Status::kOk;  // kSaturated, kNotFinite, or kBusy while re-zeroing
+};
+
+class WrenchConditioner {
+ public:
+  explicit WrenchConditioner(const ConditionerConfig& config);
+
+  // One raw sample and the gravity vector in the sensor frame at that instant.
+  ConditionedWrench Update(const Wrench& raw, const Vec3& gravity_in_sensor);
+
+  // Averages the next `samples` contact-free samples into a new bias; Update reports
+  // kBusy until done. samples must be at least 1.
+  Status StartRezero(std::uint32_t samples);
+  bool rezeroing() const { return rezero_remaining_ > 0; }
+  const Wrench& bias() const { return bias_; }
+
+ private:
+  ConditionerConfig config_;
+  Wrench bias_;
+  Wrench filtered_;
+  bool filter_primed_ = false;
+  Vec6 rezero_sum_ = Vec6::Zero();
+  std::uint32_t rezero_total_ = 0;
+  std::uint32_t rezero_remaining_ = 0;
+};
+
+}  // namespace tactus::contact

@@ -1,0 +1,33 @@
+// Per-axis standard deviation of a wrench measurement.
+#pragma once
+
+#include "common/math.h"
+
+namespace tactus::contact {
+
+struct WrenchNoise {
+  Vec3 force_sigma{0.020, 0.019, 0.050};         // N
+  Vec3 torque_sigma{0.53e-3, 0.53e-3, 0.50e-3};  // N*m
+
+  // ATI Mini45, one sample (public lab notes measured at 2 kHz; REFERENCE.md section 3).
+  static WrenchNoise Mini45Sample() { return {}; }
+  // ATI Mini45 averaged over 0.1 s (same source; Tx/Ty given as 0.13-0.20 mN*m, the
+  // upper figure taken).
+  static WrenchNoise Mini45Window100ms() {
+    return {Vec3{0.0029, 0.0040, 0.0155}, Vec3{0.20e-3, 0.20e-3, 0.14e-3}};
+  }
+
+  // Standard deviation scale of |F| when no force acts: sqrt(sum of variances).
+  double ForceMagnitudeSigma() const { return force_sigma.norm(); }
+  bool Valid() const {
+    return force_sigma.allFinite() && torque_sigma.allFinite() && force_sigma.minCoeff() > 0.0 &&
+           torque_sigma.minCoeff() > 0.0;
+  }
+  Vec6 Weights() const {  // inverse variances
+    Vec6 w;
+    w << force_sigma.cwiseAbs2().cwiseInverse(), torque_sigma.cwiseAbs2().cwiseInverse();
+    return w;
+  }
+};
+
+}  // namespace tactus::contact

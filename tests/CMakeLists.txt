@@ -1,0 +1,42 @@
+# Core tests: one set of test bodies, run under GoogleTest on the host and under
+# minitest on the Cortex-M7 (QEMU). See tests/support/test.h.
+set(TACTUS_CORE_TEST_SOURCES
+  unit/contact/conditioning_test.cc
+  unit/contact/solvers_test.cc)
+
+if(TACTUS_TARGET_M7)
+  add_library(tactus_minitest STATIC support/minitest.cc)
+  target_compile_definitions(tactus_minitest PUBLIC TACTUS_MINITEST)
+  target_include_directories(tactus_minitest PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(tactus_minitest PUBLIC tactus_board_mps2_an500 PRIVATE tactus_build_flags)
+
+  tactus_firmware_image(core_tests_m7
+    SOURCES ${TACTUS_CORE_TEST_SOURCES}
+    LIBRARIES tactus_core tactus_minitest)
+  add_test(NAME m7.core_tests COMMAND core_tests_m7)
+  set_tests_properties(m7.core_tests PROPERTIES TIMEOUT 300)
+
+  # The no-heap check must bite: an image that allocates may not build.
+  tactus_firmware_image(alloc_probe_m7 EXCLUDE_FROM_ALL SOURCES target/alloc_probe.cc)
+  add_test(NAME m7.no_heap_check_bites
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=alloc_probe_m7
+            "-DEXPECT=tactus: forbidden symbol.*(malloc|_Znwj)"
+            -P ${PROJECT_SOURCE_DIR}/cmake/ExpectBuildFailure.cmake)
+  # Builds in the same tree: keep it apart from tests that read build outputs.
+  set_tests_properties(m7.no_heap_check_bites PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+else()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+
+  add_executable(core_tests ${TACTUS_CORE_TEST_SOURCES})
+  target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(core_tests PRIVATE tactus_core GTest::gtest_main tactus_build_flags)
+  gtest_discover_tests(core_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
+
+  if(NOT TACTUS_SANITIZE)
+    add_executable(no_allocation_test unit/no_allocation_test.cc)
+    target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(no_allocation_test PRIVATE tactus_core GTest::gtest_main tactus_build_flags)
+    gtest_discover_tests(no_allocation_test TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
+  endif()
+endif()

@@ -1,0 +1,112 @@
+// The core's entry points run without touching the heap. Every malloc-family call
+// and operator new in this process is counted while an AllocationGuard is alive, and
+// Eigen's own check (EIGEN_RUNTIME_NO_MALLOC) is switched on as well. Host only: the
+// sanitizer builds interpose malloc themselves.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "firmware/core/contact/contact_detector.h"
+#include "firmware/core/contact/fusion_solver.h"
+#include "firmware/core/contact/gravity_calibration.h"
+#include "firmware/core/contact/paper_rule.h"
+#include "firmware/core/contact/wrench_conditioner.h"
+#include "firmware/core/contact/wrench_solver.h"
+#include "tests/support/contact_fixtures.h"
+
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* __libc_calloc(std::size_t, std::size_t);
+extern "C" void* __libc_realloc(void*, std::size_t);
+extern "C" void __libc_free(void*);
+
+namespace {
+thread_local bool g_counting = false;
+thread_local long g_allocations = 0;
+void Count() {
+  if (g_counting) ++g_allocations;
+}
+}  // namespace
+
+extern "C" void* malloc(std::size_t size) {
+  Count();
+  return __libc_malloc(size);
+}
+extern "C" void* calloc(std::size_t n, std::size_t size) {
+  Count();
+  return __libc_calloc(n, size);
+}
+extern "C" void* realloc(void* p, std::size_t size) {
+  Count();
+  return __libc_realloc(p, size);
+}
+extern "C" void free(void* p) { __libc_free(p); }
+
+namespace tactus {
+namespace {
+
+class AllocationGuard {
+ public:
+  AllocationGuard() {
+    g_allocations = 0;
+    g_counting = true;
+    Eigen::internal::set_is_malloc_allowed(false);
+  }
+  ~AllocationGuard() {
+    Eigen::internal::set_is_malloc_allowed(true);
+    g_counting = false;
+  }
+  long allocations() const { return g_allocations; }
+};
+
+TEST(NoAllocation, TheGuardCatchesADeliberateAllocation) {
+  // Proof that the check bites: the same guard that passes the core below sees these.
+  long seen = 0;
+  {
+    AllocationGuard guard;
+    int* volatile p = new int(3);
+    delete p;
+    void* volatile q = std::malloc(16);
+    std::free(q);
+    seen = guard.allocations();
+  }
+  EXPECT_EQ(seen, 2);
+}
+
+TEST(NoAllocation, ContactCoreEntryPoints) {
+  using namespace contact;
+  const SolverConfig config;
+  Random random(3);
+  const Vec3 n = testing::RandomNormalInCap(random, config.tool.Axis(), -0.3);
+  const Vec3 slide = testing::RandomTangent(random, n);
+  const Wrench w = testing::AddNoise(
+      random, testing::TipContactWrench(config.tool, n, slide, 2.0, 0.3), config.noise);
+  ConditionerConfig conditioner_config;
+  WrenchConditioner conditioner(conditioner_config);
+  ContactDetector detector(ContactDetectorConfig::FromNoise(0.05));
+  GravityCalibration calibration;
+  FusionOptions told;
+  told.friction = FrictionModel::kSlidingDirection;
+  told.tip_velocity = slide;
+  double sink = 0.0;
+
+  AllocationGuard guard;
+  for (int i = 0; i < 10; ++i) {
+    sink += SolvePaperRule(config, w).point.sum();
+    sink += SolveFullWrench(config, w).point.sum();
+    sink += SolveFusion(config, w).point.sum();
+    sink += SolveFusion(config, w, told).point.sum();
+    sink += conditioner.Update(w, Vec3(0, 0, -9.81)).wrench.force.sum();
+    sink += detector.Update(w.force.norm()) ? 1.0 : 0.0;
+    static_cast<void>(calibration.AddPose(Vec3(0.1 * i, 1.0, -9.0), w, config.noise));
+  }
+  static_cast<void>(conditioner.StartRezero(5));
+  sink += calibration.Solve().value().gravity.mass;
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace tactus
