@@ -6,6 +6,8 @@ add_library(tactus_build_flags INTERFACE)
 target_compile_options(tactus_build_flags INTERFACE
   -Wall -Wextra -Wshadow -Wdouble-promotion -Wconversion -Wsign-conversion -Wnon-virtual-dtor
   -Wcast-align -Wnull-dereference -Werror)
+# errno is never read; without this every sqrt carries a library-call fallback.
+target_compile_options(tactus_build_flags INTERFACE -fno-math-errno)
 
 if(TACTUS_SANITIZE)
   target_compile_options(tactus_build_flags INTERFACE

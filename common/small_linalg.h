@@ -10,41 +10,63 @@
 
 namespace tactus {
 
-// Solves A X = B for symmetric positive-definite A by Cholesky (A = L L^T), in place
-// on B. Returns false, leaving B unspecified but finite-or-unchanged, when A is not
-// positive definite (a pivot <= tiny relative to the diagonal) or not finite.
+// Cholesky factorisation A = L L^T of a symmetric positive-definite matrix, kept so
+// that several right-hand sides can be solved against one factorisation.
+template <int N>
+class Cholesky {
+ public:
+  // False when A is not positive definite (a pivot <= 1e-15 of the largest diagonal
+  // entry) or not finite; Solve must not be called then.
+  [[nodiscard]] bool Factor(const Eigen::Matrix<double, N, N>& a) {
+    double largest = 0.0;
+    for (int i = 0; i < N; ++i) largest = std::fmax(largest, std::fabs(a(i, i)));
+    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    const double tiny = largest * 1e-15;
+    for (int j = 0; j < N; ++j) {
+      double pivot = a(j, j);
+      for (int k = 0; k < j; ++k) pivot -= l_(j, k) * l_(j, k);
+      if (!(pivot > tiny)) return false;
+      const double root = std::sqrt(pivot);
+      inverse_diagonal_(j) = 1.0 / root;
+      for (int i = j + 1; i < N; ++i) {
+        double sum = a(i, j);
+        for (int k = 0; k < j; ++k) sum -= l_(i, k) * l_(j, k);
+        l_(i, j) = sum * inverse_diagonal_(j);
+      }
+    }
+    return true;
+  }
+
+  // Overwrites B with A^-1 B.
+  template <int K>
+  void Solve(Eigen::Matrix<double, N, K>& b) const {
+    for (int c = 0; c < K; ++c) {
+      for (int i = 0; i < N; ++i) {  // L y = b
+        double sum = b(i, c);
+        for (int k = 0; k < i; ++k) sum -= l_(i, k) * b(k, c);
+        b(i, c) = sum * inverse_diagonal_(i);
+      }
+      for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+        double sum = b(i, c);
+        for (int k = i + 1; k < N; ++k) sum -= l_(k, i) * b(k, c);
+        b(i, c) = sum * inverse_diagonal_(i);
+      }
+    }
+  }
+
+ private:
+  Eigen::Matrix<double, N, N> l_;  // strictly lower part used
+  Eigen::Matrix<double, N, 1> inverse_diagonal_;
+};
+
+// Solves A X = B for symmetric positive-definite A, in place on B. Returns false (B
+// unchanged) when A is not positive definite or not finite.
 template <int N, int K>
 [[nodiscard]] bool CholeskySolve(const Eigen::Matrix<double, N, N>& a,
                                  Eigen::Matrix<double, N, K>& b) {
-  Eigen::Matrix<double, N, N> l = Eigen::Matrix<double, N, N>::Zero();
-  double largest = 0.0;
-  for (int i = 0; i < N; ++i) largest = std::fmax(largest, std::fabs(a(i, i)));
-  if (!(largest > 0.0) || !std::isfinite(largest)) return false;
-  const double tiny = largest * 1e-15;
-  for (int j = 0; j < N; ++j) {
-    double pivot = a(j, j);
-    for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
-    if (!(pivot > tiny)) return false;
-    const double root = std::sqrt(pivot);
-    l(j, j) = root;
-    for (int i = j + 1; i < N; ++i) {
-      double sum = a(i, j);
-      for (int k = 0; k < j; ++k) sum -= l(i, k) * l(j, k);
-      l(i, j) = sum / root;
-    }
-  }
-  for (int c = 0; c < K; ++c) {
-    for (int i = 0; i < N; ++i) {  // L y = b
-      double sum = b(i, c);
-      for (int k = 0; k < i; ++k) sum -= l(i, k) * b(k, c);
-      b(i, c) = sum / l(i, i);
-    }
-    for (int i = N - 1; i >= 0; --i) {  // L^T x = y
-      double sum = b(i, c);
-      for (int k = i + 1; k < N; ++k) sum -= l(k, i) * b(k, c);
-      b(i, c) = sum / l(i, i);
-    }
-  }
+  Cholesky<N> factor;
+  if (!factor.Factor(a)) return false;
+  factor.Solve(b);
   return true;
 }
 

@@ -16,6 +16,12 @@ if(TACTUS_TARGET_M7)
   add_test(NAME m7.core_tests COMMAND core_tests_m7)
   set_tests_properties(m7.core_tests PROPERTIES TIMEOUT 300)
 
+  # Instruction budgets: deterministic under -icount, so a regression test.
+  tactus_firmware_image(contact_budget_m7
+    SOURCES target/contact_budget_test.cc
+    LIBRARIES tactus_core tactus_minitest)
+  add_test(NAME m7.contact_budget COMMAND contact_budget_m7)
+
   # The no-heap check must bite: an image that allocates may not build.
   tactus_firmware_image(alloc_probe_m7 EXCLUDE_FROM_ALL SOURCES target/alloc_probe.cc)
   add_test(NAME m7.no_heap_check_bites

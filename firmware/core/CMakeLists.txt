@@ -5,6 +5,7 @@ add_library(tactus_core STATIC
   contact/fusion_solver.cc
   contact/gravity_calibration.cc
   contact/paper_rule.cc
+  contact/projected_fit.cc
   contact/solver_config.cc
   contact/tip_contact_model.cc
   contact/tool_geometry.cc

@@ -1,121 +1,107 @@
 #include "firmware/core/contact/fusion_solver.h"
 
-#include "common/small_linalg.h"
-#include "firmware/core/contact/tip_contact_model.h"
+#include "firmware/core/contact/projected_fit.h"
 #include "firmware/core/contact/wrench_solver.h"
 
 namespace tactus::contact {
 namespace {
 
+// A step below this (rad on the tip's surface: 1e-7 rad is 1 nm at R = 10 mm) ends the
+// iteration early.
+constexpr double kStepToleranceSq = 1e-14;
+
+// Refines the closed-form estimate in place; false (estimate untouched) when the model
+// is undefined at the start.
 template <typename Model>
-struct Linearisation {
-  using State = typename Model::State;
-  static constexpr int kDim = State::kDim;
-  State state;
-  Vec3 e1, e2;
-  Vec6 residual;
-  typename State::Jacobian jacobian;
-  double cost = 0.0;
-
-  bool Evaluate(const Model& model, const ToolGeometry& tool, const Vec6& measured,
-                const Vec6& weights) {
-    TangentBasis(state.normal, e1, e2);
-    Vec6 h;
-    if (!model.Evaluate(tool, state, e1, e2, h, jacobian)) return false;
-    residual = measured - h;
-    cost = residual.cwiseAbs2().dot(weights);
-    return std::isfinite(cost);
-  }
-};
-
-template <typename Model>
-ContactEstimate Refine(const SolverConfig& config, const Wrench& wrench, const Model& model,
-                       const ContactEstimate& start) {
-  using Lin = Linearisation<Model>;
-  constexpr int kDim = Lin::kDim;
-  using Square = Eigen::Matrix<double, kDim, kDim>;
-  using Vector = Eigen::Matrix<double, kDim, 1>;
-
+bool Refine(const SolverConfig& config, const Wrench& wrench, const Model& model,
+            ContactEstimate& estimate) {
   const Vec6 measured = wrench.AsVector();
   const Vec6 weights = config.noise.Weights();
-  Lin current;
-  current.state = model.Init(start.normal, wrench.force);
-  if (!current.Evaluate(model, config.tool, measured, weights)) return start;
+  ProjectedFit<Model> fit[2];
+  int current = 0;
+  if (!fit[0].Linearise(model, config.tool, estimate.normal, measured, weights)) return false;
 
   double damping = 0.0;  // Gauss-Newton first; Levenberg-Marquardt damping on a bad step
-  Square information;
-  ContactEstimate estimate = start;
   int iteration = 0;
-  for (; iteration < config.max_iterations; ++iteration) {
-    const auto weighted = weights.asDiagonal() * current.jacobian;
-    information.noalias() = current.jacobian.transpose() * weighted;
-    Vector step = weighted.transpose() * current.residual;
-    Square damped = information;
-    damped.diagonal() *= 1.0 + damping;
-    if (!CholeskySolve(damped, step)) break;
-
-    Lin candidate;
-    candidate.state.normal =
-        (current.state.normal + step(0) * current.e1 + step(1) * current.e2).normalized();
-    candidate.state.force_params = current.state.force_params + step.template tail<kDim - 2>();
-    if (candidate.Evaluate(model, config.tool, measured, weights) &&
-        candidate.cost <= current.cost) {
-      current = candidate;
-      damping *= 0.1;
-      if (step.template head<2>().squaredNorm() < 1e-20) {
-        ++iteration;
-        break;
+  bool have_covariance = false;
+  Mat3 covariance;
+  while (iteration < config.max_iterations) {
+    ++iteration;
+    const ProjectedFit<Model>& now = fit[current];
+    ProjectedFit<Model>& next = fit[1 - current];
+    const double a = now.schur(0, 0) * (1.0 + damping);
+    const double d = now.schur(1, 1) * (1.0 + damping);
+    const double b = now.schur(0, 1);
+    const double det = a * d - b * b;
+    if (!(det > 0.0)) break;
+    const double step0 = (d * now.gradient(0) - b * now.gradient(1)) / det;
+    const double step1 = (a * now.gradient(1) - b * now.gradient(0)) / det;
+    const Vec3 normal = (now.normal + step0 * now.e1 + step1 * now.e2).normalized();
+    const bool last = iteration == config.max_iterations;
+    const bool evaluated = last ? next.CostOnly(model, config.tool, normal, measured, weights)
+                                : next.Linearise(model, config.tool, normal, measured, weights);
+    if (evaluated && next.cost <= now.cost) {
+      if (last) {
+        covariance = now.PointCovariance(config.tool.tip_radius);
+        have_covariance = true;
       }
+      current = 1 - current;
+      damping *= 0.1;
+      if (step0 * step0 + step1 * step1 < kStepToleranceSq) break;
     } else {
       damping = damping == 0.0 ? 1e-3 : damping * 10.0;
     }
   }
-  // Information at the accepted estimate (the last accepted linearisation).
-  information.noalias() = current.jacobian.transpose() * weights.asDiagonal() * current.jacobian;
+  const ProjectedFit<Model>& best = fit[current];
 
   estimate.status = Status::kOk;
   estimate.iterations = static_cast<std::uint8_t>(iteration);
-  estimate.normal = current.state.normal;
-  estimate.point = config.tool.tip_centre + config.tool.tip_radius * estimate.normal;
-  SetForceSplit(estimate, model.Force(current.state));
-  estimate.residual_chi2 = current.cost;
+  estimate.normal = best.normal;
+  estimate.point = config.tool.tip_centre + config.tool.tip_radius * best.normal;
+  SetForceSplit(estimate, best.force);
+  estimate.residual_chi2 = best.cost;
+  SetPointCovariance(estimate,
+                     have_covariance ? covariance : best.PointCovariance(config.tool.tip_radius));
+  return true;
+}
 
-  const Eigen::Matrix<double, kDim, 2> unit = Eigen::Matrix<double, kDim, 2>::Identity();
-  Eigen::Matrix<double, kDim, 2> solved = unit;
-  if (CholeskySolve(information, solved)) {
-    Eigen::Matrix<double, 3, 2> basis;
-    basis << current.e1, current.e2;
-    const double r = config.tool.tip_radius;
-    SetPointCovariance(estimate, r * r * basis * solved.template topRows<2>() * basis.transpose());
-  }
-  return estimate;
+// With f = -lambda n - tau t and t in span(v, n), the normal lies in the plane spanned by
+// the force and the sliding velocity. Moving the closed-form normal into that plane
+// starts the sliding fit in the right basin: from the closed form alone about 1.5 % of
+// one-sample fits at 2 N stalled in a false minimum (docs/contact.md).
+void StartInSlidingPlane(const Vec3& force, const Vec3& velocity, ContactEstimate& estimate) {
+  const Vec3 across = force.cross(velocity);
+  const double across_norm = across.norm();
+  if (!(across_norm > 1e-9 * force.norm() * velocity.norm())) return;
+  const Vec3 m = across / across_norm;
+  const Vec3 in_plane = estimate.normal - estimate.normal.dot(m) * m;
+  const double length = in_plane.norm();
+  if (length > 0.3) estimate.normal = in_plane / length;
 }
 
 }  // namespace
 
 ContactEstimate SolveFusion(const SolverConfig& config, const Wrench& wrench,
                             const FusionOptions& options) {
-  const ContactEstimate start = SolveFullWrench(config, wrench);
+  ContactEstimate estimate = IntersectLineOfAction(config, wrench);
   // Bad input and a line that misses the tip are final; a tilt outside the cone may
   // still be noise on the closed form, so the fit decides.
-  if (start.status != Status::kOk && start.status != Status::kOutsideFrictionCone) return start;
-
-  ContactEstimate estimate;
+  if (estimate.status != Status::kOk && estimate.status != Status::kOutsideFrictionCone) {
+    return estimate;
+  }
   switch (options.friction) {
     case FrictionModel::kFrictionless:
-      estimate = Refine(config, wrench, FrictionlessModel{}, start);
+      static_cast<void>(Refine(config, wrench, FrictionlessModel{}, estimate));
       break;
-    case FrictionModel::kSlidingDirection: {
-      const SlidingModel model{options.tip_velocity};
-      Vec3 tangent;
-      double length = 0.0;
-      estimate = model.Tangent(start.normal, tangent, length)
-                     ? Refine(config, wrench, model, start)
-                     : Refine(config, wrench, FreeForceModel{}, start);
+    case FrictionModel::kSlidingDirection:
+      StartInSlidingPlane(wrench.force, options.tip_velocity, estimate);
+      // No sliding component along the surface: the friction direction is unknown.
+      if (!Refine(config, wrench, SlidingModel{options.tip_velocity}, estimate)) {
+        static_cast<void>(Refine(config, wrench, FreeForceModel{}, estimate));
+      }
       break;
-    }
     case FrictionModel::kUnknown:
-      estimate = Refine(config, wrench, FreeForceModel{}, start);
+      static_cast<void>(Refine(config, wrench, FreeForceModel{}, estimate));
       break;
   }
   if (estimate.residual_chi2 > config.chi2_gate) {

@@ -15,7 +15,10 @@ struct SolverConfig {
   // Sensor range (ATI Mini45 SI-145-5: Fxy 145 N, Fz 290 N, T 5 N*m); an axis at or
   // beyond it reads as saturated.
   Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();
-  int max_iterations = 5;  // fusion: Gauss-Newton / Levenberg-Marquardt cap
+  // Fusion: Gauss-Newton / Levenberg-Marquardt iterations from the closed form. One step
+  // from that consistent start already places the point as well as a converged fit; the
+  // second settles the residual for the chi-square gate (docs/contact.md).
+  int max_iterations = 2;
   // Fusion: a weighted residual above this (chi-square, at most 3 degrees of freedom)
   // means the wrench is not one contact on the tip.
   double chi2_gate = 40.0;

@@ -1,13 +1,16 @@
 // The measurement model of one contact on the tip, for the fusion solver and for
-// first-order covariances:
-//   h(n, force) = (force, p x force),  p = c + R n,  |n| = 1
-// The unit normal is updated on its sphere through a local tangent basis (e1, e2):
-//   n <- normalize(n + d1 e1 + d2 e2)
-// and the force through one of three parametrisations:
-//   FreeForce     force = f (3 unknowns): friction of any size and direction
-//   Sliding       force = -lambda n - tau t(n), t the unit tangent of the tip's sliding
-//                 velocity: friction opposes sliding (2 unknowns)
-//   Frictionless  force = -lambda n (1 unknown)
+// first-order covariances. The contact force enters linearly:
+//   h(n, q) = K(n) q,   K = [G(n); [p]x G(n)],   p = c + R n,   |n| = 1,
+// with G the force parametrisation (contact force f = G q):
+//   FreeForceModel     G = I              q = f: friction of any size and direction
+//   SlidingModel       G = [-n, -t(n)]    q = (normal, friction) force; t the unit
+//                                         tangent of the tip's sliding velocity, so
+//                                         friction opposes sliding
+//   FrictionlessModel  G = -n             q = normal force
+// The normal moves on its sphere through a local tangent basis (e1, e2):
+//   n <- normalize(n + d1 e1 + d2 e2).
+// Each model gives K(n) and D = dh/dd (6x2) at fixed q (the sliding model's are written
+// out in projected_fit.cc).
 #pragma once
 
 #include "common/math.h"
@@ -15,49 +18,44 @@
 
 namespace tactus::contact {
 
-template <int kForceParams>
-struct TipModelState {
-  static constexpr int kDim = 2 + kForceParams;
-  using Params = Eigen::Matrix<double, kForceParams, 1>;
-  using Jacobian = Eigen::Matrix<double, 6, kDim>;
-  Vec3 normal;
-  Params force_params;
-};
+using NormalJacobian = Eigen::Matrix<double, 6, 2>;
 
-// Fills h and its Jacobian with respect to (d1, d2, force parameters) for the free model.
 struct FreeForceModel {
-  using State = TipModelState<3>;
-  static State Init(const Vec3& normal, const Vec3& force) { return {normal, force}; }
-  static Vec3 Force(const State& s) { return s.force_params; }
-  bool Evaluate(const ToolGeometry& tool, const State& s, const Vec3& e1, const Vec3& e2, Vec6& h,
-                State::Jacobian& jacobian) const;
+  static constexpr int kForceParams = 3;
+  using Basis = Eigen::Matrix<double, 6, kForceParams>;
+  using Params = Eigen::Matrix<double, kForceParams, 1>;
+  bool Evaluate(const ToolGeometry& tool, const Vec3& n, Basis& k) const;
+  void Derivative(const ToolGeometry& tool, const Vec3& n, const Vec3& e1, const Vec3& e2,
+                  const Params& q, NormalJacobian& d) const;
+  Vec3 Force(const Vec3&, const Params& q) const { return q; }
 };
 
 struct SlidingModel {
-  using State = TipModelState<2>;
+  static constexpr int kForceParams = 2;
+  using Basis = Eigen::Matrix<double, 6, kForceParams>;
+  using Params = Eigen::Matrix<double, kForceParams, 1>;
   Vec3 velocity;  // the tip's velocity relative to the object, sensor frame
-  // Unit tangent of the velocity at the normal n; false when the velocity is (nearly)
+
+  // Unit tangent of the velocity at normal n; false when the velocity is (nearly)
   // along n or zero, where the friction direction is undefined.
-  bool Tangent(const Vec3& normal, Vec3& tangent, double& length) const;
-  State Init(const Vec3& normal, const Vec3& force) const;
-  Vec3 Force(const State& s) const;
-  bool Evaluate(const ToolGeometry& tool, const State& s, const Vec3& e1, const Vec3& e2, Vec6& h,
-                State::Jacobian& jacobian) const;
+  bool Tangent(const Vec3& n, Vec3& tangent, double& length) const;
+  Vec3 Force(const Vec3& n, const Params& q) const;
+  // K and D are in closed form in ProjectedFit<SlidingModel> (projected_fit.cc).
 };
 
 struct FrictionlessModel {
-  using State = TipModelState<1>;
-  static State Init(const Vec3& normal, const Vec3& force) {
-    State s{normal, State::Params::Constant(-force.dot(normal))};
-    return s;
-  }
-  static Vec3 Force(const State& s) { return -s.force_params(0) * s.normal; }
-  bool Evaluate(const ToolGeometry& tool, const State& s, const Vec3& e1, const Vec3& e2, Vec6& h,
-                State::Jacobian& jacobian) const;
+  static constexpr int kForceParams = 1;
+  using Basis = Eigen::Matrix<double, 6, kForceParams>;
+  using Params = Eigen::Matrix<double, kForceParams, 1>;
+  bool Evaluate(const ToolGeometry& tool, const Vec3& n, Basis& k) const;
+  void Derivative(const ToolGeometry& tool, const Vec3& n, const Vec3& e1, const Vec3& e2,
+                  const Params& q, NormalJacobian& d) const;
+  Vec3 Force(const Vec3& n, const Params& q) const { return -q(0) * n; }
 };
 
 // First-order covariance of the contact point (m^2) for a free-force contact with the
-// given normal and force: R^2 E C E^T, C the tangent block of the inverse information.
+// given normal and force: R^2 E S^-1 E^T, S the Schur complement of the information
+// on the tangent coordinates (the force eliminated).
 Mat3 FreeForcePointCovariance(const SolverConfig& config, const Vec3& normal, const Vec3& force);
 
 }  // namespace tactus::contact

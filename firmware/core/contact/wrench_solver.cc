@@ -4,7 +4,7 @@
 
 namespace tactus::contact {
 
-ContactEstimate SolveFullWrench(const SolverConfig& config, const Wrench& wrench) {
+ContactEstimate IntersectLineOfAction(const SolverConfig& config, const Wrench& wrench) {
   ContactEstimate estimate;
   estimate.status = CheckWrench(config, wrench);
   if (!estimate.ok()) return estimate;
@@ -27,12 +27,19 @@ ContactEstimate SolveFullWrench(const SolverConfig& config, const Wrench& wrench
   estimate.normal = (estimate.point - config.tool.tip_centre) / radius;
   estimate.normal.normalize();
   SetForceSplit(estimate, force);
-  SetPointCovariance(estimate, FreeForcePointCovariance(config, estimate.normal, force));
 
   if (!config.tool.IsReachable(estimate.normal)) {
     estimate.status = Status::kOffTip;
   } else if (estimate.friction_ratio > config.friction_cone_mu) {
     estimate.status = Status::kOutsideFrictionCone;
+  }
+  return estimate;
+}
+
+ContactEstimate SolveFullWrench(const SolverConfig& config, const Wrench& wrench) {
+  ContactEstimate estimate = IntersectLineOfAction(config, wrench);
+  if (estimate.status == Status::kOk || estimate.status == Status::kOutsideFrictionCone) {
+    SetPointCovariance(estimate, FreeForcePointCovariance(config, estimate.normal, estimate.force));
   }
   return estimate;
 }

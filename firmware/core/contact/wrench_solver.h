@@ -15,4 +15,7 @@ namespace tactus::contact {
 
 ContactEstimate SolveFullWrench(const SolverConfig& config, const Wrench& wrench);
 
+// The same intersection without the covariance (the fusion solver's starting point).
+ContactEstimate IntersectLineOfAction(const SolverConfig& config, const Wrench& wrench);
+
 }  // namespace tactus::contact
