@@ -39,6 +39,8 @@ else()
   target_link_libraries(core_tests PRIVATE tactus_core GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(core_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
+  add_subdirectory(bench)
+
   if(NOT TACTUS_SANITIZE)
     add_executable(no_allocation_test unit/no_allocation_test.cc)
     target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})

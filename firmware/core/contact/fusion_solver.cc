@@ -84,10 +84,18 @@ void StartInSlidingPlane(const Vec3& force, const Vec3& velocity, ContactEstimat
 ContactEstimate SolveFusion(const SolverConfig& config, const Wrench& wrench,
                             const FusionOptions& options) {
   ContactEstimate estimate = IntersectLineOfAction(config, wrench);
-  // Bad input and a line that misses the tip are final; a tilt outside the cone may
-  // still be noise on the closed form, so the fit decides.
-  if (estimate.status != Status::kOk && estimate.status != Status::kOutsideFrictionCone) {
-    return estimate;
+  switch (estimate.status) {
+    case Status::kOk:
+    case Status::kOutsideFrictionCone:  // may be noise on the closed form: the fit decides
+      break;
+    case Status::kOffTip:
+      // At low force, force-direction noise times the lever arm can move the line off
+      // the tip (0.5 N, one Mini45 sample: ~4 % of tip contacts). Start from the force
+      // direction and let the residual decide: a real shaft contact fails the gate.
+      estimate.normal = -wrench.force.normalized();
+      break;
+    default:  // bad input is final
+      return estimate;
   }
   switch (options.friction) {
     case FrictionModel::kFrictionless:

@@ -1,0 +1,7 @@
+# Benchmarks: binaries that report figures (tables, --json). The tests that assert
+# the figures run them with --check and fewer trials.
+add_executable(contact_bench contact_bench.cc contact_crb.cc)
+target_include_directories(contact_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(contact_bench PRIVATE tactus_core tactus_build_flags)
+add_test(NAME bench.contact_figures COMMAND contact_bench --trials 4000 --check)
+set_tests_properties(bench.contact_figures PROPERTIES TIMEOUT 600)
