@@ -70,6 +70,21 @@ TEST(ContactBudget, SolversFitTheirInstructionBudgets) {
   Report("fusion", fusion);
   Report("fusion_slide", fusion_slide);
 
+  // The cost of other iteration caps, for docs/contact.md (only the default is a budget).
+  for (int iterations = 1; iterations <= 3; ++iterations) {
+    SolverConfig capped = config;
+    capped.max_iterations = iterations;
+    const std::uint64_t cost = InstructionsPerSolve([&](int i) {
+      told.tip_velocity = cases.slide[i];
+      return SolveFusion(capped, cases.wrench[i], told);
+    });
+    minitest::Write("    fusion_slide, max_iterations ");
+    minitest::WriteInteger(iterations);
+    minitest::Write(": ");
+    minitest::WriteUnsigned(cost);
+    minitest::Write(" instructions per solve\n");
+  }
+
   EXPECT_LE(fusion, 3000u);
   EXPECT_LE(fusion_slide, 3000u);
   // Regression guards at the measured cost plus about 15 % (docs/contact.md).
