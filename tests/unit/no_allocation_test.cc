@@ -17,10 +17,13 @@
 #include "firmware/core/contact/wrench_solver.h"
 #include "tests/support/contact_fixtures.h"
 
+// glibc's own entry points, which the counting replacements below forward to.
+// NOLINTBEGIN(bugprone-reserved-identifier)
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* __libc_calloc(std::size_t, std::size_t);
 extern "C" void* __libc_realloc(void*, std::size_t);
 extern "C" void __libc_free(void*);
+// NOLINTEND(bugprone-reserved-identifier)
 
 namespace {
 thread_local bool g_counting = false;

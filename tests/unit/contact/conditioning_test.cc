@@ -34,7 +34,8 @@ TEST(WrenchConditioner, RemovesWeightAndBiasAtAnyOrientation) {
   config.gravity = ExampleTool();
   WrenchConditioner conditioner(config);
   const Wrench contact{Vec3(0.3, -0.2, 1.5), Vec3(0.01, 0.02, 0.0)};
-  for (double roll = -1.5; roll <= 1.5; roll += 0.5) {
+  for (int step = -3; step <= 3; ++step) {
+    const double roll = 0.5 * step;
     const Vec3 g = GravityInSensor(roll, 0.3 * roll);
     const ConditionedWrench out = conditioner.Update(Reading(config.gravity, g) + contact, g);
     EXPECT_EQ(out.status, Status::kOk);
