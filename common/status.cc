@@ -26,6 +26,12 @@ const char* StatusName(Status status) {
       return "not_enough_data";
     case Status::kCapacityExceeded:
       return "capacity_exceeded";
+    case Status::kUnreachable:
+      return "unreachable";
+    case Status::kJointLimit:
+      return "joint_limit";
+    case Status::kSingular:
+      return "singular";
     case Status::kBusy:
       return "busy";
   }

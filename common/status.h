@@ -18,6 +18,9 @@ enum class Status : std::uint8_t {
   kNotEnoughData,        // fewer samples or poses than the estimate needs
   kCapacityExceeded,     // a fixed-capacity store is full
   kBusy,                 // an operation is still collecting data
+  kUnreachable,          // a target outside the arm's reach
+  kJointLimit,           // reachable, but only outside the joint limits
+  kSingular,             // at or near a kinematic singularity
 };
 
 // A stable, human-readable name for logs and telemetry ("ok", "off_tip", ...).

@@ -2,7 +2,8 @@
 # minitest on the Cortex-M7 (QEMU). See tests/support/test.h.
 set(TACTUS_CORE_TEST_SOURCES
   unit/contact/conditioning_test.cc
-  unit/contact/solvers_test.cc)
+  unit/contact/solvers_test.cc
+  unit/kinematics/kinematics_test.cc)
 
 if(TACTUS_TARGET_M7)
   add_library(tactus_minitest STATIC support/minitest.cc)

@@ -10,6 +10,9 @@ add_library(tactus_core STATIC
   contact/tip_contact_model.cc
   contact/tool_geometry.cc
   contact/wrench_conditioner.cc
-  contact/wrench_solver.cc)
+  contact/wrench_solver.cc
+  kinematics/arm_model.cc
+  kinematics/forward.cc
+  kinematics/inverse.cc)
 target_link_libraries(tactus_core PUBLIC tactus_common PRIVATE tactus_build_flags)
 tactus_core_rules(tactus_core)
