@@ -13,6 +13,7 @@ add_library(tactus_core STATIC
   contact/wrench_solver.cc
   kinematics/arm_model.cc
   kinematics/forward.cc
-  kinematics/inverse.cc)
+  kinematics/inverse.cc
+  motion/jerk_profile.cc)
 target_link_libraries(tactus_core PUBLIC tactus_common PRIVATE tactus_build_flags)
 tactus_core_rules(tactus_core)

@@ -1,0 +1,273 @@
+#include "firmware/core/motion/jerk_profile.h"
+
+#include <cmath>
+
+namespace tactus::motion {
+
+bool Limits::Valid() const {
+  return std::isfinite(velocity) && std::isfinite(acceleration) && std::isfinite(jerk) &&
+         velocity > 0.0 && acceleration > 0.0 && jerk > 0.0;
+}
+
+State Integrate(const State& s, double jerk, double t) {
+  return {s.position + t * (s.velocity + t * (s.acceleration / 2.0 + t * jerk / 6.0)),
+          s.velocity + t * (s.acceleration + t * jerk / 2.0), s.acceleration + t * jerk};
+}
+
+namespace {
+
+// Time, distance and shape of the time-optimal velocity change (v0, a0) -> (v1, 0).
+struct VelocityChange {
+  double t1 = 0, j1 = 0, t2 = 0, a_peak = 0, t3 = 0, j3 = 0;
+  double Duration() const { return t1 + t2 + t3; }
+};
+
+VelocityChange PlanVelocityChange(double v0, double a0, double v1, const Limits& limits) {
+  const double j = limits.jerk;
+  // Bringing a to zero at once ends at v_stop; the target above it means accelerate.
+  const double v_stop = v0 + a0 * std::fabs(a0) / (2.0 * j);
+  const double dir = v1 >= v_stop ? 1.0 : -1.0;
+  // In the direction's frame: a0' = dir a0, dv = dir (v1 - v0) >= -a0'|a0'|/(2j).
+  const double a0d = dir * a0;
+  const double dv = dir * (v1 - v0);
+  const double unconstrained = std::sqrt(std::fmax(0.0, j * dv + a0d * a0d / 2.0));
+  const double peak = std::fmin(unconstrained, limits.acceleration);
+  VelocityChange c;
+  c.t1 = std::fabs(peak - a0d) / j;
+  c.j1 = dir * (peak >= a0d ? j : -j);
+  const double dv1 = (a0d + peak) / 2.0 * c.t1;
+  c.t3 = peak / j;
+  c.j3 = -dir * j;
+  const double dv3 = peak * c.t3 / 2.0;
+  c.t2 = peak > 0.0 ? std::fmax(0.0, (dv - dv1 - dv3) / peak) : 0.0;
+  c.a_peak = dir * peak;
+  return c;
+}
+
+// Displacement of a velocity change, by exact integration of its segments.
+double Distance(const VelocityChange& c, double v0, double a0) {
+  State s{0.0, v0, a0};
+  s = Integrate(s, c.j1, c.t1);
+  s = Integrate(s, 0.0, c.t2);
+  s = Integrate(s, c.j3, c.t3);
+  return s.position;
+}
+
+// Displacement and duration of accelerate-to-vp then stop, without cruise.
+struct Shape {
+  double distance, duration;
+};
+Shape Unpadded(const State& start, double vp, const Limits& limits) {
+  const VelocityChange up = PlanVelocityChange(start.velocity, start.acceleration, vp, limits);
+  const VelocityChange down = PlanVelocityChange(vp, 0.0, 0.0, limits);
+  return {Distance(up, start.velocity, start.acceleration) + Distance(down, vp, 0.0),
+          up.Duration() + down.Duration()};
+}
+
+// Root of f on [lo, hi] with f(lo) <= 0 <= f(hi), f increasing: regula falsi with the
+// Illinois modification, bisection when it stalls. 100 steps bound the work; it
+// typically ends in 10-20 at relative 1e-15.
+template <typename F>
+double IncreasingRoot(F f, double lo, double hi, double flo, double fhi) {
+  int side = 0;
+  for (int i = 0; i < 100; ++i) {
+    double x = (fhi - flo) != 0.0 ? lo - flo * (hi - lo) / (fhi - flo) : 0.5 * (lo + hi);
+    if (!(x > lo && x < hi) || i % 8 == 7) x = 0.5 * (lo + hi);
+    const double fx = f(x);
+    if (fx == 0.0) return x;
+    if (fx < 0.0) {
+      lo = x;
+      flo = fx;
+      if (side == -1) fhi /= 2.0;
+      side = -1;
+    } else {
+      hi = x;
+      fhi = fx;
+      if (side == 1) flo /= 2.0;
+      side = 1;
+    }
+    if (hi - lo <= 1e-15 * (std::fabs(lo) + std::fabs(hi)) + 1e-300) break;
+  }
+  return std::fabs(flo) < std::fabs(fhi) ? lo : hi;
+}
+
+}  // namespace
+
+void Profile::Push(double duration, double jerk, double end_acceleration) {
+  if (!(duration > 0.0) || count_ >= kMaxSegments) return;
+  segments_[static_cast<std::size_t>(count_++)] = {duration, jerk, end_acceleration, false, 0.0};
+  duration_ += duration;
+}
+
+void Profile::PinVelocity(double velocity) {
+  if (count_ == 0) return;
+  Segment& last = segments_[static_cast<std::size_t>(count_ - 1)];
+  last.pins_velocity = true;
+  last.end_velocity = velocity;
+}
+
+void Profile::AppendVelocityChange(double v0, double a0, double v1, const Limits& limits) {
+  const VelocityChange c = PlanVelocityChange(v0, a0, v1, limits);
+  const int before = count_;
+  Push(c.t1, c.j1, c.a_peak);
+  Push(c.t2, 0.0, c.a_peak);
+  Push(c.t3, c.j3, 0.0);
+  if (count_ > before) PinVelocity(v1);
+}
+
+Result<Profile> Profile::ToVelocity(const State& start, double velocity, const Limits& limits) {
+  Profile p;
+  p.start_ = start;
+  if (!limits.Valid() || !std::isfinite(start.position) || !std::isfinite(start.velocity) ||
+      !std::isfinite(start.acceleration) || !std::isfinite(velocity)) {
+    return {Status::kInvalidArgument, p};
+  }
+  const double v1 = std::fmax(-limits.velocity, std::fmin(limits.velocity, velocity));
+  p.AppendVelocityChange(start.velocity, start.acceleration, v1, limits);
+  p.cruise_velocity_ = v1;
+  return p;
+}
+
+namespace {
+
+bool ValidInput(const State& start, double target, const Limits& limits) {
+  return limits.Valid() && std::isfinite(start.position) && std::isfinite(start.velocity) &&
+         std::isfinite(start.acceleration) && std::isfinite(target);
+}
+
+}  // namespace
+
+Result<Profile> Profile::ToPosition(const State& start, double target, const Limits& limits) {
+  Profile p;
+  p.start_ = start;
+  if (!ValidInput(start, target, limits)) return {Status::kInvalidArgument, p};
+  // Work mirrored so that v_s, the velocity where the acceleration first reaches zero,
+  // is not negative; mirror the jerks back at the end.
+  const double j = limits.jerk;
+  const double v_s_raw =
+      start.velocity + start.acceleration * std::fabs(start.acceleration) / (2.0 * j);
+  const double m = v_s_raw >= 0.0 ? 1.0 : -1.0;
+  const State s{0.0, m * start.velocity, m * start.acceleration};
+  const double distance = m * (target - start.position);
+  const double vmax = limits.velocity;
+  const double v_s = std::fmin(m * v_s_raw, vmax);
+  auto residual = [&](double vp) { return Unpadded(s, vp, limits).distance - distance; };
+
+  // Displacement rises with vp on [v_s, v_max] and on [-v_max, 0]; on [0, v_s] (slow down
+  // to vp, then stop) it can bulge, and a bracketed root there is taken as it comes.
+  double vp = 0.0, cruise = 0.0;
+  const double at_vs = residual(v_s);
+  const double at_zero = residual(0.0);
+  if (at_vs <= 0.0) {  // the target is beyond stopping from v_s: go at least that fast
+    const double at_max = residual(vmax);
+    if (at_max <= 0.0) {
+      vp = vmax;
+      cruise = -at_max / vmax;
+    } else {
+      vp = IncreasingRoot(residual, v_s, vmax, at_vs, at_max);
+    }
+  } else if (at_zero >= 0.0) {  // the target is short of the stopping point: come back
+    const double at_min = residual(-vmax);
+    if (at_min >= 0.0) {
+      vp = -vmax;
+      cruise = at_min / vmax;
+    } else {
+      vp = IncreasingRoot(residual, -vmax, 0.0, at_min, at_zero);
+    }
+  } else {
+    vp = IncreasingRoot(residual, 0.0, v_s, at_zero, at_vs);
+  }
+  p.AppendVelocityChange(s.velocity, s.acceleration, vp, limits);
+  p.Push(cruise, 0.0, 0.0);
+  p.AppendVelocityChange(vp, 0.0, 0.0, limits);
+  for (int i = 0; i < p.count_; ++i) {
+    Segment& seg = p.segments_[static_cast<std::size_t>(i)];
+    seg.jerk *= m;
+    seg.end_acceleration *= m;
+    seg.end_velocity *= m;
+  }
+  p.cruise_velocity_ = m * vp;
+  return p;
+}
+
+Result<Profile> Profile::ToPositionIn(const State& start, double target, const Limits& limits,
+                                      double duration) {
+  const Result<Profile> fastest = ToPosition(start, target, limits);
+  if (!fastest.ok() || !std::isfinite(duration)) return {Status::kInvalidArgument, fastest.value()};
+  if (duration <= fastest.value().duration() * (1.0 + 1e-12)) return fastest;
+  const double distance = target - start.position;
+  // Lower |vp| between the optimum and zero, cruising longer: total time grows from the
+  // minimum towards infinity as vp -> 0 (when stopping now falls short of the target).
+  const double vp_opt = fastest.value().peak_velocity_target();
+  const double stop_gap = distance - Unpadded(start, 0.0, limits).distance;
+  if (vp_opt == 0.0 || stop_gap * vp_opt <= 0.0) return {Status::kInvalidArgument, fastest.value()};
+  auto excess = [&](double vp) {  // duration(vp) - duration, decreasing in |vp|
+    const Shape s = Unpadded(start, vp, limits);
+    return s.duration + (distance - s.distance) / vp - duration;
+  };
+  // In u = |vp| / |vp_opt| in (0, 1], -excess is increasing.
+  auto g = [&](double u) { return -excess(u * vp_opt); };
+  double lo = 1e-9;
+  double glo = g(lo);
+  while (glo > 0.0 && lo > 1e-300) {
+    lo *= 1e-3;
+    glo = g(lo);
+  }
+  const double ghi = g(1.0);
+  if (!(glo <= 0.0 && ghi >= 0.0)) return {Status::kInvalidArgument, fastest.value()};
+  const double vp = IncreasingRoot(g, lo, 1.0, glo, ghi) * vp_opt;
+  const Shape s = Unpadded(start, vp, limits);
+  Profile p;
+  p.start_ = start;
+  p.AppendVelocityChange(start.velocity, start.acceleration, vp, limits);
+  p.Push(std::fmax(0.0, (distance - s.distance) / vp), 0.0, 0.0);
+  p.AppendVelocityChange(vp, 0.0, 0.0, limits);
+  p.cruise_velocity_ = vp;
+  return p;
+}
+
+State Profile::At(double t) const {
+  State s = start_;
+  double remaining = t > 0.0 ? t : 0.0;
+  for (int i = 0; i < count_; ++i) {
+    const Segment& seg = segments_[static_cast<std::size_t>(i)];
+    if (remaining <= seg.duration) return Integrate(s, seg.jerk, remaining);
+    s = Integrate(s, seg.jerk, seg.duration);
+    s.acceleration = seg.end_acceleration;
+    if (seg.pins_velocity) s.velocity = seg.end_velocity;
+    remaining -= seg.duration;
+  }
+  s.acceleration = 0.0;  // past the end: coast (the final acceleration is zero)
+  s.position += s.velocity * remaining;
+  return s;
+}
+
+double Profile::PeakVelocity() const {
+  State s = start_;
+  double peak = std::fabs(s.velocity);
+  for (int i = 0; i < count_; ++i) {
+    const Segment& seg = segments_[static_cast<std::size_t>(i)];
+    // Inside a segment the velocity is extremal where a + j t = 0.
+    if (seg.jerk != 0.0) {
+      const double t = -s.acceleration / seg.jerk;
+      if (t > 0.0 && t < seg.duration)
+        peak = std::fmax(peak, std::fabs(Integrate(s, seg.jerk, t).velocity));
+    }
+    s = Integrate(s, seg.jerk, seg.duration);
+    s.acceleration = seg.end_acceleration;
+    if (seg.pins_velocity) s.velocity = seg.end_velocity;
+    peak = std::fmax(peak, std::fabs(s.velocity));
+  }
+  return peak;
+}
+
+double Profile::PeakAcceleration() const {
+  State s = start_;
+  double peak = std::fabs(s.acceleration);
+  for (int i = 0; i < count_; ++i) {
+    peak = std::fmax(peak, std::fabs(segments_[static_cast<std::size_t>(i)].end_acceleration));
+  }
+  return peak;
+}
+
+}  // namespace tactus::motion

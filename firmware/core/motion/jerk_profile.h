@@ -1,0 +1,90 @@
+// One degree of freedom of the trajectory generator: a time-optimal, jerk-limited
+// profile from any state (p, v, a) to a target position at rest, or to a target velocity.
+//
+// A time-optimal profile has jerk +-j or 0 on at most 7 segments, and its velocity peak
+// vp is reached with a = 0. It is therefore
+//   a velocity change (v0, a0) -> (vp, 0)   at most 3 segments: ramp, hold at +-a_max, ramp
+//   a cruise at vp                          (only when vp is the velocity limit)
+//   a velocity change (vp, 0) -> (0, 0)     3 segments
+// The displacement grows monotonically with vp, so the minimum-time vp is a root of a
+// monotone function, found by safeguarded regula falsi. A longer, prescribed duration (to
+// finish with other axes) lowers |vp| and lengthens the cruise. A state outside the
+// limits (|v| > v_max, |a| > a_max) brakes into them within the first ramp.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "common/status.h"
+
+namespace tactus::motion {
+
+struct Limits {
+  double velocity = 0.1;      // > 0
+  double acceleration = 0.5;  // > 0
+  double jerk = 5.0;          // > 0
+  bool Valid() const;
+};
+
+struct State {
+  double position = 0.0;
+  double velocity = 0.0;
+  double acceleration = 0.0;
+};
+
+// A constant-jerk segment, with the acceleration (and, at the end of a velocity change,
+// the velocity) it ends on as planned: evaluation pins them at the boundary instead of
+// carrying the rounding of the integration into the next segment (over a long cruise a
+// 1e-15 m/s^2 residue would grow to centimetres).
+struct Segment {
+  double duration = 0.0;
+  double jerk = 0.0;
+  double end_acceleration = 0.0;
+  bool pins_velocity = false;
+  double end_velocity = 0.0;
+};
+
+class Profile {
+ public:
+  static constexpr int kMaxSegments = 8;
+
+  // The time-optimal profile from `start` to rest at `target`.
+  static Result<Profile> ToPosition(const State& start, double target, const Limits& limits);
+  // The profile from `start` to rest at `target` taking exactly `duration` (>= the
+  // minimum); kInvalidArgument when no profile of this family has that duration.
+  static Result<Profile> ToPositionIn(const State& start, double target, const Limits& limits,
+                                      double duration);
+  // The time-optimal profile from `start` to `velocity` with zero acceleration.
+  static Result<Profile> ToVelocity(const State& start, double velocity, const Limits& limits);
+
+  double duration() const { return duration_; }
+  int segments() const { return count_; }
+  const Segment& segment(int i) const { return segments_[static_cast<std::size_t>(i)]; }
+  const State& start() const { return start_; }
+  // The state at time t (clamped to [0, duration]; past the end it coasts at the final
+  // velocity, which is zero for a position profile).
+  State At(double t) const;
+  State End() const { return At(duration_); }
+  // Peak magnitudes over the whole profile (exact: checked at every segment boundary and
+  // at the velocity extremum inside each segment).
+  double PeakVelocity() const;
+  double PeakAcceleration() const;
+  // The cruise velocity of a position profile (its velocity at the peak).
+  double peak_velocity_target() const { return cruise_velocity_; }
+
+ private:
+  void Push(double duration, double jerk, double end_acceleration);
+  void PinVelocity(double velocity);
+  void AppendVelocityChange(double v0, double a0, double v1, const Limits& limits);
+
+  State start_;
+  std::array<Segment, kMaxSegments> segments_{};
+  int count_ = 0;
+  double duration_ = 0.0;
+  double cruise_velocity_ = 0.0;
+};
+
+// Advances a state by `t` under constant jerk (exact cubic integration).
+State Integrate(const State& s, double jerk, double t);
+
+}  // namespace tactus::motion

@@ -1,0 +1,156 @@
+// One-DoF jerk-limited profiles: analytic minimum times, final states, limits.
+#include "firmware/core/motion/jerk_profile.h"
+
+#include <limits>
+
+#include "common/random.h"
+#include "tests/support/test.h"
+
+namespace tactus::motion {
+namespace {
+
+#if defined(TACTUS_MINITEST)
+constexpr int kCases = 2000;
+#else
+constexpr int kCases = 20000;
+#endif
+
+// The textbook minimum time of a rest-to-rest move over distance d > 0.
+double AnalyticRestToRest(double d, const Limits& l) {
+  const double v = l.velocity, a = l.acceleration, j = l.jerk;
+  if (v * j >= a * a) {  // the acceleration limit is reached on the way to v_max
+    const double full = v * (v / a + a / j);
+    if (d >= full) return d / v + v / a + a / j;
+    if (d >= 2.0 * a * a * a / (j * j)) {
+      const double vp = (-a * a / j + std::sqrt(a * a * a * a / (j * j) + 4.0 * a * d)) / 2.0;
+      return 2.0 * (vp / a + a / j);
+    }
+  } else {  // triangular acceleration reaches v_max first
+    const double full = 2.0 * v * std::sqrt(v / j);
+    if (d >= full) return d / v + 2.0 * std::sqrt(v / j);
+  }
+  return 4.0 * std::cbrt(d / (2.0 * j));
+}
+
+Limits RandomLimits(Random& random) {
+  return {std::exp(random.Uniform(std::log(0.01), std::log(2.0))),
+          std::exp(random.Uniform(std::log(0.05), std::log(20.0))),
+          std::exp(random.Uniform(std::log(0.5), std::log(500.0)))};
+}
+
+// A state inside the limits from which they can be kept: |a| <= a_max, and both v and the
+// velocity where a reaches zero (v + a|a|/2j) within +-v_max.
+State RandomFeasibleState(Random& random, const Limits& l) {
+  const double a0 =
+      random.Uniform(-1.0, 1.0) * std::fmin(l.acceleration, std::sqrt(2.0 * l.jerk * l.velocity));
+  const double stop = a0 * std::fabs(a0) / (2.0 * l.jerk);
+  const double low = std::fmax(-l.velocity, -l.velocity - stop);
+  const double high = std::fmin(l.velocity, l.velocity - stop);
+  return {random.Uniform(-1.0, 1.0), random.Uniform(low, high), a0};
+}
+
+void ExpectArrives(const Profile& p, double target, const Limits& l, bool started_inside) {
+  const State end = p.End();
+  // Relative to the path: a start far outside the limits can swing out a long way first.
+  const double path = p.duration() * p.PeakVelocity();
+  EXPECT_NEAR(end.position, target, 1e-8 * (1.0 + std::fabs(target)) + 1e-12 * path);
+  EXPECT_NEAR(end.velocity, 0.0, 1e-8);
+  EXPECT_NEAR(end.acceleration, 0.0, 1e-8);
+  if (started_inside) {
+    EXPECT_LE(p.PeakVelocity(), l.velocity * (1.0 + 1e-9));
+    EXPECT_LE(p.PeakAcceleration(), l.acceleration * (1.0 + 1e-9));
+  }
+}
+
+TEST(JerkProfile, RestToRestMatchesTheAnalyticMinimumTime) {
+  Random random(31);
+  double worst = 0.0;
+  for (int i = 0; i < kCases; ++i) {
+    const Limits l = RandomLimits(random);
+    const double d = std::exp(random.Uniform(std::log(1e-5), std::log(2.0)));
+    const double sign = random.Uniform() < 0.5 ? -1.0 : 1.0;
+    const Result<Profile> p = Profile::ToPosition({0.3, 0.0, 0.0}, 0.3 + sign * d, l);
+    ASSERT_TRUE(p.ok());
+    const double expected = AnalyticRestToRest(d, l);
+    worst = std::fmax(worst, std::fabs(p.value().duration() - expected) / expected);
+    ExpectArrives(p.value(), 0.3 + sign * d, l, true);
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(JerkProfile, ArrivesFromAnyStateWithinTheLimits) {
+  Random random(32);
+  for (int i = 0; i < kCases; ++i) {
+    const Limits l = RandomLimits(random);
+    const State start = RandomFeasibleState(random, l);
+    const double target = random.Uniform(-1.0, 1.0);
+    const Result<Profile> p = Profile::ToPosition(start, target, l);
+    ASSERT_TRUE(p.ok());
+    ExpectArrives(p.value(), target, l, true);
+  }
+}
+
+TEST(JerkProfile, BrakesIntoTheLimitsFromOutside) {
+  Random random(33);
+  for (int i = 0; i < kCases / 10; ++i) {
+    const Limits l = RandomLimits(random);
+    const State start{0.0, random.Uniform(-3.0, 3.0) * l.velocity,
+                      random.Uniform(-3.0, 3.0) * l.acceleration};
+    const double target = random.Uniform(-1.0, 1.0);
+    const Result<Profile> p = Profile::ToPosition(start, target, l);
+    ASSERT_TRUE(p.ok());
+    ExpectArrives(p.value(), target, l, false);
+    // Once back inside, it stays inside: the end of the first ramp is within a_max.
+    EXPECT_LE(std::fabs(p.value().At(p.value().segment(0).duration).acceleration),
+              std::fmax(l.acceleration, std::fabs(start.acceleration)) * (1.0 + 1e-9));
+  }
+}
+
+TEST(JerkProfile, TakesAPrescribedLongerDuration) {
+  Random random(34);
+  int solved = 0;
+  for (int i = 0; i < kCases / 4; ++i) {
+    const Limits l = RandomLimits(random);
+    const State start = RandomFeasibleState(random, l);
+    const double target = random.Uniform(-1.0, 1.0);
+    const double fastest = Profile::ToPosition(start, target, l).value().duration();
+    const double wanted = fastest * random.Uniform(1.0, 3.0);
+    const Result<Profile> p = Profile::ToPositionIn(start, target, l, wanted);
+    if (!p.ok()) continue;  // a blocked duration (the start already overshoots): counted below
+    ++solved;
+    EXPECT_NEAR(p.value().duration(), wanted, 1e-9 * wanted);
+    ExpectArrives(p.value(), target, l, true);
+  }
+  EXPECT_GE(solved, kCases / 4 * 95 / 100);
+}
+
+TEST(JerkProfile, ReachesATargetVelocity) {
+  Random random(35);
+  for (int i = 0; i < kCases / 4; ++i) {
+    const Limits l = RandomLimits(random);
+    const State start{0.0, random.Uniform(-1.0, 1.0) * l.velocity,
+                      random.Uniform(-1.0, 1.0) * l.acceleration};
+    const double v1 = random.Uniform(-1.2, 1.2) * l.velocity;  // clamped to the limit
+    const Result<Profile> p = Profile::ToVelocity(start, v1, l);
+    ASSERT_TRUE(p.ok());
+    const State end = p.value().End();
+    EXPECT_NEAR(end.velocity, std::fmax(-l.velocity, std::fmin(l.velocity, v1)), 1e-9);
+    EXPECT_NEAR(end.acceleration, 0.0, 1e-9);
+  }
+}
+
+TEST(JerkProfile, RejectsBadInput) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Limits good;
+  EXPECT_EQ(Profile::ToPosition({nan, 0, 0}, 1.0, good).status(), Status::kInvalidArgument);
+  EXPECT_EQ(Profile::ToPosition({0, 0, 0}, nan, good).status(), Status::kInvalidArgument);
+  EXPECT_EQ(Profile::ToPosition({0, 0, 0}, 1.0, Limits{0.0, 1.0, 1.0}).status(),
+            Status::kInvalidArgument);
+  EXPECT_EQ(Profile::ToVelocity({0, 0, 0}, 1.0, Limits{1.0, -1.0, 1.0}).status(),
+            Status::kInvalidArgument);
+  const Result<Profile> bad = Profile::ToPosition({nan, 0, 0}, 1.0, good);
+  EXPECT_TRUE(std::isfinite(bad.value().duration()));
+}
+
+}  // namespace
+}  // namespace tactus::motion
