@@ -4,7 +4,8 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/contact/conditioning_test.cc
   unit/contact/solvers_test.cc
   unit/kinematics/kinematics_test.cc
-  unit/motion/jerk_profile_test.cc)
+  unit/motion/jerk_profile_test.cc
+  unit/motion/trajectory_generator_test.cc)
 
 if(TACTUS_TARGET_M7)
   add_library(tactus_minitest STATIC support/minitest.cc)

@@ -95,7 +95,8 @@ double IncreasingRoot(F f, double lo, double hi, double flo, double fhi) {
 
 void Profile::Push(double duration, double jerk, double end_acceleration) {
   if (!(duration > 0.0) || count_ >= kMaxSegments) return;
-  segments_[static_cast<std::size_t>(count_++)] = {duration, jerk, end_acceleration, false, 0.0};
+  segments_[static_cast<std::size_t>(count_++)] = {duration, jerk, end_acceleration, false, 0.0,
+                                                   false,    0.0};
   duration_ += duration;
 }
 
@@ -104,6 +105,13 @@ void Profile::PinVelocity(double velocity) {
   Segment& last = segments_[static_cast<std::size_t>(count_ - 1)];
   last.pins_velocity = true;
   last.end_velocity = velocity;
+}
+
+void Profile::PinPosition(double position) {
+  if (count_ == 0) return;
+  Segment& last = segments_[static_cast<std::size_t>(count_ - 1)];
+  last.pins_position = true;
+  last.end_position = position;
 }
 
 void Profile::AppendVelocityChange(double v0, double a0, double v1, const Limits& limits) {
@@ -154,10 +162,16 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
   auto residual = [&](double vp) { return Unpadded(s, vp, limits).distance - distance; };
 
   // Displacement rises with vp on [v_s, v_max] and on [-v_max, 0]; on [0, v_s] (slow down
-  // to vp, then stop) it can bulge, and a bracketed root there is taken as it comes.
+  // to vp, then stop) it can bulge, with more than one root: every bracketed root there is
+  // refined and the fastest profile kept.
   double vp = 0.0, cruise = 0.0;
   const double at_vs = residual(v_s);
   const double at_zero = residual(0.0);
+  // A state already on a stop that ends on the target (the common re-plan of a stop) has
+  // at_zero = 0 up to rounding: that stop is the answer.
+  const double rounding =
+      1e-13 *
+      (std::fabs(distance) + std::fabs(s.velocity) * s.velocity / limits.acceleration + 1e-12);
   if (at_vs <= 0.0) {  // the target is beyond stopping from v_s: go at least that fast
     const double at_max = residual(vmax);
     if (at_max <= 0.0) {
@@ -166,7 +180,9 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
     } else {
       vp = IncreasingRoot(residual, v_s, vmax, at_vs, at_max);
     }
-  } else if (at_zero >= 0.0) {  // the target is short of the stopping point: come back
+  } else if (std::fabs(at_zero) <= rounding) {
+    vp = 0.0;
+  } else if (at_zero > 0.0) {  // the target is short of the stopping point: come back
     const double at_min = residual(-vmax);
     if (at_min >= 0.0) {
       vp = -vmax;
@@ -175,7 +191,26 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
       vp = IncreasingRoot(residual, -vmax, 0.0, at_min, at_zero);
     }
   } else {
-    vp = IncreasingRoot(residual, 0.0, v_s, at_zero, at_vs);
+    constexpr int kSamples = 8;
+    double best_time = 1e300;
+    double lo = 0.0, f_lo = at_zero;
+    for (int k = 1; k <= kSamples; ++k) {
+      const double hi = v_s * k / kSamples;
+      const double f_hi = k == kSamples ? at_vs : residual(hi);
+      if ((f_lo <= 0.0) != (f_hi <= 0.0)) {
+        // A root in [lo, hi]: refine it with the function oriented upwards.
+        const double sign = f_lo <= 0.0 ? 1.0 : -1.0;
+        auto oriented = [&](double v) { return sign * residual(v); };
+        const double root = IncreasingRoot(oriented, lo, hi, sign * f_lo, sign * f_hi);
+        const double time = Unpadded(s, root, limits).duration;
+        if (time < best_time) {
+          best_time = time;
+          vp = root;
+        }
+      }
+      lo = hi;
+      f_lo = f_hi;
+    }
   }
   p.AppendVelocityChange(s.velocity, s.acceleration, vp, limits);
   p.Push(cruise, 0.0, 0.0);
@@ -186,6 +221,7 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
     seg.end_acceleration *= m;
     seg.end_velocity *= m;
   }
+  p.PinPosition(target);
   p.cruise_velocity_ = m * vp;
   return p;
 }
@@ -222,6 +258,7 @@ Result<Profile> Profile::ToPositionIn(const State& start, double target, const L
   p.AppendVelocityChange(start.velocity, start.acceleration, vp, limits);
   p.Push(std::fmax(0.0, (distance - s.distance) / vp), 0.0, 0.0);
   p.AppendVelocityChange(vp, 0.0, 0.0, limits);
+  p.PinPosition(target);
   p.cruise_velocity_ = vp;
   return p;
 }
@@ -235,6 +272,7 @@ State Profile::At(double t) const {
     s = Integrate(s, seg.jerk, seg.duration);
     s.acceleration = seg.end_acceleration;
     if (seg.pins_velocity) s.velocity = seg.end_velocity;
+    if (seg.pins_position) s.position = seg.end_position;
     remaining -= seg.duration;
   }
   s.acceleration = 0.0;  // past the end: coast (the final acceleration is zero)

@@ -42,6 +42,8 @@ struct Segment {
   double end_acceleration = 0.0;
   bool pins_velocity = false;
   double end_velocity = 0.0;
+  bool pins_position = false;  // the last segment of a position profile ends on the target
+  double end_position = 0.0;
 };
 
 class Profile {
@@ -75,6 +77,7 @@ class Profile {
  private:
   void Push(double duration, double jerk, double end_acceleration);
   void PinVelocity(double velocity);
+  void PinPosition(double position);
   void AppendVelocityChange(double v0, double a0, double v1, const Limits& limits);
 
   State start_;

@@ -1,0 +1,236 @@
+// The online trajectory generator: N degrees of freedom, re-planned from the current state
+// every cycle (so a moving target or a measured state is followed), third order (jerk
+// limited), time-optimal, synchronised.
+//
+//   position mode  to a target position at rest. When the current velocity and
+//                  acceleration are parallel to the displacement (a start from rest, or
+//                  a re-plan of a straight move) all axes move on the straight line,
+//                  scaled copies of one profile whose limits are the tightest the line
+//                  allows ("phase" synchronisation). Otherwise every axis takes the
+//                  slowest axis's minimum time ("time" synchronisation); an axis for which
+//                  that duration is blocked (it would first have to overshoot) keeps its
+//                  own minimum time, and the step says so.
+//   velocity mode  to a target velocity with zero acceleration, on a straight line in
+//                  velocity space when the acceleration is parallel to the change; a
+//                  target above an axis's limit is scaled down as a whole, keeping its
+//                  direction (for guarded moves and tangent following).
+//
+// Never NaN: a non-finite target or state gives a status and a jerk-limited brake from the
+// last good output.
+#pragma once
+
+#include <array>
+
+#include "common/math.h"
+#include "firmware/core/motion/jerk_profile.h"
+
+namespace tactus::motion {
+
+enum class Sync : std::uint8_t { kPhase, kTime, kPartial };
+
+template <int N>
+struct MotionState {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  Vec position = Vec::Zero();
+  Vec velocity = Vec::Zero();
+  Vec acceleration = Vec::Zero();
+  bool AllFinite() const {
+    return position.allFinite() && velocity.allFinite() && acceleration.allFinite();
+  }
+};
+
+template <int N>
+struct MotionStep {
+  MotionState<N> next;          // the state dt after the current one
+  Status status = Status::kOk;  // kOk, kNotFinite (input rejected, braking)
+  Sync sync = Sync::kPhase;
+  bool braking = false;      // the fallback brake produced `next`
+  double remaining_s = 0.0;  // time left to the target (from the current state)
+};
+
+template <int N>
+class TrajectoryGenerator {
+ public:
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using State = MotionState<N>;
+  using Step = MotionStep<N>;
+  static constexpr std::size_t kAxes = static_cast<std::size_t>(N);
+
+  TrajectoryGenerator() { limits_.fill(Limits{}); }
+
+  // kInvalidArgument (limits unchanged) unless every axis's limits are valid.
+  Status SetLimits(const std::array<Limits, kAxes>& limits) {
+    for (const Limits& l : limits) {
+      if (!l.Valid()) return Status::kInvalidArgument;
+    }
+    limits_ = limits;
+    return Status::kOk;
+  }
+  const std::array<Limits, kAxes>& limits() const { return limits_; }
+
+  Step ToPosition(const State& current, const Vec& target, double dt) {
+    if (!current.AllFinite() || !target.allFinite() || !std::isfinite(dt))
+      return BrakeStep(current, dt);
+    Step step;
+    const Vec delta = target - current.position;
+    Vec direction;
+    if (LineThrough(current, delta, direction)) {
+      const Limits line = LineLimits(direction);
+      const State along = Project(current, direction);
+      const Result<Profile> p = Profile::ToPosition(StateOf(along, 0), delta.dot(direction), line);
+      if (p.ok()) return Finish(current, direction, p.value(), dt, Sync::kPhase);
+    }
+    std::array<Profile, kAxes> profiles;
+    double slowest = 0.0;
+    for (int i = 0; i < N; ++i) {
+      profiles[Idx(i)] =
+          Profile::ToPosition(StateOf(current, i), target(i), limits_[Idx(i)]).value();
+      slowest = std::fmax(slowest, profiles[Idx(i)].duration());
+    }
+    step.sync = Sync::kTime;
+    for (int i = 0; i < N; ++i) {
+      // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
+      // synchronised already.
+      if (profiles[Idx(i)].duration() >= slowest - 1e-9 || profiles[Idx(i)].duration() == 0.0) {
+        continue;
+      }
+      const Result<Profile> longer =
+          Profile::ToPositionIn(StateOf(current, i), target(i), limits_[Idx(i)], slowest);
+      if (longer.ok()) {
+        profiles[Idx(i)] = longer.value();
+      } else {
+        step.sync = Sync::kPartial;
+      }
+    }
+    Sample(profiles, dt, step);
+    step.remaining_s = slowest;
+    return Keep(step);
+  }
+
+  Step ToVelocity(const State& current, const Vec& velocity, double dt) {
+    if (!current.AllFinite() || !velocity.allFinite() || !std::isfinite(dt))
+      return BrakeStep(current, dt);
+    // Scale the whole target down to the tightest axis limit: its direction is kept.
+    double scale = 1.0;
+    for (int i = 0; i < N; ++i) {
+      const double v = std::fabs(velocity(i));
+      if (v > limits_[Idx(i)].velocity) scale = std::fmin(scale, limits_[Idx(i)].velocity / v);
+    }
+    return VelocityStep(current, velocity * scale, dt);
+  }
+
+  // The jerk-limited brake to rest from `current` (or, if it is not finite, from the last
+  // good output).
+  Step Brake(const State& current, double dt) { return BrakeStep(current, dt); }
+
+ private:
+  static std::size_t Idx(int i) { return static_cast<std::size_t>(i); }
+  static motion::State StateOf(const State& s, int i) {
+    return {s.position(i), s.velocity(i), s.acceleration(i)};
+  }
+  static State Project(const State& s, const Vec& u) {
+    State out;
+    out.position(0) = 0.0;
+    out.velocity(0) = s.velocity.dot(u);
+    out.acceleration(0) = s.acceleration.dot(u);
+    return out;
+  }
+
+  // True (with the unit direction) when velocity and acceleration are parallel to delta.
+  // The angle allowed includes how well the direction itself is known: near the target
+  // the rounding of the positions (~1e-16 of their size) is a large part of delta.
+  static bool LineThrough(const State& s, const Vec& delta, Vec& direction) {
+    const double length = delta.norm();
+    if (!(length > 0.0)) return false;
+    direction = delta / length;
+    const double angle = 1e-10 + 1e-15 * (1.0 + s.position.norm()) / length;
+    const Vec v_off = s.velocity - s.velocity.dot(direction) * direction;
+    const Vec a_off = s.acceleration - s.acceleration.dot(direction) * direction;
+    return v_off.norm() <= angle * s.velocity.norm() + 1e-15 &&
+           a_off.norm() <= angle * s.acceleration.norm() + 1e-15;
+  }
+
+  Limits LineLimits(const Vec& u) const {
+    Limits line{1e300, 1e300, 1e300};
+    for (int i = 0; i < N; ++i) {
+      const double c = std::fabs(u(i));
+      if (c <= 0.0) continue;
+      line.velocity = std::fmin(line.velocity, limits_[Idx(i)].velocity / c);
+      line.acceleration = std::fmin(line.acceleration, limits_[Idx(i)].acceleration / c);
+      line.jerk = std::fmin(line.jerk, limits_[Idx(i)].jerk / c);
+    }
+    return line;
+  }
+
+  Step Finish(const State& current, const Vec& u, const Profile& p, double dt, Sync sync) {
+    Step step;
+    const motion::State s = p.At(dt);
+    step.next.position = current.position + u * s.position;
+    step.next.velocity = u * s.velocity;
+    step.next.acceleration = u * s.acceleration;
+    step.sync = sync;
+    step.remaining_s = p.duration();
+    return Keep(step);
+  }
+
+  void Sample(const std::array<Profile, kAxes>& profiles, double dt, Step& step) const {
+    for (int i = 0; i < N; ++i) {
+      const motion::State s = profiles[Idx(i)].At(dt);
+      step.next.position(i) = s.position;
+      step.next.velocity(i) = s.velocity;
+      step.next.acceleration(i) = s.acceleration;
+    }
+  }
+
+  Step VelocityStep(const State& current, const Vec& velocity, double dt) {
+    const Vec change = velocity - current.velocity;
+    const double length = change.norm();
+    if (length > 0.0) {
+      const Vec u = change / length;
+      const Vec a_off = current.acceleration - current.acceleration.dot(u) * u;
+      if (a_off.norm() <= 1e-12 * (1.0 + current.acceleration.norm())) {
+        Limits line = LineLimits(u);
+        line.velocity = 1e300;  // the target is already within every axis's limit
+        const motion::State start{0.0, 0.0, current.acceleration.dot(u)};
+        const Profile p = Profile::ToVelocity(start, length, line).value();
+        Step step;
+        const motion::State s = p.At(dt);
+        step.next.position = current.position + current.velocity * dt + u * s.position;
+        step.next.velocity = current.velocity + u * s.velocity;
+        step.next.acceleration = u * s.acceleration;
+        step.sync = Sync::kPhase;
+        step.remaining_s = p.duration();
+        return Keep(step);
+      }
+    }
+    std::array<Profile, kAxes> profiles;
+    Step step;
+    step.sync = Sync::kPartial;
+    for (int i = 0; i < N; ++i) {
+      profiles[Idx(i)] =
+          Profile::ToVelocity(StateOf(current, i), velocity(i), limits_[Idx(i)]).value();
+      step.remaining_s = std::fmax(step.remaining_s, profiles[Idx(i)].duration());
+    }
+    Sample(profiles, dt, step);
+    return Keep(step);
+  }
+
+  Step BrakeStep(const State& current, double dt) {
+    const State from = current.AllFinite() ? current : last_;
+    const double step_dt = std::isfinite(dt) && dt > 0.0 ? dt : 0.0;
+    Step step = VelocityStep(from, Vec::Zero(), step_dt);
+    step.braking = true;
+    step.status = Status::kNotFinite;
+    return step;
+  }
+
+  Step Keep(const Step& step) {
+    if (step.next.AllFinite()) last_ = step.next;
+    return step;
+  }
+
+  std::array<Limits, kAxes> limits_;
+  State last_;
+};
+
+}  // namespace tactus::motion

@@ -1,0 +1,149 @@
+// The N-DoF online generator, re-planned every cycle against a plant that follows it.
+#include "firmware/core/motion/trajectory_generator.h"
+
+#include <limits>
+
+#include "common/random.h"
+#include "tests/support/test.h"
+
+namespace tactus::motion {
+namespace {
+
+using Gen3 = TrajectoryGenerator<3>;
+using Vec = Gen3::Vec;
+constexpr double kDt = 0.001;
+
+std::array<Limits, 3> TipLimits() {
+  return {Limits{0.10, 0.5, 5.0}, Limits{0.08, 0.4, 4.0}, Limits{0.05, 0.3, 3.0}};
+}
+
+struct FollowResult {
+  double planned_s = 0.0;  // the first plan's time to the target
+  Gen3::State before;      // 50 ms before the planned end
+  Gen3::State at_end;      // at the planned end (rounded up to a cycle)
+  double max_off_line = 0.0;
+  double worst_limit_ratio = 0.0;  // max over axes of |v|/v_max, |a|/a_max, |j|/j_max
+  int jerk_reversals[3] = {0, 0, 0};
+  bool phase_all_the_way = true;
+};
+
+// Follows the generator's output cycle by cycle (an ideal plant: the state it commands),
+// re-planning every cycle to the same target, until the first plan's end.
+FollowResult Follow(Gen3& gen, Gen3::State state, const Vec& target) {
+  FollowResult run;
+  const Vec start = state.position;
+  const Vec line = (target - start).normalized();
+  double last_jerk_sign[3] = {0, 0, 0};
+  run.planned_s = gen.ToPosition(state, target, kDt).remaining_s;
+  const int end_cycle = static_cast<int>(std::ceil(run.planned_s / kDt - 1e-9));
+  const int before_cycle = static_cast<int>((run.planned_s - 0.05) / kDt);
+  for (int cycle = 1; cycle <= end_cycle; ++cycle) {
+    const Gen3::Step step = gen.ToPosition(state, target, kDt);
+    if (step.sync != Sync::kPhase) run.phase_all_the_way = false;
+    for (int i = 0; i < 3; ++i) {
+      const Limits& l = gen.limits()[static_cast<std::size_t>(i)];
+      const double jerk = (step.next.acceleration(i) - state.acceleration(i)) / kDt;
+      run.worst_limit_ratio =
+          std::fmax(run.worst_limit_ratio,
+                    std::fmax(std::fabs(step.next.velocity(i)) / l.velocity,
+                              std::fmax(std::fabs(step.next.acceleration(i)) / l.acceleration,
+                                        std::fabs(jerk) / l.jerk)));
+      const double sign = std::fabs(jerk) > 1e-3 * l.jerk ? (jerk > 0 ? 1.0 : -1.0) : 0.0;
+      if (sign != 0.0 && last_jerk_sign[i] != 0.0 && sign != last_jerk_sign[i]) {
+        ++run.jerk_reversals[i];
+      }
+      if (sign != 0.0) last_jerk_sign[i] = sign;
+    }
+    const Vec offset = step.next.position - start;
+    run.max_off_line = std::fmax(run.max_off_line, (offset - offset.dot(line) * line).norm());
+    state = step.next;
+    if (cycle == before_cycle) run.before = state;
+  }
+  run.at_end = state;
+  return run;
+}
+
+void ExpectSynchronousArrival(const FollowResult& run, const Gen3::State& start,
+                              const Vec& target) {
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(run.at_end.position(i), target(i), 1e-9);
+    EXPECT_NEAR(run.at_end.velocity(i), 0.0, 1e-9);
+    // Every axis that has somewhere to go is still on its way 50 ms before the end.
+    if (std::fabs(target(i) - start.position(i)) > 1e-3) {
+      EXPECT_GT(std::fabs(run.before.position(i) - target(i)) + std::fabs(run.before.velocity(i)),
+                1e-7);
+    }
+  }
+}
+
+TEST(TrajectoryGenerator, StraightLineFromRest) {
+  Gen3 gen;
+  ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+  Random random(41);
+  for (int trial = 0; trial < 20; ++trial) {
+    Gen3::State state;
+    state.position =
+        Vec(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    const Vec target(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    const FollowResult run = Follow(gen, state, target);
+    EXPECT_TRUE(run.phase_all_the_way);
+    EXPECT_LT(run.max_off_line, 1e-12);
+    EXPECT_LE(run.worst_limit_ratio, 1.0 + 1e-6);
+    ExpectSynchronousArrival(run, state, target);
+    for (int i = 0; i < 3; ++i) EXPECT_LE(run.jerk_reversals[i], 4);  // no chatter
+  }
+}
+
+TEST(TrajectoryGenerator, TimeSynchronisedFromAMovingState) {
+  Gen3 gen;
+  ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+  Random random(42);
+  for (int trial = 0; trial < 20; ++trial) {
+    Gen3::State state;
+    state.velocity =
+        Vec(random.Uniform(-0.03, 0.03), random.Uniform(-0.03, 0.03), random.Uniform(-0.02, 0.02));
+    const Vec target(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    const FollowResult run = Follow(gen, state, target);
+    EXPECT_LE(run.worst_limit_ratio, 1.0 + 1e-6);
+    ExpectSynchronousArrival(run, state, target);
+    for (int i = 0; i < 3; ++i) EXPECT_LE(run.jerk_reversals[i], 6);  // no chatter
+  }
+}
+
+TEST(TrajectoryGenerator, VelocityModeKeepsTheDirection) {
+  Gen3 gen;
+  ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+  Gen3::State state;
+  const Vec wanted(0.3, 0.0, -0.3);  // above every limit: scaled to z's 0.05 m/s
+  for (int k = 0; k < 2000; ++k) state = gen.ToVelocity(state, wanted, kDt).next;
+  EXPECT_NEAR(state.velocity(2), -0.05, 1e-12);
+  EXPECT_NEAR(state.velocity(0), 0.05, 1e-12);
+  EXPECT_NEAR(state.velocity(1), 0.0, 1e-12);
+  EXPECT_NEAR(state.acceleration.norm(), 0.0, 1e-12);
+}
+
+TEST(TrajectoryGenerator, BadInputBrakesAndNeverGivesNaN) {
+  Gen3 gen;
+  ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+  Gen3::State state;
+  for (int k = 0; k < 200; ++k) state = gen.ToVelocity(state, Vec(0.05, 0.0, 0.0), kDt).next;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Gen3::Step bad_target = gen.ToPosition(state, Vec(nan, 0.0, 0.0), kDt);
+  EXPECT_EQ(bad_target.status, Status::kNotFinite);
+  EXPECT_TRUE(bad_target.braking);
+  EXPECT_TRUE(bad_target.next.AllFinite());
+  EXPECT_LT(bad_target.next.velocity.norm(), state.velocity.norm() + 1e-12);
+  Gen3::State poisoned = state;
+  poisoned.velocity(1) = nan;
+  const Gen3::Step bad_state = gen.ToPosition(poisoned, Vec::Zero(), kDt);
+  EXPECT_EQ(bad_state.status, Status::kNotFinite);
+  EXPECT_TRUE(bad_state.next.AllFinite());
+  // Invalid limits are refused and the old ones kept.
+  std::array<Limits, 3> broken = TipLimits();
+  broken[1].jerk = 0.0;
+  EXPECT_EQ(gen.SetLimits(broken), Status::kInvalidArgument);
+  EXPECT_NEAR(gen.limits()[1].jerk, 4.0, 0.0);
+}
+
+}  // namespace
+}  // namespace tactus::motion
