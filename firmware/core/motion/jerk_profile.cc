@@ -253,10 +253,14 @@ Result<Profile> Profile::ToPositionIn(const State& start, double target, const L
   if (!(glo <= 0.0 && ghi >= 0.0)) return {Status::kInvalidArgument, fastest.value()};
   const double vp = IncreasingRoot(g, lo, 1.0, glo, ghi) * vp_opt;
   const Shape s = Unpadded(start, vp, limits);
+  const double cruise = (distance - s.distance) / vp;
+  // Slowing to vp can carry the axis further than the target (it is already committed to
+  // stopping there): the duration is blocked for this family, not something to clamp.
+  if (!(cruise >= -1e-12 * duration)) return {Status::kInvalidArgument, fastest.value()};
   Profile p;
   p.start_ = start;
   p.AppendVelocityChange(start.velocity, start.acceleration, vp, limits);
-  p.Push(std::fmax(0.0, (distance - s.distance) / vp), 0.0, 0.0);
+  p.Push(std::fmax(0.0, cruise), 0.0, 0.0);
   p.AppendVelocityChange(vp, 0.0, 0.0, limits);
   p.PinPosition(target);
   p.cruise_velocity_ = vp;
