@@ -8,7 +8,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/motion/trajectory_generator_test.cc)
 
 if(TACTUS_TARGET_M7)
-  add_library(tactus_minitest STATIC support/minitest.cc)
+  add_library(tactus_minitest STATIC support/minitest.cc support/minitest_main.cc)
   target_compile_definitions(tactus_minitest PUBLIC TACTUS_MINITEST)
   target_include_directories(tactus_minitest PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(tactus_minitest PUBLIC tactus_board_mps2_an500 PRIVATE tactus_build_flags)
@@ -24,6 +24,9 @@ if(TACTUS_TARGET_M7)
     SOURCES target/contact_budget_test.cc
     LIBRARIES tactus_core tactus_minitest)
   add_test(NAME m7.contact_budget COMMAND contact_budget_m7)
+
+  # A report, not a test: instructions per trajectory-generator update (docs/motion.md).
+  tactus_firmware_image(motion_cost_m7 SOURCES target/motion_cost.cc LIBRARIES tactus_core tactus_minitest)
 
   # The no-heap check must bite: an image that allocates may not build.
   tactus_firmware_image(alloc_probe_m7 EXCLUDE_FROM_ALL SOURCES target/alloc_probe.cc)

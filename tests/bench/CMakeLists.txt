@@ -11,3 +11,8 @@ target_include_directories(motion_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(motion_bench PRIVATE tactus_core tactus_build_flags)
 add_test(NAME bench.motion_figures COMMAND motion_bench --cases 100000 --check)
 set_tests_properties(bench.motion_figures PROPERTIES TIMEOUT 600)
+
+find_package(benchmark REQUIRED)
+add_executable(motion_gbench motion_gbench.cc)
+target_include_directories(motion_gbench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(motion_gbench PRIVATE tactus_core benchmark::benchmark tactus_build_flags)

@@ -146,5 +146,3 @@ int RunAll(int argc, char** argv) {
 }
 
 }  // namespace minitest
-
-int main(int argc, char** argv) { return minitest::RunAll(argc, argv); }

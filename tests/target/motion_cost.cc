@@ -1,0 +1,54 @@
+// Instructions per trajectory-generator update on the Cortex-M7 (QEMU -icount shift=0): a
+// report, not a test (docs/motion.md). Run: tests/target/qemu-m7 build/m7/tests/motion_cost_m7.elf
+#include <cstdint>
+
+#include "common/random.h"
+#include "firmware/boards/mps2_an500/instruction_counter.h"
+#include "firmware/core/motion/trajectory_generator.h"
+#include "tests/support/minitest.h"
+
+namespace {
+
+using tactus::motion::Limits;
+using Gen = tactus::motion::TrajectoryGenerator<3>;
+
+void Report(const char* what, std::uint64_t total, std::uint64_t worst, int updates) {
+  minitest::Write(what);
+  minitest::Write(": mean ");
+  minitest::WriteUnsigned(total / static_cast<std::uint64_t>(updates));
+  minitest::Write(", max ");
+  minitest::WriteUnsigned(worst);
+  minitest::Write(" instructions per 3-DoF update\n");
+}
+
+void Measure(const char* what, bool moving_start) {
+  Gen gen;
+  static_cast<void>(gen.SetLimits({Limits{0.10, 0.5, 5.0}, Limits{0.08, 0.4, 4.0}, Limits{0.05, 0.3, 3.0}}));
+  tactus::Random random(5);
+  std::uint64_t total = 0, worst = 0;
+  int updates = 0;
+  for (int move = 0; move < 8; ++move) {
+    Gen::State s;
+    if (moving_start) s.velocity = Gen::Vec(0.02, -0.015, 0.01 * (move % 3 - 1));
+    const Gen::Vec target(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    for (int k = 0; k < 400; ++k) {
+      const std::uint64_t start = tactus::board::InstructionCount();
+      const Gen::Step step = gen.ToPosition(s, target, 0.001);
+      const std::uint64_t used = tactus::board::InstructionCount() - start;
+      total += used;
+      worst = used > worst ? used : worst;
+      ++updates;
+      s = step.next;
+    }
+  }
+  Report(what, total, worst, updates);
+}
+
+}  // namespace
+
+int main(int, char**) {
+  tactus::board::InstructionCounterStart();
+  Measure("straight line from rest (phase synchronised)", false);
+  Measure("from a moving start (time synchronised)", true);
+  return 0;
+}
