@@ -23,14 +23,16 @@ void Report(const char* what, std::uint64_t total, std::uint64_t worst, int upda
 
 void Measure(const char* what, bool moving_start) {
   Gen gen;
-  static_cast<void>(gen.SetLimits({Limits{0.10, 0.5, 5.0}, Limits{0.08, 0.4, 4.0}, Limits{0.05, 0.3, 3.0}}));
+  static_cast<void>(
+      gen.SetLimits({Limits{0.10, 0.5, 5.0}, Limits{0.08, 0.4, 4.0}, Limits{0.05, 0.3, 3.0}}));
   tactus::Random random(5);
   std::uint64_t total = 0, worst = 0;
   int updates = 0;
   for (int move = 0; move < 8; ++move) {
     Gen::State s;
     if (moving_start) s.velocity = Gen::Vec(0.02, -0.015, 0.01 * (move % 3 - 1));
-    const Gen::Vec target(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    const Gen::Vec target(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1),
+                          random.Uniform(0, 0.1));
     for (int k = 0; k < 400; ++k) {
       const std::uint64_t start = tactus::board::InstructionCount();
       const Gen::Step step = gen.ToPosition(s, target, 0.001);

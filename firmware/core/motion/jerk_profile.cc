@@ -66,9 +66,33 @@ Shape Unpadded(const State& start, double vp, const Limits& limits) {
 
 // Root of f on [lo, hi] with f(lo) <= 0 <= f(hi), f increasing: regula falsi with the
 // Illinois modification, bisection when it stalls. 100 steps bound the work; it
-// typically ends in 10-20 at relative 1e-15.
+// typically ends in 10-20 at relative 1e-15. A hint (the previous cycle's root, when the
+// generator re-plans) is tried first as a narrow bracket around it: if the root is there,
+// a few steps finish it; if not, the bracket has still shrunk. The answer never depends on
+// the hint beyond rounding.
 template <typename F>
-double IncreasingRoot(F f, double lo, double hi, double flo, double fhi) {
+double IncreasingRoot(F f, double lo, double hi, double flo, double fhi, double hint = -1e300) {
+  if (hint > lo && hint < hi) {
+    const double delta = 1e-9 * (hi - lo);
+    const double a = std::fmax(lo, hint - delta);
+    const double fa = f(a);
+    if (fa > 0.0) {
+      hi = a;
+      fhi = fa;
+    } else {
+      lo = a;
+      flo = fa;
+      const double b = std::fmin(hi, hint + delta);
+      const double fb = f(b);
+      if (fb >= 0.0) {
+        hi = b;
+        fhi = fb;
+      } else {
+        lo = b;
+        flo = fb;
+      }
+    }
+  }
   int side = 0;
   for (int i = 0; i < 100; ++i) {
     double x = (fhi - flo) != 0.0 ? lo - flo * (hi - lo) / (fhi - flo) : 0.5 * (lo + hi);
@@ -145,10 +169,21 @@ bool ValidInput(const State& start, double target, const Limits& limits) {
 
 }  // namespace
 
-Result<Profile> Profile::ToPosition(const State& start, double target, const Limits& limits) {
+Result<Profile> Profile::ToPosition(const State& start, double target, const Limits& limits,
+                                    double hint) {
   Profile p;
+  const Status status = PlanPosition(start, target, limits, hint, p);
+  if (status != Status::kOk) return {status, p};
+  return p;
+}
+
+Status Profile::PlanPosition(const State& start, double target, const Limits& limits, double hint,
+                             Profile& p) {
   p.start_ = start;
-  if (!ValidInput(start, target, limits)) return {Status::kInvalidArgument, p};
+  p.count_ = 0;
+  p.duration_ = 0.0;
+  p.cruise_velocity_ = 0.0;
+  if (!ValidInput(start, target, limits)) return Status::kInvalidArgument;
   // Work mirrored so that v_s, the velocity where the acceleration first reaches zero,
   // is not negative; mirror the jerks back at the end.
   const double j = limits.jerk;
@@ -165,8 +200,9 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
   // to vp, then stop) it can bulge, with more than one root: every bracketed root there is
   // refined and the fastest profile kept.
   double vp = 0.0, cruise = 0.0;
+  const double hint_m = m * hint;
   const double at_vs = residual(v_s);
-  const double at_zero = residual(0.0);
+  const double at_zero = at_vs <= 0.0 ? 0.0 : residual(0.0);
   // A state already on a stop that ends on the target (the common re-plan of a stop) has
   // at_zero = 0 up to rounding: that stop is the answer.
   const double rounding =
@@ -178,7 +214,7 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
       vp = vmax;
       cruise = -at_max / vmax;
     } else {
-      vp = IncreasingRoot(residual, v_s, vmax, at_vs, at_max);
+      vp = IncreasingRoot(residual, v_s, vmax, at_vs, at_max, hint_m);
     }
   } else if (std::fabs(at_zero) <= rounding) {
     vp = 0.0;
@@ -188,7 +224,7 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
       vp = -vmax;
       cruise = at_min / vmax;
     } else {
-      vp = IncreasingRoot(residual, -vmax, 0.0, at_min, at_zero);
+      vp = IncreasingRoot(residual, -vmax, 0.0, at_min, at_zero, hint_m);
     }
   } else {
     constexpr int kSamples = 8;
@@ -223,20 +259,37 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
   }
   p.PinPosition(target);
   p.cruise_velocity_ = m * vp;
-  return p;
+  return Status::kOk;
 }
 
 Result<Profile> Profile::ToPositionIn(const State& start, double target, const Limits& limits,
-                                      double duration) {
-  const Result<Profile> fastest = ToPosition(start, target, limits);
-  if (!fastest.ok() || !std::isfinite(duration)) return {Status::kInvalidArgument, fastest.value()};
-  if (duration <= fastest.value().duration() * (1.0 + 1e-12)) return fastest;
+                                      double duration, const Profile* known_fastest, double hint) {
+  Profile fastest;
+  if (known_fastest != nullptr) {
+    fastest = *known_fastest;
+  } else if (PlanPosition(start, target, limits, kNoHint, fastest) != Status::kOk) {
+    return {Status::kInvalidArgument, fastest};
+  }
+  Profile p;
+  const Status status = PlanPositionIn(start, target, limits, duration, fastest, hint, p);
+  if (status != Status::kOk) return {status, fastest};
+  return p;
+}
+
+Status Profile::PlanPositionIn(const State& start, double target, const Limits& limits,
+                               double duration, const Profile& fastest, double hint, Profile& p) {
+  if (!ValidInput(start, target, limits) || !std::isfinite(duration))
+    return Status::kInvalidArgument;
+  if (duration <= fastest.duration() * (1.0 + 1e-12)) {
+    p = fastest;
+    return Status::kOk;
+  }
   const double distance = target - start.position;
   // Lower |vp| between the optimum and zero, cruising longer: total time grows from the
   // minimum towards infinity as vp -> 0 (when stopping now falls short of the target).
-  const double vp_opt = fastest.value().peak_velocity_target();
+  const double vp_opt = fastest.peak_velocity_target();
   const double stop_gap = distance - Unpadded(start, 0.0, limits).distance;
-  if (vp_opt == 0.0 || stop_gap * vp_opt <= 0.0) return {Status::kInvalidArgument, fastest.value()};
+  if (vp_opt == 0.0 || stop_gap * vp_opt <= 0.0) return Status::kInvalidArgument;
   auto excess = [&](double vp) {  // duration(vp) - duration, decreasing in |vp|
     const Shape s = Unpadded(start, vp, limits);
     return s.duration + (distance - s.distance) / vp - duration;
@@ -249,22 +302,23 @@ Result<Profile> Profile::ToPositionIn(const State& start, double target, const L
     lo *= 1e-3;
     glo = g(lo);
   }
-  const double ghi = g(1.0);
-  if (!(glo <= 0.0 && ghi >= 0.0)) return {Status::kInvalidArgument, fastest.value()};
-  const double vp = IncreasingRoot(g, lo, 1.0, glo, ghi) * vp_opt;
+  const double ghi = duration - fastest.duration();  // g(1): the fastest profile
+  if (!(glo <= 0.0 && ghi >= 0.0)) return Status::kInvalidArgument;
+  const double vp = IncreasingRoot(g, lo, 1.0, glo, ghi, hint) * vp_opt;
   const Shape s = Unpadded(start, vp, limits);
   const double cruise = (distance - s.distance) / vp;
   // Slowing to vp can carry the axis further than the target (it is already committed to
   // stopping there): the duration is blocked for this family, not something to clamp.
-  if (!(cruise >= -1e-12 * duration)) return {Status::kInvalidArgument, fastest.value()};
-  Profile p;
+  if (!(cruise >= -1e-12 * duration)) return Status::kInvalidArgument;
   p.start_ = start;
+  p.count_ = 0;
+  p.duration_ = 0.0;
   p.AppendVelocityChange(start.velocity, start.acceleration, vp, limits);
   p.Push(std::fmax(0.0, cruise), 0.0, 0.0);
   p.AppendVelocityChange(vp, 0.0, 0.0, limits);
   p.PinPosition(target);
   p.cruise_velocity_ = vp;
-  return p;
+  return Status::kOk;
 }
 
 State Profile::At(double t) const {

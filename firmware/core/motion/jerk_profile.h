@@ -50,12 +50,26 @@ class Profile {
  public:
   static constexpr int kMaxSegments = 8;
 
-  // The time-optimal profile from `start` to rest at `target`.
-  static Result<Profile> ToPosition(const State& start, double target, const Limits& limits);
+  // The time-optimal profile from `start` to rest at `target`. `hint`: the cruise velocity
+  // of the previous cycle's plan, when re-planning (speeds the root search; never changes
+  // the answer beyond rounding).
+  static Result<Profile> ToPosition(const State& start, double target, const Limits& limits,
+                                    double hint = kNoHint);
   // The profile from `start` to rest at `target` taking exactly `duration` (>= the
   // minimum); kInvalidArgument when no profile of this family has that duration.
+  // `fastest`: ToPosition's result for the same input, if the caller has it; `hint`: the
+  // previous cycle's cruise velocity as a fraction of the fastest one.
   static Result<Profile> ToPositionIn(const State& start, double target, const Limits& limits,
-                                      double duration);
+                                      double duration, const Profile* fastest = nullptr,
+                                      double hint = kNoHint);
+  static constexpr double kNoHint = -1e300;
+
+  // The same two, planned into `out` (no copy of the ~360-byte profile: the generator's hot
+  // path). On failure `out` holds a finite profile (the fastest, or an empty one).
+  static Status PlanPosition(const State& start, double target, const Limits& limits, double hint,
+                             Profile& out);
+  static Status PlanPositionIn(const State& start, double target, const Limits& limits,
+                               double duration, const Profile& fastest, double hint, Profile& out);
   // The time-optimal profile from `start` to `velocity` with zero acceleration.
   static Result<Profile> ToVelocity(const State& start, double velocity, const Limits& limits);
 

@@ -56,7 +56,11 @@ class TrajectoryGenerator {
   using Step = MotionStep<N>;
   static constexpr std::size_t kAxes = static_cast<std::size_t>(N);
 
-  TrajectoryGenerator() { limits_.fill(Limits{}); }
+  TrajectoryGenerator() {
+    limits_.fill(Limits{});
+    hint_vp_.fill(Profile::kNoHint);
+    hint_u_.fill(Profile::kNoHint);
+  }
 
   // kInvalidArgument (limits unchanged) unless every axis's limits are valid.
   Status SetLimits(const std::array<Limits, kAxes>& limits) {
@@ -77,27 +81,35 @@ class TrajectoryGenerator {
     if (LineThrough(current, delta, direction)) {
       const Limits line = LineLimits(direction);
       const State along = Project(current, direction);
-      const Result<Profile> p = Profile::ToPosition(StateOf(along, 0), delta.dot(direction), line);
-      if (p.ok()) return Finish(current, direction, p.value(), dt, Sync::kPhase);
+      if (Profile::PlanPosition(StateOf(along, 0), delta.dot(direction), line, hint_line_,
+                                fastest_[0]) == Status::kOk) {
+        hint_line_ = fastest_[0].peak_velocity_target();
+        return Finish(current, direction, fastest_[0], dt, Sync::kPhase);
+      }
     }
-    std::array<Profile, kAxes> profiles;
+    // Each cycle's roots start next to the previous cycle's (warm start).
     double slowest = 0.0;
     for (int i = 0; i < N; ++i) {
-      profiles[Idx(i)] =
-          Profile::ToPosition(StateOf(current, i), target(i), limits_[Idx(i)]).value();
-      slowest = std::fmax(slowest, profiles[Idx(i)].duration());
+      static_cast<void>(Profile::PlanPosition(StateOf(current, i), target(i), limits_[Idx(i)],
+                                              hint_vp_[Idx(i)], fastest_[Idx(i)]));
+      hint_vp_[Idx(i)] = fastest_[Idx(i)].peak_velocity_target();
+      slowest = std::fmax(slowest, fastest_[Idx(i)].duration());
     }
     step.sync = Sync::kTime;
+    std::array<const Profile*, kAxes> profiles;
     for (int i = 0; i < N; ++i) {
+      const Profile& fastest = fastest_[Idx(i)];
+      profiles[Idx(i)] = &fastest;
       // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
       // synchronised already.
-      if (profiles[Idx(i)].duration() >= slowest - 1e-9 || profiles[Idx(i)].duration() == 0.0) {
-        continue;
-      }
-      const Result<Profile> longer =
-          Profile::ToPositionIn(StateOf(current, i), target(i), limits_[Idx(i)], slowest);
-      if (longer.ok()) {
-        profiles[Idx(i)] = longer.value();
+      if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
+      if (Profile::PlanPositionIn(StateOf(current, i), target(i), limits_[Idx(i)], slowest, fastest,
+                                  hint_u_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
+        profiles[Idx(i)] = &slowed_[Idx(i)];
+        hint_u_[Idx(i)] =
+            fastest.peak_velocity_target() != 0.0
+                ? slowed_[Idx(i)].peak_velocity_target() / fastest.peak_velocity_target()
+                : Profile::kNoHint;
       } else {
         step.sync = Sync::kPartial;
       }
@@ -173,9 +185,9 @@ class TrajectoryGenerator {
     return Keep(step);
   }
 
-  void Sample(const std::array<Profile, kAxes>& profiles, double dt, Step& step) const {
+  void Sample(const std::array<const Profile*, kAxes>& profiles, double dt, Step& step) const {
     for (int i = 0; i < N; ++i) {
-      const motion::State s = profiles[Idx(i)].At(dt);
+      const motion::State s = profiles[Idx(i)]->At(dt);
       step.next.position(i) = s.position;
       step.next.velocity(i) = s.velocity;
       step.next.acceleration(i) = s.acceleration;
@@ -203,13 +215,14 @@ class TrajectoryGenerator {
         return Keep(step);
       }
     }
-    std::array<Profile, kAxes> profiles;
+    std::array<const Profile*, kAxes> profiles;
     Step step;
     step.sync = Sync::kPartial;
     for (int i = 0; i < N; ++i) {
-      profiles[Idx(i)] =
+      fastest_[Idx(i)] =
           Profile::ToVelocity(StateOf(current, i), velocity(i), limits_[Idx(i)]).value();
-      step.remaining_s = std::fmax(step.remaining_s, profiles[Idx(i)].duration());
+      profiles[Idx(i)] = &fastest_[Idx(i)];
+      step.remaining_s = std::fmax(step.remaining_s, fastest_[Idx(i)].duration());
     }
     Sample(profiles, dt, step);
     return Keep(step);
@@ -231,6 +244,13 @@ class TrajectoryGenerator {
 
   std::array<Limits, kAxes> limits_;
   State last_;
+  // The previous cycle's roots, per axis: warm starts for the re-plan (never decisive).
+  std::array<double, kAxes> hint_vp_;
+  std::array<double, kAxes> hint_u_;
+  double hint_line_ = Profile::kNoHint;
+  // Scratch for the per-axis profiles of one update (kept here, not on the stack).
+  std::array<Profile, kAxes> fastest_;
+  std::array<Profile, kAxes> slowed_;
 };
 
 }  // namespace tactus::motion
