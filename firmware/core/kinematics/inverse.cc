@@ -103,7 +103,7 @@ IkSolutions SolveAll(const ArmModel& arm, const Iso3& flange, const JointVector&
       if (s5 < options.wrist_margin) out.singularities |= kWristSingular;
       const bool degenerate = s5 < kDegenerate;
       for (int w = 0; w < (degenerate ? 1 : 2); ++w) {
-        double q4, q5, q6;
+        double q4 = 0.0, q5 = 0.0, q6 = 0.0;
         if (degenerate) {
           // q5 is 0 or pi: only q4 + q6 (or q4 - q6) is fixed; joint 4 stays where it is.
           q5 = r36(2, 2) > 0.0 ? 0.0 : kPi;

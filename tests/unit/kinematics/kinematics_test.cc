@@ -84,7 +84,7 @@ TEST(ForwardKinematics, JacobianMatchesFiniteDifferences) {
 TEST(InverseKinematics, RoundTripFindsEveryConfiguration) {
   for (ArmId id : {ArmId::kRv7fl, ArmId::kRv4fr, ArmId::kRv2fr}) {
     const ArmModel arm = ArmModel::Builtin(id);
-    Random random(22 + static_cast<int>(id));
+    Random random(22u + static_cast<std::uint64_t>(id));
     int singular = 0;
     double worst_position = 0.0, worst_rotation = 0.0, worst_joint = 0.0;
     for (int trial = 0; trial < kRoundTrips / 3; ++trial) {
