@@ -21,7 +21,12 @@ enable_testing()
 #   tactus_core          firmware/core/      the allocation-free control core
 #   tactus_board_*       firmware/boards/    board support (startup, console, counters)
 #   tactus_hal_*         hal/                device interfaces, drivers and backends
-#   tactus (host app)    host/               arrives with the host issue
+#   tactus_sim           hal/sim/            the simulated rig
+#   tactus (host app)    host/               the command line
 add_subdirectory(common)
 add_subdirectory(firmware)
+add_subdirectory(hal)
+if(NOT TACTUS_TARGET_M7)
+  add_subdirectory(host)
+endif()
 add_subdirectory(tests)

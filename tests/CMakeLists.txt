@@ -47,6 +47,26 @@ else()
 
   add_subdirectory(bench)
 
+  # The simulated rig (hal/sim), host side.
+  add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc)
+  target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sim_tests PRIVATE tactus_sim GTest::gtest_main tactus_build_flags)
+  gtest_discover_tests(sim_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
+
+  # The host app.
+  add_executable(host_tests unit/host/contact_log_test.cc)
+  target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(host_tests PRIVATE tactus_host_lib GTest::gtest_main tactus_build_flags)
+  gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
+  set(expect ${PROJECT_SOURCE_DIR}/cmake/ExpectCommand.cmake)
+  add_test(NAME cli.missing_log COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;contact;no-such.csv"
+           -DEXPECT_RC=2 "-DEXPECT=tactus: cannot open 'no-such.csv'" -P ${expect})
+  add_test(NAME cli.unknown_solver COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;contact;--solver;magic;x.csv" -DEXPECT_RC=2
+           "-DEXPECT=unknown solver 'magic'" -P ${expect})
+  add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
+           "-DEXPECT=usage: tactus contact" -P ${expect})
+
   if(NOT TACTUS_SANITIZE)
     add_executable(no_allocation_test unit/no_allocation_test.cc)
     target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,15 @@
+# tactus_hal: device interfaces (header-only), with their backends as separate targets.
+add_library(tactus_hal INTERFACE)
+target_include_directories(tactus_hal INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(tactus_hal INTERFACE tactus_common)
+
+if(NOT TACTUS_TARGET_M7)
+  # Linux backends.
+  add_library(tactus_hal_linux STATIC linux/monotonic_clock.cc)
+  target_link_libraries(tactus_hal_linux PUBLIC tactus_hal PRIVATE tactus_build_flags)
+endif()
+
+# The simulated rig (the default backend; it also builds for the M7, where firmware-in-the-
+# loop images run it).
+add_library(tactus_sim STATIC sim/ft_sensor_sim.cc)
+target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_core PRIVATE tactus_build_flags)

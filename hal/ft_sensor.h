@@ -1,0 +1,30 @@
+// A wrist force/torque sensor, as the control core sees it: one raw wrench per read, in
+// the sensor frame, with the device's status. Drivers (ATI Net CAN OEM), the simulated
+// sensor and test fakes implement it. Public non-virtual call, private virtual step
+// (the Pigweed pattern), injected through constructors.
+#pragma once
+
+#include <cstdint>
+
+#include "common/math.h"
+#include "common/status.h"
+
+namespace tactus::hal {
+
+struct FtSample {
+  std::uint64_t timestamp_ns = 0;
+  Wrench raw;                       // N and N*m, sensor frame, before bias or gravity removal
+  std::uint16_t device_status = 0;  // the device's own status word (0: no fault)
+};
+
+class FtSensor {
+ public:
+  virtual ~FtSensor() = default;
+  // kOk with a sample, or the reason there is none (kBusy: not yet; kNotFinite: garbage).
+  [[nodiscard]] Status Read(std::uint64_t now_ns, FtSample& out) { return DoRead(now_ns, out); }
+
+ private:
+  virtual Status DoRead(std::uint64_t now_ns, FtSample& out) = 0;
+};
+
+}  // namespace tactus::hal
