@@ -15,6 +15,9 @@
 #include "firmware/core/contact/paper_rule.h"
 #include "firmware/core/contact/wrench_conditioner.h"
 #include "firmware/core/contact/wrench_solver.h"
+#include "firmware/core/kinematics/forward.h"
+#include "firmware/core/kinematics/inverse.h"
+#include "firmware/core/motion/trajectory_generator.h"
 #include "tests/support/contact_fixtures.h"
 
 // glibc's own entry points, which the counting replacements below forward to.
@@ -107,6 +110,33 @@ TEST(NoAllocation, ContactCoreEntryPoints) {
   }
   static_cast<void>(conditioner.StartRezero(5));
   sink += calibration.Solve().value().gravity.mass;
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(NoAllocation, KinematicsAndMotionEntryPoints) {
+  using namespace kinematics;
+  const ArmModel arm = ArmModel::Default();
+  JointVector q;
+  q << 0.3, 0.4, 1.2, 0.5, 0.7, 0.2;
+  motion::TrajectoryGenerator<3> generator;
+  motion::MotionState<3> state;
+  state.velocity << 0.02, -0.01, 0.005;
+  const motion::TrajectoryGenerator<3>::Vec target(0.05, -0.04, 0.03);
+  double sink = 0.0;
+
+  AllocationGuard guard;
+  for (int i = 0; i < 10; ++i) {
+    const Iso3 pose = Flange(arm, q);
+    sink += Jacobian(arm, q, Vec3(0, 0, 0.1)).sum();
+    const IkSolutions all = SolveAll(arm, pose, q);
+    sink += all.count;
+    sink += SolveNearest(arm, pose, q).value().sum();
+    for (int k = 0; k < 50; ++k) {
+      state = generator.ToPosition(state, target, 0.001).next;
+      sink += generator.ToVelocity(state, target, 0.001).next.velocity.sum();
+    }
+  }
   EXPECT_EQ(guard.allocations(), 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
