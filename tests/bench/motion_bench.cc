@@ -16,39 +16,14 @@
 
 #include "common/random.h"
 #include "firmware/core/motion/trajectory_generator.h"
+#include "tests/support/motion_fixtures.h"
 
 namespace tactus::motion {
 namespace {
 
-double AnalyticRestToRest(double d, const Limits& l) {
-  const double v = l.velocity, a = l.acceleration, j = l.jerk;
-  if (v * j >= a * a) {
-    if (d >= v * (v / a + a / j)) return d / v + v / a + a / j;
-    if (d >= 2.0 * a * a * a / (j * j)) {
-      const double vp = (-a * a / j + std::sqrt(a * a * a * a / (j * j) + 4.0 * a * d)) / 2.0;
-      return 2.0 * (vp / a + a / j);
-    }
-  } else if (d >= 2.0 * v * std::sqrt(v / j)) {
-    return d / v + 2.0 * std::sqrt(v / j);
-  }
-  return 4.0 * std::cbrt(d / (2.0 * j));
-}
-
-Limits RandomLimits(Random& r) {
-  return {std::exp(r.Uniform(std::log(0.01), std::log(2.0))),
-          std::exp(r.Uniform(std::log(0.05), std::log(20.0))),
-          std::exp(r.Uniform(std::log(0.5), std::log(500.0)))};
-}
-
-State RandomFeasibleState(Random& r, const Limits& l) {
-  const double a0 =
-      r.Uniform(-1.0, 1.0) * std::fmin(l.acceleration, std::sqrt(2.0 * l.jerk * l.velocity));
-  const double stop = a0 * std::fabs(a0) / (2.0 * l.jerk);
-  return {r.Uniform(-1.0, 1.0),
-          r.Uniform(std::fmax(-l.velocity, -l.velocity - stop),
-                    std::fmin(l.velocity, l.velocity - stop)),
-          a0};
-}
+using testing::AnalyticRestToRest;
+using testing::RandomFeasibleState;
+using testing::RandomLimits;
 
 struct Figures {
   long cases = 0, failures = 0, rest_cases = 0;

@@ -4,50 +4,21 @@
 #include <limits>
 
 #include "common/random.h"
+#include "tests/support/motion_fixtures.h"
 #include "tests/support/test.h"
 
 namespace tactus::motion {
 namespace {
+
+using testing::AnalyticRestToRest;
+using testing::RandomFeasibleState;
+using testing::RandomLimits;
 
 #if defined(TACTUS_MINITEST)
 constexpr int kCases = 2000;
 #else
 constexpr int kCases = 20000;
 #endif
-
-// The textbook minimum time of a rest-to-rest move over distance d > 0.
-double AnalyticRestToRest(double d, const Limits& l) {
-  const double v = l.velocity, a = l.acceleration, j = l.jerk;
-  if (v * j >= a * a) {  // the acceleration limit is reached on the way to v_max
-    const double full = v * (v / a + a / j);
-    if (d >= full) return d / v + v / a + a / j;
-    if (d >= 2.0 * a * a * a / (j * j)) {
-      const double vp = (-a * a / j + std::sqrt(a * a * a * a / (j * j) + 4.0 * a * d)) / 2.0;
-      return 2.0 * (vp / a + a / j);
-    }
-  } else {  // triangular acceleration reaches v_max first
-    const double full = 2.0 * v * std::sqrt(v / j);
-    if (d >= full) return d / v + 2.0 * std::sqrt(v / j);
-  }
-  return 4.0 * std::cbrt(d / (2.0 * j));
-}
-
-Limits RandomLimits(Random& random) {
-  return {std::exp(random.Uniform(std::log(0.01), std::log(2.0))),
-          std::exp(random.Uniform(std::log(0.05), std::log(20.0))),
-          std::exp(random.Uniform(std::log(0.5), std::log(500.0)))};
-}
-
-// A state inside the limits from which they can be kept: |a| <= a_max, and both v and the
-// velocity where a reaches zero (v + a|a|/2j) within +-v_max.
-State RandomFeasibleState(Random& random, const Limits& l) {
-  const double a0 =
-      random.Uniform(-1.0, 1.0) * std::fmin(l.acceleration, std::sqrt(2.0 * l.jerk * l.velocity));
-  const double stop = a0 * std::fabs(a0) / (2.0 * l.jerk);
-  const double low = std::fmax(-l.velocity, -l.velocity - stop);
-  const double high = std::fmin(l.velocity, l.velocity - stop);
-  return {random.Uniform(-1.0, 1.0), random.Uniform(low, high), a0};
-}
 
 void ExpectArrives(const Profile& p, double target, const Limits& l, bool started_inside) {
   const State end = p.End();
