@@ -24,8 +24,6 @@ const char* StatusName(Status status) {
       return "ill_posed";
     case Status::kNotEnoughData:
       return "not_enough_data";
-    case Status::kCapacityExceeded:
-      return "capacity_exceeded";
     case Status::kUnreachable:
       return "unreachable";
     case Status::kJointLimit:

@@ -16,7 +16,6 @@ enum class Status : std::uint8_t {
   kInconsistent,         // the wrench does not fit a single tip contact (residual test)
   kIllPosed,             // the data cannot determine the unknowns (e.g. calibration poses)
   kNotEnoughData,        // fewer samples or poses than the estimate needs
-  kCapacityExceeded,     // a fixed-capacity store is full
   kBusy,                 // an operation is still collecting data
   kUnreachable,          // a target outside the arm's reach
   kJointLimit,           // reachable, but only outside the joint limits

@@ -50,7 +50,7 @@ else()
   # The simulated rig (hal/sim), host side.
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(sim_tests PRIVATE tactus_sim GTest::gtest_main tactus_build_flags)
+  target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(sim_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
   # The host app.

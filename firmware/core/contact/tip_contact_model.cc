@@ -4,32 +4,12 @@
 
 namespace tactus::contact {
 
-bool FreeForceModel::Evaluate(const ToolGeometry& tool, const Vec3& n, Basis& k) const {
-  k.topRows<3>().setIdentity();
-  k.bottomRows<3>() = Skew(tool.tip_centre + tool.tip_radius * n);
-  return true;
-}
-
-void FreeForceModel::Derivative(const ToolGeometry& tool, const Vec3&, const Vec3& e1,
-                                const Vec3& e2, const Params& q, NormalJacobian& d) const {
-  d.topRows<3>().setZero();
-  d.block<3, 1>(3, 0) = tool.tip_radius * e1.cross(q);
-  d.block<3, 1>(3, 1) = tool.tip_radius * e2.cross(q);
-}
-
 bool SlidingModel::Tangent(const Vec3& n, Vec3& tangent, double& length) const {
   const Vec3 in_plane = velocity - velocity.dot(n) * n;
   length = in_plane.norm();
   if (!(length > 1e-6 * velocity.norm()) || !(length > 0.0)) return false;
   tangent = in_plane / length;
   return true;
-}
-
-Vec3 SlidingModel::Force(const Vec3& n, const Params& q) const {
-  Vec3 t = Vec3::Zero();
-  double length = 0.0;
-  static_cast<void>(Tangent(n, t, length));
-  return -q(0) * n - q(1) * t;
 }
 
 bool FrictionlessModel::Evaluate(const ToolGeometry& tool, const Vec3& n, Basis& k) const {

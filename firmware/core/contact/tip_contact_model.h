@@ -20,14 +20,12 @@ namespace tactus::contact {
 
 using NormalJacobian = Eigen::Matrix<double, 6, 2>;
 
+// K and D of the free and sliding models are written out in closed form in
+// ProjectedFit<...>::Compute (projected_fit.cc); these structs carry their sizes and data.
 struct FreeForceModel {
   static constexpr int kForceParams = 3;
   using Basis = Eigen::Matrix<double, 6, kForceParams>;
   using Params = Eigen::Matrix<double, kForceParams, 1>;
-  bool Evaluate(const ToolGeometry& tool, const Vec3& n, Basis& k) const;
-  void Derivative(const ToolGeometry& tool, const Vec3& n, const Vec3& e1, const Vec3& e2,
-                  const Params& q, NormalJacobian& d) const;
-  Vec3 Force(const Vec3&, const Params& q) const { return q; }
 };
 
 struct SlidingModel {
@@ -39,8 +37,6 @@ struct SlidingModel {
   // Unit tangent of the velocity at normal n; false when the velocity is (nearly)
   // along n or zero, where the friction direction is undefined.
   bool Tangent(const Vec3& n, Vec3& tangent, double& length) const;
-  Vec3 Force(const Vec3& n, const Params& q) const;
-  // K and D are in closed form in ProjectedFit<SlidingModel> (projected_fit.cc).
 };
 
 struct FrictionlessModel {

@@ -207,6 +207,17 @@ TEST(Solvers, RefuseAPointUnderTheShaft) {
   EXPECT_EQ(SolveFullWrench(config, w).status, Status::kOffTip);
 }
 
+TEST(ToolGeometry, ThePapersSphereToFlangeChain) {
+  // T_H1: the sensor mounted 40 mm out along the flange's z, turned 90 deg about it.
+  ToolGeometry tool;
+  tool.flange_from_sensor = Iso3::Identity();
+  tool.flange_from_sensor.translate(Vec3(0.0, 0.0, 0.040));
+  tool.flange_from_sensor.rotate(Eigen::AngleAxisd(1.5707963267948966, Vec3::UnitZ()));
+  EXPECT_LT((tool.TipCentreInFlange() - Vec3(0.0, 0.0, 0.140)).norm(), 1e-15);
+  tool.tip_centre = Vec3(0.010, 0.0, 0.100);  // an offset tip turns with the sensor
+  EXPECT_LT((tool.TipCentreInFlange() - Vec3(0.0, 0.010, 0.140)).norm(), 1e-15);
+}
+
 TEST(SolverConfig, ValidatesItsFields) {
   SolverConfig config;
   EXPECT_EQ(config.Validate(), Status::kOk);

@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "hal/linux/monotonic_clock.h"
+
 namespace tactus::sim {
 namespace {
 
@@ -79,6 +81,18 @@ TEST(FtSensorSim, SamplesAtItsRateAndValidatesItsConfiguration) {
   config = FtSensorSimConfig{};
   config.bias(3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(config.Validate(), Status::kNotFinite);
+}
+
+TEST(Clocks, ManualAndMonotonic) {
+  hal::ManualClock manual;
+  EXPECT_EQ(manual.NowNs(), 0u);
+  manual.Advance(3'500'000);
+  EXPECT_EQ(manual.NowNs(), 3'500'000u);
+  hal::MonotonicClock monotonic;
+  const std::uint64_t a = monotonic.NowNs();
+  const std::uint64_t b = monotonic.NowNs();
+  EXPECT_GT(a, 0u);
+  EXPECT_GE(b, a);
 }
 
 }  // namespace
