@@ -74,7 +74,7 @@ class TrajectoryGenerator {
 
   Step ToPosition(const State& current, const Vec& target, double dt) {
     if (!current.AllFinite() || !target.allFinite() || !std::isfinite(dt))
-      return BrakeStep(current, dt);
+      return BrakeStep(current, dt, true);
     Step step;
     const Vec delta = target - current.position;
     Vec direction;
@@ -121,7 +121,7 @@ class TrajectoryGenerator {
 
   Step ToVelocity(const State& current, const Vec& velocity, double dt) {
     if (!current.AllFinite() || !velocity.allFinite() || !std::isfinite(dt))
-      return BrakeStep(current, dt);
+      return BrakeStep(current, dt, true);
     // Scale the whole target down to the tightest axis limit: its direction is kept.
     double scale = 1.0;
     for (int i = 0; i < N; ++i) {
@@ -133,7 +133,7 @@ class TrajectoryGenerator {
 
   // The jerk-limited brake to rest from `current` (or, if it is not finite, from the last
   // good output).
-  Step Brake(const State& current, double dt) { return BrakeStep(current, dt); }
+  Step Brake(const State& current, double dt) { return BrakeStep(current, dt, false); }
 
  private:
   static std::size_t Idx(int i) { return static_cast<std::size_t>(i); }
@@ -228,12 +228,15 @@ class TrajectoryGenerator {
     return Keep(step);
   }
 
-  Step BrakeStep(const State& current, double dt) {
-    const State from = current.AllFinite() ? current : last_;
+  // The brake to rest. Its status is kNotFinite when it stands in for rejected input (or
+  // the state itself is not finite, so it brakes from the last good output), else kOk.
+  Step BrakeStep(const State& current, double dt, bool input_rejected) {
+    const bool state_ok = current.AllFinite();
+    const State from = state_ok ? current : last_;
     const double step_dt = std::isfinite(dt) && dt > 0.0 ? dt : 0.0;
     Step step = VelocityStep(from, Vec::Zero(), step_dt);
     step.braking = true;
-    step.status = Status::kNotFinite;
+    step.status = input_rejected || !state_ok ? Status::kNotFinite : Status::kOk;
     return step;
   }
 

@@ -133,6 +133,11 @@ TEST(TrajectoryGenerator, BadInputBrakesAndNeverGivesNaN) {
   EXPECT_TRUE(bad_target.braking);
   EXPECT_TRUE(bad_target.next.AllFinite());
   EXPECT_LT(bad_target.next.velocity.norm(), state.velocity.norm() + 1e-12);
+  // A requested brake from a good state is not an error.
+  const Gen3::Step brake = gen.Brake(state, kDt);
+  EXPECT_EQ(brake.status, Status::kOk);
+  EXPECT_TRUE(brake.braking);
+  EXPECT_LT(brake.next.velocity.norm(), state.velocity.norm());
   Gen3::State poisoned = state;
   poisoned.velocity(1) = nan;
   const Gen3::Step bad_state = gen.ToPosition(poisoned, Vec::Zero(), kDt);
