@@ -19,6 +19,10 @@ if(TACTUS_TARGET_M7)
   add_test(NAME m7.core_tests COMMAND core_tests_m7)
   set_tests_properties(m7.core_tests PROPERTIES TIMEOUT 300)
 
+  # The instruction counter itself, against loops of known length.
+  tactus_firmware_image(counter_tests_m7 SOURCES target/instruction_counter_test.cc LIBRARIES tactus_minitest)
+  add_test(NAME m7.instruction_counter COMMAND counter_tests_m7)
+
   # Instruction budgets: deterministic under -icount, so a regression test.
   tactus_firmware_image(contact_budget_m7
     SOURCES target/contact_budget_test.cc

@@ -9,8 +9,8 @@
 
 namespace tactus::board {
 
-// The clock QEMU 7.2 feeds mps2-an500's SysTick: 25 MHz, measured with a loop of a known
-// instruction count (docs/target.md gives the command).
+// The clock QEMU 7.2 feeds mps2-an500's SysTick: 25 MHz, checked against loops of a known
+// instruction count by tests/target/instruction_counter_test.cc (ctest m7.instruction_counter).
 inline constexpr std::uint32_t kCoreClockHz = 25'000'000;
 // Instructions per SysTick tick under -icount shift=0 (1 instruction per ns).
 inline constexpr std::uint32_t kInstructionsPerTick = 1'000'000'000 / kCoreClockHz;
