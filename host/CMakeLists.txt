@@ -1,7 +1,7 @@
 # The host app: the `tactus` command line. It uses the core only through its public API.
-add_library(tactus_host_lib STATIC contact_log.cc)
+add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tactus_host_lib PUBLIC tactus_core PRIVATE tactus_build_flags)
+target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim PRIVATE tactus_build_flags)
 
 add_executable(tactus main.cc)
 target_link_libraries(tactus PRIVATE tactus_host_lib tactus_build_flags)

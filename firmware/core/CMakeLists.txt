@@ -11,9 +11,13 @@ add_library(tactus_core STATIC
   contact/tool_geometry.cc
   contact/wrench_conditioner.cc
   contact/wrench_solver.cc
+  controller.cc
+  explore/explorer.cc
+  explore/plane_planner.cc
   kinematics/arm_model.cc
   kinematics/forward.cc
   kinematics/inverse.cc
-  motion/jerk_profile.cc)
+  motion/jerk_profile.cc
+  safety/supervisor.cc)
 target_link_libraries(tactus_core PUBLIC tactus_common PRIVATE tactus_build_flags)
 tactus_core_rules(tactus_core)

@@ -1,0 +1,239 @@
+#include "firmware/core/controller.h"
+
+#include "firmware/core/contact/fusion_solver.h"
+#include "firmware/core/kinematics/forward.h"
+#include "firmware/core/kinematics/inverse.h"
+
+namespace tactus {
+
+ControllerConfig::ControllerConfig() {
+  // First-order low-pass with a 10 ms time constant at 1 kHz: the Mini45's one-sample
+  // noise falls to about a quarter (sqrt(alpha / (2 - alpha))), while a 35 mm/s slide
+  // turns the normal by under 0.01 rad in that time.
+  conditioner.lowpass_alpha = 0.1;
+  // Thresholds above the filtered noise (about 0.013 N on |F|) and above the bias drift
+  // between re-zeroings (Fz: about 0.03 N over a 15 s plane), with debounce.
+  detector.on_threshold_n = 0.15;
+  detector.off_threshold_n = 0.08;
+  detector.debounce_on = 3;
+  detector.debounce_off = 5;
+}
+
+Status ControllerConfig::Validate() const {
+  for (Status s : {arm.Validate(), solver.Validate(), conditioner.Validate(), detector.Validate(),
+                   explorer.Validate(), limits.Validate()}) {
+    if (s != Status::kOk) return s;
+  }
+  if (!cartesian.Valid() || !std::isfinite(arm_cycle_s) || arm_cycle_s <= 0.0 ||
+      rezero_samples == 0 || !(sensor_period_s > 0.0) || !(force_retract_m >= 0.0) || !gravity_world.allFinite() ||
+      !tool_orientation.allFinite() ||
+      !(tool_orientation * tool_orientation.transpose()).isIdentity(1e-9) ||
+      tool_orientation.determinant() < 0.0 || !arm.HasMelfaLayout()) {
+    return Status::kInvalidArgument;
+  }
+  return Status::kOk;
+}
+
+Status Controller::Configure(const ControllerConfig& config) {
+  const Status s = config.Validate();
+  if (s != Status::kOk) return s;
+  config_ = config;
+  config_.explorer.tip_radius = config.solver.tool.tip_radius;
+  // y += alpha (x - y) each sample is a first-order lag of time constant -T / ln(1 - alpha).
+  const double alpha = config.conditioner.lowpass_alpha;
+  config_.explorer.force_filter_time_constant_s =
+      alpha < 1.0 ? -config.sensor_period_s / std::log(1.0 - alpha) : 0.0;
+  conditioner_ = contact::WrenchConditioner(config.conditioner);
+  detector_ = contact::ContactDetector(config.detector);
+  static_cast<void>(explorer_.Configure(config_.explorer));
+  static_cast<void>(supervisor_.SetLimits(config.limits));
+  std::array<motion::Limits, 3> limits;
+  limits.fill(config.cartesian);
+  static_cast<void>(generator_.SetLimits(limits));
+  configured_ = true;
+  running_ = false;
+  return Status::kOk;
+}
+
+Result<JointVector> Controller::JointsForTip(const Vec3& tip, const JointVector& near) const {
+  Iso3 world_from_sensor = Iso3::Identity();
+  world_from_sensor.linear() = config_.tool_orientation;
+  world_from_sensor.translation() = tip - config_.tool_orientation * config_.solver.tool.tip_centre;
+  const Iso3 flange = world_from_sensor * config_.solver.tool.flange_from_sensor.inverse();
+  Result<JointVector> q = kinematics::SolveNearest(config_.arm, flange, near);
+  if (q.status() == Status::kSingular) return q.value();
+  return q;
+}
+
+safety::SupervisorInputs Controller::SupervisorView(std::uint64_t now) const {
+  safety::SupervisorInputs s;
+  s.now_ns = now;
+  s.inputs_finite = inputs_finite_;
+  s.force_n = wrench_.force.norm();
+  s.sensor_fault = sensor_fault_;
+  s.last_ft_ns = last_ft_ns_;
+  s.last_arm_ns = last_arm_ns_;
+  s.last_link_ns = last_link_ns_;
+  return s;
+}
+
+ControllerOutputs Controller::Step(const ControllerInputs& in) {
+  ControllerOutputs out;
+  if (!configured_) return out;
+  if (in.joints_new) {
+    if (in.joints.allFinite()) {
+      measured_ = in.joints;
+      world_from_sensor_ =
+          kinematics::Flange(config_.arm, measured_) * config_.solver.tool.flange_from_sensor;
+      tip_ = world_from_sensor_ * config_.solver.tool.tip_centre;
+      last_arm_ns_ = in.now_ns;
+      have_joints_ = true;
+    } else {
+      inputs_finite_ = false;
+    }
+  }
+  if (in.ft_new) {
+    if (!AllFinite(in.ft_raw)) {
+      inputs_finite_ = false;
+    } else {
+      const Vec3 g = world_from_sensor_.linear().transpose() * config_.gravity_world;
+      const contact::ConditionedWrench c = conditioner_.Update(in.ft_raw, g);
+      last_ft_ns_ = in.now_ns;
+      sensor_fault_ = c.status == Status::kSaturated || in.ft_device_status != 0;
+      if (c.status == Status::kOk) {
+        wrench_ = c.wrench;
+        in_contact_ = detector_.Update(wrench_.force.norm());
+      } else if (c.status == Status::kBusy) {
+        detector_.Reset();
+        in_contact_ = false;
+      }
+    }
+  }
+  if (in.link_alive) last_link_ns_ = in.now_ns;
+  if (running_ && in.arm_status != Status::kOk) supervisor_.Latch(safety::Trip::kArmRefused);
+
+  switch (in.command) {
+    case Command::kStart:
+      if (have_joints_ && !running_ && !supervisor_.tripped()) {
+        motion_ = {};
+        motion_.position = tip_;
+        commanded_ = measured_;
+        explorer_.Start(tip_);
+        last_ft_ns_ = last_arm_ns_ = last_link_ns_ = in.now_ns;
+        retract_planned_ = false;
+        running_ = true;
+      }
+      break;
+    case Command::kStop:
+      supervisor_.Latch(safety::Trip::kCommanded);
+      break;
+    case Command::kReset:
+      if (supervisor_.Reset(SupervisorView(in.now_ns)) == Status::kOk) {
+        retract_planned_ = false;
+        if (explorer_.state() == explore::State::kIdle) running_ = false;
+      }
+      break;
+    case Command::kNone:
+      break;
+  }
+  if (running_) static_cast<void>(supervisor_.Check(SupervisorView(in.now_ns)));
+  if (running_ && in.arm_cycle) ArmCycle(out);
+
+  out.trip = supervisor_.trip();
+  out.state = explorer_.state();
+  out.tip = tip_;
+  out.world_from_sensor = world_from_sensor_;
+  out.wrench = wrench_;
+  out.in_contact = in_contact_;
+  out.done = explorer_.done();
+  return out;
+}
+
+void Controller::ArmCycle(ControllerOutputs& out) {
+  const double dt = config_.arm_cycle_s;
+  const Mat3 rotation = world_from_sensor_.linear();
+  explore::ExplorerInputs ei;
+  ei.dt = dt;
+  ei.tip = tip_;
+  ei.commanded = motion_.position;
+  ei.commanded_velocity = motion_.velocity;
+  ei.in_contact = in_contact_;
+  ei.rezeroing = conditioner_.rezeroing();
+  ei.force = rotation * wrench_.force;
+  if (in_contact_) {
+    contact::FusionOptions options;
+    // Told the sliding direction only while the tip clearly slides: the commanded velocity's
+    // part along the surface (at the last normal) above min_sliding_speed. Pressing or
+    // regulating the force moves the tip along the normal, and a stuck contact's friction
+    // has no known direction.
+    Vec3 velocity = rotation.transpose() * motion_.velocity;
+    velocity -= velocity.dot(last_normal_) * last_normal_;
+    if (velocity.norm() > config_.min_sliding_speed) {
+      options.friction = contact::FrictionModel::kSlidingDirection;
+      options.tip_velocity = velocity;
+    }
+    out.estimate = contact::SolveFusion(config_.solver, wrench_, options);
+    ei.contact_status = out.estimate.status;
+    ei.contact_point = world_from_sensor_ * out.estimate.point;
+    ei.tip_normal = rotation * out.estimate.normal;
+    ei.normal_force = out.estimate.normal_force;
+    if (out.estimate.ok()) last_normal_ = out.estimate.normal;
+  }
+
+  motion::MotionStep<3> step;
+  if (supervisor_.tripped()) {
+    if (explorer_.state() != explore::State::kIdle) explorer_.Stop();
+    if (supervisor_.trip() == safety::Trip::kForceLimit) {
+      if (!retract_planned_) {
+        const double f = ei.force.norm();
+        retract_target_ = motion_.position +
+                          (f > 0.0 ? Vec3(ei.force / f) : Vec3::UnitZ()) * config_.force_retract_m;
+        retract_planned_ = true;
+      }
+      step = generator_.ToPosition(motion_, retract_target_, dt);
+    } else {
+      step = generator_.Brake(motion_, dt);
+    }
+  } else {
+    const explore::ExplorerOutputs eo = explorer_.Update(ei);
+    out.transitioned = eo.transitioned;
+    out.reason = eo.reason;
+    if (eo.record) {
+      out.contact_recorded = true;
+      out.contact = eo.contact;
+    }
+    if (eo.request_rezero) {
+      static_cast<void>(conditioner_.StartRezero(config_.rezero_samples));
+      detector_.Reset();
+      in_contact_ = false;
+    }
+    switch (eo.mode) {
+      case explore::MotionMode::kHold:
+        step = generator_.ToVelocity(motion_, Vec3::Zero(), dt);
+        break;
+      case explore::MotionMode::kPosition:
+        step = generator_.ToPosition(motion_, eo.target, dt);
+        break;
+      case explore::MotionMode::kVelocity:
+        step = generator_.ToVelocity(motion_, eo.target, dt);
+        break;
+    }
+    const safety::MotionCheck check{step.next.position, step.next.velocity,
+                                    step.next.acceleration};
+    if (supervisor_.CheckMotion(check) != safety::Trip::kNone) {
+      explorer_.Stop();
+      step = generator_.Brake(motion_, dt);
+    }
+  }
+  const Result<JointVector> q = JointsForTip(step.next.position, commanded_);
+  if (q.ok()) {
+    commanded_ = q.value();
+    motion_ = step.next;
+  } else {
+    supervisor_.Latch(safety::Trip::kUnreachable);
+  }
+  out.arm_command_valid = true;
+  out.arm_command = commanded_;
+}
+
+}  // namespace tactus

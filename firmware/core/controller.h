@@ -1,0 +1,136 @@
+// The control core's seam: Controller::Step(inputs) -> outputs, a pure function of its
+// state and inputs with all memory inside the object (docs/architecture.md).
+//
+// One Step per F/T sample (1 kHz by default):
+//   raw wrench -> conditioning (bias, tool gravity at the measured orientation, low-pass)
+//   -> contact detector -> supervisor (force limit, NaN, watchdogs)
+// and, on the steps where the arm wants its next command (each MXT cycle):
+//   contact solver (fusion, told the sliding direction) -> world transform (forward
+//   kinematics of the measured joints) -> explorer -> trajectory generator (3 Cartesian
+//   DoF of the tip centre, orientation held) -> supervisor motion checks -> inverse
+//   kinematics nearest the last command -> joint command.
+// A latched supervisor trip brakes the generator to a stop and holds (category 2); a force
+// trip first retracts along the contact force. Only Command::kReset clears it.
+#pragma once
+
+#include <cstdint>
+
+#include "common/math.h"
+#include "common/status.h"
+#include "firmware/core/contact/contact_detector.h"
+#include "firmware/core/contact/contact_estimate.h"
+#include "firmware/core/contact/solver_config.h"
+#include "firmware/core/contact/wrench_conditioner.h"
+#include "firmware/core/explore/explorer.h"
+#include "firmware/core/kinematics/arm_model.h"
+#include "firmware/core/motion/trajectory_generator.h"
+#include "firmware/core/safety/supervisor.h"
+
+namespace tactus {
+
+using kinematics::JointVector;
+
+struct ControllerConfig {
+  kinematics::ArmModel arm = kinematics::ArmModel::Default();
+  contact::SolverConfig solver;  // tool geometry, noise model, gates
+  contact::ConditionerConfig conditioner;
+  contact::ContactDetectorConfig detector;
+  explore::ExplorerConfig explorer;
+  safety::SupervisorLimits limits;
+  // Per Cartesian axis; the line's speed stays within the supervisor's 0.15 m/s.
+  motion::Limits cartesian{0.08, 0.8, 100.0};
+  // The sensor frame's orientation in the world while exploring: the tool pointing down.
+  Mat3 tool_orientation = Vec3(1.0, -1.0, -1.0).asDiagonal();
+  Vec3 gravity_world{0.0, 0.0, -kStandardGravity};
+  double arm_cycle_s = 0.0035;
+  double sensor_period_s = 0.001;  // one Step per sample
+  std::uint32_t rezero_samples = 100;  // 0.1 s at 1 kHz
+  double force_retract_m = 0.005;      // after a force-limit trip
+  double min_sliding_speed = 0.005;    // m/s along the surface to tell the solver it slides
+
+  ControllerConfig();  // filter and detector defaults matched to the Mini45 at 1 kHz
+  Status Validate() const;
+};
+
+enum class Command : std::uint8_t { kNone, kStart, kStop, kReset };
+
+struct ControllerInputs {
+  std::uint64_t now_ns = 0;
+  bool ft_new = false;  // a new F/T sample
+  Wrench ft_raw;        // sensor frame, as read
+  std::uint16_t ft_device_status = 0;
+  bool joints_new = false;  // new arm feedback
+  JointVector joints = JointVector::Zero();
+  bool arm_cycle = false;  // the arm waits for its next command
+  Status arm_status = Status::kOk;  // the arm's answer to the previous command
+  bool link_alive = false;  // a host-link message arrived this step
+  Command command = Command::kNone;
+};
+
+struct ControllerOutputs {
+  bool arm_command_valid = false;
+  JointVector arm_command = JointVector::Zero();
+
+  explore::State state = explore::State::kIdle;
+  explore::Reason reason = explore::Reason::kNone;
+  bool transitioned = false;
+  safety::Trip trip = safety::Trip::kNone;
+
+  bool contact_recorded = false;
+  explore::ContactPoint contact;
+  contact::ContactEstimate estimate;  // the solver's result behind it (sensor frame)
+
+  Vec3 tip = Vec3::Zero();      // measured tip centre, world
+  Iso3 world_from_sensor = Iso3::Identity();
+  Wrench wrench;                // conditioned, sensor frame
+  bool in_contact = false;
+  bool done = false;
+};
+
+class Controller {
+ public:
+  Status Configure(const ControllerConfig& config);
+  const ControllerConfig& config() const { return config_; }
+
+  // Joints that put the tip centre at `tip` in the tool orientation, nearest to `near`.
+  Result<JointVector> JointsForTip(const Vec3& tip, const JointVector& near) const;
+
+  ControllerOutputs Step(const ControllerInputs& in);
+
+  const explore::Explorer& explorer() const { return explorer_; }
+  const safety::Supervisor& supervisor() const { return supervisor_; }
+  bool running() const { return running_; }
+
+ private:
+  void ArmCycle(ControllerOutputs& out);
+  void Move(const explore::ExplorerOutputs& command);
+  safety::SupervisorInputs SupervisorView(std::uint64_t now) const;
+
+  ControllerConfig config_;
+  contact::WrenchConditioner conditioner_{contact::ConditionerConfig{}};
+  contact::ContactDetector detector_{contact::ContactDetectorConfig{}};
+  explore::Explorer explorer_;
+  safety::Supervisor supervisor_;
+  motion::TrajectoryGenerator<3> generator_;
+  motion::MotionState<3> motion_;
+
+  bool configured_ = false;
+  bool running_ = false;
+  bool have_joints_ = false;
+  bool sensor_fault_ = false;
+  bool inputs_finite_ = true;
+  JointVector measured_ = JointVector::Zero();
+  JointVector commanded_ = JointVector::Zero();
+  Iso3 world_from_sensor_ = Iso3::Identity();
+  Vec3 tip_ = Vec3::Zero();
+  Wrench wrench_;
+  bool in_contact_ = false;
+  std::uint64_t last_ft_ns_ = 0;
+  std::uint64_t last_arm_ns_ = 0;
+  std::uint64_t last_link_ns_ = 0;
+  bool retract_planned_ = false;
+  Vec3 last_normal_ = Vec3::UnitX();  // the tip's, sensor frame, from the last good estimate
+  Vec3 retract_target_ = Vec3::Zero();
+};
+
+}  // namespace tactus

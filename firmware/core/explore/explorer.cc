@@ -1,0 +1,558 @@
+#include "firmware/core/explore/explorer.h"
+
+#include <cmath>
+
+namespace tactus::explore {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+
+Vec3 Horizontal(const Vec3& v) { return {v.x(), v.y(), 0.0}; }
+double Wrap(double a) {
+  while (a > kPi) a -= kTwoPi;
+  while (a < -kPi) a += kTwoPi;
+  return a;
+}
+Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
+Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
+
+}  // namespace
+
+const char* StateName(State s) {
+  switch (s) {
+    case State::kIdle: return "idle";
+    case State::kTransit: return "transit";
+    case State::kRezero: return "rezero";
+    case State::kGuardedMove: return "guarded_move";
+    case State::kPress: return "press";
+    case State::kFollow: return "follow";
+    case State::kReacquire: return "reacquire";
+    case State::kSearch: return "search";
+    case State::kBackOff: return "back_off";
+    case State::kDone: return "done";
+  }
+  return "unknown";
+}
+
+const char* ReasonName(Reason r) {
+  switch (r) {
+    case Reason::kNone: return "none";
+    case Reason::kStarted: return "started";
+    case Reason::kArrived: return "arrived";
+    case Reason::kRezeroed: return "rezeroed";
+    case Reason::kContact: return "contact";
+    case Reason::kMaxTravel: return "max_travel";
+    case Reason::kForceReached: return "force_reached";
+    case Reason::kContactLost: return "contact_lost";
+    case Reason::kReacquired: return "reacquired";
+    case Reason::kPlaneClosed: return "plane_closed";
+    case Reason::kPlaneGivenUp: return "plane_given_up";
+    case Reason::kNoObject: return "no_object";
+    case Reason::kTopFound: return "top_found";
+    case Reason::kTopContact: return "top_contact";
+    case Reason::kTopMissed: return "top_missed";
+    case Reason::kShaftContact: return "shaft_contact";
+    case Reason::kUnexpectedContact: return "unexpected_contact";
+    case Reason::kBackedOff: return "backed_off";
+    case Reason::kStopped: return "stopped";
+    case Reason::kFinished: return "finished";
+  }
+  return "unknown";
+}
+
+Status ExplorerConfig::Validate() const {
+  if (planes.Validate() != Status::kOk) return planes.Validate();
+  const double positive[] = {search_radius,  tip_radius,       transit_speed,    guarded_speed,
+                             press_speed,    force_setpoint_n, force_gain,       tangent_speed,
+                             curvature_radius_ref, force_integral_gain, record_spacing, clearance,   reacquire_travel,
+                             backoff_distance, max_press_travel, close_distance, default_stiffness};
+  for (double v : positive) {
+    if (!std::isfinite(v)) return Status::kNotFinite;
+    if (v <= 0.0) return Status::kInvalidArgument;
+  }
+  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z))
+    return Status::kNotFinite;
+  if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16)
+    return Status::kInvalidArgument;
+  return Status::kOk;
+}
+
+Status Explorer::Configure(const ExplorerConfig& config) {
+  const Status s = config.Validate();
+  if (s != Status::kOk) return s;
+  config_ = config;
+  stiffness_ = config.default_stiffness;
+  state_ = State::kIdle;
+  return Status::kOk;
+}
+
+void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
+  state_ = s;
+  out.transitioned = true;
+  out.reason = r;
+}
+
+void Explorer::Start(const Vec3& tip) {
+  planner_.Reset(config_.planes);
+  phase_ = Phase::kSides;
+  stiffness_ = config_.default_stiffness;
+  presses_ = 0;
+  planes_given_up_ = 0;
+  top_contacts_ = 0;
+  plane_started_ = false;
+  plane_centroid_ = config_.centre_guess;
+  plane_radius_hint_ = config_.search_radius;
+  const Eigen::Vector2d start =
+      config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
+  ExplorerOutputs ignored;
+  commanded_ = tip;
+  last_tip_ = tip;
+  waypoint_count_ = 0;
+  AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), config_.safe_z)});
+  AddWaypoint(At(start, config_.safe_z));
+  AddWaypoint(At(start, config_.planes.first_z));
+  BeginTransit(After::kRezeroThenSearch, ignored, Reason::kStarted);
+}
+
+void Explorer::Stop() {
+  ExplorerOutputs ignored;
+  Enter(State::kIdle, Reason::kStopped, ignored);
+}
+
+void Explorer::AddWaypoint(const Vec3& p) {
+  if (waypoint_count_ < kMaxWaypoints) waypoints_[waypoint_count_++] = p;
+}
+
+void Explorer::BeginTransit(After after, ExplorerOutputs& out, Reason reason) {
+  after_ = after;
+  waypoint_index_ = 0;
+  transit_armed_ = false;
+  Enter(State::kTransit, reason, out);
+}
+
+void Explorer::BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
+                            ExplorerOutputs& out, Reason reason) {
+  direction_ = direction.normalized();
+  move_start_ = from;
+  max_travel_ = travel;
+  lost_cycles_ = 0;
+  Enter(s, reason, out);
+}
+
+void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
+  direction_ = direction.normalized();
+  fit_.Reset();
+  travel_primed_ = false;
+  along_sum_ = 0.0;
+  press_start_ = commanded_;
+  lost_cycles_ = 0;
+  off_tip_cycles_ = 0;
+  Enter(State::kPress, Reason::kContact, out);
+}
+
+ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
+  ExplorerOutputs out;
+  commanded_ = in.commanded;
+  switch (state_) {
+    case State::kIdle:
+    case State::kDone:
+      out.mode = MotionMode::kHold;
+      break;
+    case State::kTransit:
+      UpdateTransit(in, out);
+      break;
+    case State::kRezero:
+      out.mode = MotionMode::kVelocity;
+      out.target = Vec3::Zero();
+      if (++rezero_cycles_ > 2 && !in.rezeroing && top_probe_) {
+        BeginGuarded(State::kGuardedMove, -Vec3::UnitZ(), top_z_ - top_floor_z_, in.tip, out,
+                     Reason::kRezeroed);
+      } else if (rezero_cycles_ > 2 && !in.rezeroing) {
+        const Eigen::Vector2d to = plane_centroid_ - in.tip.head<2>();
+        BeginGuarded(State::kGuardedMove, At(to, 0.0), to.norm() + 0.002, in.tip, out,
+                     Reason::kRezeroed);
+      }
+      break;
+    case State::kGuardedMove:
+    case State::kReacquire:
+    case State::kSearch:
+      UpdateGuarded(in, out);
+      break;
+    case State::kPress:
+      UpdatePress(in, out);
+      break;
+    case State::kFollow:
+      UpdateFollow(in, out);
+      break;
+    case State::kBackOff:
+      out.mode = MotionMode::kPosition;
+      out.target = waypoints_[0];
+      if ((in.commanded - waypoints_[0]).norm() < 1e-6 && in.commanded_velocity.norm() < 1e-6) {
+        if (phase_ == Phase::kTop) {
+          NextTopPoint(out);
+        } else {
+          GiveUpPlane(out, Reason::kBackedOff);
+        }
+      }
+      break;
+  }
+  out.state = state_;
+  return out;
+}
+
+void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
+  if (!in.in_contact) transit_armed_ = true;
+  // A contact where none is expected; or, while still leaving a contact, a force that grows.
+  if (in.in_contact && (transit_armed_ || in.force.norm() > 2.0 * config_.force_setpoint_n)) {
+    BackOff(in.force, out, Reason::kUnexpectedContact);
+    return;
+  }
+  const Vec3& target = waypoints_[waypoint_index_];
+  out.mode = MotionMode::kPosition;
+  out.target = target;
+  if ((in.commanded - target).norm() > 1e-6 || in.commanded_velocity.norm() > 1e-6) return;
+  if (++waypoint_index_ < waypoint_count_) {
+    out.target = waypoints_[waypoint_index_];
+    return;
+  }
+  switch (after_) {
+    case After::kRezeroThenSearch:
+      out.request_rezero = true;
+      rezero_cycles_ = 0;
+      Enter(State::kRezero, Reason::kArrived, out);
+      break;
+    case After::kTopProbe:
+      // Re-zeroed before each touch: an axial contact's position rests on the torque alone,
+      // and the torque drifts (about 1.2 mN*m per minute).
+      top_probe_ = true;
+      out.request_rezero = true;
+      rezero_cycles_ = 0;
+      Enter(State::kRezero, Reason::kArrived, out);
+      break;
+    case After::kPlan:
+      PlanNext(out);
+      break;
+    case After::kFinish:
+      Enter(State::kDone, Reason::kFinished, out);
+      break;
+  }
+}
+
+void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
+  out.mode = MotionMode::kVelocity;
+  out.target = config_.guarded_speed * direction_;
+  if (in.in_contact) {
+    BeginPress(direction_, out);
+    if (state_ == State::kPress && !top_probe_ && plane_started_) out.reason = Reason::kReacquired;
+    return;
+  }
+  const double travel = (in.tip - move_start_).dot(direction_);
+  if (travel < max_travel_) return;
+  if (top_probe_) {
+    out.reason = Reason::kTopMissed;
+    NextTopPoint(out);
+    out.reason = Reason::kTopMissed;
+    return;
+  }
+  if (state_ == State::kReacquire) {
+    const Eigen::Vector2d centre =
+        planner_.current_contacts() >= 3 ? planner_.CurrentCentroid() : plane_centroid_;
+    const Eigen::Vector2d to = centre - in.tip.head<2>();
+    BeginGuarded(State::kSearch, At(to, 0.0), to.norm() + 0.002, in.tip, out, Reason::kMaxTravel);
+    return;
+  }
+  if (state_ == State::kSearch || planner_.current_contacts() > 0) {
+    GiveUpPlane(out, Reason::kMaxTravel);
+    return;
+  }
+  planner_.MarkEmpty();
+  out.reason = Reason::kNoObject;
+  PlanNext(out);
+  if (out.reason == Reason::kNone) out.reason = Reason::kNoObject;
+}
+
+void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
+  out.mode = MotionMode::kVelocity;
+  out.target = config_.press_speed * direction_;
+  if (OffTip(in)) {
+    BackOff(in.force, out, Reason::kShaftContact);
+    return;
+  }
+  if (!in.in_contact) {
+    if (++lost_cycles_ < 3) return;
+    if (top_probe_) {
+      NextTopPoint(out);
+      out.reason = Reason::kTopMissed;
+      return;
+    }
+    BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
+                 Reason::kContactLost);
+    return;
+  }
+  lost_cycles_ = 0;
+  const bool solved = in.contact_status == Status::kOk;
+  const double fn = solved ? in.normal_force : in.force.norm();
+  if (solved) {
+    // Travel into the surface along its normal, against the normal force.
+    const double along = in.tip_normal.dot(direction_);
+    // The force comes through the conditioner's low-pass: lag the travel by the same
+    // filter, or the fit reads the lag as softness.
+    const double travel = (in.tip - press_start_).dot(direction_);
+    if (fit_.count() == 0 && !travel_primed_) {
+      travel_filtered_ = travel;
+      travel_primed_ = true;
+    }
+    const double tau = config_.force_filter_time_constant_s;
+    travel_filtered_ += (tau > 0.0 ? 1.0 - std::exp(-in.dt / tau) : 1.0) * (travel - travel_filtered_);
+    if (along > 0.2 && fn > 0.25 && fn < 1.05 * config_.force_setpoint_n) {
+      fit_.Add(travel_filtered_, fn);
+      along_sum_ += along;
+    }
+  }
+  if (!top_probe_ && solved && fn > 0.5 * config_.force_setpoint_n &&
+      std::abs(in.tip_normal.z()) > config_.top_face_normal_z) {
+    // Touching a face that looks up (or down), not a side: this z is above the object's
+    // sides here. The plane counts as empty; the top is probed from above.
+    planner_.MarkEmpty();
+    PlanNext(out);
+    out.reason = Reason::kNoObject;
+    return;
+  }
+  if (fn >= config_.force_setpoint_n) {
+    // Force against travel along the press is k times the cosine between the press and
+    // the normal; presses are pooled (a running mean) against the fit's noise.
+    fit_samples_ = fit_.count();
+    const double slope = fit_.Stiffness(0.0);
+    if (slope > 0.0 && along_sum_ > 0.0) {
+      const double k = slope / (along_sum_ / fit_.count());
+      stiffness_ = presses_ == 0 ? k : stiffness_ + (k - stiffness_) / (presses_ + 1.0);
+      if (presses_ < 15) ++presses_;
+    }
+    if (top_probe_) {
+      Record(in, out);
+      ++top_contacts_;
+      NextTopPoint(out);
+      out.reason = Reason::kTopContact;
+      return;
+    }
+    Enter(State::kFollow, Reason::kForceReached, out);
+    const Vec3 u = Horizontal(-in.tip_normal);
+    if (!plane_started_) {
+      plane_started_ = true;
+      first_follow_ = in.tip;
+      turned_ = 0.0;
+      travel_since_record_ = config_.record_spacing;
+      curvature_ = 0.0;
+      force_integral_ = 0.0;
+      bend_turn_ = 0.0;
+      bend_travel_ = 0.0;
+    }
+    if (u.norm() > 1e-6) last_normal_ = u.normalized();
+    last_angle_ = std::atan2(last_normal_.y(), last_normal_.x());
+    last_tip_ = in.tip;
+    return;
+  }
+  if ((in.tip - move_start_).dot(direction_) > max_travel_ + config_.max_press_travel) {
+    BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
+                 Reason::kContactLost);
+  }
+}
+
+void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
+  out.mode = MotionMode::kVelocity;
+  if (OffTip(in)) {
+    BackOff(in.force, out, Reason::kShaftContact);
+    return;
+  }
+  if (!in.in_contact) {
+    if (++lost_cycles_ >= 2) {
+      BeginGuarded(State::kReacquire, -last_normal_, config_.reacquire_travel, in.tip, out,
+                   Reason::kContactLost);
+    }
+    out.target = Vec3::Zero();
+    return;
+  }
+  lost_cycles_ = 0;
+  const bool solved = in.contact_status == Status::kOk;
+  const double fn = solved ? in.normal_force : in.force.norm();
+  // Sliding onto a face that looks up: this plane runs over the object's top here.
+  top_face_cycles_ = solved && std::abs(in.tip_normal.z()) > config_.top_face_normal_z
+                         ? top_face_cycles_ + 1
+                         : 0;
+  if (top_face_cycles_ >= 10) {
+    planner_.MarkEmpty();
+    PlanNext(out);
+    out.reason = Reason::kNoObject;
+    return;
+  }
+  if (solved) {
+    const Vec3 u = Horizontal(-in.tip_normal);
+    if (u.norm() > 1e-3) {
+      const Vec3 un = u.normalized();
+      const double angle = std::atan2(un.y(), un.x());
+      const double turn = Wrap(angle - last_angle_);
+      turned_ += turn;
+      last_angle_ = angle;
+      last_normal_ = un;
+      // Curvature over at least 2 mm of travel, so that the normal's noise averages out.
+      bend_turn_ += turn;
+      bend_travel_ += Horizontal(in.tip - last_tip_).norm();
+      if (bend_travel_ >= 0.005) {
+        curvature_ = std::abs(bend_turn_) / bend_travel_;
+        bend_turn_ = 0.0;
+        bend_travel_ = 0.0;
+      }
+    }
+  }
+  const double ds = Horizontal(in.tip - last_tip_).norm();
+  travel_since_record_ += ds;
+  last_tip_ = in.tip;
+
+  // PI force regulation along the normal (the integral takes up the steady pull of the
+  // surface curving away), tangent speed slowed on tight curves and while the force is far
+  // from its setpoint, and the plane's z held.
+  const double error = fn - config_.force_setpoint_n;
+  const double windup = 0.01 / config_.force_integral_gain;
+  force_integral_ = std::fmax(-windup, std::fmin(windup, force_integral_ + error * in.dt));
+  double speed = config_.tangent_speed;
+  const double bend = curvature_ * config_.curvature_radius_ref;
+  if (bend > 1.0) speed /= bend;
+  speed *= std::fmax(0.3, 1.0 - std::abs(error) / config_.force_setpoint_n);
+  const Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
+  const double vz = std::fmax(-0.01, std::fmin(0.01, (planner_.current_z() - in.commanded.z()) / 0.05));
+  const double vn = config_.force_gain * error + config_.force_integral_gain * force_integral_;
+  out.target = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
+
+  if (solved && travel_since_record_ >= config_.record_spacing &&
+      std::abs(error) < 0.3 * config_.force_setpoint_n) {
+    Record(in, out);
+    travel_since_record_ = 0.0;
+  }
+  const double home = Horizontal(in.tip - first_follow_).norm();
+  if ((turned_ >= kTwoPi - 0.1 && home < config_.close_distance) || turned_ >= kTwoPi + 0.6) {
+    const Status closed = planner_.Close();
+    if (closed != Status::kOk) {
+      GiveUpPlane(out, Reason::kPlaneGivenUp);
+      return;
+    }
+    out.reason = Reason::kPlaneClosed;
+    PlanNext(out);
+    out.reason = Reason::kPlaneClosed;
+  }
+}
+
+bool Explorer::OffTip(const ExplorerInputs& in) {
+  // The line of action misses the tip, or the wrench is not one tip contact (a shaft
+  // contact fails the fit's residual gate).
+  if (in.in_contact &&
+      (in.contact_status == Status::kOffTip || in.contact_status == Status::kInconsistent)) {
+    ++off_tip_cycles_;
+  } else {
+    off_tip_cycles_ = 0;
+  }
+  return off_tip_cycles_ >= 5;
+}
+
+void Explorer::Record(const ExplorerInputs& in, ExplorerOutputs& out) {
+  const double fn = std::fmax(0.0, in.normal_force);
+  const double deformation = std::fmin(0.003, fn / stiffness_);
+  out.record = true;
+  out.contact.point = in.contact_point - deformation * in.tip_normal;
+  out.contact.normal = -in.tip_normal;
+  out.contact.deformation = deformation;
+  out.contact.stiffness = stiffness_;
+  out.contact.normal_force = fn;
+  out.contact.plane = top_probe_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
+  if (!top_probe_) planner_.AddContact(out.contact.point, in.tip);
+}
+
+void Explorer::BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason) {
+  const Vec3 dir = away.norm() > 1e-9 ? Vec3(away.normalized()) : Vec3::UnitZ();
+  // From the tip's commanded position (the generator's state), so the move is continuous.
+  waypoints_[0] = commanded_ + config_.backoff_distance * dir;
+  waypoint_count_ = 1;
+  Enter(State::kBackOff, reason, out);
+  out.mode = MotionMode::kPosition;
+  out.target = waypoints_[0];
+}
+
+void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason) {
+  ++planes_given_up_;
+  if (planner_.current_contacts() >= 3) {
+    static_cast<void>(planner_.Close());
+  } else {
+    planner_.MarkEmpty();
+  }
+  if (planes_given_up_ > 8) {
+    StartTopProbe(out);
+  } else {
+    PlanNext(out);
+  }
+  out.reason = reason;
+}
+
+void Explorer::PlanNext(ExplorerOutputs& out) {
+  double z = 0.0;
+  const NextPlane next = planner_.NextZ(z);
+  if (next != NextPlane::kPlane) {
+    StartTopProbe(out);
+    return;
+  }
+  const Vec3 tip = commanded_;
+  planner_.Begin(z);
+  plane_started_ = false;
+  top_probe_ = false;
+  const bool have = planner_.count() > 0;
+  plane_centroid_ = have ? planner_.Nearest(z).centroid : config_.centre_guess;
+  const double r_out = have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
+  const Eigen::Vector2d from = tip.head<2>() - plane_centroid_;
+  const double azimuth =
+      from.norm() > 0.005 ? std::atan2(from.y(), from.x()) : config_.start_azimuth;
+  const double r_here = std::fmax(r_out, from.norm());
+  waypoint_count_ = 0;
+  AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), tip.z()));
+  AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), z));
+  AddWaypoint(At(plane_centroid_ + r_out * Dir(azimuth), z));
+  BeginTransit(After::kRezeroThenSearch, out, out.reason == Reason::kNone ? Reason::kPlaneClosed
+                                                                          : out.reason);
+}
+
+void Explorer::StartTopProbe(ExplorerOutputs& out) {
+  phase_ = Phase::kTop;
+  const Vec3 tip = commanded_;
+  if (planner_.count() == 0) {
+    waypoint_count_ = 0;
+    AddWaypoint({tip.x(), tip.y(), config_.safe_z});
+    BeginTransit(After::kFinish, out, Reason::kNoObject);
+    return;
+  }
+  const PlaneSummary& top = planner_.plane(planner_.count() - 1);
+  top_centre_ = top.centroid;
+  top_ring_ = top.radius > 0.004 ? 0.5 * top.radius : 0.0;
+  top_z_ = std::fmax(tip.z(), top.z) + 0.005;
+  top_floor_z_ = top.z - config_.tip_radius;
+  top_index_ = -1;
+  NextTopPoint(out);
+  out.reason = Reason::kTopFound;
+}
+
+void Explorer::NextTopPoint(ExplorerOutputs& out) {
+  const Vec3 tip = commanded_;
+  top_probe_ = false;
+  ++top_index_;
+  const int n = top_ring_ > 0.0 ? config_.top_probe_points : 1;
+  waypoint_count_ = 0;
+  AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), top_z_)});
+  if (top_index_ >= n) {
+    AddWaypoint({tip.x(), tip.y(), config_.safe_z});
+    BeginTransit(After::kFinish, out, Reason::kTopContact);
+    return;
+  }
+  Eigen::Vector2d xy = top_centre_;
+  if (top_index_ > 0) xy += top_ring_ * Dir(kTwoPi * (top_index_ - 1) / (n - 1));
+  AddWaypoint(At(xy, top_z_));
+  BeginTransit(After::kTopProbe, out, Reason::kTopContact);
+}
+
+}  // namespace tactus::explore

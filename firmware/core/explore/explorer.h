@@ -1,0 +1,236 @@
+// The exploration state machine: the paper's Fig. 6, grown up (docs/explore.md).
+//
+//   approach -> rezero -> guarded move --contact--> press --force reached--> follow
+//   follow: tangent velocity in the z-plane, normal force regulated, a contact recorded
+//           every `record_spacing` of travel; the normal turning a full circle with the tip
+//           back near the plane's first contact closes the plane
+//   contact lost -> reacquire (back along the last normal) -> new search direction
+//           (towards the plane's centroid) -> the plane is given up
+//   plane closed -> retract -> next plane's z (PlanePlanner) -> rezero -> guarded move
+//   a plane with no object -> (top found) -> top probe: downward guarded moves over the last
+//           contour -> done
+//   a contact off the tip (the shaft) -> back off along the force, give up the plane
+//   a contact where none is expected (moving between planes) -> back off, re-plan
+//
+// It runs once per arm cycle, in Cartesian space (the tip centre, world frame, orientation
+// held by the controller), and asks for motion as a position or velocity target for the
+// trajectory generator. Every transition carries its reason.
+#pragma once
+
+#include <cstdint>
+
+#include "common/math.h"
+#include "common/status.h"
+#include "firmware/core/explore/plane_planner.h"
+#include "firmware/core/explore/stiffness_fit.h"
+
+namespace tactus::explore {
+
+enum class State : std::uint8_t {
+  kIdle,
+  kTransit,       // a position move through waypoints (approach, retract, next plane, top)
+  kRezero,        // holding still while the F/T bias is re-zeroed
+  kGuardedMove,   // searching along a direction until contact or max travel
+  kPress,         // pressing on to the force setpoint, measuring the local stiffness
+  kFollow,        // tangent following with force regulation
+  kReacquire,     // contact lost: back along the last normal
+  kSearch,        // a new search direction towards the plane's centroid
+  kBackOff,       // away from an off-tip or unexpected contact
+  kDone,
+};
+
+enum class Reason : std::uint8_t {
+  kNone,
+  kStarted,
+  kArrived,
+  kRezeroed,
+  kContact,
+  kMaxTravel,
+  kForceReached,
+  kContactLost,
+  kReacquired,
+  kPlaneClosed,
+  kPlaneGivenUp,
+  kNoObject,
+  kTopFound,
+  kTopContact,
+  kTopMissed,
+  kShaftContact,
+  kUnexpectedContact,
+  kBackedOff,
+  kStopped,
+  kFinished,
+};
+
+const char* StateName(State s);
+const char* ReasonName(Reason r);
+
+enum class Phase : std::uint8_t { kSides, kTop };
+
+struct ExplorerConfig {
+  PlannerConfig planes;
+  Eigen::Vector2d centre_guess{0.45, 0.0};  // m, world: where the object is expected
+  double search_radius = 0.090;   // m, first approach this far from the centre guess
+  double start_azimuth = 3.14159265358979323846;  // rad, of the first approach point
+  double safe_z = 0.30;           // m, tip centre height for moves over the object
+  double tip_radius = 0.010;      // m (the controller fills it from the tool)
+  double transit_speed = 0.10;    // m/s (the generator's limits apply)
+  double guarded_speed = 0.015;   // m/s
+  double press_speed = 0.003;     // m/s
+  double force_setpoint_n = 1.5;
+  double force_gain = 0.006;      // m/s per N of force error (admittance)
+  double force_integral_gain = 0.03;  // m/s per N*s
+  double tangent_speed = 0.035;   // m/s on gentle curves
+  double curvature_radius_ref = 0.025;  // m: tighter tip paths slow down in proportion
+  double record_spacing = 0.002;  // m of tip travel between recorded contacts
+  double clearance = 0.008;       // m outside the contour when moving between planes
+  double reacquire_travel = 0.006;  // m
+  double backoff_distance = 0.010;  // m
+  double max_press_travel = 0.006;  // m
+  double close_distance = 0.004;  // m from the plane's first follow point
+  double default_stiffness = 2000.0;  // N/m, until a press measures one
+  // Time constant of the wrench filter ahead of the explorer (the controller sets it from
+  // the conditioner's low-pass), s.
+  double force_filter_time_constant_s = 0.0;
+  // A side press whose contact normal has |z| above this is on a top face: the plane is
+  // above the object's sides there.
+  double top_face_normal_z = 0.85;
+  int top_probe_points = 5;       // centre plus a ring (at half the last contour's radius)
+  Status Validate() const;
+};
+
+struct ExplorerInputs {
+  double dt = 0.0035;                      // s since the last update (the arm cycle)
+  Vec3 tip = Vec3::Zero();                 // measured tip centre, world
+  Vec3 commanded = Vec3::Zero();           // the generator's position, world
+  Vec3 commanded_velocity = Vec3::Zero();  // world
+  bool in_contact = false;                 // the contact detector
+  bool rezeroing = false;                  // the conditioner is still re-zeroing
+  Vec3 force = Vec3::Zero();               // conditioned force on the tip, world
+  // The contact solver's result this cycle (valid when in_contact), world frame.
+  Status contact_status = Status::kForceTooSmall;
+  Vec3 contact_point = Vec3::Zero();       // on the tip sphere
+  Vec3 tip_normal = Vec3::Zero();          // the tip's outward normal at the contact
+  double normal_force = 0.0;               // N
+};
+
+enum class MotionMode : std::uint8_t { kHold, kPosition, kVelocity };
+
+struct ContactPoint {
+  Vec3 point = Vec3::Zero();      // world, corrected to the undeformed surface
+  Vec3 normal = Vec3::Zero();     // world, the object's outward normal
+  double deformation = 0.0;       // m, removed along the normal
+  double stiffness = 0.0;         // N/m used for it
+  double normal_force = 0.0;      // N
+  std::uint16_t plane = 0;        // index of the plane (0, 1, ...) or 0xFFFF for the top
+};
+
+struct ExplorerOutputs {
+  MotionMode mode = MotionMode::kHold;
+  Vec3 target = Vec3::Zero();  // position (kPosition) or velocity (kVelocity), world
+  bool request_rezero = false;
+  bool record = false;
+  ContactPoint contact;
+  bool transitioned = false;
+  State state = State::kIdle;
+  Reason reason = Reason::kNone;
+};
+
+class Explorer {
+ public:
+  static constexpr std::uint16_t kTopPlane = 0xFFFF;
+
+  Status Configure(const ExplorerConfig& config);
+  // Begins from the current tip position.
+  void Start(const Vec3& tip);
+  void Stop();
+  ExplorerOutputs Update(const ExplorerInputs& in);
+
+  State state() const { return state_; }
+  Phase phase() const { return phase_; }
+  bool done() const { return state_ == State::kDone; }
+  const PlanePlanner& planner() const { return planner_; }
+  std::uint16_t planes_closed() const { return static_cast<std::uint16_t>(planner_.count()); }
+  std::uint16_t planes_given_up() const { return planes_given_up_; }
+  std::uint16_t top_contacts() const { return top_contacts_; }
+  double stiffness() const { return stiffness_; }
+  std::uint32_t last_fit_samples() const { return fit_samples_; }
+
+ private:
+  enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish };
+  static constexpr int kMaxWaypoints = 4;
+
+  void Enter(State s, Reason r, ExplorerOutputs& out);
+  void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
+  void AddWaypoint(const Vec3& p);
+  void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
+                    ExplorerOutputs& out, Reason reason);
+  void BeginPress(const Vec3& direction, ExplorerOutputs& out);
+  void PlanNext(ExplorerOutputs& out);
+  void StartTopProbe(ExplorerOutputs& out);
+  void NextTopPoint(ExplorerOutputs& out);
+  void GiveUpPlane(ExplorerOutputs& out, Reason reason);
+  void BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason);
+  void Record(const ExplorerInputs& in, ExplorerOutputs& out);
+  bool OffTip(const ExplorerInputs& in);
+
+  void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
+  void UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out);
+  void UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out);
+  void UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out);
+
+  ExplorerConfig config_;
+  PlanePlanner planner_;
+  StiffnessFit fit_;
+  State state_ = State::kIdle;
+  Phase phase_ = Phase::kSides;
+  After after_ = After::kPlan;
+  Vec3 waypoints_[kMaxWaypoints];
+  int waypoint_count_ = 0;
+  int waypoint_index_ = 0;
+  bool transit_armed_ = false;  // contact-free seen since the transit began
+
+  Vec3 direction_ = Vec3::Zero();  // of the guarded move or press
+  Vec3 move_start_ = Vec3::Zero();
+  double max_travel_ = 0.0;
+  double stiffness_ = 2000.0;
+  bool top_probe_ = false;         // the press is a top probe
+  int off_tip_cycles_ = 0;
+  int rezero_cycles_ = 0;
+  int top_face_cycles_ = 0;
+  Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
+  int lost_cycles_ = 0;
+
+  // Following.
+  bool plane_started_ = false;
+  Vec3 first_follow_ = Vec3::Zero();
+  double turned_ = 0.0;
+  double last_angle_ = 0.0;
+  Vec3 last_normal_ = Vec3::UnitX();  // object outward, horizontal
+  Vec3 last_record_ = Vec3::Zero();
+  double travel_since_record_ = 0.0;
+  double curvature_ = 0.0;            // rad/m
+  double bend_turn_ = 0.0;
+  double force_integral_ = 0.0;
+  double bend_travel_ = 0.0;
+  std::uint32_t fit_samples_ = 0;
+  double travel_filtered_ = 0.0;
+  bool travel_primed_ = false;
+  double along_sum_ = 0.0;
+  Vec3 press_start_ = Vec3::Zero();
+  int presses_ = 0;
+  Vec3 last_tip_ = Vec3::Zero();
+  Eigen::Vector2d plane_centroid_ = Eigen::Vector2d::Zero();  // search target
+  double plane_radius_hint_ = 0.0;    // tip-centre radius expected at this plane
+
+  // Top probe.
+  Eigen::Vector2d top_centre_ = Eigen::Vector2d::Zero();
+  double top_ring_ = 0.0;
+  double top_z_ = 0.0;
+  double top_floor_z_ = 0.0;
+  int top_index_ = 0;
+  std::uint16_t top_contacts_ = 0;
+  std::uint16_t planes_given_up_ = 0;
+};
+
+}  // namespace tactus::explore

@@ -1,0 +1,83 @@
+// `tactus explore` on the simulated rig: the core's Controller and the rig in lock-step,
+// faster than real time, collecting what the run folder needs (host/run_folder.h writes it).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "firmware/core/controller.h"
+#include "hal/sim/rig.h"
+
+namespace tactus::host {
+
+struct ExploreOptions {
+  std::uint64_t seed = 1;
+  double max_robot_time_s = 900.0;  // gives up after this much simulated time
+  double log_period_s = 0.01;       // the paper's record, decimated to 100 Hz
+  Iso3 world_from_object = Iso3(Eigen::Translation3d(0.45, 0.0, 0.0));
+};
+
+struct RecordedContact {
+  double t_s = 0.0;
+  explore::ContactPoint contact;
+  Vec3 tip_point = Vec3::Zero();     // on the tip sphere, before the deformation correction
+  Vec3 tip_centre = Vec3::Zero();
+  Wrench wrench;                     // conditioned, sensor frame
+  Status status = Status::kOk;
+  double point_sigma_m = 0.0;
+  double surface_error_m = 0.0;      // |distance to the true surface| (ground truth)
+  bool shaft_touching = false;       // the rig's shaft was in contact then (ground truth)
+};
+
+struct LogRow {  // the paper's record
+  double t_s;
+  Vec3 sensor_origin;  // m, world
+  Wrench wrench;       // conditioned, sensor frame
+};
+
+struct Event {
+  double t_s;
+  explore::State state;
+  explore::Reason reason;
+  safety::Trip trip;
+  Vec3 tip;  // measured tip centre, world
+};
+
+struct ExploreResult {
+  std::vector<RecordedContact> contacts;
+  std::vector<LogRow> log;
+  std::vector<Event> events;
+  std::vector<explore::PlaneSummary> plane_summaries;  // closed planes, by z
+  double robot_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double max_force_n = 0.0;  // largest true contact force on the probe
+  std::uint32_t supervisor_trips = 0;
+  safety::Trip trip = safety::Trip::kNone;
+  std::uint32_t planes = 0;
+  std::uint32_t planes_given_up = 0;
+  std::uint32_t top_contacts = 0;
+  std::uint32_t shaft_contacts_recorded = 0;
+  std::uint32_t arm_refusals = 0;
+  double stiffness_n_per_m = 0.0;
+  bool finished = false;
+  bool complete = false;
+  double SurfaceErrorRms() const;
+  double SurfaceErrorMax() const;
+};
+
+// Progress: called about once a second of wall time with a one-line status.
+using ProgressFn = std::function<void(const std::string&)>;
+
+// Runs the exploration of `scene` with the given rig and controller configuration. Returns
+// an empty string, or why it could not start (bad configuration, the start unreachable).
+std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig& controller_config,
+                       const sim::Scene& scene, const ExploreOptions& options,
+                       const ProgressFn& progress, ExploreResult& result);
+
+// The rig and controller configurations of the default run (docs/explore.md), seeded.
+sim::RigConfig DefaultRigConfig(std::uint64_t seed);
+ControllerConfig DefaultControllerConfig(const sim::RigConfig& rig, const sim::Scene& scene);
+
+}  // namespace tactus::host
