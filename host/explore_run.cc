@@ -59,8 +59,8 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   }
   const explore::ExplorerConfig& ec = controller.config().explorer;
   const Eigen::Vector2d start_xy =
-      ec.centre_guess + ec.search_radius * Eigen::Vector2d(std::cos(ec.start_azimuth),
-                                                           std::sin(ec.start_azimuth));
+      ec.centre_guess +
+      ec.search_radius * Eigen::Vector2d(std::cos(ec.start_azimuth), std::sin(ec.start_azimuth));
   const Vec3 home(start_xy.x(), start_xy.y(), ec.safe_z);
   JointVector seed_q;
   seed_q << std::atan2(home.y(), home.x()), 0.3, 1.8, 0.0, 1.0, 0.0;
@@ -73,9 +73,8 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
 
   const auto wall_start = std::chrono::steady_clock::now();
   auto last_progress = wall_start;
-  const std::uint64_t log_every =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(options.log_period_s /
-                                                                         rig.period_s())));
+  const std::uint64_t log_every = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(options.log_period_s / rig.period_s())));
   const std::uint64_t max_steps =
       static_cast<std::uint64_t>(options.max_robot_time_s / rig.period_s());
   Status arm_status = Status::kOk;
@@ -142,7 +141,8 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   result.robot_time_s = static_cast<double>(rig.now_ns()) * 1e-9;
   const explore::Explorer& e = controller.explorer();
   result.planes = e.planes_closed();
-  for (std::size_t i = 0; i < e.planner().count(); ++i) result.plane_summaries.push_back(e.planner().plane(i));
+  for (std::size_t i = 0; i < e.planner().count(); ++i)
+    result.plane_summaries.push_back(e.planner().plane(i));
   result.planes_given_up = e.planes_given_up();
   result.top_contacts = e.top_contacts();
   result.stiffness_n_per_m = e.stiffness();

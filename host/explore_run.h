@@ -22,13 +22,13 @@ struct ExploreOptions {
 struct RecordedContact {
   double t_s = 0.0;
   explore::ContactPoint contact;
-  Vec3 tip_point = Vec3::Zero();     // on the tip sphere, before the deformation correction
+  Vec3 tip_point = Vec3::Zero();  // on the tip sphere, before the deformation correction
   Vec3 tip_centre = Vec3::Zero();
-  Wrench wrench;                     // conditioned, sensor frame
+  Wrench wrench;  // conditioned, sensor frame
   Status status = Status::kOk;
   double point_sigma_m = 0.0;
-  double surface_error_m = 0.0;      // |distance to the true surface| (ground truth)
-  bool shaft_touching = false;       // the rig's shaft was in contact then (ground truth)
+  double surface_error_m = 0.0;  // |distance to the true surface| (ground truth)
+  bool shaft_touching = false;   // the rig's shaft was in contact then (ground truth)
 };
 
 struct LogRow {  // the paper's record

@@ -1,7 +1,8 @@
 // tactus: the host command line.
 //
 //   tactus contact [--solver paper|wrench|fusion] [--rpy R,P,Y] [--min-force N] [--out FILE]
-//   LOG.csv tactus --help | --version
+//   LOG.csv tactus explore [--object NAME|FILE] [--out DIR] [--seed N] ... tactus --help |
+//   --version
 //
 // Exit codes: 0 done; 1 done, but some contacts were flagged (off the tip, inconsistent,
 // outside the friction cone); 2 bad usage or bad input (one message naming the file and line).
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "host/commands.h"
 #include "host/contact_log.h"
 
 namespace {
@@ -19,6 +21,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: tactus contact [--solver paper|wrench|fusion] [--rpy R,P,Y] [--min-force N] [--out "
     "FILE] LOG.csv\n"
+    "       tactus explore [--object NAME|FILE] [--out DIR] [--seed N] (tactus explore --help)\n"
     "       tactus --help | --version\n"
     "\n"
     "contact  turns a log in the paper's record format (CSV: timestamp_s, x_mm, y_mm, z_mm of the\n"
@@ -125,5 +128,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "contact") return Contact(argc, argv);
+  if (command == "explore") return tactus::host::ExploreCommand(argc, argv);
   return Fail("unknown command '" + command + "'\n" + kUsage);
 }

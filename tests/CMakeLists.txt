@@ -3,9 +3,11 @@
 set(TACTUS_CORE_TEST_SOURCES
   unit/contact/conditioning_test.cc
   unit/contact/solvers_test.cc
+  unit/explore/plane_planner_test.cc
   unit/kinematics/kinematics_test.cc
   unit/motion/jerk_profile_test.cc
-  unit/motion/trajectory_generator_test.cc)
+  unit/motion/trajectory_generator_test.cc
+  unit/safety/supervisor_test.cc)
 
 if(TACTUS_TARGET_M7)
   add_library(tactus_minitest STATIC support/minitest.cc support/minitest_main.cc)
@@ -52,9 +54,16 @@ else()
   add_subdirectory(bench)
 
   # The simulated rig (hal/sim), host side.
-  add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc)
+  add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux GTest::gtest_main tactus_build_flags)
+  target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
+                        tactus_build_flags)
+
+  # The main job end to end on the simulated rig.
+  add_executable(explore_tests integration/explore_test.cc)
+  target_include_directories(explore_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(explore_tests PRIVATE tactus_host_lib GTest::gtest_main tactus_build_flags)
+  gtest_discover_tests(explore_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   gtest_discover_tests(sim_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
   # The host app.
@@ -68,6 +77,14 @@ else()
   add_test(NAME cli.unknown_solver COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;contact;--solver;magic;x.csv" -DEXPECT_RC=2
            "-DEXPECT=unknown solver 'magic'" -P ${expect})
+  add_test(NAME cli.explore_unknown_object COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--object;teapot;--out;cli-unknown" -DEXPECT_RC=2
+           "-DEXPECT=unknown object 'teapot'" -P ${expect})
+  add_test(NAME cli.explore_bad_profile COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--object;${PROJECT_SOURCE_DIR}/tests/data/bad_profile.csv;--out;cli-bad"
+           -DEXPECT_RC=2 "-DEXPECT=bad_profile.csv:4: z must increase" -P ${expect})
+  add_test(NAME cli.explore_help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--help"
+           -DEXPECT_RC=0 "-DEXPECT=usage: tactus explore" -P ${expect})
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
            "-DEXPECT=usage: tactus contact" -P ${expect})
 

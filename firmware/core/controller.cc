@@ -25,8 +25,8 @@ Status ControllerConfig::Validate() const {
     if (s != Status::kOk) return s;
   }
   if (!cartesian.Valid() || !std::isfinite(arm_cycle_s) || arm_cycle_s <= 0.0 ||
-      rezero_samples == 0 || !(sensor_period_s > 0.0) || !(force_retract_m >= 0.0) || !gravity_world.allFinite() ||
-      !tool_orientation.allFinite() ||
+      rezero_samples == 0 || !(sensor_period_s > 0.0) || !(force_retract_m >= 0.0) ||
+      !gravity_world.allFinite() || !tool_orientation.allFinite() ||
       !(tool_orientation * tool_orientation.transpose()).isIdentity(1e-9) ||
       tool_orientation.determinant() < 0.0 || !arm.HasMelfaLayout()) {
     return Status::kInvalidArgument;
@@ -218,8 +218,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
         step = generator_.ToVelocity(motion_, eo.target, dt);
         break;
     }
-    const safety::MotionCheck check{step.next.position, step.next.velocity,
-                                    step.next.acceleration};
+    const safety::MotionCheck check{step.next.position, step.next.velocity, step.next.acceleration};
     if (supervisor_.CheckMotion(check) != safety::Trip::kNone) {
       explorer_.Stop();
       step = generator_.Brake(motion_, dt);

@@ -43,7 +43,7 @@ struct ControllerConfig {
   Mat3 tool_orientation = Vec3(1.0, -1.0, -1.0).asDiagonal();
   Vec3 gravity_world{0.0, 0.0, -kStandardGravity};
   double arm_cycle_s = 0.0035;
-  double sensor_period_s = 0.001;  // one Step per sample
+  double sensor_period_s = 0.001;      // one Step per sample
   std::uint32_t rezero_samples = 100;  // 0.1 s at 1 kHz
   double force_retract_m = 0.005;      // after a force-limit trip
   double min_sliding_speed = 0.005;    // m/s along the surface to tell the solver it slides
@@ -56,14 +56,14 @@ enum class Command : std::uint8_t { kNone, kStart, kStop, kReset };
 
 struct ControllerInputs {
   std::uint64_t now_ns = 0;
-  bool ft_new = false;  // a new F/T sample
+  bool ft_new = false;  // an F/T sample arrived this step
   Wrench ft_raw;        // sensor frame, as read
   std::uint16_t ft_device_status = 0;
-  bool joints_new = false;  // new arm feedback
+  bool joints_new = false;  // arm feedback arrived this step
   JointVector joints = JointVector::Zero();
-  bool arm_cycle = false;  // the arm waits for its next command
+  bool arm_cycle = false;           // the arm waits for its next command
   Status arm_status = Status::kOk;  // the arm's answer to the previous command
-  bool link_alive = false;  // a host-link message arrived this step
+  bool link_alive = false;          // a host-link message arrived this step
   Command command = Command::kNone;
 };
 
@@ -80,9 +80,9 @@ struct ControllerOutputs {
   explore::ContactPoint contact;
   contact::ContactEstimate estimate;  // the solver's result behind it (sensor frame)
 
-  Vec3 tip = Vec3::Zero();      // measured tip centre, world
+  Vec3 tip = Vec3::Zero();  // measured tip centre, world
   Iso3 world_from_sensor = Iso3::Identity();
-  Wrench wrench;                // conditioned, sensor frame
+  Wrench wrench;  // conditioned, sensor frame
   bool in_contact = false;
   bool done = false;
 };

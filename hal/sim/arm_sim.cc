@@ -70,7 +70,8 @@ void ArmSim::Step(double dt) {
 JointVector ArmSim::Feedback() {
   if (config_.encoder_noise_rad <= 0.0) return q_;
   JointVector q = q_;
-  for (int i = 0; i < kinematics::kJoints; ++i) q(i) += random_.Normal(0.0, config_.encoder_noise_rad);
+  for (int i = 0; i < kinematics::kJoints; ++i)
+    q(i) += random_.Normal(0.0, config_.encoder_noise_rad);
   return q;
 }
 

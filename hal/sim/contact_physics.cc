@@ -5,8 +5,8 @@
 namespace tactus::sim {
 
 Status ContactMaterial::Validate() const {
-  const double values[] = {stiffness_n_per_m,  damping_ns_per_m, tangential_stiffness_n_per_m,
-                           static_friction,     kinetic_friction, table_stiffness_n_per_m};
+  const double values[] = {stiffness_n_per_m, damping_ns_per_m, tangential_stiffness_n_per_m,
+                           static_friction,   kinetic_friction, table_stiffness_n_per_m};
   for (double v : values) {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v < 0.0) return Status::kInvalidArgument;
@@ -68,8 +68,7 @@ const ContactState& ContactPhysics::Step(const Scene& scene, const Iso3& world_f
   // Fingertip on the object.
   const SurfaceQuery tip = scene.QueryObject(centre);
   Resolve(radius - tip.distance, centre - tip.distance * tip.normal, tip.normal,
-          centre - radius * tip.normal, material_.stiffness_n_per_m, dt, tip_friction_,
-          state_.tip);
+          centre - radius * tip.normal, material_.stiffness_n_per_m, dt, tip_friction_, state_.tip);
 
   // Fingertip on the table.
   const SurfaceQuery table = scene.QueryTable(centre);
@@ -93,8 +92,8 @@ const ContactState& ContactPhysics::Step(const Scene& scene, const Iso3& world_f
     for (double t = start; t <= length + 1e-12; t += kCoarse) {
       const SurfaceQuery q = scene.QueryObject(centre + t * up);
       if (q.distance - rs > kCoarse / 2.0) continue;
-      for (double s = std::fmax(start, t - kCoarse / 2.0); s <= std::fmin(length, t + kCoarse / 2.0);
-           s += kFine) {
+      for (double s = std::fmax(start, t - kCoarse / 2.0);
+           s <= std::fmin(length, t + kCoarse / 2.0); s += kFine) {
         const SurfaceQuery f = scene.QueryObject(centre + s * up);
         if (f.distance < best) {
           best = f.distance;

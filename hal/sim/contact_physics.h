@@ -30,10 +30,10 @@ struct ContactMaterial {
 
 struct ProbeContact {
   bool active = false;
-  Vec3 point = Vec3::Zero();   // world, on the probe's surface (the deepest point)
-  Vec3 normal = Vec3::UnitZ(); // world, the surface's outward normal
-  double penetration = 0.0;    // m
-  Vec3 force = Vec3::Zero();   // world, on the probe
+  Vec3 point = Vec3::Zero();    // world, on the probe's surface (the deepest point)
+  Vec3 normal = Vec3::UnitZ();  // world, the surface's outward normal
+  double penetration = 0.0;     // m
+  Vec3 force = Vec3::Zero();    // world, on the probe
   bool slipping = false;
 };
 
@@ -64,9 +64,8 @@ class ContactPhysics {
   };
   // Fills `out` for a contact of depth `penetration` at surface point `surface` with outward
   // normal `normal`, the probe's deepest point being `probe_point`.
-  void Resolve(double penetration, const Vec3& surface, const Vec3& normal,
-               const Vec3& probe_point, double stiffness, double dt, Friction& friction,
-               ProbeContact& out) const;
+  void Resolve(double penetration, const Vec3& surface, const Vec3& normal, const Vec3& probe_point,
+               double stiffness, double dt, Friction& friction, ProbeContact& out) const;
 
   contact::ToolGeometry tool_;
   ContactMaterial material_;

@@ -87,15 +87,15 @@ SurfaceQuery ProfileShape::Query(const Vec3& p) const {
   for (std::size_t i = k + 1; i-- > 0;) {
     const double gap = z - points_[i + 1].z;
     if (gap > 0.0 && gap * gap > best.distance_sq) break;
-    const Closest c = ClosestOnSegment(rho, z, points_[i].r, points_[i].z, points_[i + 1].r,
-                                       points_[i + 1].z);
+    const Closest c =
+        ClosestOnSegment(rho, z, points_[i].r, points_[i].z, points_[i + 1].r, points_[i + 1].z);
     if (c.distance_sq < best.distance_sq) best = c;
   }
   for (std::size_t i = k + 1; i + 1 < count_; ++i) {
     const double gap = points_[i].z - z;
     if (gap > 0.0 && gap * gap > best.distance_sq) break;
-    const Closest c = ClosestOnSegment(rho, z, points_[i].r, points_[i].z, points_[i + 1].r,
-                                       points_[i + 1].z);
+    const Closest c =
+        ClosestOnSegment(rho, z, points_[i].r, points_[i].z, points_[i + 1].r, points_[i + 1].z);
     if (c.distance_sq < best.distance_sq) best = c;
   }
   const double section = SectionRadius(z);

@@ -12,8 +12,8 @@
 namespace tactus::sim {
 
 struct SurfaceQuery {
-  double distance = 0.0;         // m, negative inside
-  Vec3 normal = Vec3::UnitZ();   // outward unit normal at the closest surface point
+  double distance = 0.0;        // m, negative inside
+  Vec3 normal = Vec3::UnitZ();  // outward unit normal at the closest surface point
 };
 
 struct Bounds {

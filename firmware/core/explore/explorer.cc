@@ -21,52 +21,84 @@ Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimut
 
 const char* StateName(State s) {
   switch (s) {
-    case State::kIdle: return "idle";
-    case State::kTransit: return "transit";
-    case State::kRezero: return "rezero";
-    case State::kGuardedMove: return "guarded_move";
-    case State::kPress: return "press";
-    case State::kFollow: return "follow";
-    case State::kReacquire: return "reacquire";
-    case State::kSearch: return "search";
-    case State::kBackOff: return "back_off";
-    case State::kDone: return "done";
+    case State::kIdle:
+      return "idle";
+    case State::kTransit:
+      return "transit";
+    case State::kRezero:
+      return "rezero";
+    case State::kGuardedMove:
+      return "guarded_move";
+    case State::kPress:
+      return "press";
+    case State::kFollow:
+      return "follow";
+    case State::kReacquire:
+      return "reacquire";
+    case State::kSearch:
+      return "search";
+    case State::kBackOff:
+      return "back_off";
+    case State::kDone:
+      return "done";
   }
   return "unknown";
 }
 
 const char* ReasonName(Reason r) {
   switch (r) {
-    case Reason::kNone: return "none";
-    case Reason::kStarted: return "started";
-    case Reason::kArrived: return "arrived";
-    case Reason::kRezeroed: return "rezeroed";
-    case Reason::kContact: return "contact";
-    case Reason::kMaxTravel: return "max_travel";
-    case Reason::kForceReached: return "force_reached";
-    case Reason::kContactLost: return "contact_lost";
-    case Reason::kReacquired: return "reacquired";
-    case Reason::kPlaneClosed: return "plane_closed";
-    case Reason::kPlaneGivenUp: return "plane_given_up";
-    case Reason::kNoObject: return "no_object";
-    case Reason::kTopFound: return "top_found";
-    case Reason::kTopContact: return "top_contact";
-    case Reason::kTopMissed: return "top_missed";
-    case Reason::kShaftContact: return "shaft_contact";
-    case Reason::kUnexpectedContact: return "unexpected_contact";
-    case Reason::kBackedOff: return "backed_off";
-    case Reason::kStopped: return "stopped";
-    case Reason::kFinished: return "finished";
+    case Reason::kNone:
+      return "none";
+    case Reason::kStarted:
+      return "started";
+    case Reason::kArrived:
+      return "arrived";
+    case Reason::kRezeroed:
+      return "rezeroed";
+    case Reason::kContact:
+      return "contact";
+    case Reason::kMaxTravel:
+      return "max_travel";
+    case Reason::kForceReached:
+      return "force_reached";
+    case Reason::kContactLost:
+      return "contact_lost";
+    case Reason::kReacquired:
+      return "reacquired";
+    case Reason::kPlaneClosed:
+      return "plane_closed";
+    case Reason::kPlaneGivenUp:
+      return "plane_given_up";
+    case Reason::kNoObject:
+      return "no_object";
+    case Reason::kTopFound:
+      return "top_found";
+    case Reason::kTopContact:
+      return "top_contact";
+    case Reason::kTopMissed:
+      return "top_missed";
+    case Reason::kShaftContact:
+      return "shaft_contact";
+    case Reason::kUnexpectedContact:
+      return "unexpected_contact";
+    case Reason::kBackedOff:
+      return "backed_off";
+    case Reason::kStopped:
+      return "stopped";
+    case Reason::kFinished:
+      return "finished";
   }
   return "unknown";
 }
 
 Status ExplorerConfig::Validate() const {
   if (planes.Validate() != Status::kOk) return planes.Validate();
-  const double positive[] = {search_radius,  tip_radius,       transit_speed,    guarded_speed,
-                             press_speed,    force_setpoint_n, force_gain,       tangent_speed,
-                             curvature_radius_ref, force_integral_gain, record_spacing, clearance,   reacquire_travel,
-                             backoff_distance, max_press_travel, close_distance, default_stiffness};
+  const double positive[] = {search_radius,       tip_radius,       transit_speed,
+                             guarded_speed,       press_speed,      force_setpoint_n,
+                             force_gain,          tangent_speed,    curvature_radius_ref,
+                             force_integral_gain, record_spacing,   clearance,
+                             reacquire_travel,    backoff_distance, max_press_travel,
+                             close_distance,      default_stiffness};
   for (double v : positive) {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v <= 0.0) return Status::kInvalidArgument;
@@ -143,6 +175,7 @@ void Explorer::BeginGuarded(State s, const Vec3& direction, double travel, const
 void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
   direction_ = direction.normalized();
   fit_.Reset();
+  top_face_cycles_ = 0;
   travel_primed_ = false;
   along_sum_ = 0.0;
   press_start_ = commanded_;
@@ -304,14 +337,18 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       travel_primed_ = true;
     }
     const double tau = config_.force_filter_time_constant_s;
-    travel_filtered_ += (tau > 0.0 ? 1.0 - std::exp(-in.dt / tau) : 1.0) * (travel - travel_filtered_);
+    travel_filtered_ +=
+        (tau > 0.0 ? 1.0 - std::exp(-in.dt / tau) : 1.0) * (travel - travel_filtered_);
     if (along > 0.2 && fn > 0.25 && fn < 1.05 * config_.force_setpoint_n) {
       fit_.Add(travel_filtered_, fn);
       along_sum_ += along;
     }
   }
-  if (!top_probe_ && solved && fn > 0.5 * config_.force_setpoint_n &&
-      std::abs(in.tip_normal.z()) > config_.top_face_normal_z) {
+  top_face_cycles_ =
+      !top_probe_ && solved && std::abs(in.tip_normal.z()) > config_.top_face_normal_z
+          ? top_face_cycles_ + 1
+          : 0;
+  if (top_face_cycles_ >= 5) {
     // Touching a face that looks up (or down), not a side: this z is above the object's
     // sides here. The plane counts as empty; the top is probed from above.
     planner_.MarkEmpty();
@@ -377,9 +414,8 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   const bool solved = in.contact_status == Status::kOk;
   const double fn = solved ? in.normal_force : in.force.norm();
   // Sliding onto a face that looks up: this plane runs over the object's top here.
-  top_face_cycles_ = solved && std::abs(in.tip_normal.z()) > config_.top_face_normal_z
-                         ? top_face_cycles_ + 1
-                         : 0;
+  top_face_cycles_ =
+      solved && std::abs(in.tip_normal.z()) > config_.top_face_normal_z ? top_face_cycles_ + 1 : 0;
   if (top_face_cycles_ >= 10) {
     planner_.MarkEmpty();
     PlanNext(out);
@@ -420,12 +456,13 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (bend > 1.0) speed /= bend;
   speed *= std::fmax(0.3, 1.0 - std::abs(error) / config_.force_setpoint_n);
   const Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
-  const double vz = std::fmax(-0.01, std::fmin(0.01, (planner_.current_z() - in.commanded.z()) / 0.05));
+  const double vz =
+      std::fmax(-0.01, std::fmin(0.01, (planner_.current_z() - in.commanded.z()) / 0.05));
   const double vn = config_.force_gain * error + config_.force_integral_gain * force_integral_;
   out.target = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
 
   if (solved && travel_since_record_ >= config_.record_spacing &&
-      std::abs(error) < 0.3 * config_.force_setpoint_n) {
+      std::abs(error) < config_.record_force_band * config_.force_setpoint_n) {
     Record(in, out);
     travel_since_record_ = 0.0;
   }
@@ -505,7 +542,8 @@ void Explorer::PlanNext(ExplorerOutputs& out) {
   top_probe_ = false;
   const bool have = planner_.count() > 0;
   plane_centroid_ = have ? planner_.Nearest(z).centroid : config_.centre_guess;
-  const double r_out = have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
+  const double r_out =
+      have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
   const Eigen::Vector2d from = tip.head<2>() - plane_centroid_;
   const double azimuth =
       from.norm() > 0.005 ? std::atan2(from.y(), from.x()) : config_.start_azimuth;
@@ -514,8 +552,8 @@ void Explorer::PlanNext(ExplorerOutputs& out) {
   AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), tip.z()));
   AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), z));
   AddWaypoint(At(plane_centroid_ + r_out * Dir(azimuth), z));
-  BeginTransit(After::kRezeroThenSearch, out, out.reason == Reason::kNone ? Reason::kPlaneClosed
-                                                                          : out.reason);
+  BeginTransit(After::kRezeroThenSearch, out,
+               out.reason == Reason::kNone ? Reason::kPlaneClosed : out.reason);
 }
 
 void Explorer::StartTopProbe(ExplorerOutputs& out) {

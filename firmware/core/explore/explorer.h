@@ -28,14 +28,14 @@ namespace tactus::explore {
 
 enum class State : std::uint8_t {
   kIdle,
-  kTransit,       // a position move through waypoints (approach, retract, next plane, top)
-  kRezero,        // holding still while the F/T bias is re-zeroed
-  kGuardedMove,   // searching along a direction until contact or max travel
-  kPress,         // pressing on to the force setpoint, measuring the local stiffness
-  kFollow,        // tangent following with force regulation
-  kReacquire,     // contact lost: back along the last normal
-  kSearch,        // a new search direction towards the plane's centroid
-  kBackOff,       // away from an off-tip or unexpected contact
+  kTransit,      // a position move through waypoints (approach, retract, next plane, top)
+  kRezero,       // holding still while the F/T bias is re-zeroed
+  kGuardedMove,  // searching along a direction until contact or max travel
+  kPress,        // pressing on to the force setpoint, measuring the local stiffness
+  kFollow,       // tangent following with force regulation
+  kReacquire,    // contact lost: back along the last normal
+  kSearch,       // another search direction: towards the plane's centroid
+  kBackOff,      // away from an off-tip or unexpected contact
   kDone,
 };
 
@@ -70,24 +70,27 @@ enum class Phase : std::uint8_t { kSides, kTop };
 struct ExplorerConfig {
   PlannerConfig planes;
   Eigen::Vector2d centre_guess{0.45, 0.0};  // m, world: where the object is expected
-  double search_radius = 0.090;   // m, first approach this far from the centre guess
+  double search_radius = 0.090;             // m, first approach this far from the centre guess
   double start_azimuth = 3.14159265358979323846;  // rad, of the first approach point
-  double safe_z = 0.30;           // m, tip centre height for moves over the object
-  double tip_radius = 0.010;      // m (the controller fills it from the tool)
-  double transit_speed = 0.10;    // m/s (the generator's limits apply)
-  double guarded_speed = 0.015;   // m/s
-  double press_speed = 0.003;     // m/s
+  double safe_z = 0.30;                           // m, tip centre height for moves over the object
+  double tip_radius = 0.010;                      // m (the controller fills it from the tool)
+  double transit_speed = 0.10;                    // m/s (the generator's limits apply)
+  double guarded_speed = 0.015;                   // m/s
+  double press_speed = 0.003;                     // m/s
   double force_setpoint_n = 1.5;
-  double force_gain = 0.006;      // m/s per N of force error (admittance)
-  double force_integral_gain = 0.03;  // m/s per N*s
-  double tangent_speed = 0.035;   // m/s on gentle curves
+  double force_gain = 0.006;            // m/s per N of force error (admittance)
+  double force_integral_gain = 0.03;    // m/s per N*s
+  double tangent_speed = 0.035;         // m/s on gentle curves
   double curvature_radius_ref = 0.025;  // m: tighter tip paths slow down in proportion
-  double record_spacing = 0.002;  // m of tip travel between recorded contacts
-  double clearance = 0.008;       // m outside the contour when moving between planes
-  double reacquire_travel = 0.006;  // m
-  double backoff_distance = 0.010;  // m
-  double max_press_travel = 0.006;  // m
-  double close_distance = 0.004;  // m from the plane's first follow point
+  double record_spacing = 0.002;        // m of tip travel between recorded contacts
+  // Contacts are recorded only while the force is regulated: within this fraction of the
+  // setpoint (a transient tilts the tip's normal estimate).
+  double record_force_band = 0.3;
+  double clearance = 0.008;           // m outside the contour when moving between planes
+  double reacquire_travel = 0.006;    // m
+  double backoff_distance = 0.010;    // m
+  double max_press_travel = 0.006;    // m
+  double close_distance = 0.004;      // m from the plane's first follow point
   double default_stiffness = 2000.0;  // N/m, until a press measures one
   // Time constant of the wrench filter ahead of the explorer (the controller sets it from
   // the conditioner's low-pass), s.
@@ -95,7 +98,7 @@ struct ExplorerConfig {
   // A side press whose contact normal has |z| above this is on a top face: the plane is
   // above the object's sides there.
   double top_face_normal_z = 0.85;
-  int top_probe_points = 5;       // centre plus a ring (at half the last contour's radius)
+  int top_probe_points = 5;  // centre plus a ring (at half the last contour's radius)
   Status Validate() const;
 };
 
@@ -109,20 +112,20 @@ struct ExplorerInputs {
   Vec3 force = Vec3::Zero();               // conditioned force on the tip, world
   // The contact solver's result this cycle (valid when in_contact), world frame.
   Status contact_status = Status::kForceTooSmall;
-  Vec3 contact_point = Vec3::Zero();       // on the tip sphere
-  Vec3 tip_normal = Vec3::Zero();          // the tip's outward normal at the contact
-  double normal_force = 0.0;               // N
+  Vec3 contact_point = Vec3::Zero();  // on the tip sphere
+  Vec3 tip_normal = Vec3::Zero();     // the tip's outward normal at the contact
+  double normal_force = 0.0;          // N
 };
 
 enum class MotionMode : std::uint8_t { kHold, kPosition, kVelocity };
 
 struct ContactPoint {
-  Vec3 point = Vec3::Zero();      // world, corrected to the undeformed surface
-  Vec3 normal = Vec3::Zero();     // world, the object's outward normal
-  double deformation = 0.0;       // m, removed along the normal
-  double stiffness = 0.0;         // N/m used for it
-  double normal_force = 0.0;      // N
-  std::uint16_t plane = 0;        // index of the plane (0, 1, ...) or 0xFFFF for the top
+  Vec3 point = Vec3::Zero();   // world, corrected to the undeformed surface
+  Vec3 normal = Vec3::Zero();  // world, the object's outward normal
+  double deformation = 0.0;    // m, removed along the normal
+  double stiffness = 0.0;      // N/m used for it
+  double normal_force = 0.0;   // N
+  std::uint16_t plane = 0;     // index of the plane (0, 1, ...) or 0xFFFF for the top
 };
 
 struct ExplorerOutputs {
@@ -194,7 +197,7 @@ class Explorer {
   Vec3 move_start_ = Vec3::Zero();
   double max_travel_ = 0.0;
   double stiffness_ = 2000.0;
-  bool top_probe_ = false;         // the press is a top probe
+  bool top_probe_ = false;  // the press is a top probe
   int off_tip_cycles_ = 0;
   int rezero_cycles_ = 0;
   int top_face_cycles_ = 0;
@@ -209,7 +212,7 @@ class Explorer {
   Vec3 last_normal_ = Vec3::UnitX();  // object outward, horizontal
   Vec3 last_record_ = Vec3::Zero();
   double travel_since_record_ = 0.0;
-  double curvature_ = 0.0;            // rad/m
+  double curvature_ = 0.0;  // rad/m
   double bend_turn_ = 0.0;
   double force_integral_ = 0.0;
   double bend_travel_ = 0.0;
@@ -221,7 +224,7 @@ class Explorer {
   int presses_ = 0;
   Vec3 last_tip_ = Vec3::Zero();
   Eigen::Vector2d plane_centroid_ = Eigen::Vector2d::Zero();  // search target
-  double plane_radius_hint_ = 0.0;    // tip-centre radius expected at this plane
+  double plane_radius_hint_ = 0.0;  // tip-centre radius expected at this plane
 
   // Top probe.
   Eigen::Vector2d top_centre_ = Eigen::Vector2d::Zero();

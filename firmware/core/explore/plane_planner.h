@@ -23,18 +23,18 @@
 namespace tactus::explore {
 
 struct PlaneSummary {
-  double z = 0.0;                  // m, tip centre height
+  double z = 0.0;  // m, tip centre height
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  double radius = 0.0;             // m, mean distance of the contact points from the centroid
-  double tip_radius_max = 0.0;     // m, largest distance of the tip centre from it
+  double radius = 0.0;          // m, mean distance of the contact points from the centroid
+  double tip_radius_max = 0.0;  // m, largest distance of the tip centre from it
   std::uint16_t contacts = 0;
 };
 
 struct PlannerConfig {
-  double first_z = 0.012;          // m, tip centre of the first plane (tip 2 mm above the base)
-  double max_z = 0.40;             // m, no plane above this
-  double min_step = 0.003;         // m
-  double max_step = 0.015;         // m
+  double first_z = 0.012;            // m, tip centre of the first plane (tip 2 mm above the base)
+  double max_z = 0.40;               // m, no plane above this
+  double min_step = 0.003;           // m
+  double max_step = 0.015;           // m
   double max_radius_change = 0.002;  // m between consecutive contours
   Status Validate() const;
 };
@@ -54,7 +54,10 @@ class PlanePlanner {
   // fewer than three contacts (the plane is dropped).
   Status Close();
   // The current plane found no object.
-  void MarkEmpty() { empty_above_ = current_z_; have_empty_ = true; }
+  void MarkEmpty() {
+    empty_above_ = current_z_;
+    have_empty_ = true;
+  }
 
   // The next plane's z.
   NextPlane NextZ(double& z) const;

@@ -11,7 +11,10 @@ namespace tactus::explore {
 
 class StiffnessFit {
  public:
-  void Reset() { n_ = 0; s_ = ss_ = f_ = sf_ = 0.0; }
+  void Reset() {
+    n_ = 0;
+    s_ = ss_ = f_ = sf_ = 0.0;
+  }
   void Add(double travel_m, double force_n) {
     ++n_;
     s_ += travel_m;

@@ -6,19 +6,32 @@ namespace tactus::safety {
 
 const char* TripName(Trip t) {
   switch (t) {
-    case Trip::kNone: return "none";
-    case Trip::kForceLimit: return "force_limit";
-    case Trip::kWorkspace: return "workspace";
-    case Trip::kSpeed: return "speed";
-    case Trip::kAcceleration: return "acceleration";
-    case Trip::kFtTimeout: return "ft_timeout";
-    case Trip::kArmTimeout: return "arm_timeout";
-    case Trip::kLinkTimeout: return "link_timeout";
-    case Trip::kNotFinite: return "not_finite";
-    case Trip::kSensorFault: return "sensor_fault";
-    case Trip::kArmRefused: return "arm_refused";
-    case Trip::kUnreachable: return "unreachable";
-    case Trip::kCommanded: return "commanded";
+    case Trip::kNone:
+      return "none";
+    case Trip::kForceLimit:
+      return "force_limit";
+    case Trip::kWorkspace:
+      return "workspace";
+    case Trip::kSpeed:
+      return "speed";
+    case Trip::kAcceleration:
+      return "acceleration";
+    case Trip::kFtTimeout:
+      return "ft_timeout";
+    case Trip::kArmTimeout:
+      return "arm_timeout";
+    case Trip::kLinkTimeout:
+      return "link_timeout";
+    case Trip::kNotFinite:
+      return "not_finite";
+    case Trip::kSensorFault:
+      return "sensor_fault";
+    case Trip::kArmRefused:
+      return "arm_refused";
+    case Trip::kUnreachable:
+      return "unreachable";
+    case Trip::kCommanded:
+      return "commanded";
   }
   return "unknown";
 }

@@ -26,24 +26,24 @@ enum class Trip : std::uint8_t {
   kArmTimeout,
   kLinkTimeout,
   kNotFinite,
-  kSensorFault,   // the F/T device's status word, or a saturated axis
-  kArmRefused,    // the arm refused a command (joint limit, speed)
-  kUnreachable,   // no inverse kinematics for the commanded tip
-  kCommanded,     // an explicit stop request
+  kSensorFault,  // the F/T device's status word, or a saturated axis
+  kArmRefused,   // the arm refused a command (joint limit, speed)
+  kUnreachable,  // no inverse kinematics for the commanded tip
+  kCommanded,    // an explicit stop request
 };
 
 const char* TripName(Trip t);
 
 // The compiled maxima: no configuration can raise a limit beyond these.
-inline constexpr double kMaxForceLimitN = 20.0;   // libfranka's contact reflex upper bound
-inline constexpr double kMaxSpeedLimit = 0.25;    // m/s at the tip
+inline constexpr double kMaxForceLimitN = 20.0;       // libfranka's contact reflex upper bound
+inline constexpr double kMaxSpeedLimit = 0.25;        // m/s at the tip
 inline constexpr double kMaxAccelerationLimit = 2.0;  // m/s^2
 inline constexpr std::uint64_t kMaxWatchdogNs = 100'000'000;  // 100 ms
 
 struct SupervisorLimits {
   double force_limit_n = 10.0;
-  double speed_limit = 0.15;          // m/s
-  double acceleration_limit = 1.5;    // m/s^2
+  double speed_limit = 0.15;                 // m/s
+  double acceleration_limit = 1.5;           // m/s^2
   Vec3 workspace_lower{0.20, -0.30, 0.008};  // m, tip centre, world
   Vec3 workspace_upper{0.75, 0.30, 0.60};
   std::uint64_t ft_timeout_ns = 5'000'000;    // 5 sensor periods at 1 kHz
@@ -56,7 +56,7 @@ struct SupervisorLimits {
 struct SupervisorInputs {
   std::uint64_t now_ns = 0;
   bool inputs_finite = true;
-  double force_n = 0.0;             // |F| of the conditioned wrench
+  double force_n = 0.0;  // |F| of the conditioned wrench
   bool sensor_fault = false;
   std::uint64_t last_ft_ns = 0;
   std::uint64_t last_arm_ns = 0;

@@ -1,0 +1,10 @@
+// The `tactus` subcommands (host/main.cc dispatches to them).
+#pragma once
+
+namespace tactus::host {
+
+// tactus explore [--object NAME|FILE] [--out DIR] [--seed N] [--at X,Y] [--max-time S] [--quiet]
+int ExploreCommand(int argc, char** argv);
+extern const char* const kExploreUsage;
+
+}  // namespace tactus::host

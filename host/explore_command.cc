@@ -1,0 +1,139 @@
+// tactus explore: the autonomous exploration on the simulated rig (docs/host.md).
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "hal/sim/objects.h"
+#include "host/commands.h"
+#include "host/explore_run.h"
+#include "host/object_files.h"
+#include "host/run_folder.h"
+
+namespace tactus::host {
+
+const char* const kExploreUsage =
+    "usage: tactus explore [--object NAME|FILE] [--out DIR] [--seed N] [--at X,Y] [--max-time S]\n"
+    "                      [--quiet]\n"
+    "\n"
+    "explore  touches an unknown object with the fingertip on the simulated rig (MELFA RV-7FL,\n"
+    "         Mini45 F/T sensor with noise, bias and drift, friction 0.3) and writes the run\n"
+    "         folder: contacts.csv and contacts.ply (points corrected to the undeformed surface,\n"
+    "         outward normals, mm), log.csv (the paper's record), events.csv (every state\n"
+    "         transition with its reason), planes.csv and summary.json.\n"
+    "  --object    bottle (default), sphere, cylinder, rounded_box, cone, or a revolved profile\n"
+    "              CSV file (z_mm,r_mm rows, base at z = 0)\n"
+    "  --out       the run folder (default tactus-run)\n"
+    "  --seed      seeds every noise source (default 1): the same seed gives the same run\n"
+    "  --at X,Y    where the object stands on the table, mm in the robot's base frame\n"
+    "              (default 450,0)\n"
+    "  --max-time  gives up after this much robot time, s (default 900)\n"
+    "  --quiet     no progress line\n"
+    "Exit: 0 complete, 1 finished but incomplete (or a supervisor trip), 2 bad usage or input.\n";
+
+namespace {
+
+int Fail(const std::string& message) {
+  std::cerr << "tactus explore: " << message << "\n";
+  return 2;
+}
+
+bool ParseDouble(const std::string& text, double& value) {
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' && errno == 0 && std::isfinite(value);
+}
+
+}  // namespace
+
+int ExploreCommand(int argc, char** argv) {
+  std::string object = "bottle";
+  std::string out_dir = "tactus-run";
+  ExploreOptions options;
+  bool quiet = false;
+  double at_x = 450.0, at_y = 0.0;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    std::string v;
+    auto next = [&]() {
+      if (i + 1 >= argc) return false;
+      v = argv[++i];
+      return true;
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kExploreUsage;
+      return 0;
+    } else if (a == "--object") {
+      if (!next()) return Fail("--object needs a name or a file");
+      object = v;
+    } else if (a == "--out") {
+      if (!next() || v.empty()) return Fail("--out needs a folder");
+      out_dir = v;
+    } else if (a == "--seed") {
+      char* end = nullptr;
+      if (!next() || v.empty() || v[0] == '-') return Fail("--seed wants a non-negative integer");
+      errno = 0;
+      options.seed = std::strtoull(v.c_str(), &end, 10);
+      if (*end != '\0' || errno != 0)
+        return Fail("--seed wants a non-negative integer, not '" + v + "'");
+    } else if (a == "--at") {
+      const std::size_t comma = next() ? v.find(',') : std::string::npos;
+      if (comma == std::string::npos || !ParseDouble(v.substr(0, comma), at_x) ||
+          !ParseDouble(v.substr(comma + 1), at_y)) {
+        return Fail("--at wants X,Y in millimetres");
+      }
+    } else if (a == "--max-time") {
+      if (!next() || !ParseDouble(v, options.max_robot_time_s) || options.max_robot_time_s <= 0.0)
+        return Fail("--max-time wants a positive number of seconds");
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      return Fail("unknown option '" + a + "'\n" + kExploreUsage);
+    }
+  }
+
+  static sim::BuiltinObjects builtins;
+  static sim::ProfileShape profile;
+  const sim::Shape* shape = builtins.Find(object.c_str());
+  if (shape == nullptr) {
+    const bool looks_like_file =
+        object.find('/') != std::string::npos || object.find('.') != std::string::npos;
+    if (!looks_like_file) {
+      std::string names;
+      for (std::size_t i = 0; sim::BuiltinObjects::Name(i) != nullptr; ++i)
+        names += std::string(i ? ", " : "") + sim::BuiltinObjects::Name(i);
+      return Fail("unknown object '" + object + "' (built in: " + names +
+                  "; or a profile CSV file)");
+    }
+    const std::string problem = LoadProfileCsv(object, profile);
+    if (!problem.empty()) return Fail(problem);
+    shape = &profile;
+  }
+  sim::Scene scene;
+  options.world_from_object = Iso3(Eigen::Translation3d(at_x * 1e-3, at_y * 1e-3, 0.0));
+  scene.SetObject(shape, options.world_from_object);
+
+  const sim::RigConfig rig = DefaultRigConfig(options.seed);
+  const ControllerConfig controller = DefaultControllerConfig(rig, scene);
+  ExploreResult result;
+  const ProgressFn progress = [quiet](const std::string& line) {
+    if (!quiet) std::cerr << "\rtactus explore: " << line << std::flush;
+  };
+  const std::string problem = RunExplore(rig, controller, scene, options, progress, result);
+  if (!quiet) std::cerr << "\n";
+  if (!problem.empty()) return Fail(problem);
+  const std::string written = WriteRunFolder(out_dir, {object, options.seed}, result);
+  if (!written.empty()) return Fail(written);
+  std::cerr << "tactus explore: " << (result.complete ? "complete" : "INCOMPLETE") << ", "
+            << result.planes << " planes, " << result.contacts.size() << " contacts, "
+            << "surface error RMS " << result.SurfaceErrorRms() * 1e3 << " mm (max "
+            << result.SurfaceErrorMax() * 1e3 << " mm), max force " << result.max_force_n
+            << " N, robot " << result.robot_time_s << " s in " << result.wall_time_s
+            << " s wall; results in " << out_dir << "/\n";
+  return result.complete ? 0 : 1;
+}
+
+}  // namespace tactus::host

@@ -1,0 +1,147 @@
+#include "host/run_folder.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace tactus::host {
+namespace {
+
+std::string Contacts(const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "timestamp_s,x_mm,y_mm,z_mm,nx,ny,nz,normal_force_N,deformation_mm,stiffness_N_per_m,plane,"
+       "point_sigma_mm,status,surface_error_mm,shaft_touching\n";
+  for (const RecordedContact& c : r.contacts) {
+    const Vec3 p = c.contact.point * 1e3;
+    const Vec3& n = c.contact.normal;
+    o << c.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << n.x() << ',' << n.y()
+      << ',' << n.z() << ',' << c.contact.normal_force << ',' << c.contact.deformation * 1e3 << ','
+      << c.contact.stiffness << ','
+      << (c.contact.plane == explore::Explorer::kTopPlane ? std::string("top")
+                                                          : std::to_string(c.contact.plane))
+      << ',' << c.point_sigma_m * 1e3 << ',' << StatusName(c.status) << ','
+      << c.surface_error_m * 1e3 << ',' << (c.shaft_touching ? 1 : 0) << '\n';
+  }
+  return o.str();
+}
+
+std::string Ply(const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "ply\nformat ascii 1.0\ncomment tactus contacts, millimetres, world frame, outward normals\n"
+    << "element vertex " << r.contacts.size()
+    << "\nproperty float x\nproperty float y\nproperty float z\n"
+       "property float nx\nproperty float ny\nproperty float nz\nend_header\n";
+  for (const RecordedContact& c : r.contacts) {
+    const Vec3 p = c.contact.point * 1e3;
+    const Vec3& n = c.contact.normal;
+    o << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << n.x() << ' ' << n.y() << ' ' << n.z()
+      << '\n';
+  }
+  return o.str();
+}
+
+std::string Log(const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "timestamp_s,x_mm,y_mm,z_mm,Fx_N,Fy_N,Fz_N,Tx_Nm,Ty_Nm,Tz_Nm\n";
+  for (const LogRow& row : r.log) {
+    const Vec3 p = row.sensor_origin * 1e3;
+    o << row.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << row.wrench.force.x()
+      << ',' << row.wrench.force.y() << ',' << row.wrench.force.z() << ',' << row.wrench.torque.x()
+      << ',' << row.wrench.torque.y() << ',' << row.wrench.torque.z() << '\n';
+  }
+  return o.str();
+}
+
+std::string Events(const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "timestamp_s,state,reason,trip,x_mm,y_mm,z_mm\n";
+  for (const Event& e : r.events) {
+    o << e.t_s << ',' << explore::StateName(e.state) << ',' << explore::ReasonName(e.reason) << ','
+      << safety::TripName(e.trip) << ',' << e.tip.x() * 1e3 << ',' << e.tip.y() * 1e3 << ','
+      << e.tip.z() * 1e3 << '\n';
+  }
+  return o.str();
+}
+
+std::string Planes(const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "z_mm,centroid_x_mm,centroid_y_mm,radius_mm,contacts\n";
+  for (const explore::PlaneSummary& p : r.plane_summaries) {
+    o << p.z * 1e3 << ',' << p.centroid.x() * 1e3 << ',' << p.centroid.y() * 1e3 << ','
+      << p.radius * 1e3 << ',' << p.contacts << '\n';
+  }
+  return o.str();
+}
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string Summary(const RunInfo& info, const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "{\n"
+    << "  \"object\": \"" << Escape(info.object) << "\",\n"
+    << "  \"seed\": " << info.seed << ",\n"
+    << "  \"contacts\": " << r.contacts.size() << ",\n"
+    << "  \"planes\": " << r.planes << ",\n"
+    << "  \"planes_given_up\": " << r.planes_given_up << ",\n"
+    << "  \"top_contacts\": " << r.top_contacts << ",\n"
+    << "  \"robot_time_s\": " << r.robot_time_s << ",\n"
+    << "  \"wall_time_s\": " << r.wall_time_s << ",\n"
+    << "  \"realtime_factor\": " << (r.wall_time_s > 0.0 ? r.robot_time_s / r.wall_time_s : 0.0)
+    << ",\n"
+    << "  \"max_force_n\": " << r.max_force_n << ",\n"
+    << "  \"supervisor_trips\": " << r.supervisor_trips << ",\n"
+    << "  \"trip\": \"" << safety::TripName(r.trip) << "\",\n"
+    << "  \"arm_refusals\": " << r.arm_refusals << ",\n"
+    << "  \"shaft_contacts_recorded\": " << r.shaft_contacts_recorded << ",\n"
+    << "  \"stiffness_n_per_m\": " << r.stiffness_n_per_m << ",\n"
+    << "  \"surface_error_rms_mm\": " << r.SurfaceErrorRms() * 1e3 << ",\n"
+    << "  \"surface_error_max_mm\": " << r.SurfaceErrorMax() * 1e3 << ",\n"
+    << "  \"complete\": " << (r.complete ? "true" : "false") << "\n"
+    << "}\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string WriteRunFolder(const std::string& dir, const RunInfo& info, const ExploreResult& r) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return "cannot create '" + dir + "': " + ec.message();
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"contacts.csv", Contacts(r)}, {"contacts.ply", Ply(r)},  {"log.csv", Log(r)},
+      {"events.csv", Events(r)},     {"planes.csv", Planes(r)}, {"summary.json", Summary(info, r)}};
+  std::vector<fs::path> written;
+  for (const auto& [name, text] : files) {
+    const fs::path tmp = fs::path(dir) / (name + ".partial");
+    std::ofstream out(tmp, std::ios::binary);
+    if (!(out << text) || !(out.flush())) {
+      for (const fs::path& p : written) fs::remove(p, ec);
+      fs::remove(tmp, ec);
+      return "cannot write '" + tmp.string() + "'";
+    }
+    written.push_back(tmp);
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    fs::rename(written[i], fs::path(dir) / files[i].first, ec);
+    if (ec) return "cannot rename '" + written[i].string() + "': " + ec.message();
+  }
+  return "";
+}
+
+}  // namespace tactus::host

@@ -1,0 +1,74 @@
+// The main job end to end: the bottle explored on the simulated rig by the core's
+// Controller, judged against the simulated ground truth (issue 6's bounds), and the
+// explorer's states and transitions driven one by one.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "hal/sim/objects.h"
+#include "host/explore_run.h"
+
+namespace tactus::host {
+namespace {
+
+ExploreResult Explore(const char* object, std::uint64_t seed, double max_time_s = 900.0) {
+  static sim::BuiltinObjects objects;
+  sim::Scene scene;
+  ExploreOptions options;
+  options.seed = seed;
+  options.max_robot_time_s = max_time_s;
+  scene.SetObject(objects.Find(object), options.world_from_object);
+  const sim::RigConfig rig = DefaultRigConfig(seed);
+  ExploreResult r;
+  EXPECT_EQ(RunExplore(rig, DefaultControllerConfig(rig, scene), scene, options, nullptr, r), "");
+  return r;
+}
+
+TEST(Explore, BottleEndToEnd) {
+  const ExploreResult r = Explore("bottle", 1);
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.planes_given_up, 0u);
+  EXPECT_GE(r.planes, 15u);
+  EXPECT_GE(r.top_contacts, 1u);
+  EXPECT_LE(r.max_force_n, 5.0);
+  EXPECT_EQ(r.supervisor_trips, 0u);
+  EXPECT_EQ(r.shaft_contacts_recorded, 0u);
+  EXPECT_EQ(r.arm_refusals, 0u);
+  EXPECT_LE(r.SurfaceErrorRms(), 0.2e-3);
+  EXPECT_LE(r.SurfaceErrorMax(), 1.0e-3);
+  EXPECT_LE(r.robot_time_s, 360.0);
+  // Every plane from near the base to the cap.
+  ASSERT_FALSE(r.plane_summaries.empty());
+  EXPECT_LE(r.plane_summaries.front().z, 0.015);
+  EXPECT_GE(r.plane_summaries.back().z, 0.190);
+  // The stiffness the presses measured, against the rig's 2000 N/m.
+  EXPECT_NEAR(r.stiffness_n_per_m, 2000.0, 300.0);
+
+  // Each state of a clean run, and the transitions that lead there.
+  std::set<std::string> states, reasons;
+  for (const Event& e : r.events) {
+    states.insert(explore::StateName(e.state));
+    reasons.insert(explore::ReasonName(e.reason));
+  }
+  for (const char* s : {"transit", "rezero", "guarded_move", "press", "follow", "done"})
+    EXPECT_TRUE(states.count(s)) << s;
+  for (const char* s : {"arrived", "rezeroed", "contact", "force_reached", "plane_closed",
+                        "no_object", "top_contact", "finished"})
+    EXPECT_TRUE(reasons.count(s)) << s;
+}
+
+TEST(Explore, SameSeedSameRun) {
+  // The first 30 s: the approach, a rezero, a press and most of a plane.
+  const ExploreResult a = Explore("cylinder", 7, 30.0);
+  const ExploreResult b = Explore("cylinder", 7, 30.0);
+  ASSERT_GT(a.contacts.size(), 50u);
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+    ASSERT_EQ(a.contacts[i].contact.point, b.contacts[i].contact.point) << i;
+  }
+  EXPECT_EQ(a.robot_time_s, b.robot_time_s);
+}
+
+}  // namespace
+}  // namespace tactus::host

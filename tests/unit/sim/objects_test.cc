@@ -1,0 +1,189 @@
+// The rig's objects (signed distance, normals, volumes, bad profiles) and its contact
+// physics (steady penetration against the stiffness, the friction cone, the shaft).
+#include "hal/sim/objects.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "hal/sim/contact_physics.h"
+#include "host/object_files.h"
+
+namespace tactus::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(Objects, ProfileCylinderMatchesTheAnalyticDistance) {
+  ProfileShape cylinder;
+  const ProfilePoint points[] = {{0.0, 0.035}, {0.120, 0.035}};
+  ASSERT_EQ(cylinder.Set(points, 2), Status::kOk);
+  const SurfaceQuery side = cylinder.Query(Vec3(0.05, 0.0, 0.06));
+  EXPECT_NEAR(side.distance, 0.015, 1e-12);
+  EXPECT_NEAR(side.normal.x(), 1.0, 1e-12);
+  const SurfaceQuery inside = cylinder.Query(Vec3(0.0, 0.030, 0.06));
+  EXPECT_NEAR(inside.distance, -0.005, 1e-12);
+  EXPECT_NEAR(inside.normal.y(), 1.0, 1e-12);
+  const SurfaceQuery above = cylinder.Query(Vec3(0.01, 0.0, 0.130));
+  EXPECT_NEAR(above.distance, 0.010, 1e-12);
+  EXPECT_NEAR(above.normal.z(), 1.0, 1e-12);
+  EXPECT_NEAR(cylinder.Volume(), kPi * 0.035 * 0.035 * 0.120, 1e-12);
+}
+
+TEST(Objects, BuiltinsHaveTheirDocumentedSize) {
+  BuiltinObjects objects;
+  for (std::size_t i = 0; BuiltinObjects::Name(i) != nullptr; ++i) {
+    EXPECT_NE(objects.Find(BuiltinObjects::Name(i)), nullptr) << BuiltinObjects::Name(i);
+  }
+  EXPECT_EQ(objects.Find("teapot"), nullptr);
+  const Shape* bottle = objects.Find("bottle");
+  // A 500 ml bottle, 65 mm across the body, 197 mm tall, 29 mm across the cap.
+  EXPECT_NEAR(bottle->Volume() * 1e6, 500.0, 25.0);
+  EXPECT_NEAR(bottle->SectionRadius(0.060), 0.0325, 1e-9);
+  EXPECT_NEAR(bottle->SectionRadius(0.190), 0.0145, 1e-9);
+  EXPECT_NEAR(bottle->Box().upper.z(), 0.197, 1e-9);
+  EXPECT_NEAR(bottle->Query(Vec3(0.0, 0.0, 0.200)).distance, 0.003, 1e-9);
+  const Shape* box = objects.Find("rounded_box");
+  EXPECT_NEAR(box->Query(Vec3(0.050, 0.0, 0.050)).distance, 0.010, 1e-12);
+  // Past a rounded corner the distance is to the rounding's arc.
+  const Vec3 corner(0.040 - 0.008, 0.030 - 0.008, 0.100 - 0.008);
+  const Vec3 out = corner + (0.008 + 0.005) * Vec3(1, 1, 1).normalized();
+  EXPECT_NEAR(box->Query(out).distance, 0.005, 1e-9);
+  const Shape* cone = objects.Find("cone");
+  EXPECT_NEAR(cone->Volume(), kPi * 0.040 * 0.040 * 0.090 / 3.0, 1e-12);
+}
+
+TEST(Objects, NormalsAreDistanceGradients) {
+  BuiltinObjects objects;
+  const Shape* bottle = objects.Find("bottle");
+  const double h = 1e-7;
+  for (const Vec3& p : {Vec3(0.04, 0.01, 0.05), Vec3(0.02, -0.02, 0.15), Vec3(0.0, 0.017, 0.19),
+                        Vec3(0.01, 0.0, 0.20)}) {
+    const SurfaceQuery q = bottle->Query(p);
+    Vec3 gradient;
+    for (int i = 0; i < 3; ++i) {
+      Vec3 d = Vec3::Zero();
+      d(i) = h;
+      gradient(i) = (bottle->Query(p + d).distance - bottle->Query(p - d).distance) / (2 * h);
+    }
+    EXPECT_LT((gradient - q.normal).norm(), 1e-5) << p.transpose();
+  }
+}
+
+TEST(Objects, BadProfilesAreRefusedWithTheirIndex) {
+  ProfileShape shape;
+  std::size_t bad = 99;
+  const ProfilePoint decreasing[] = {{0.0, 0.01}, {0.02, 0.01}, {0.01, 0.01}};
+  EXPECT_EQ(shape.Set(decreasing, 3, &bad), Status::kInvalidArgument);
+  EXPECT_EQ(bad, 2u);
+  const ProfilePoint negative[] = {{0.0, 0.01}, {0.02, -0.01}};
+  EXPECT_EQ(shape.Set(negative, 2, &bad), Status::kInvalidArgument);
+  EXPECT_EQ(bad, 1u);
+  const ProfilePoint one[] = {{0.0, 0.01}};
+  EXPECT_EQ(shape.Set(one, 1, &bad), Status::kInvalidArgument);
+}
+
+std::string WriteFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Objects, ProfileCsvErrorsNameFileAndLine) {
+  ProfileShape shape;
+  EXPECT_EQ(host::LoadProfileCsv(WriteFile("ok.csv", "z_mm,r_mm\n0,20\n50,20\n80,10\n"), shape),
+            "");
+  EXPECT_NEAR(shape.SectionRadius(0.065), 0.015, 1e-12);
+  const std::string p1 = WriteFile("dec.csv", "z_mm,r_mm\n0,20\n50,20\n40,10\n");
+  EXPECT_EQ(host::LoadProfileCsv(p1, shape).rfind(p1 + ":4: z must increase", 0), 0u);
+  const std::string p2 = WriteFile("neg.csv", "0,20\n50,-3\n");
+  EXPECT_EQ(host::LoadProfileCsv(p2, shape).rfind(p2 + ":2: negative radius", 0), 0u);
+  const std::string p3 = WriteFile("junk.csv", "z_mm,r_mm\n0,20\n50,abc\n");
+  EXPECT_EQ(host::LoadProfileCsv(p3, shape).rfind(p3 + ":3: expected two numbers", 0), 0u);
+  const std::string p4 = WriteFile("empty.csv", "");
+  EXPECT_NE(host::LoadProfileCsv(p4, shape).find("at least two"), std::string::npos);
+  const std::string p5 = WriteFile("base.csv", "5,20\n50,20\n");
+  EXPECT_NE(host::LoadProfileCsv(p5, shape).find("base must be at z = 0"), std::string::npos);
+  EXPECT_EQ(host::LoadProfileCsv("/no/such/file.csv", shape), "cannot open '/no/such/file.csv'");
+  // Untouched after the failures.
+  EXPECT_NEAR(shape.SectionRadius(0.065), 0.015, 1e-12);
+}
+
+class ContactPhysicsTest : public ::testing::Test {
+ protected:
+  ContactPhysicsTest() : physics(contact::ToolGeometry{}, ContactMaterial{}) {
+    scene.SetObject(objects.Find("cylinder"), Iso3::Identity());
+  }
+  // The tool pointing down with its tip centre at `tip`.
+  static Iso3 ToolAt(const Vec3& tip) {
+    Iso3 pose = Iso3::Identity();
+    pose.linear() = Vec3(1, -1, -1).asDiagonal();
+    pose.translation() = tip - pose.linear() * contact::ToolGeometry{}.tip_centre;
+    return pose;
+  }
+  BuiltinObjects objects;
+  Scene scene;
+  ContactPhysics physics;
+};
+
+TEST_F(ContactPhysicsTest, SteadyPenetrationMatchesTheStiffness) {
+  const double depth = 0.0007;
+  const Vec3 tip(0.035 + 0.010 - depth, 0.0, 0.060);
+  for (int i = 0; i < 10; ++i) physics.Step(scene, ToolAt(tip), 0.001);
+  const ContactState& s = physics.state();
+  ASSERT_TRUE(s.tip.active);
+  EXPECT_FALSE(s.shaft.active);
+  EXPECT_NEAR(s.tip.penetration, depth, 1e-12);
+  EXPECT_NEAR(s.tip.force.norm(), ContactMaterial{}.stiffness_n_per_m * depth, 1e-9);
+  // The wrench at the sensor: the force, and its moment about the sensor origin.
+  const Iso3 pose = ToolAt(tip);
+  const Vec3 f_sensor = pose.linear().transpose() * s.tip.force;
+  EXPECT_LT((s.at_sensor.force - f_sensor).norm(), 1e-12);
+  const Vec3 lever = pose.inverse() * s.tip.point;
+  EXPECT_LT((s.at_sensor.torque - lever.cross(f_sensor)).norm(), 1e-12);
+}
+
+TEST_F(ContactPhysicsTest, FrictionSticksThenSlidesWithinTheCone) {
+  const ContactMaterial m;
+  const double radius = 0.035 + 0.010 - 0.0007;
+  bool slipped = false;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = 0.03 * i * 0.001 / radius;  // 30 mm/s around the cylinder
+    physics.Step(scene, ToolAt(Vec3(radius * std::cos(a), radius * std::sin(a), 0.06)), 0.001);
+    const ProbeContact& c = physics.state().tip;
+    ASSERT_TRUE(c.active);
+    const double fn = c.force.dot(c.normal);
+    const double ft = (c.force - fn * c.normal).norm();
+    EXPECT_LE(ft, m.static_friction * fn * (1 + 1e-9));
+    if (c.slipping) {
+      slipped = true;
+      EXPECT_NEAR(ft, m.kinetic_friction * fn, 1e-9);
+      // Friction opposes the tip's motion (counter-clockwise here).
+      const Vec3 motion(-std::sin(a), std::cos(a), 0.0);
+      EXPECT_LT(c.force.dot(motion), 0.0);
+    }
+  }
+  EXPECT_TRUE(slipped);
+}
+
+TEST_F(ContactPhysicsTest, TheShaftCollides) {
+  // A 40 mm ball floating at 100 mm; the tip beside and below its equator, clear of it by
+  // 1.6 mm, the shaft rising past the equator 2 mm inside the ball.
+  const SphereShape ball(0.040, Vec3(0.0, 0.0, 0.100));
+  Scene over;
+  over.has_table = false;
+  over.SetObject(&ball, Iso3::Identity());
+  physics.Step(over, ToolAt(Vec3(0.042, 0.0, 0.070)), 0.001);
+  const ContactState& s = physics.state();
+  EXPECT_FALSE(s.tip.active);
+  ASSERT_TRUE(s.shaft.active);
+  EXPECT_NEAR(s.shaft.penetration, 0.002, 2e-4);  // sampled along the axis at 1 mm
+  EXPECT_GT(s.shaft.force.x(), 0.0);              // pushed away from the ball
+  // Far from the ball: nothing.
+  physics.Step(over, ToolAt(Vec3(0.070, 0.0, 0.070)), 0.001);
+  EXPECT_FALSE(physics.state().any());
+}
+
+}  // namespace
+}  // namespace tactus::sim
