@@ -44,8 +44,11 @@ std::string LoadProfileCsv(const std::string& path, sim::ProfileShape& shape) {
         header_allowed = false;
         continue;
       }
-      return path + ":" + std::to_string(number) + ": expected two numbers 'z_mm,r_mm', found '" +
-             line + "'";
+      std::string message = path + ":" + std::to_string(number);
+      message += ": expected two numbers 'z_mm,r_mm', found '";
+      message += line;
+      message += "'";
+      return message;
     }
     header_allowed = false;
     if (r < 0.0)

@@ -85,7 +85,7 @@ TEST(Objects, BadProfilesAreRefusedWithTheirIndex) {
 }
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
 }
