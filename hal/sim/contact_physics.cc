@@ -89,11 +89,16 @@ const ContactState& ContactPhysics::Step(const Scene& scene, const Iso3& world_f
   if (scene.ObjectBoundDistance(centre) < length + rs) {
     constexpr double kCoarse = 0.008;
     constexpr double kFine = 0.001;
-    for (double t = start; t <= length + 1e-12; t += kCoarse) {
+    const int coarse_steps = static_cast<int>((length - start) / kCoarse) + 1;
+    for (int i = 0; i < coarse_steps; ++i) {
+      const double t = start + i * kCoarse;
       const SurfaceQuery q = scene.QueryObject(centre + t * up);
       if (q.distance - rs > kCoarse / 2.0) continue;
-      for (double s = std::fmax(start, t - kCoarse / 2.0);
-           s <= std::fmin(length, t + kCoarse / 2.0); s += kFine) {
+      const double from = std::fmax(start, t - kCoarse / 2.0);
+      const double to = std::fmin(length, t + kCoarse / 2.0);
+      const int fine_steps = static_cast<int>((to - from) / kFine) + 1;
+      for (int j = 0; j < fine_steps; ++j) {
+        const double s = from + j * kFine;
         const SurfaceQuery f = scene.QueryObject(centre + s * up);
         if (f.distance < best) {
           best = f.distance;
