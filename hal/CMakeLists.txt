@@ -14,3 +14,7 @@ endif()
 add_library(tactus_sim STATIC sim/ft_sensor_sim.cc sim/shape.cc sim/profile_shape.cc sim/objects.cc
             sim/contact_physics.cc sim/arm_sim.cc sim/rig.cc)
 target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_core PRIVATE tactus_build_flags)
+if(NOT TACTUS_TARGET_M7)
+  # Mesh objects allocate: host builds only.
+  target_sources(tactus_sim PRIVATE sim/mesh_shape.cc)
+endif()

@@ -7,4 +7,8 @@ namespace tactus::host {
 int ExploreCommand(int argc, char** argv);
 extern const char* const kExploreUsage;
 
+// tactus object NAME|PROFILE.csv --stl FILE [--segments N]: the rig's object as a closed STL
+int ObjectCommand(int argc, char** argv);
+extern const char* const kObjectUsage;
+
 }  // namespace tactus::host

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "hal/sim/mesh_shape.h"
 #include "hal/sim/objects.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
@@ -23,8 +24,9 @@ const char* const kExploreUsage =
     "         folder: contacts.csv and contacts.ply (points corrected to the undeformed surface,\n"
     "         outward normals, mm), log.csv (the paper's record), events.csv (every state\n"
     "         transition with its reason), planes.csv and summary.json.\n"
-    "  --object    bottle (default), sphere, cylinder, rounded_box, cone, or a revolved profile\n"
-    "              CSV file (z_mm,r_mm rows, base at z = 0)\n"
+    "  --object    bottle (default), sphere, cylinder, rounded_box, cone, a revolved profile\n"
+    "              CSV file (z_mm,r_mm rows, base at z = 0), or a closed STL mesh (.stl, binary\n"
+    "              or ASCII, millimetres, base at z = 0)\n"
     "  --out       the run folder (default tactus-run)\n"
     "  --seed      seeds every noise source (default 1): the same seed gives the same run\n"
     "  --at X,Y    where the object stands on the table, mm in the robot's base frame\n"
@@ -97,6 +99,7 @@ int ExploreCommand(int argc, char** argv) {
 
   static sim::BuiltinObjects builtins;
   static sim::ProfileShape profile;
+  static sim::MeshShape mesh;
   const sim::Shape* shape = builtins.Find(object.c_str());
   if (shape == nullptr) {
     const bool looks_like_file =
@@ -106,11 +109,19 @@ int ExploreCommand(int argc, char** argv) {
       for (std::size_t i = 0; sim::BuiltinObjects::Name(i) != nullptr; ++i)
         names += std::string(i ? ", " : "") + sim::BuiltinObjects::Name(i);
       return Fail("unknown object '" + object + "' (built in: " + names +
-                  "; or a profile CSV file)");
+                  "; or a profile CSV or STL file)");
     }
-    const std::string problem = LoadProfileCsv(object, profile);
-    if (!problem.empty()) return Fail(problem);
-    shape = &profile;
+    const bool stl = object.size() > 4 && (object.compare(object.size() - 4, 4, ".stl") == 0 ||
+                                           object.compare(object.size() - 4, 4, ".STL") == 0);
+    if (stl) {
+      const std::string problem = mesh.LoadStl(object);
+      if (!problem.empty()) return Fail(problem);
+      shape = &mesh;
+    } else {
+      const std::string problem = LoadProfileCsv(object, profile);
+      if (!problem.empty()) return Fail(problem);
+      shape = &profile;
+    }
   }
   sim::Scene scene;
   options.world_from_object = Iso3(Eigen::Translation3d(at_x * 1e-3, at_y * 1e-3, 0.0));

@@ -22,6 +22,7 @@ constexpr const char* kUsage =
     "usage: tactus contact [--solver paper|wrench|fusion] [--rpy R,P,Y] [--min-force N] [--out "
     "FILE] LOG.csv\n"
     "       tactus explore [--object NAME|FILE] [--out DIR] [--seed N] (tactus explore --help)\n"
+    "       tactus object NAME|PROFILE.csv --stl FILE [--segments N]\n"
     "       tactus --help | --version\n"
     "\n"
     "contact  turns a log in the paper's record format (CSV: timestamp_s, x_mm, y_mm, z_mm of the\n"
@@ -129,5 +130,6 @@ int main(int argc, char** argv) {
   }
   if (command == "contact") return Contact(argc, argv);
   if (command == "explore") return tactus::host::ExploreCommand(argc, argv);
+  if (command == "object") return tactus::host::ObjectCommand(argc, argv);
   return Fail("unknown command '" + command + "'\n" + kUsage);
 }

@@ -76,4 +76,49 @@ std::string LoadProfileCsv(const std::string& path, sim::ProfileShape& shape) {
   return "";
 }
 
+std::vector<std::array<Vec3, 3>> RevolveProfile(const sim::ProfileShape& shape, int segments) {
+  std::vector<std::array<Vec3, 3>> out;
+  const std::size_t n = shape.size();
+  auto at = [&](std::size_t i, int k) {
+    const double a = 2.0 * 3.14159265358979323846 * k / segments;
+    const sim::ProfilePoint& p = shape.point(i);
+    return Vec3(p.r * std::cos(a), p.r * std::sin(a), p.z);
+  };
+  for (int k = 0; k < segments; ++k) {
+    const int k1 = (k + 1) % segments;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const Vec3 a = at(i, k), b = at(i, k1), c = at(i + 1, k1), d = at(i + 1, k);
+      if (shape.point(i).r > 0.0) out.push_back({a, b, c});
+      if (shape.point(i + 1).r > 0.0) out.push_back({a, c, d});
+    }
+    const Vec3 base(0.0, 0.0, shape.point(0).z);
+    const Vec3 top(0.0, 0.0, shape.point(n - 1).z);
+    if (shape.point(0).r > 0.0) out.push_back({base, at(0, k1), at(0, k)});
+    if (shape.point(n - 1).r > 0.0) out.push_back({top, at(n - 1, k), at(n - 1, k1)});
+  }
+  return out;
+}
+
+std::string WriteBinaryStl(const std::string& path,
+                           const std::vector<std::array<Vec3, 3>>& triangles) {
+  std::ofstream out(path, std::ios::binary);
+  char header[80] = "tactus binary STL, millimetres";
+  out.write(header, sizeof header);
+  const auto count = static_cast<std::uint32_t>(triangles.size());
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  for (const auto& t : triangles) {
+    const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
+    float values[12] = {static_cast<float>(n.x()), static_cast<float>(n.y()),
+                        static_cast<float>(n.z())};
+    for (int v = 0; v < 3; ++v) {
+      for (int c = 0; c < 3; ++c)
+        values[3 + 3 * v + c] = static_cast<float>(t[static_cast<std::size_t>(v)](c) * 1e3);
+    }
+    out.write(reinterpret_cast<const char*>(values), sizeof values);
+    const std::uint16_t attributes = 0;
+    out.write(reinterpret_cast<const char*>(&attributes), 2);
+  }
+  return out ? "" : "cannot write '" + path + "'";
+}
+
 }  // namespace tactus::host

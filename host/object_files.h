@@ -2,7 +2,9 @@
 // base at z = 0, z strictly increasing). Errors name the file and line.
 #pragma once
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "hal/sim/profile_shape.h"
 
@@ -10,5 +12,13 @@ namespace tactus::host {
 
 // Fills `shape`; returns "" or one message "file:line: problem" (shape untouched then).
 std::string LoadProfileCsv(const std::string& path, sim::ProfileShape& shape);
+
+// A closed triangle mesh of the solid of revolution (metres, counter-clockwise seen from
+// outside): `segments` around, one ring per profile point, fans closing base and top.
+std::vector<std::array<Vec3, 3>> RevolveProfile(const sim::ProfileShape& shape, int segments);
+
+// Writes triangles (metres) as a binary STL in millimetres; "" or the problem.
+std::string WriteBinaryStl(const std::string& path,
+                           const std::vector<std::array<Vec3, 3>>& triangles);
 
 }  // namespace tactus::host

@@ -3,6 +3,7 @@
 set(TACTUS_CORE_TEST_SOURCES
   unit/contact/conditioning_test.cc
   unit/contact/solvers_test.cc
+  unit/explore/explorer_test.cc
   unit/explore/plane_planner_test.cc
   unit/kinematics/kinematics_test.cc
   unit/motion/jerk_profile_test.cc

@@ -1,5 +1,6 @@
 #include "hal/sim/contact_physics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tactus::sim {
@@ -86,14 +87,24 @@ const ContactState& ContactPhysics::Step(const Scene& scene, const Iso3& world_f
   double best = 1e9;
   double best_t = 0.0;
   SurfaceQuery best_q;
+  if (&scene != last_scene_) shaft_slack_.fill(0.0);
+  last_scene_ = &scene;
   if (scene.ObjectBoundDistance(centre) < length + rs) {
     constexpr double kCoarse = 0.008;
     constexpr double kFine = 0.001;
-    const int coarse_steps = static_cast<int>((length - start) / kCoarse) + 1;
+    const int coarse_steps =
+        std::min(static_cast<int>((length - start) / kCoarse) + 1, kMaxShaftSamples);
+    // A sample's clearance shrinks at most by how far the shaft moved since it was queried
+    // (the distance is 1-Lipschitz): while that cannot use it up, the query is skipped.
+    const double moved = std::fmax((centre - last_centre_).norm(), (origin - last_origin_).norm());
     for (int i = 0; i < coarse_steps; ++i) {
+      double& slack = shaft_slack_[static_cast<std::size_t>(i)];
+      slack -= moved;
+      if (slack > 0.0) continue;
       const double t = start + i * kCoarse;
       const SurfaceQuery q = scene.QueryObject(centre + t * up);
-      if (q.distance - rs > kCoarse / 2.0) continue;
+      slack = q.distance - rs - kCoarse / 2.0;
+      if (slack > 0.0) continue;
       const double from = std::fmax(start, t - kCoarse / 2.0);
       const double to = std::fmin(length, t + kCoarse / 2.0);
       const int fine_steps = static_cast<int>((to - from) / kFine) + 1;
@@ -107,7 +118,11 @@ const ContactState& ContactPhysics::Step(const Scene& scene, const Iso3& world_f
         }
       }
     }
+  } else {
+    shaft_slack_.fill(0.0);
   }
+  last_centre_ = centre;
+  last_origin_ = origin;
   const Vec3 axis_point = centre + best_t * up;
   Resolve(rs - best, axis_point - best * best_q.normal, best_q.normal,
           axis_point - rs * best_q.normal, material_.stiffness_n_per_m, dt, shaft_friction_,

@@ -10,6 +10,8 @@
 // anchor follows; it sticks again when the spring force falls below the kinetic limit.
 #pragma once
 
+#include <array>
+
 #include "firmware/core/contact/tool_geometry.h"
 #include "hal/sim/objects.h"
 
@@ -71,6 +73,13 @@ class ContactPhysics {
   ContactMaterial material_;
   ContactState state_;
   Friction tip_friction_, shaft_friction_, table_friction_;
+  // The shaft's samples: how much clearance each had beyond what needs a query, and where
+  // the shaft was then (docs/sim.md).
+  static constexpr int kMaxShaftSamples = 32;
+  std::array<double, kMaxShaftSamples> shaft_slack_{};
+  Vec3 last_centre_ = Vec3::Zero();
+  Vec3 last_origin_ = Vec3::Zero();
+  const Scene* last_scene_ = nullptr;
 };
 
 }  // namespace tactus::sim

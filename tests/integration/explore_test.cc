@@ -6,8 +6,10 @@
 #include <set>
 #include <string>
 
+#include "hal/sim/mesh_shape.h"
 #include "hal/sim/objects.h"
 #include "host/explore_run.h"
+#include "host/object_files.h"
 
 namespace tactus::host {
 namespace {
@@ -56,6 +58,28 @@ TEST(Explore, BottleEndToEnd) {
   for (const char* s : {"arrived", "rezeroed", "contact", "force_reached", "plane_closed",
                         "no_object", "top_contact", "finished"})
     EXPECT_TRUE(reasons.count(s)) << s;
+}
+
+TEST(Explore, StlObjectEndToEnd) {
+  // The cylinder as a 96-facet binary STL, explored like the analytic one.
+  sim::ProfileShape cylinder;
+  const sim::ProfilePoint points[] = {{0.0, 0.035}, {0.120, 0.035}};
+  ASSERT_EQ(cylinder.Set(points, 2), Status::kOk);
+  const std::string path = ::testing::TempDir() + "explore_cylinder.stl";
+  ASSERT_EQ(WriteBinaryStl(path, RevolveProfile(cylinder, 96)), "");
+  sim::MeshShape mesh;
+  ASSERT_EQ(mesh.LoadStl(path), "");
+  sim::Scene scene;
+  ExploreOptions options;
+  scene.SetObject(&mesh, options.world_from_object);
+  const sim::RigConfig rig = DefaultRigConfig(1);
+  ExploreResult r;
+  ASSERT_EQ(RunExplore(rig, DefaultControllerConfig(rig, scene), scene, options, nullptr, r), "");
+  EXPECT_TRUE(r.complete);
+  EXPECT_LE(r.max_force_n, 5.0);
+  EXPECT_EQ(r.shaft_contacts_recorded, 0u);
+  EXPECT_LE(r.SurfaceErrorRms(), 0.2e-3);
+  EXPECT_LE(r.SurfaceErrorMax(), 1.0e-3);
 }
 
 TEST(Explore, SameSeedSameRun) {

@@ -176,6 +176,7 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
   direction_ = direction.normalized();
   fit_.Reset();
   top_face_cycles_ = 0;
+  settled_cycles_ = 0;
   travel_primed_ = false;
   along_sum_ = 0.0;
   press_start_ = commanded_;
@@ -461,8 +462,13 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   const double vn = config_.force_gain * error + config_.force_integral_gain * force_integral_;
   out.target = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
 
-  if (solved && travel_since_record_ >= config_.record_spacing &&
-      std::abs(error) < config_.record_force_band * config_.force_setpoint_n) {
+  // Recorded once the force has stayed in its band for a while: a settling force tilts the
+  // normal estimate (friction changing between stick and slip).
+  const bool in_band =
+      solved && std::abs(error) < config_.record_force_band * config_.force_setpoint_n;
+  settled_cycles_ = in_band ? settled_cycles_ + 1 : 0;
+  if (in_band && settled_cycles_ >= config_.record_settle_cycles &&
+      travel_since_record_ >= config_.record_spacing) {
     Record(in, out);
     travel_since_record_ = 0.0;
   }
@@ -474,8 +480,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
       return;
     }
     out.reason = Reason::kPlaneClosed;
-    PlanNext(out);
-    out.reason = Reason::kPlaneClosed;
+    PlanNext(out);  // kTopFound when that was the last plane
   }
 }
 
@@ -568,7 +573,8 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
   const PlaneSummary& top = planner_.plane(planner_.count() - 1);
   top_centre_ = top.centroid;
   top_ring_ = top.radius > 0.004 ? 0.5 * top.radius : 0.0;
-  top_z_ = std::fmax(tip.z(), top.z) + 0.005;
+  // Over the top: above the plane that found nothing, where the tip swept the centre clear.
+  top_z_ = std::fmax(std::fmax(tip.z(), top.z), planner_.empty_z()) + 0.005;
   top_floor_z_ = top.z - config_.tip_radius;
   top_index_ = -1;
   NextTopPoint(out);

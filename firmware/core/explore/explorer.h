@@ -86,6 +86,7 @@ struct ExplorerConfig {
   // Contacts are recorded only while the force is regulated: within this fraction of the
   // setpoint (a transient tilts the tip's normal estimate).
   double record_force_band = 0.3;
+  int record_settle_cycles = 0;       // arm cycles in the band before recording (docs/explore.md)
   double clearance = 0.008;           // m outside the contour when moving between planes
   double reacquire_travel = 0.006;    // m
   double backoff_distance = 0.010;    // m
@@ -201,6 +202,7 @@ class Explorer {
   int off_tip_cycles_ = 0;
   int rezero_cycles_ = 0;
   int top_face_cycles_ = 0;
+  int settled_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   int lost_cycles_ = 0;
 

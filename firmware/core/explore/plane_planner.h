@@ -72,6 +72,8 @@ class PlanePlanner {
   Eigen::Vector2d CurrentCentroid() const;
   std::uint16_t current_contacts() const { return current_.contacts; }
   double current_z() const { return current_z_; }
+  // The lowest plane above the closed ones that found no object (0 if none).
+  double empty_z() const { return have_empty_ ? empty_above_ : 0.0; }
 
  private:
   PlannerConfig config_;
@@ -81,7 +83,7 @@ class PlanePlanner {
   double current_z_ = 0.0;
   Eigen::Vector2d sum_points_ = Eigen::Vector2d::Zero();
   // Contact and tip points of the current plane for the radius (kept in a fixed buffer).
-  static constexpr std::size_t kMaxPlaneContacts = 1024;
+  static constexpr std::size_t kMaxPlaneContacts = 512;  // the bottle's body: ~130
   std::array<Eigen::Vector2d, kMaxPlaneContacts> points_{};
   std::array<Eigen::Vector2d, kMaxPlaneContacts> tips_{};
   double empty_above_ = 0.0;

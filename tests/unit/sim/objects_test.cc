@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "hal/sim/contact_physics.h"
+#include "hal/sim/mesh_shape.h"
 #include "host/object_files.h"
 
 namespace tactus::sim {
@@ -108,6 +109,78 @@ TEST(Objects, ProfileCsvErrorsNameFileAndLine) {
   EXPECT_EQ(host::LoadProfileCsv("/no/such/file.csv", shape), "cannot open '/no/such/file.csv'");
   // Untouched after the failures.
   EXPECT_NEAR(shape.SectionRadius(0.065), 0.015, 1e-12);
+}
+
+ProfileShape Cylinder() {
+  ProfileShape c;
+  const ProfilePoint points[] = {{0.0, 0.035}, {0.120, 0.035}};
+  EXPECT_EQ(c.Set(points, 2), Status::kOk);
+  return c;
+}
+
+TEST(Mesh, RevolvedCylinderMatchesTheProfile) {
+  const ProfileShape cylinder = Cylinder();
+  const auto triangles = host::RevolveProfile(cylinder, 256);
+  const std::string path = ::testing::TempDir() + "cylinder.stl";
+  ASSERT_EQ(host::WriteBinaryStl(path, triangles), "");
+  MeshShape mesh;
+  ASSERT_EQ(mesh.LoadStl(path), "");
+  EXPECT_EQ(mesh.triangles(), triangles.size());
+  // A 256-gon's area is 0.01 % below the circle's.
+  EXPECT_NEAR(mesh.Volume() / cylinder.Volume(), 1.0, 2e-4);
+  for (const Vec3& p : {Vec3(0.05, 0.0, 0.06), Vec3(0.0, 0.03, 0.06), Vec3(0.01, 0.01, 0.13),
+                        Vec3(-0.02, 0.01, -0.01), Vec3(0.04, 0.0, 0.125)}) {
+    const SurfaceQuery a = cylinder.Query(p), b = mesh.Query(p);
+    EXPECT_NEAR(a.distance, b.distance, 2e-5) << p.transpose();  // float STL, 256 facets
+    EXPECT_GT(a.normal.dot(b.normal), 0.999) << p.transpose();
+  }
+}
+
+TEST(Mesh, BadMeshesAreRefused) {
+  const auto good = host::RevolveProfile(Cylinder(), 16);
+  MeshShape mesh;
+  ASSERT_EQ(mesh.SetTriangles(good, "good"), "");
+  auto open = good;
+  open.pop_back();
+  EXPECT_NE(mesh.SetTriangles(open, "open").find("not closed"), std::string::npos);
+  auto doubled = good;
+  doubled.push_back(good.front());
+  EXPECT_NE(mesh.SetTriangles(doubled, "doubled").find("non-manifold"), std::string::npos);
+  auto flipped = good;
+  for (auto& t : flipped) std::swap(t[1], t[2]);
+  EXPECT_NE(mesh.SetTriangles(flipped, "flipped").find("inside out"), std::string::npos);
+  auto degenerate = good;
+  degenerate[3][1] = degenerate[3][0];
+  EXPECT_NE(mesh.SetTriangles(degenerate, "degenerate").find("degenerate"), std::string::npos);
+  // Untouched by the failures.
+  EXPECT_EQ(mesh.triangles(), good.size());
+}
+
+TEST(Mesh, StlFileErrorsNameTheFile) {
+  MeshShape mesh;
+  const std::string empty = WriteFile("empty.stl", "");
+  EXPECT_EQ(mesh.LoadStl(empty), empty + ": empty file");
+  const std::string junk = WriteFile("junk.stl", "this is not a mesh at all, just text");
+  EXPECT_NE(mesh.LoadStl(junk).find("not an STL file"), std::string::npos);
+  const std::string bad = WriteFile("bad.stl",
+                                    "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                                    "   vertex 1 0 nan\n");
+  EXPECT_EQ(mesh.LoadStl(bad).rfind(bad + ":5: expected 'vertex X Y Z'", 0), 0u);
+  const std::string two = WriteFile("two.stl",
+                                    "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                                    "   vertex 1 0 0\n  endloop\n endfacet\nendsolid x\n");
+  EXPECT_EQ(mesh.LoadStl(two).rfind(two + ":6: a facet's loop needs exactly three", 0), 0u);
+  // An ASCII tetrahedron that is closed but has one face turned: non-manifold orientation.
+  const std::string tet = WriteFile(
+      "tet.stl",
+      "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 10 0\nvertex 10 0 0\n"
+      "endloop\nendfacet\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 10 0 0\n"
+      "vertex 0 0 10\nendloop\nendfacet\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\n"
+      "vertex 0 0 10\nvertex 0 10 0\nendloop\nendfacet\nfacet normal 0 0 0\nouter loop\n"
+      "vertex 10 0 0\nvertex 0 10 0\nvertex 0 0 10\nendloop\nendfacet\nendsolid t\n");
+  EXPECT_EQ(mesh.LoadStl(tet), "");
+  EXPECT_NEAR(mesh.Volume(), 1e-6 / 6.0, 1e-15);  // a 10 mm right tetrahedron
+  EXPECT_EQ(mesh.LoadStl("/no/such.stl"), "cannot open '/no/such.stl'");
 }
 
 class ContactPhysicsTest : public ::testing::Test {
