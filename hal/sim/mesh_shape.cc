@@ -120,12 +120,15 @@ std::string MeshShape::LoadStl(const std::string& path) {
         std::memcpy(xyz, data.data() + 84 + 50ull * t + 12 + 12 * v, 12);
         if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
           return path + ": triangle " + std::to_string(t) + ": a non-finite coordinate";
-        tri[static_cast<std::size_t>(v)] = Vec3(xyz[0], xyz[1], xyz[2]) * 1e-3;
+        tri[static_cast<std::size_t>(v)] =
+            Vec3(static_cast<double>(xyz[0]), static_cast<double>(xyz[1]),
+                 static_cast<double>(xyz[2])) *
+            1e-3;
       }
       triangles.push_back(tri);
     }
   } else if (data.compare(0, 5, "solid") == 0) {
-    const std::string problem = ParseAscii(data, path, triangles);
+    std::string problem = ParseAscii(data, path, triangles);
     if (!problem.empty()) return problem;
   } else {
     return path +

@@ -15,9 +15,13 @@
 #include "firmware/core/contact/paper_rule.h"
 #include "firmware/core/contact/wrench_conditioner.h"
 #include "firmware/core/contact/wrench_solver.h"
+#include "firmware/core/controller.h"
 #include "firmware/core/kinematics/forward.h"
 #include "firmware/core/kinematics/inverse.h"
 #include "firmware/core/motion/trajectory_generator.h"
+#include "hal/sim/objects.h"
+#include "hal/sim/rig.h"
+#include "host/explore_run.h"
 #include "tests/support/contact_fixtures.h"
 
 // glibc's own entry points, which the counting replacements below forward to.
@@ -139,6 +143,44 @@ TEST(NoAllocation, KinematicsAndMotionEntryPoints) {
   }
   EXPECT_EQ(guard.allocations(), 0);
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(NoAllocation, ControllerAndRigInTheLoop) {
+  // 30 s of the bottle's exploration (approach, rezero, guarded move, press, following):
+  // every Controller::Step and every rig step without touching the heap.
+  sim::BuiltinObjects objects;
+  sim::Scene scene;
+  scene.SetObject(objects.Find("bottle"), Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
+  const sim::RigConfig rig_config = host::DefaultRigConfig(1);
+  Controller controller;
+  ASSERT_EQ(controller.Configure(host::DefaultControllerConfig(rig_config, scene)), Status::kOk);
+  JointVector seed;
+  seed << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
+  const Result<JointVector> q0 = controller.JointsForTip(Vec3(0.36, 0.0, 0.30), seed);
+  ASSERT_TRUE(q0.ok());
+  sim::Rig rig(rig_config, scene, q0.value());
+  long contacts = 0;
+  Status arm_status = Status::kOk;
+
+  AllocationGuard guard;
+  for (int step = 0; step < 30000; ++step) {
+    const Status sample = rig.Step();
+    ControllerInputs in;
+    in.now_ns = rig.now_ns();
+    in.ft_new = sample == Status::kOk;
+    in.ft_raw = rig.sample().raw;
+    in.joints_new = rig.ArmCycleDue() || step == 0;
+    if (in.joints_new) in.joints = rig.JointFeedback();
+    in.arm_cycle = rig.ArmCycleDue();
+    in.arm_status = arm_status;
+    in.command = step == 0 ? Command::kStart : Command::kNone;
+    const ControllerOutputs out = controller.Step(in);
+    if (out.arm_command_valid) arm_status = rig.CommandJoints(out.arm_command);
+    contacts += out.contact_recorded ? 1 : 0;
+  }
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_GT(contacts, 50);  // it got as far as following
+  EXPECT_FALSE(controller.supervisor().tripped());
 }
 
 }  // namespace
