@@ -55,7 +55,8 @@ else()
   add_subdirectory(bench)
 
   # The simulated rig (hal/sim), host side.
-  add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc)
+  add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
+                           unit/sim/rig_devices_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)

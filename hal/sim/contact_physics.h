@@ -55,6 +55,8 @@ class ContactPhysics {
   // Advances by dt with the sensor at world_from_sensor.
   const ContactState& Step(const Scene& scene, const Iso3& world_from_sensor, double dt);
   const ContactState& state() const { return state_; }
+  // The scene moved: the shaft's cached clearances no longer hold.
+  void SceneMoved() { shaft_slack_.fill(0.0); }
   const ContactMaterial& material() const { return material_; }
 
  private:

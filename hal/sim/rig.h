@@ -43,6 +43,11 @@ class Rig {
   double period_s() const { return period_s_; }
   bool ArmCycleDue() const { return arm_cycle_due_; }
   Status CommandJoints(const JointVector& target) { return arm_.Command(target); }
+  // Moves the object (the verification probe's sphere moves; the table does not).
+  void SetObjectPose(const Iso3& world_from_object) {
+    scene_.SetObject(scene_.object(), world_from_object);
+    physics_.SceneMoved();
+  }
   JointVector JointFeedback() { return arm_.Feedback(); }
 
   const hal::FtSample& sample() const { return sample_; }
