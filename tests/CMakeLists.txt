@@ -56,7 +56,7 @@ else()
 
   # The simulated rig (hal/sim), host side.
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
-                           unit/sim/rig_devices_test.cc)
+                           unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)
