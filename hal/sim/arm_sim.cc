@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "firmware/core/kinematics/forward.h"
+#include "firmware/core/kinematics/inverse.h"
+
 namespace tactus::sim {
 
 Status ArmSimConfig::Validate() const {
@@ -53,6 +56,19 @@ Status ArmSim::Command(const JointVector& target) {
   if (config_.delay_cycles == 0) setpoint_ = accepted_;
   return status;
 }
+
+Status ArmSim::CommandPose(const Iso3& flange) {
+  const Result<JointVector> q = kinematics::SolveNearest(config_.model, flange, accepted_);
+  if (!q.ok() && q.status() != Status::kSingular) {
+    // Refused: the pipeline still moves on, holding.
+    static_cast<void>(Command(accepted_));
+    ++refused_;
+    return q.status();
+  }
+  return Command(q.value());
+}
+
+Iso3 ArmSim::FlangePose() const { return kinematics::Flange(config_.model, q_); }
 
 void ArmSim::Step(double dt) {
   if (!(dt > 0.0)) return;

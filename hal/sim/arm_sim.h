@@ -44,6 +44,11 @@ class ArmSim {
   // One MXT target. kOk (accepted), kJointLimit, kNotFinite or kInvalidArgument (a jump
   // beyond the joints' speed over one cycle); refused targets leave the arm holding.
   Status Command(const JointVector& target);
+  // One MXT POSE target (the flange in the base frame): the controller's inverse kinematics,
+  // nearest the last accepted joints; kUnreachable or kJointLimit refused (the arm holds), as
+  // Command otherwise.
+  Status CommandPose(const Iso3& flange);
+  Iso3 FlangePose() const;  // the pose feedback
   // Advances the servo by dt seconds.
   void Step(double dt);
 

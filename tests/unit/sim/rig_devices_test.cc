@@ -159,5 +159,23 @@ TEST(ArmSim, RefusesWhatTheControllerWouldRefuseAndHolds) {
   EXPECT_NEAR(arm.position()(0), step(0), 1e-6);
 }
 
+TEST(ArmSim, PoseTargetsGoThroughTheControllersInverseKinematics) {
+  ArmSimConfig config;
+  JointVector q0;
+  q0 << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
+  ArmSim arm(config, q0);
+  Iso3 target = arm.FlangePose();
+  target.translation() += Vec3(0.002, -0.001, 0.001);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(arm.CommandPose(target), Status::kOk);
+  for (int i = 0; i < 300; ++i) arm.Step(0.001);
+  EXPECT_LT((arm.FlangePose().translation() - target.translation()).norm(), 1e-6);
+  Iso3 far = target;
+  far.translation() = Vec3(3.0, 0.0, 0.0);  // out of reach
+  EXPECT_EQ(arm.CommandPose(far), Status::kUnreachable);
+  EXPECT_EQ(arm.refused(), 1u);
+  for (int i = 0; i < 100; ++i) arm.Step(0.001);
+  EXPECT_LT((arm.FlangePose().translation() - target.translation()).norm(), 1e-6);  // held
+}
+
 }  // namespace
 }  // namespace tactus::sim
