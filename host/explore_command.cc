@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hal/sim/mesh_shape.h"
 #include "hal/sim/objects.h"
@@ -29,8 +30,8 @@ const char* const kExploreUsage =
     "              or ASCII, millimetres, base at z = 0)\n"
     "  --out       the run folder (default tactus-run)\n"
     "  --seed      seeds every noise source (default 1): the same seed gives the same run\n"
-    "  --at X,Y    where the object stands on the table, mm in the robot's base frame\n"
-    "              (default 450,0)\n"
+    "  --at X,Y[,YAW]  where the object stands on the table, mm in the robot's base frame,\n"
+    "              and its turn about the vertical in degrees (default 450,0,0)\n"
     "  --max-time  gives up after this much robot time, s (default 900)\n"
     "  --quiet     no progress line\n"
     "Exit: 0 complete, 1 finished but incomplete (or a supervisor trip), 2 bad usage or input.\n";
@@ -56,7 +57,7 @@ int ExploreCommand(int argc, char** argv) {
   std::string out_dir = "tactus-run";
   ExploreOptions options;
   bool quiet = false;
-  double at_x = 450.0, at_y = 0.0;
+  double at_x = 450.0, at_y = 0.0, at_yaw_deg = 0.0;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     std::string v;
@@ -82,11 +83,25 @@ int ExploreCommand(int argc, char** argv) {
       if (*end != '\0' || errno != 0)
         return Fail("--seed wants a non-negative integer, not '" + v + "'");
     } else if (a == "--at") {
-      const std::size_t comma = next() ? v.find(',') : std::string::npos;
-      if (comma == std::string::npos || !ParseDouble(v.substr(0, comma), at_x) ||
-          !ParseDouble(v.substr(comma + 1), at_y)) {
-        return Fail("--at wants X,Y in millimetres");
+      // X,Y[,YAW]: millimetres, and the object's turn about the vertical in degrees.
+      std::vector<double> values;
+      if (next()) {
+        std::stringstream ss(v);
+        std::string part;
+        double d = 0.0;
+        while (std::getline(ss, part, ',')) {
+          if (!ParseDouble(part, d)) {
+            values.clear();
+            break;
+          }
+          values.push_back(d);
+        }
       }
+      if (values.size() != 2 && values.size() != 3)
+        return Fail("--at wants X,Y in millimetres, optionally ,YAW in degrees");
+      at_x = values[0];
+      at_y = values[1];
+      at_yaw_deg = values.size() == 3 ? values[2] : 0.0;
     } else if (a == "--max-time") {
       if (!next() || !ParseDouble(v, options.max_robot_time_s) || options.max_robot_time_s <= 0.0)
         return Fail("--max-time wants a positive number of seconds");
@@ -124,7 +139,9 @@ int ExploreCommand(int argc, char** argv) {
     }
   }
   sim::Scene scene;
-  options.world_from_object = Iso3(Eigen::Translation3d(at_x * 1e-3, at_y * 1e-3, 0.0));
+  options.world_from_object =
+      Eigen::Translation3d(at_x * 1e-3, at_y * 1e-3, 0.0) *
+      Eigen::AngleAxisd(at_yaw_deg * 3.14159265358979323846 / 180.0, Vec3::UnitZ());
   scene.SetObject(shape, options.world_from_object);
 
   const sim::RigConfig rig = DefaultRigConfig(options.seed);

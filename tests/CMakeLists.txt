@@ -85,6 +85,13 @@ else()
   add_test(NAME cli.explore_bad_profile COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--object;${PROJECT_SOURCE_DIR}/tests/data/bad_profile.csv;--out;cli-bad"
            -DEXPECT_RC=2 "-DEXPECT=bad_profile.csv:4: z must increase" -P ${expect})
+  file(WRITE ${CMAKE_BINARY_DIR}/open_mesh.stl "solid o\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 10 0 0\nvertex 0 10 0\nendloop\nendfacet\nendsolid o\n")
+  add_test(NAME cli.explore_open_stl COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--object;${CMAKE_BINARY_DIR}/open_mesh.stl;--out;cli-open"
+           -DEXPECT_RC=2 "-DEXPECT=open_mesh.stl: not closed" -P ${expect})
+  add_test(NAME cli.explore_bad_at COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--at;450;--out;cli-at" -DEXPECT_RC=2
+           "-DEXPECT=--at wants X,Y" -P ${expect})
   add_test(NAME cli.explore_help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--help"
            -DEXPECT_RC=0 "-DEXPECT=usage: tactus explore" -P ${expect})
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
