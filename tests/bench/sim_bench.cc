@@ -1,11 +1,12 @@
-// Simulated-rig benchmark: time per rig step (arm servo + contact + F/T sensor) for every
-// built-in object and a ~100k-triangle STL bottle, with the tip sliding round the object in
-// contact at 30 mm/s (the exploration's case); and contact sanity figures from the same run.
+// Simulated-rig benchmark: the F/T sensor's statistics from a 60 s static record against its
+// configuration; time per rig step (arm servo + contact + F/T sensor) for every built-in object
+// and a ~100k-triangle STL bottle, with the tip sliding round the object in contact at 30 mm/s
+// (the exploration's case); and contact sanity figures from the same run.
 //
 //   sim_bench [--seconds S] [--json] [--check]
 //
-// --check asserts the sanity figures (friction within the static cone, the mean normal force
-// against the stiffness times the mean depth), not the times.
+// --check asserts the figures (sensor noise and drift within 10 %, friction within the static
+// cone, the mean normal force against the stiffness times the mean depth), not the times.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "firmware/core/kinematics/inverse.h"
+#include "hal/sim/ft_sensor_sim.h"
 #include "hal/sim/mesh_shape.h"
 #include "hal/sim/objects.h"
 #include "hal/sim/rig.h"
@@ -96,6 +98,38 @@ Row Measure(const std::string& name, const Shape* shape, double radius, double z
   return row;
 }
 
+// A 60 s static record at 1 kHz: the white noise per axis from successive differences of the
+// readings, the drift from its walk's increments scaled to 10 minutes.
+struct SensorFigures {
+  Vec6 noise_configured, noise_measured, drift_configured, drift_measured;
+};
+
+SensorFigures MeasureSensor() {
+  FtSensorSimConfig config;
+  config.bias << 0.8, -1.2, 3.5, 0.02, 0.011, -0.004;
+  FtSensorSim sensor(config);
+  hal::FtSample sample;
+  Vec6 last_raw = Vec6::Zero(), last_drift = Vec6::Zero();
+  Vec6 sq = Vec6::Zero(), step_sq = Vec6::Zero();
+  const int n = 60000;
+  for (int k = 0; k < n; ++k) {
+    static_cast<void>(sensor.Read(static_cast<std::uint64_t>(k + 1) * 1'000'000, sample));
+    const Vec6 raw = sample.raw.AsVector();
+    if (k > 0) {
+      sq += (raw - last_raw).cwiseAbs2();
+      step_sq += (sensor.drift() - last_drift).cwiseAbs2();
+    }
+    last_raw = raw;
+    last_drift = sensor.drift();
+  }
+  SensorFigures f;
+  f.noise_configured << config.noise.force_sigma, config.noise.torque_sigma;
+  f.noise_measured = (sq / (2.0 * (n - 1))).cwiseSqrt();
+  f.drift_configured = config.drift_10min;
+  f.drift_measured = (step_sq / (n - 1) * 600.0 * 1000.0).cwiseSqrt();
+  return f;
+}
+
 }  // namespace
 }  // namespace tactus::sim
 
@@ -145,9 +179,19 @@ int main(int argc, char** argv) {
   Row stl = Measure("bottle.stl", &mesh, 0.0325, 0.06, seconds);
   stl.triangles = mesh.triangles();
   rows.push_back(stl);
+  const SensorFigures sensor = MeasureSensor();
   bool ok = true;
+  const char* axes[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
   if (json) {
-    std::printf("[\n");
+    std::printf("{\"sensor\": [\n");
+    for (int i = 0; i < 6; ++i) {
+      std::printf(
+          "  {\"axis\": \"%s\", \"noise_configured\": %.6g, \"noise_measured\": %.6g, "
+          "\"drift_10min_configured\": %.6g, \"drift_10min_measured\": %.6g}%s\n",
+          axes[i], sensor.noise_configured(i), sensor.noise_measured(i), sensor.drift_configured(i),
+          sensor.drift_measured(i), i < 5 ? "," : "");
+    }
+    std::printf("], \"steps\": [\n");
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       std::printf(
@@ -157,8 +201,15 @@ int main(int argc, char** argv) {
           r.object.c_str(), r.triangles, r.steps, r.mean_us, r.p99_us, r.max_us, r.contact_fraction,
           r.worst_friction_ratio, r.stiffness_ratio, i + 1 < rows.size() ? "," : "");
     }
-    std::printf("]\n");
+    std::printf("]}\n");
   } else {
+    std::printf("sensor, 60 s static record at 1 kHz (N, N*m)\n%-4s %12s %12s %14s %14s\n", "axis",
+                "noise cfg", "noise meas", "drift10 cfg", "drift10 meas");
+    for (int i = 0; i < 6; ++i) {
+      std::printf("%-4s %12.6f %12.6f %14.6f %14.6f\n", axes[i], sensor.noise_configured(i),
+                  sensor.noise_measured(i), sensor.drift_configured(i), sensor.drift_measured(i));
+    }
+    std::printf("\n");
     std::printf("%-38s %9s %9s %9s %9s %8s %10s %9s\n", "object (tip sliding at 30 mm/s)",
                 "triangles", "mean us", "p99 us", "max us", "contact", "max Ft/Fn", "F/(k d)");
     for (const Row& r : rows) {
@@ -168,6 +219,13 @@ int main(int argc, char** argv) {
     }
   }
   if (check) {
+    for (int i = 0; i < 6; ++i) {
+      if (std::abs(sensor.noise_measured(i) / sensor.noise_configured(i) - 1.0) > 0.10 ||
+          std::abs(sensor.drift_measured(i) / sensor.drift_configured(i) - 1.0) > 0.10) {
+        std::fprintf(stderr, "sim_bench: FAILED sensor axis %s\n", axes[i]);
+        ok = false;
+      }
+    }
     const ContactMaterial m;
     for (const Row& r : rows) {
       if (r.contact_fraction < 0.95 || r.worst_friction_ratio > m.static_friction * (1 + 1e-9) ||
