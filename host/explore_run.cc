@@ -48,6 +48,24 @@ ControllerConfig DefaultControllerConfig(const sim::RigConfig& rig, const sim::S
   return c;
 }
 
+ControllerOutputs StepRigAndController(sim::Rig& rig, Controller& controller, bool start,
+                                       Status& arm_status) {
+  const Status sample = rig.Step();
+  ControllerInputs in;
+  in.now_ns = rig.now_ns();
+  in.ft_new = sample == Status::kOk;
+  in.ft_raw = rig.sample().raw;
+  in.ft_device_status = rig.sample().device_status;
+  in.joints_new = rig.ArmCycleDue() || start;
+  if (in.joints_new) in.joints = rig.JointFeedback();
+  in.arm_cycle = rig.ArmCycleDue();
+  in.arm_status = arm_status;
+  in.command = start ? Command::kStart : Command::kNone;
+  ControllerOutputs out = controller.Step(in);
+  arm_status = out.arm_command_valid ? rig.CommandJoints(out.arm_command) : Status::kOk;
+  return out;
+}
+
 std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig& controller_config,
                        const sim::Scene& scene, const ExploreOptions& options,
                        const ProgressFn& progress, ExploreResult& result) {
@@ -80,24 +98,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   Status arm_status = Status::kOk;
   safety::Trip last_trip = safety::Trip::kNone;
   for (std::uint64_t step = 0; step < max_steps; ++step) {
-    const Status sample = rig.Step();
+    const ControllerOutputs out = StepRigAndController(rig, controller, step == 0, arm_status);
     const double t = static_cast<double>(rig.now_ns()) * 1e-9;
-    ControllerInputs in;
-    in.now_ns = rig.now_ns();
-    in.ft_new = sample == Status::kOk;
-    in.ft_raw = rig.sample().raw;
-    in.ft_device_status = rig.sample().device_status;
-    in.joints_new = rig.ArmCycleDue() || step == 0;
-    if (in.joints_new) in.joints = rig.JointFeedback();
-    in.arm_cycle = rig.ArmCycleDue();
-    in.arm_status = arm_status;
-    arm_status = Status::kOk;
-    in.command = step == 0 ? Command::kStart : Command::kNone;
-    const ControllerOutputs out = controller.Step(in);
-    if (out.arm_command_valid) {
-      arm_status = rig.CommandJoints(out.arm_command);
-      if (arm_status != Status::kOk) ++result.arm_refusals;
-    }
+    if (arm_status != Status::kOk) ++result.arm_refusals;
 
     const sim::ContactState& truth = rig.contact();
     const Vec3 total = truth.tip.force + truth.shaft.force + truth.table.force;

@@ -45,26 +45,20 @@ int ObjectCommand(int argc, char** argv) {
   }
   if (name.empty() || stl.empty())
     return fail(std::string("needs an object and --stl FILE\n") + kObjectUsage);
-  sim::ProfileShape profile;
-  if (name == "bottle") {
-    sim::ProfilePoint points[sim::ProfileShape::kMaxPoints];
-    static_cast<void>(
-        profile.Set(points, sim::BottleProfile(points, sim::ProfileShape::kMaxPoints)));
-  } else if (name == "cylinder") {
-    const sim::ProfilePoint p[] = {{0.0, 0.035}, {0.120, 0.035}};
-    static_cast<void>(profile.Set(p, 2));
-  } else if (name == "cone") {
-    const sim::ProfilePoint p[] = {{0.0, 0.040}, {0.090, 0.0}};
-    static_cast<void>(profile.Set(p, 2));
-  } else if (name.find('.') != std::string::npos || name.find('/') != std::string::npos) {
-    const std::string problem = LoadProfileCsv(name, profile);
+  const sim::BuiltinObjects builtins;
+  sim::ProfileShape from_file;
+  const sim::ProfileShape* profile = builtins.FindProfile(name.c_str());
+  if (profile == nullptr) {
+    if (name.find('.') == std::string::npos && name.find('/') == std::string::npos) {
+      return fail("'" + name +
+                  "' is not a solid of revolution here (bottle, cylinder, cone, or a "
+                  "profile CSV)");
+    }
+    const std::string problem = LoadProfileCsv(name, from_file);
     if (!problem.empty()) return fail(problem);
-  } else {
-    return fail("'" + name +
-                "' is not a solid of revolution here (bottle, cylinder, cone, or a "
-                "profile CSV)");
+    profile = &from_file;
   }
-  const auto triangles = RevolveProfile(profile, segments);
+  const auto triangles = RevolveProfile(*profile, segments);
   const std::string problem = WriteBinaryStl(stl, triangles);
   if (!problem.empty()) return fail(problem);
   std::cerr << "tactus object: " << triangles.size() << " triangles written to " << stl << "\n";

@@ -53,7 +53,6 @@ Status ArmSim::Command(const JointVector& target) {
   pipeline_[static_cast<std::size_t>(head_)] = accepted_;
   head_ = (head_ + 1) % slots;
   setpoint_ = pipeline_[static_cast<std::size_t>(head_)];
-  if (config_.delay_cycles == 0) setpoint_ = accepted_;
   return status;
 }
 

@@ -86,6 +86,14 @@ const Shape* BuiltinObjects::Find(const char* name) const {
   return nullptr;
 }
 
+const ProfileShape* BuiltinObjects::FindProfile(const char* name) const {
+  const Shape* shape = Find(name);
+  for (const ProfileShape* p : {&bottle_, &cylinder_, &cone_}) {
+    if (shape == p) return p;
+  }
+  return nullptr;
+}
+
 SurfaceQuery Scene::QueryObject(const Vec3& world) const {
   if (shape_ == nullptr) return {1e9, Vec3::UnitZ()};
   SurfaceQuery q = shape_->Query(object_from_world_ * world);

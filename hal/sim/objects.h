@@ -23,6 +23,9 @@ class BuiltinObjects {
   BuiltinObjects();
   // The named object, or nullptr for an unknown name.
   const Shape* Find(const char* name) const;
+  // The named object's radius profile where it is a solid of revolution given by one
+  // (bottle, cylinder, cone), else nullptr.
+  const ProfileShape* FindProfile(const char* name) const;
 
   static constexpr std::size_t kCount = 5;
   static const char* Name(std::size_t i);  // nullptr past the end

@@ -164,18 +164,8 @@ TEST(NoAllocation, ControllerAndRigInTheLoop) {
 
   AllocationGuard guard;
   for (int step = 0; step < 30000; ++step) {
-    const Status sample = rig.Step();
-    ControllerInputs in;
-    in.now_ns = rig.now_ns();
-    in.ft_new = sample == Status::kOk;
-    in.ft_raw = rig.sample().raw;
-    in.joints_new = rig.ArmCycleDue() || step == 0;
-    if (in.joints_new) in.joints = rig.JointFeedback();
-    in.arm_cycle = rig.ArmCycleDue();
-    in.arm_status = arm_status;
-    in.command = step == 0 ? Command::kStart : Command::kNone;
-    const ControllerOutputs out = controller.Step(in);
-    if (out.arm_command_valid) arm_status = rig.CommandJoints(out.arm_command);
+    const ControllerOutputs out =
+        host::StepRigAndController(rig, controller, step == 0, arm_status);
     contacts += out.contact_recorded ? 1 : 0;
   }
   EXPECT_EQ(guard.allocations(), 0);

@@ -92,13 +92,13 @@ const char* ReasonName(Reason r) {
 }
 
 Status ExplorerConfig::Validate() const {
-  if (planes.Validate() != Status::kOk) return planes.Validate();
-  const double positive[] = {search_radius,       tip_radius,       transit_speed,
-                             guarded_speed,       press_speed,      force_setpoint_n,
-                             force_gain,          tangent_speed,    curvature_radius_ref,
-                             force_integral_gain, record_spacing,   clearance,
-                             reacquire_travel,    backoff_distance, max_press_travel,
-                             close_distance,      default_stiffness};
+  const Status planes_ok = planes.Validate();
+  if (planes_ok != Status::kOk) return planes_ok;
+  const double positive[] = {
+      search_radius,       tip_radius,       guarded_speed,  press_speed,
+      force_setpoint_n,    force_gain,       tangent_speed,  curvature_radius_ref,
+      force_integral_gain, record_spacing,   clearance,      reacquire_travel,
+      backoff_distance,    max_press_travel, close_distance, default_stiffness};
   for (double v : positive) {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v <= 0.0) return Status::kInvalidArgument;
@@ -134,7 +134,6 @@ void Explorer::Start(const Vec3& tip) {
   top_contacts_ = 0;
   plane_started_ = false;
   plane_centroid_ = config_.centre_guess;
-  plane_radius_hint_ = config_.search_radius;
   const Eigen::Vector2d start =
       config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
   ExplorerOutputs ignored;
@@ -278,13 +277,12 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = config_.guarded_speed * direction_;
   if (in.in_contact) {
     BeginPress(direction_, out);
-    if (state_ == State::kPress && !top_probe_ && plane_started_) out.reason = Reason::kReacquired;
+    if (!top_probe_ && plane_started_) out.reason = Reason::kReacquired;
     return;
   }
   const double travel = (in.tip - move_start_).dot(direction_);
   if (travel < max_travel_) return;
   if (top_probe_) {
-    out.reason = Reason::kTopMissed;
     NextTopPoint(out);
     out.reason = Reason::kTopMissed;
     return;
@@ -302,8 +300,7 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
   }
   planner_.MarkEmpty();
   out.reason = Reason::kNoObject;
-  PlanNext(out);
-  if (out.reason == Reason::kNone) out.reason = Reason::kNoObject;
+  PlanNext(out);  // kTopFound when that settles the top
 }
 
 void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {

@@ -74,7 +74,6 @@ struct ExplorerConfig {
   double start_azimuth = 3.14159265358979323846;  // rad, of the first approach point
   double safe_z = 0.30;                           // m, tip centre height for moves over the object
   double tip_radius = 0.010;                      // m (the controller fills it from the tool)
-  double transit_speed = 0.10;                    // m/s (the generator's limits apply)
   double guarded_speed = 0.015;                   // m/s
   double press_speed = 0.003;                     // m/s
   double force_setpoint_n = 1.5;
@@ -226,7 +225,6 @@ class Explorer {
   int presses_ = 0;
   Vec3 last_tip_ = Vec3::Zero();
   Eigen::Vector2d plane_centroid_ = Eigen::Vector2d::Zero();  // search target
-  double plane_radius_hint_ = 0.0;  // tip-centre radius expected at this plane
 
   // Top probe.
   Eigen::Vector2d top_centre_ = Eigen::Vector2d::Zero();

@@ -71,11 +71,7 @@ Trip Supervisor::Evaluate(const SupervisorInputs& in) const {
 }
 
 Trip Supervisor::Check(const SupervisorInputs& in) {
-  const Trip t = Evaluate(in);
-  if (t != Trip::kNone && trip_ == Trip::kNone) {
-    trip_ = t;
-    ++trips_;
-  }
+  Latch(Evaluate(in));
   return trip_;
 }
 
@@ -91,10 +87,7 @@ Trip Supervisor::CheckMotion(const MotionCheck& m) {
   } else if (m.acceleration.norm() > limits_.acceleration_limit * (1.0 + 1e-9)) {
     t = Trip::kAcceleration;
   }
-  if (t != Trip::kNone && trip_ == Trip::kNone) {
-    trip_ = t;
-    ++trips_;
-  }
+  Latch(t);
   return trip_;
 }
 

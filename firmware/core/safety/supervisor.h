@@ -78,7 +78,8 @@ class Supervisor {
   Trip Check(const SupervisorInputs& in);
   // The arm-cycle checks on the commanded motion.
   Trip CheckMotion(const MotionCheck& m);
-  // Latches a trip found elsewhere (an arm refusal, no IK, a stop request).
+  // Latches the first trip (the checks above, an arm refusal, no IK, a stop request); kNone
+  // and later trips change nothing.
   void Latch(Trip t) {
     if (trip_ == Trip::kNone && t != Trip::kNone) {
       trip_ = t;

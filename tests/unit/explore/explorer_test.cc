@@ -194,7 +194,6 @@ TEST(Explorer, UnexpectedContactInTransitBacksOff) {
   World w;
   w.radius = 0.095;  // wider than the search radius expects: the descent lands on it
   w.height = 0.5;
-  w.commanded = Vec3(0.36, 0.0, 0.30);
   // Start outside (clear of) the big cylinder, then descend onto its expected region.
   w.commanded = Vec3(0.45 - 0.2, 0.0, 0.30);
   e.Start(w.commanded);
