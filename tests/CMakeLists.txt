@@ -2,6 +2,7 @@
 # minitest on the Cortex-M7 (QEMU). See tests/support/test.h.
 set(TACTUS_CORE_TEST_SOURCES
   unit/contact/conditioning_test.cc
+  unit/contact/friction_test.cc
   unit/contact/solvers_test.cc
   unit/explore/explorer_test.cc
   unit/explore/plane_planner_test.cc
@@ -65,6 +66,7 @@ else()
   add_executable(explore_tests integration/explore_test.cc)
   target_include_directories(explore_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(explore_tests PRIVATE tactus_host_lib GTest::gtest_main tactus_build_flags)
+  target_compile_definitions(explore_tests PRIVATE TACTUS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(explore_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   gtest_discover_tests(sim_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 

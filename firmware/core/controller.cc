@@ -24,7 +24,8 @@ Status ControllerConfig::Validate() const {
                    explorer.Validate(), limits.Validate()}) {
     if (s != Status::kOk) return s;
   }
-  if (!cartesian.Valid() || !std::isfinite(arm_cycle_s) || arm_cycle_s <= 0.0 ||
+  if (!cartesian.Valid() || !friction.Valid() || !drift_10min.allFinite() ||
+      drift_10min.minCoeff() < 0.0 || !std::isfinite(arm_cycle_s) || arm_cycle_s <= 0.0 ||
       rezero_samples == 0 || !(sensor_period_s > 0.0) || !(force_retract_m >= 0.0) ||
       !gravity_world.allFinite() || !tool_orientation.allFinite() ||
       !(tool_orientation * tool_orientation.transpose()).isIdentity(1e-9) ||
@@ -45,6 +46,7 @@ Status Controller::Configure(const ControllerConfig& config) {
       alpha < 1.0 ? -config.sensor_period_s / std::log(1.0 - alpha) : 0.0;
   conditioner_ = contact::WrenchConditioner(config.conditioner);
   detector_ = contact::ContactDetector(config.detector);
+  friction_ = contact::FrictionLearner(config.friction);
   static_cast<void>(explorer_.Configure(config_.explorer));
   static_cast<void>(supervisor_.SetLimits(config.limits));
   std::array<motion::Limits, 3> limits;
@@ -160,6 +162,11 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   ei.in_contact = in_contact_;
   ei.rezeroing = conditioner_.rezeroing();
   ei.force = rotation * wrench_.force;
+  if (conditioner_.rezeroing()) {
+    friction_.Rezeroed();
+  } else {
+    friction_.Advance(dt);
+  }
   if (in_contact_) {
     contact::FusionOptions options;
     // Told the sliding direction only while the tip clearly slides: the commanded velocity's
@@ -168,11 +175,18 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     // has no known direction.
     Vec3 velocity = rotation.transpose() * motion_.velocity;
     velocity -= velocity.dot(last_normal_) * last_normal_;
-    if (velocity.norm() > config_.min_sliding_speed) {
-      options.friction = contact::FrictionModel::kSlidingDirection;
+    const bool sliding = velocity.norm() > config_.min_sliding_speed;
+    const bool learning = friction_.learning();
+    if (sliding) {
+      options.friction = learning ? contact::FrictionModel::kSlidingDirection
+                                  : contact::FrictionModel::kSlidingKnownRatio;
       options.tip_velocity = velocity;
+      options.friction_ratio = friction_.ratio();
     }
-    out.estimate = contact::SolveFusion(config_.solver, wrench_, options);
+    contact::SolverConfig solver = config_.solver;
+    solver.noise = solver.noise.WithDrift(config_.drift_10min, friction_.since_rezero_s());
+    out.estimate = contact::SolveFusion(solver, wrench_, options);
+    if (sliding && learning) friction_.Offer(out.estimate);
     ei.contact_status = out.estimate.status;
     ei.contact_point = world_from_sensor_ * out.estimate.point;
     ei.tip_normal = rotation * out.estimate.normal;

@@ -19,6 +19,7 @@
 #include "common/status.h"
 #include "firmware/core/contact/contact_detector.h"
 #include "firmware/core/contact/contact_estimate.h"
+#include "firmware/core/contact/friction_learner.h"
 #include "firmware/core/contact/solver_config.h"
 #include "firmware/core/contact/wrench_conditioner.h"
 #include "firmware/core/explore/explorer.h"
@@ -35,6 +36,7 @@ struct ControllerConfig {
   contact::SolverConfig solver;  // tool geometry, noise model, gates
   contact::ConditionerConfig conditioner;
   contact::ContactDetectorConfig detector;
+  contact::FrictionLearnerConfig friction;
   explore::ExplorerConfig explorer;
   safety::SupervisorLimits limits;
   // Per Cartesian axis; the line's speed stays within the supervisor's 0.15 m/s.
@@ -47,6 +49,10 @@ struct ControllerConfig {
   std::uint32_t rezero_samples = 100;  // 0.1 s at 1 kHz
   double force_retract_m = 0.005;      // after a force-limit trip
   double min_sliding_speed = 0.005;    // m/s along the surface to tell the solver it slides
+  // The sensor's zero drift (standard deviation after 10 min, F then T; Mini45 by
+  // default, as REFERENCE.md section 3): the solver weighs the wrench by its noise plus
+  // the drift since the last re-zeroing.
+  Vec6 drift_10min = (Vec6() << 0.05, 0.05, 0.172, 12e-3, 12e-3, 12e-3).finished();
 
   ControllerConfig();  // filter and detector defaults matched to the Mini45 at 1 kHz
   Status Validate() const;
@@ -109,6 +115,7 @@ class Controller {
   ControllerConfig config_;
   contact::WrenchConditioner conditioner_{contact::ConditionerConfig{}};
   contact::ContactDetector detector_{contact::ContactDetectorConfig{}};
+  contact::FrictionLearner friction_;
   explore::Explorer explorer_;
   safety::Supervisor supervisor_;
   motion::TrajectoryGenerator<3> generator_;

@@ -39,6 +39,9 @@ TEST(Explore, BottleEndToEnd) {
   EXPECT_EQ(r.arm_refusals, 0u);
   EXPECT_LE(r.SurfaceErrorRms(), 0.2e-3);
   EXPECT_LE(r.SurfaceErrorMax(), 1.0e-3);
+  // Measured 0.056 / 0.199 mm (docs/explore.md): a regression well inside the bounds shows.
+  EXPECT_LE(r.SurfaceErrorRms(), 0.1e-3);
+  EXPECT_LE(r.SurfaceErrorMax(), 0.5e-3);
   EXPECT_LE(r.robot_time_s, 360.0);
   // Every plane from near the base to the cap.
   ASSERT_FALSE(r.plane_summaries.empty());
@@ -80,6 +83,39 @@ TEST(Explore, StlObjectEndToEnd) {
   EXPECT_EQ(r.shaft_contacts_recorded, 0u);
   EXPECT_LE(r.SurfaceErrorRms(), 0.2e-3);
   EXPECT_LE(r.SurfaceErrorMax(), 1.0e-3);
+}
+
+// Issue 6's bounds on every other built-in object and a profile CSV. About 1 s in an
+// optimised build, over a minute unoptimised: run where the optimiser is on (host-release).
+TEST(Explore, EveryBuiltInShapeAndAProfileMeetTheBounds) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "runs in the optimised preset (host-release)";
+#else
+  for (const char* name : {"sphere", "cylinder", "rounded_box", "cone", "vase"}) {
+    SCOPED_TRACE(name);
+    ExploreResult r;
+    if (std::string(name) == "vase") {
+      sim::ProfileShape vase;
+      ASSERT_EQ(LoadProfileCsv(TACTUS_TEST_DATA_DIR "/vase_profile.csv", vase), "");
+      sim::Scene scene;
+      ExploreOptions options;
+      scene.SetObject(&vase, options.world_from_object);
+      const sim::RigConfig rig = DefaultRigConfig(1);
+      ASSERT_EQ(RunExplore(rig, DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
+                "");
+    } else {
+      r = Explore(name, 1);
+    }
+    EXPECT_TRUE(r.complete);
+    EXPECT_EQ(r.planes_given_up, 0u);
+    EXPECT_LE(r.max_force_n, 5.0);
+    EXPECT_EQ(r.supervisor_trips, 0u);
+    EXPECT_EQ(r.shaft_contacts_recorded, 0u);
+    EXPECT_LE(r.SurfaceErrorRms(), 0.2e-3);
+    EXPECT_LE(r.SurfaceErrorMax(), 1.0e-3);
+    EXPECT_LE(r.robot_time_s, 360.0);
+  }
+#endif
 }
 
 TEST(Explore, SameSeedSameRun) {

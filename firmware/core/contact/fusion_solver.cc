@@ -79,6 +79,21 @@ void StartInSlidingPlane(const Vec3& force, const Vec3& velocity, ContactEstimat
   if (length > 0.3) estimate.normal = in_plane / length;
 }
 
+// With f = -lambda (n + mu t): -f leans from n towards the sliding velocity by atan(mu),
+// in the plane of the force and the velocity. False when the velocity is along the force.
+bool StartFromRatio(const Vec3& force, const Vec3& velocity, double ratio,
+                    ContactEstimate& estimate) {
+  const double f = force.norm();
+  if (!(f > 0.0)) return false;
+  const Vec3 a = -force / f;
+  const Vec3 across = velocity - velocity.dot(a) * a;
+  const double length = across.norm();
+  if (!(length > 1e-6 * velocity.norm()) || !(length > 0.0)) return false;
+  const double angle = std::atan(ratio);
+  estimate.normal = (std::cos(angle) * a - std::sin(angle) * (across / length)).normalized();
+  return true;
+}
+
 }  // namespace
 
 ContactEstimate SolveFusion(const SolverConfig& config, const Wrench& wrench,
@@ -108,6 +123,16 @@ ContactEstimate SolveFusion(const SolverConfig& config, const Wrench& wrench,
         static_cast<void>(Refine(config, wrench, FreeForceModel{}, estimate));
       }
       break;
+    case FrictionModel::kSlidingKnownRatio: {
+      const KnownRatioModel model{SlidingModel{options.tip_velocity}, options.friction_ratio};
+      const ContactEstimate closed_form = estimate;
+      if (!StartFromRatio(wrench.force, options.tip_velocity, options.friction_ratio, estimate) ||
+          !Refine(config, wrench, model, estimate)) {
+        estimate = closed_form;
+        static_cast<void>(Refine(config, wrench, FreeForceModel{}, estimate));
+      }
+      break;
+    }
     case FrictionModel::kUnknown:
       static_cast<void>(Refine(config, wrench, FreeForceModel{}, estimate));
       break;

@@ -11,6 +11,9 @@
 //   kSlidingDirection   the tip slides with the given velocity relative to the object,
 //                       so friction opposes it (the common case during tangent following)
 //   kFrictionless       the force is normal
+//   kSlidingKnownRatio  as kSlidingDirection, with friction = ratio x normal force (a
+//                       ratio learned on the object): robust to torque drift, since the
+//                       force alone then fixes the normal
 #pragma once
 
 #include "firmware/core/contact/contact_estimate.h"
@@ -18,11 +21,17 @@
 
 namespace tactus::contact {
 
-enum class FrictionModel : std::uint8_t { kUnknown, kSlidingDirection, kFrictionless };
+enum class FrictionModel : std::uint8_t {
+  kUnknown,
+  kSlidingDirection,
+  kFrictionless,
+  kSlidingKnownRatio
+};
 
 struct FusionOptions {
   FrictionModel friction = FrictionModel::kUnknown;
-  Vec3 tip_velocity = Vec3::Zero();  // sensor frame; used with kSlidingDirection
+  Vec3 tip_velocity = Vec3::Zero();  // sensor frame; used with kSliding*
+  double friction_ratio = 0.0;       // used with kSlidingKnownRatio
 };
 
 // Status as the full-wrench solver, plus kInconsistent when the residual fails the

@@ -7,6 +7,8 @@
 //                                         tangent of the tip's sliding velocity, so
 //                                         friction opposes sliding
 //   FrictionlessModel  G = -n             q = normal force
+//   KnownRatioModel    G = -(n + mu t(n)) q = normal force; sliding with a known
+//                                         friction ratio mu (learned on the object)
 // The normal moves on its sphere through a local tangent basis (e1, e2):
 //   n <- normalize(n + d1 e1 + d2 e2).
 // Each model gives K(n) and D = dh/dd (6x2) at fixed q (the sliding model's are written
@@ -47,6 +49,22 @@ struct FrictionlessModel {
   void Derivative(const ToolGeometry& tool, const Vec3& n, const Vec3& e1, const Vec3& e2,
                   const Params& q, NormalJacobian& d) const;
   Vec3 Force(const Vec3& n, const Params& q) const { return -q(0) * n; }
+};
+
+// Sliding with a known friction ratio: the force alone fixes the normal (in the plane of
+// the force and the velocity, turned from the force by atan(mu)), so the torque, whose
+// drift since the last re-zeroing grows to a few mN*m within a plane, only refines it.
+struct KnownRatioModel {
+  static constexpr int kForceParams = 1;
+  using Basis = Eigen::Matrix<double, 6, kForceParams>;
+  using Params = Eigen::Matrix<double, kForceParams, 1>;
+  SlidingModel sliding;  // the velocity relative to the object, sensor frame
+  double ratio = 0.0;    // friction over normal force
+
+  bool Evaluate(const ToolGeometry& tool, const Vec3& n, Basis& k) const;
+  void Derivative(const ToolGeometry& tool, const Vec3& n, const Vec3& e1, const Vec3& e2,
+                  const Params& q, NormalJacobian& d) const;
+  Vec3 Force(const Vec3& n, const Params& q) const;
 };
 
 // First-order covariance of the contact point (m^2) for a free-force contact with the

@@ -17,6 +17,18 @@ struct WrenchNoise {
     return {Vec3{0.0029, 0.0040, 0.0155}, Vec3{0.20e-3, 0.20e-3, 0.14e-3}};
   }
 
+  // This noise with a random-walk drift added: its standard deviation after 600 s is
+  // `drift_10min` per axis (F then T), so after `seconds` it is drift_10min sqrt(s / 600).
+  WrenchNoise WithDrift(const Vec6& drift_10min, double seconds) const {
+    const double scale = seconds > 0.0 ? seconds / 600.0 : 0.0;
+    WrenchNoise n = *this;
+    n.force_sigma =
+        (force_sigma.cwiseAbs2() + scale * drift_10min.head<3>().cwiseAbs2()).cwiseSqrt();
+    n.torque_sigma =
+        (torque_sigma.cwiseAbs2() + scale * drift_10min.tail<3>().cwiseAbs2()).cwiseSqrt();
+    return n;
+  }
+
   // Standard deviation scale of |F| when no force acts: sqrt(sum of variances).
   double ForceMagnitudeSigma() const { return force_sigma.norm(); }
   bool Valid() const {

@@ -570,8 +570,9 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
   const PlaneSummary& top = planner_.plane(planner_.count() - 1);
   top_centre_ = top.centroid;
   top_ring_ = top.radius > 0.004 ? 0.5 * top.radius : 0.0;
-  // Over the top: above the plane that found nothing, where the tip swept the centre clear.
-  top_z_ = std::fmax(std::fmax(tip.z(), top.z), planner_.empty_z()) + 0.005;
+  // Over the top: the tip's underside clear of the highest plane that touched or rode onto
+  // the object (a plane that slid onto a face looking up did not sweep the centre clear).
+  top_z_ = std::fmax(tip.z(), std::fmax(top.z, planner_.empty_z()) + config_.tip_radius) + 0.005;
   top_floor_z_ = top.z - config_.tip_radius;
   top_index_ = -1;
   NextTopPoint(out);

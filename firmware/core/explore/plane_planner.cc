@@ -5,11 +5,13 @@
 namespace tactus::explore {
 
 Status PlannerConfig::Validate() const {
-  const double values[] = {first_z, max_z, min_step, max_step, max_radius_change};
+  const double values[] = {first_z,           max_z, min_step, max_step, max_radius_change,
+                           min_contour_radius};
   for (double v : values) {
     if (!std::isfinite(v)) return Status::kNotFinite;
   }
-  if (min_step <= 0.0 || max_step < min_step || max_radius_change <= 0.0 || max_z <= first_z) {
+  if (min_step <= 0.0 || max_step < min_step || max_radius_change <= 0.0 || max_z <= first_z ||
+      min_contour_radius < 0.0) {
     return Status::kInvalidArgument;
   }
   return Status::kOk;
@@ -80,6 +82,7 @@ NextPlane PlanePlanner::NextZ(double& z) const {
     }
   }
   const PlaneSummary& top = planes_[count_ - 1];
+  if (top.radius < config_.min_contour_radius) return NextPlane::kTopFound;
   if (have_empty_ && empty_above_ > top.z) {
     if (empty_above_ - top.z < 2.0 * config_.min_step - 1e-9) return NextPlane::kTopFound;
     z = 0.5 * (top.z + empty_above_);

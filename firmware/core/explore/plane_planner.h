@@ -10,7 +10,11 @@
 //  2. otherwise, above the highest plane by max_radius_change / slope of the top two planes,
 //     within [min_step, max_step];
 //  3. once a plane above the highest found no object, the gap between them is halved
-//     until it is below 2 * min_step; then the top has been found (NextZ says so).
+//     until it is below 2 * min_step; then the top has been found (NextZ says so);
+//  4. a highest contour narrower than min_contour_radius is the top as well: the object
+//     ends in a point (a cone's apex) or a stem thinner than the tip can contour, where
+//     the tip rolls over one object point and the contact's friction no longer behaves as
+//     on a face; the top probe then touches it from above.
 #pragma once
 
 #include <array>
@@ -31,11 +35,12 @@ struct PlaneSummary {
 };
 
 struct PlannerConfig {
-  double first_z = 0.012;            // m, tip centre of the first plane (tip 2 mm above the base)
-  double max_z = 0.40;               // m, no plane above this
-  double min_step = 0.003;           // m
-  double max_step = 0.015;           // m
-  double max_radius_change = 0.002;  // m between consecutive contours
+  double first_z = 0.012;             // m, tip centre of the first plane (tip 2 mm above the base)
+  double max_z = 0.40;                // m, no plane above this
+  double min_step = 0.003;            // m
+  double max_step = 0.015;            // m
+  double max_radius_change = 0.002;   // m between consecutive contours
+  double min_contour_radius = 0.002;  // m, a narrower highest contour is the top
   Status Validate() const;
 };
 

@@ -88,6 +88,25 @@ TEST(PlanePlanner, EmptyPlaneIsHalvedUntilTheTopIsFound) {
   EXPECT_TRUE(p.NextZ(z) == NextPlane::kTopFound);
 }
 
+TEST(PlanePlanner, ANarrowHighestContourIsTheTop) {
+  // A cone's apex: the contour shrinks below min_contour_radius (2 mm); no plane above.
+  PlanePlanner p;
+  p.Reset(Config());
+  ClosePlane(p, 0.080, 0.0030);
+  double z = 0.0;
+  ASSERT_TRUE(p.NextZ(z) == NextPlane::kPlane);
+  ClosePlane(p, z, 0.0015);
+  EXPECT_TRUE(p.NextZ(z) == NextPlane::kTopFound);
+  // With the rule off, the planner goes on upwards.
+  PlannerConfig off = Config();
+  off.min_contour_radius = 0.0;
+  PlanePlanner q;
+  q.Reset(off);
+  ClosePlane(q, 0.080, 0.0030);
+  ClosePlane(q, 0.083, 0.0015);
+  EXPECT_TRUE(q.NextZ(z) == NextPlane::kPlane);
+}
+
 TEST(PlanePlanner, TooFewContactsDoNotClose) {
   PlanePlanner p;
   p.Reset(Config());
