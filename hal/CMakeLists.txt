@@ -13,7 +13,7 @@ endif()
 # loop images run it).
 add_library(tactus_sim STATIC sim/ft_sensor_sim.cc sim/shape.cc sim/profile_shape.cc sim/objects.cc
             sim/contact_physics.cc sim/arm_sim.cc sim/rig.cc sim/omni_sim.cc
-            sim/verification_probe.cc sim/ati_netcan_sim.cc)
+            sim/verification_probe.cc sim/ati_netcan_sim.cc sim/rig_loop.cc sim/fil_run.cc)
 target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_core PRIVATE tactus_build_flags)
 if(NOT TACTUS_TARGET_M7)
   # Mesh objects allocate: host builds only.

@@ -8,11 +8,15 @@ namespace tactus::hal {
 
 class Clock {
  public:
-  virtual ~Clock() = default;
   std::uint64_t NowNs() { return DoNowNs(); }
 
  private:
   virtual std::uint64_t DoNowNs() = 0;
+
+ protected:
+  // Not deleted through the interface (nothing is heap-allocated): no virtual destructor,
+  // so no deleting destructor pulling operator delete into a firmware image.
+  ~Clock() = default;
 };
 
 // Time that moves only when told: simulations and tests.

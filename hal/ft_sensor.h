@@ -19,12 +19,16 @@ struct FtSample {
 
 class FtSensor {
  public:
-  virtual ~FtSensor() = default;
   // kOk with a sample, or the reason there is none (kBusy: not yet; kNotFinite: garbage).
   [[nodiscard]] Status Read(std::uint64_t now_ns, FtSample& out) { return DoRead(now_ns, out); }
 
  private:
   virtual Status DoRead(std::uint64_t now_ns, FtSample& out) = 0;
+
+ protected:
+  // Not deleted through the interface (nothing is heap-allocated): no virtual destructor,
+  // so no deleting destructor pulling operator delete into a firmware image.
+  ~FtSensor() = default;
 };
 
 }  // namespace tactus::hal

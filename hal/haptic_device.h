@@ -21,7 +21,6 @@ struct StylusSample {
 
 class HapticDevice {
  public:
-  virtual ~HapticDevice() = default;
   // kOk with a sample, kBusy when none is due yet, kNotEnoughData once a replay has ended.
   [[nodiscard]] Status Read(std::uint64_t now_ns, StylusSample& out) { return DoRead(now_ns, out); }
   // The force to render, N, device frame. The device clips it to its maximum.
@@ -30,6 +29,11 @@ class HapticDevice {
  private:
   virtual Status DoRead(std::uint64_t now_ns, StylusSample& out) = 0;
   virtual void DoSetForce(std::uint64_t now_ns, const Vec3& force) = 0;
+
+ protected:
+  // Not deleted through the interface (nothing is heap-allocated): no virtual destructor,
+  // so no deleting destructor pulling operator delete into a firmware image.
+  ~HapticDevice() = default;
 };
 
 }  // namespace tactus::hal

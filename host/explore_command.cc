@@ -144,8 +144,8 @@ int ExploreCommand(int argc, char** argv) {
       Eigen::AngleAxisd(at_yaw_deg * 3.14159265358979323846 / 180.0, Vec3::UnitZ());
   scene.SetObject(shape, options.world_from_object);
 
-  const sim::RigConfig rig = DefaultRigConfig(options.seed);
-  const ControllerConfig controller = DefaultControllerConfig(rig, scene);
+  const sim::RigConfig rig = sim::DefaultRigConfig(options.seed);
+  const ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
   ExploreResult result;
   const ProgressFn progress = [quiet](const std::string& line) {
     if (!quiet) std::cerr << "\rtactus explore: " << line << std::flush;

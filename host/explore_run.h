@@ -9,6 +9,7 @@
 
 #include "firmware/core/controller.h"
 #include "hal/sim/rig.h"
+#include "hal/sim/rig_loop.h"
 
 namespace tactus::host {
 
@@ -75,16 +76,5 @@ using ProgressFn = std::function<void(const std::string&)>;
 std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig& controller_config,
                        const sim::Scene& scene, const ExploreOptions& options,
                        const ProgressFn& progress, ExploreResult& result);
-
-// One lock-step of rig and controller (heap-free): the rig's step, the controller's inputs
-// from it (the F/T sample, the MXT cycle with its joint feedback, the arm's answer to the
-// last command), the controller's step, and its command back to the arm. `start` sends
-// Command::kStart; `arm_status` carries the arm's answer from one call to the next.
-ControllerOutputs StepRigAndController(sim::Rig& rig, Controller& controller, bool start,
-                                       Status& arm_status);
-
-// The rig and controller configurations of the default run (docs/explore.md), seeded.
-sim::RigConfig DefaultRigConfig(std::uint64_t seed);
-ControllerConfig DefaultControllerConfig(const sim::RigConfig& rig, const sim::Scene& scene);
 
 }  // namespace tactus::host

@@ -36,6 +36,22 @@ if(TACTUS_TARGET_M7)
   # A report, not a test: instructions per trajectory-generator update (docs/motion.md).
   tactus_firmware_image(motion_cost_m7 SOURCES target/motion_cost.cc LIBRARIES tactus_core tactus_minitest)
 
+  # Firmware in the loop (firmware/fil/): the bottle's first three planes on the M7, the
+  # control step's instruction budget as a regression bound (docs/target.md), and the same
+  # run on the host giving the same transitions and contacts.
+  set(TACTUS_FIL_BUDGET 100000 CACHE STRING "Most instructions one Controller::Step may take (m7.fil_budget)")
+  set(TACTUS_FIL_HOST_TWIN "${PROJECT_SOURCE_DIR}/build/host-release/tests/fil_host"
+      CACHE FILEPATH "The host build's fil_host, for m7.fil_equivalence")
+  add_test(NAME m7.fil_budget
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${PROJECT_SOURCE_DIR}/tests/target/qemu-m7
+            -DIMAGE=$<TARGET_FILE:fil_explore_m7> -DOUT=${CMAKE_BINARY_DIR}/fil_budget.txt
+            -DPLANES=3 -DBUDGET=${TACTUS_FIL_BUDGET} -P ${PROJECT_SOURCE_DIR}/cmake/RunFil.cmake)
+  add_test(NAME m7.fil_equivalence
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${PROJECT_SOURCE_DIR}/tests/target/qemu-m7
+            -DIMAGE=$<TARGET_FILE:fil_explore_m7> -DOUT=${CMAKE_BINARY_DIR}/fil_equivalence.txt
+            -DPLANES=3 -DHOST_TWIN=${TACTUS_FIL_HOST_TWIN} -P ${PROJECT_SOURCE_DIR}/cmake/RunFil.cmake)
+  set_tests_properties(m7.fil_budget m7.fil_equivalence PROPERTIES TIMEOUT 300)
+
   # The no-heap check must bite: an image that allocates may not build.
   tactus_firmware_image(alloc_probe_m7 EXCLUDE_FROM_ALL SOURCES target/alloc_probe.cc)
   add_test(NAME m7.no_heap_check_bites
@@ -69,6 +85,11 @@ else()
   target_compile_definitions(explore_tests PRIVATE TACTUS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(explore_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   gtest_discover_tests(sim_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
+
+  # The host twin of the firmware-in-the-loop image (the m7 preset's equivalence test runs it).
+  add_executable(fil_host fil/fil_host.cc)
+  target_include_directories(fil_host PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fil_host PRIVATE tactus_sim tactus_build_flags)
 
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc)

@@ -28,7 +28,6 @@ struct Bounds {
 
 class Shape {
  public:
-  virtual ~Shape() = default;
   virtual SurfaceQuery Query(const Vec3& p) const = 0;
   virtual Bounds Box() const = 0;
   // m^3, exact for the analytic shapes and the polygonal profile, from the mesh for STL.
@@ -36,6 +35,11 @@ class Shape {
   // Radius of the horizontal section at height z about the shape's axis, where the
   // shape is a solid of revolution; negative where it is not one.
   virtual double SectionRadius(double /*z*/) const { return -1.0; }
+
+ protected:
+  // Not deleted through the interface (nothing is heap-allocated): no virtual destructor,
+  // so no deleting destructor pulling operator delete into a firmware image.
+  ~Shape() = default;
 };
 
 class SphereShape final : public Shape {

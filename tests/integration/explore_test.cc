@@ -21,9 +21,10 @@ ExploreResult Explore(const char* object, std::uint64_t seed, double max_time_s 
   options.seed = seed;
   options.max_robot_time_s = max_time_s;
   scene.SetObject(objects.Find(object), options.world_from_object);
-  const sim::RigConfig rig = DefaultRigConfig(seed);
+  const sim::RigConfig rig = sim::DefaultRigConfig(seed);
   ExploreResult r;
-  EXPECT_EQ(RunExplore(rig, DefaultControllerConfig(rig, scene), scene, options, nullptr, r), "");
+  EXPECT_EQ(RunExplore(rig, sim::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
+            "");
   return r;
 }
 
@@ -39,7 +40,7 @@ TEST(Explore, BottleEndToEnd) {
   EXPECT_EQ(r.arm_refusals, 0u);
   EXPECT_LE(r.SurfaceErrorRms(), 0.2e-3);
   EXPECT_LE(r.SurfaceErrorMax(), 1.0e-3);
-  // Measured 0.056 / 0.199 mm (docs/explore.md): a regression well inside the bounds shows.
+  // Measured 0.056 / 0.112 mm (docs/explore.md): a regression well inside the bounds shows.
   EXPECT_LE(r.SurfaceErrorRms(), 0.1e-3);
   EXPECT_LE(r.SurfaceErrorMax(), 0.5e-3);
   EXPECT_LE(r.robot_time_s, 360.0);
@@ -75,9 +76,10 @@ TEST(Explore, StlObjectEndToEnd) {
   sim::Scene scene;
   ExploreOptions options;
   scene.SetObject(&mesh, options.world_from_object);
-  const sim::RigConfig rig = DefaultRigConfig(1);
+  const sim::RigConfig rig = sim::DefaultRigConfig(1);
   ExploreResult r;
-  ASSERT_EQ(RunExplore(rig, DefaultControllerConfig(rig, scene), scene, options, nullptr, r), "");
+  ASSERT_EQ(RunExplore(rig, sim::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
+            "");
   EXPECT_TRUE(r.complete);
   EXPECT_LE(r.max_force_n, 5.0);
   EXPECT_EQ(r.shaft_contacts_recorded, 0u);
@@ -100,9 +102,10 @@ TEST(Explore, EveryBuiltInShapeAndAProfileMeetTheBounds) {
       sim::Scene scene;
       ExploreOptions options;
       scene.SetObject(&vase, options.world_from_object);
-      const sim::RigConfig rig = DefaultRigConfig(1);
-      ASSERT_EQ(RunExplore(rig, DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
-                "");
+      const sim::RigConfig rig = sim::DefaultRigConfig(1);
+      ASSERT_EQ(
+          RunExplore(rig, sim::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
+          "");
     } else {
       r = Explore(name, 1);
     }

@@ -154,6 +154,29 @@ TEST(InverseKinematics, NearestPicksTheCurrentBranch) {
   EXPECT_LT((nearest.value() - q).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+TEST(InverseKinematics, NearestIsTheNearestOfEverySolution) {
+  // SolveNearest picks per joint among the 2*pi-equivalents instead of listing them; it
+  // must agree with the nearest of SolveAll's list, from any current joints.
+  for (ArmId id : {ArmId::kRv7fl, ArmId::kRv2fr}) {
+    const ArmModel arm = ArmModel::Builtin(id);
+    Random random(24u + static_cast<std::uint64_t>(id));
+    for (int trial = 0; trial < 300; ++trial) {
+      const Iso3 target = Flange(arm, RandomJoints(random, arm));
+      const JointVector current = RandomJoints(random, arm);
+      const IkSolutions all = SolveAll(arm, target, current);
+      const Result<JointVector> nearest = SolveNearest(arm, target, current);
+      ASSERT_EQ(nearest.status(), all.status);
+      if (all.count == 0) continue;
+      double best = 1e9;
+      for (int k = 0; k < all.count; ++k) {
+        best =
+            std::fmin(best, (all.solutions[static_cast<std::size_t>(k)].q - current).squaredNorm());
+      }
+      EXPECT_NEAR((nearest.value() - current).squaredNorm(), best, 1e-12);
+    }
+  }
+}
+
 TEST(InverseKinematics, UnreachableAndOutOfLimitTargets) {
   const ArmModel arm = ArmModel::Default();
   Iso3 far = Iso3::Identity();
