@@ -36,16 +36,16 @@ if(TACTUS_TARGET_M7)
   # A report, not a test: instructions per trajectory-generator update (docs/motion.md).
   tactus_firmware_image(motion_cost_m7 SOURCES target/motion_cost.cc LIBRARIES tactus_core tactus_minitest)
 
-  # Firmware in the loop (firmware/fil/): the bottle's first three planes on the M7, the
-  # control step's instruction budget as a regression bound (docs/target.md), and the same
-  # run on the host giving the same transitions and contacts.
-  set(TACTUS_FIL_BUDGET 100000 CACHE STRING "Most instructions one Controller::Step may take (m7.fil_budget)")
+  # Firmware in the loop (firmware/fil/): the bottle's whole exploration on the M7 with every
+  # control step within issue 9's budget of 20,000 instructions (docs/target.md, ~5 s), and
+  # its first three planes on the host giving the same transitions and contacts.
+  set(fil_budget 20000)  # instructions one Controller::Step may take (m7.fil_budget)
   set(TACTUS_FIL_HOST_TWIN "${PROJECT_SOURCE_DIR}/build/host-release/tests/fil_host"
       CACHE FILEPATH "The host build's fil_host, for m7.fil_equivalence")
   add_test(NAME m7.fil_budget
     COMMAND ${CMAKE_COMMAND} -DQEMU=${PROJECT_SOURCE_DIR}/tests/target/qemu-m7
             -DIMAGE=$<TARGET_FILE:fil_explore_m7> -DOUT=${CMAKE_BINARY_DIR}/fil_budget.txt
-            -DPLANES=3 -DBUDGET=${TACTUS_FIL_BUDGET} -P ${PROJECT_SOURCE_DIR}/cmake/RunFil.cmake)
+            -DPLANES=99 -DMIN_PLANES=20 -DSTEPS=400000 -DBUDGET=${fil_budget} -P ${PROJECT_SOURCE_DIR}/cmake/RunFil.cmake)
   add_test(NAME m7.fil_equivalence
     COMMAND ${CMAKE_COMMAND} -DQEMU=${PROJECT_SOURCE_DIR}/tests/target/qemu-m7
             -DIMAGE=$<TARGET_FILE:fil_explore_m7> -DOUT=${CMAKE_BINARY_DIR}/fil_equivalence.txt

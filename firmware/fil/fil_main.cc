@@ -5,7 +5,10 @@
 // state, split into sample-only steps and arm-cycle steps (solver, explorer, trajectory,
 // IK); the stack's high-water mark is measured by painting it.
 //
-//   qemu-m7 fil_explore_m7.elf [object=NAME] [seed=N] [planes=N] [budget=INSTRUCTIONS]
+//   qemu-m7 fil_explore_m7.elf [object=NAME] [seed=N] [planes=N] [steps=N] [budget=INSTRUCTIONS]
+//
+// planes: stop once this many have closed (default 3; 99: the whole exploration);
+// steps: at the latest after this many 1 kHz steps (default 120,000).
 //
 // Exit status: 0 done, 1 a step over the budget, 2 bad arguments or the run could not start.
 #include <cstdint>
@@ -112,12 +115,14 @@ int main(int argc, char** argv) {
       options.seed = v;
     } else if (std::strncmp(a, "planes=", 7) == 0 && ParseUnsigned(a + 7, v) && v > 0 && v < 100) {
       options.planes = static_cast<std::uint32_t>(v);
+    } else if (std::strncmp(a, "steps=", 6) == 0 && ParseUnsigned(a + 6, v) && v > 0) {
+      options.max_steps = v;
     } else if (std::strncmp(a, "budget=", 7) == 0 && ParseUnsigned(a + 7, v)) {
       budget = v;
     } else {
       Write("fil: bad argument '");
       Write(a);
-      Write("' (object=NAME seed=N planes=1..99 budget=INSTRUCTIONS)\n");
+      Write("' (object=NAME seed=N planes=1..99 steps=N budget=INSTRUCTIONS)\n");
       return 2;
     }
   }

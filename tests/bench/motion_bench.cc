@@ -101,8 +101,10 @@ struct Timing {
   double mean_ns, p99_ns, max_ns;
 };
 
+// replan: the state moved by one ulp before each update (a measured state), so the
+// generator plans afresh every time instead of following its kept plan.
 template <int N>
-Timing TimeUpdates(Random& r, int updates) {
+Timing TimeUpdates(Random& r, int updates, bool replan) {
   using Gen = TrajectoryGenerator<N>;
   Gen gen;
   std::array<Limits, static_cast<std::size_t>(N)> limits;
@@ -121,6 +123,7 @@ Timing TimeUpdates(Random& r, int updates) {
     const auto t1 = std::chrono::steady_clock::now();
     ns[static_cast<std::size_t>(k)] = std::chrono::duration<double, std::nano>(t1 - t0).count();
     s = step.next;
+    if (replan) s.position(0) = std::nextafter(s.position(0), 1.0);
     sink += s.position(0);
   }
   if (!std::isfinite(sink)) std::fprintf(stderr, "non-finite\n");
@@ -163,8 +166,11 @@ int main(int argc, char** argv) {
   Figures f;
   OneDof(cases, random, f);
   ThreeDofMoves(std::max(1L, cases / 1000), random, f);
-  const Timing timings[] = {TimeUpdates<1>(random, 20000), TimeUpdates<3>(random, 20000),
-                            TimeUpdates<6>(random, 20000)};
+  // Closed loop (the plan kept), then re-planned every update (the state one ulp off).
+  const Timing timings[] = {
+      TimeUpdates<1>(random, 20000, false), TimeUpdates<3>(random, 20000, false),
+      TimeUpdates<6>(random, 20000, false), TimeUpdates<1>(random, 20000, true),
+      TimeUpdates<3>(random, 20000, true),  TimeUpdates<6>(random, 20000, true)};
   if (json) {
     std::printf(
         "{\"cases\": %ld, \"failures\": %ld, \"worst_position\": %.3g, \"worst_velocity\": %.3g, "
@@ -174,10 +180,11 @@ int main(int argc, char** argv) {
         f.cases, f.failures, f.worst_position, f.worst_velocity, f.worst_acceleration,
         f.worst_limit, f.rest_cases, f.worst_analytic, f.moves, f.move_failures, f.worst_move_error,
         f.worst_move_limit);
-    for (int i = 0; i < 3; ++i) {
-      std::printf("%s{\"dof\": %d, \"mean_ns\": %.0f, \"p99_ns\": %.0f, \"max_ns\": %.0f}",
-                  i ? ", " : "", timings[i].dof, timings[i].mean_ns, timings[i].p99_ns,
-                  timings[i].max_ns);
+    for (int i = 0; i < 6; ++i) {
+      std::printf(
+          "%s{\"dof\": %d, \"replan\": %s, \"mean_ns\": %.0f, \"p99_ns\": %.0f, \"max_ns\": %.0f}",
+          i ? ", " : "", timings[i].dof, i >= 3 ? "true" : "false", timings[i].mean_ns,
+          timings[i].p99_ns, timings[i].max_ns);
     }
     std::printf("]}\n");
   } else {
@@ -194,9 +201,11 @@ int main(int argc, char** argv) {
         "3 DoF, %ld closed-loop moves at 1 kHz: %ld failures; worst final error %.2e, worst limit "
         "excess %.2e\n",
         f.moves, f.move_failures, f.worst_move_error, f.worst_move_limit);
-    std::printf("| DoF | mean ns/update | p99 | max |\n|---|---|---|---|\n");
-    for (const Timing& t : timings) {
-      std::printf("| %d | %.0f | %.0f | %.0f |\n", t.dof, t.mean_ns, t.p99_ns, t.max_ns);
+    std::printf("| DoF | update | mean ns | p99 | max |\n|---|---|---|---|---|\n");
+    for (int i = 0; i < 6; ++i) {
+      const Timing& t = timings[i];
+      std::printf("| %d | %s | %.0f | %.0f | %.0f |\n", t.dof, i >= 3 ? "re-planned" : "plan kept",
+                  t.mean_ns, t.p99_ns, t.max_ns);
     }
   }
   if (check && (f.failures != 0 || f.move_failures != 0)) {

@@ -1,8 +1,9 @@
 // The host twin of the firmware-in-the-loop image: the same run (hal/sim/fil_run.h) built
 // for the host, and the equivalence check against the M7's output.
 //
-//   fil_host [object=NAME] [seed=N] [planes=N]                 prints the run's lines
-//   fil_host [object=NAME] [seed=N] [planes=N] --compare FILE  compares them with FILE (the
+//   fil_host [object=NAME] [seed=N] [planes=N] [steps=N]                 prints the run's lines
+//   fil_host [object=NAME] [seed=N] [planes=N] [steps=N] --compare FILE  compares them with FILE
+//   (the
 //       M7 image's output; its P and M lines, which only the target writes, are skipped)
 //
 // Equivalence: T and E lines identical, C lines at the same step with every value within
@@ -65,8 +66,11 @@ std::string CompareLine(const std::string& host, const std::string& target, doub
     if (!HexDouble(a[i], x) || !HexDouble(b[i], y)) return "malformed value";
     const double scale = std::fmax(1.0, std::fmax(std::fabs(x), std::fabs(y)));
     const double rel = std::fabs(x - y) / scale;
-    if (!(rel <= 1e-9))
-      return "value " + std::to_string(i - 1) + " differs by " + std::to_string(rel);
+    if (!(rel <= 1e-9)) {
+      char why[80];
+      std::snprintf(why, sizeof why, "value %zu differs by %.3g relative", i - 1, rel);
+      return why;
+    }
     worst = std::fmax(worst, rel);
   }
   return "";
@@ -86,6 +90,8 @@ int main(int argc, char** argv) {
       object = a.substr(7);
     } else if (a.rfind("seed=", 0) == 0) {
       options.seed = std::stoull(a.substr(5));
+    } else if (a.rfind("steps=", 0) == 0) {
+      options.max_steps = std::stoull(a.substr(6));
     } else if (a.rfind("planes=", 0) == 0) {
       options.planes = static_cast<std::uint32_t>(std::stoul(a.substr(7)));
     } else {

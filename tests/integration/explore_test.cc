@@ -40,7 +40,7 @@ TEST(Explore, BottleEndToEnd) {
   EXPECT_EQ(r.arm_refusals, 0u);
   EXPECT_LE(r.SurfaceErrorRms(), 0.2e-3);
   EXPECT_LE(r.SurfaceErrorMax(), 1.0e-3);
-  // Measured 0.056 / 0.112 mm (docs/explore.md): a regression well inside the bounds shows.
+  // Measured 0.049 / 0.138 mm (docs/explore.md): a regression well inside the bounds shows.
   EXPECT_LE(r.SurfaceErrorRms(), 0.1e-3);
   EXPECT_LE(r.SurfaceErrorMax(), 0.5e-3);
   EXPECT_LE(r.robot_time_s, 360.0);

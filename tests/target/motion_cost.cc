@@ -1,5 +1,6 @@
 // Instructions per trajectory-generator update on the Cortex-M7 (QEMU -icount shift=0): a
 // report, not a test (docs/motion.md). Run: tests/target/qemu-m7 build/m7/tests/motion_cost_m7.elf
+#include <cmath>
 #include <cstdint>
 
 #include "common/random.h"
@@ -21,7 +22,7 @@ void Report(const char* what, std::uint64_t total, std::uint64_t worst, int upda
   minitest::Write(" instructions per 3-DoF update\n");
 }
 
-void Measure(const char* what, bool moving_start) {
+void Measure(const char* what, bool moving_start, bool replan) {
   Gen gen;
   static_cast<void>(
       gen.SetLimits({Limits{0.10, 0.5, 5.0}, Limits{0.08, 0.4, 4.0}, Limits{0.05, 0.3, 3.0}}));
@@ -41,6 +42,8 @@ void Measure(const char* what, bool moving_start) {
       worst = used > worst ? used : worst;
       ++updates;
       s = step.next;
+      // A measured state (here: one ulp off the plan) is planned afresh every update.
+      if (replan) s.position(0) = std::nextafter(s.position(0), 1.0);
     }
   }
   Report(what, total, worst, updates);
@@ -50,7 +53,9 @@ void Measure(const char* what, bool moving_start) {
 
 int main(int, char**) {
   tactus::board::InstructionCounterStart();
-  Measure("straight line from rest (phase synchronised)", false);
-  Measure("from a moving start (time synchronised)", true);
+  Measure("straight line from rest (phase synchronised), plan kept", false, false);
+  Measure("from a moving start (time synchronised), plan kept", true, false);
+  Measure("straight line from rest, re-planned every update", false, true);
+  Measure("from a moving start, re-planned every update", true, true);
   return 0;
 }

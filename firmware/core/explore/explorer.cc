@@ -5,6 +5,12 @@
 namespace tactus::explore {
 namespace {
 
+// The commanded motion has stopped: a plan's end (pinned at zero) or a brake's (rounding
+// of ~1e-17 m/s left). The step before a jerk-limited stop still moves at ~6e-4 m/s, so
+// any threshold between those picks the same step on every platform (the host/target
+// equivalence rests on it); 1e-11 m/s is also below the generator's rest (1e-9 of 0.08).
+bool AtRest(const ExplorerInputs& in) { return in.commanded_velocity.norm() < 1e-11; }
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
@@ -105,7 +111,8 @@ Status ExplorerConfig::Validate() const {
   }
   if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z))
     return Status::kNotFinite;
-  if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16)
+  if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16 ||
+      top_dwell_cycles < 1 || top_dwell_cycles > 1000)
     return Status::kInvalidArgument;
   return Status::kOk;
 }
@@ -159,6 +166,7 @@ void Explorer::BeginTransit(After after, ExplorerOutputs& out, Reason reason) {
   after_ = after;
   waypoint_index_ = 0;
   transit_armed_ = false;
+  transit_from_rest_ = false;
   Enter(State::kTransit, reason, out);
 }
 
@@ -177,6 +185,7 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
   top_face_cycles_ = 0;
   settled_cycles_ = 0;
   travel_primed_ = false;
+  dwelling_ = false;
   along_sum_ = 0.0;
   press_start_ = commanded_;
   lost_cycles_ = 0;
@@ -221,7 +230,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
     case State::kBackOff:
       out.mode = MotionMode::kPosition;
       out.target = waypoints_[0];
-      if ((in.commanded - waypoints_[0]).norm() < 1e-6 && in.commanded_velocity.norm() < 1e-6) {
+      if ((in.commanded - waypoints_[0]).norm() < 1e-6 && AtRest(in)) {
         if (phase_ == Phase::kTop) {
           NextTopPoint(out);
         } else {
@@ -241,10 +250,23 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     BackOff(in.force, out, Reason::kUnexpectedContact);
     return;
   }
+  // A transit starts from rest: following ends at 35 mm/s, and a position plan from rest is
+  // closed-form, where one from a moving state costs the generator up to ~70k instructions
+  // on the M7 in one cycle (docs/target.md). The brake takes about 50 ms.
+  if (!transit_from_rest_) {
+    if (!AtRest(in)) {
+      out.mode = MotionMode::kHold;
+      out.target = Vec3::Zero();
+      return;
+    }
+    transit_from_rest_ = true;
+  }
   const Vec3& target = waypoints_[waypoint_index_];
   out.mode = MotionMode::kPosition;
   out.target = target;
-  if ((in.commanded - target).norm() > 1e-6 || in.commanded_velocity.norm() > 1e-6) return;
+  // Arrived at rest (a position plan ends pinned at v = a = 0), so the next waypoint's
+  // plan starts from rest too.
+  if ((in.commanded - target).norm() > 1e-6 || !AtRest(in)) return;
   if (++waypoint_index_ < waypoint_count_) {
     out.target = waypoints_[waypoint_index_];
     return;
@@ -322,6 +344,10 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   lost_cycles_ = 0;
+  if (dwelling_) {
+    Dwell(in, out);
+    return;
+  }
   const bool solved = in.contact_status == Status::kOk;
   const double fn = solved ? in.normal_force : in.force.norm();
   if (solved) {
@@ -365,10 +391,11 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       if (presses_ < 15) ++presses_;
     }
     if (top_probe_) {
-      Record(in, out);
-      ++top_contacts_;
-      NextTopPoint(out);
-      out.reason = Reason::kTopContact;
+      dwelling_ = true;
+      dwell_cycles_ = dwell_solved_ = 0;
+      dwell_point_ = dwell_normal_ = Vec3::Zero();
+      dwell_force_ = 0.0;
+      Dwell(in, out);
       return;
     }
     Enter(State::kFollow, Reason::kForceReached, out);
@@ -493,17 +520,44 @@ bool Explorer::OffTip(const ExplorerInputs& in) {
   return off_tip_cycles_ >= 5;
 }
 
+void Explorer::Dwell(const ExplorerInputs& in, ExplorerOutputs& out) {
+  out.mode = MotionMode::kHold;
+  out.target = Vec3::Zero();
+  if (in.contact_status == Status::kOk) {
+    dwell_point_ += in.contact_point;
+    dwell_normal_ += in.tip_normal;
+    dwell_force_ += in.normal_force;
+    ++dwell_solved_;
+  }
+  if (++dwell_cycles_ < std::max(1, config_.top_dwell_cycles)) return;
+  dwelling_ = false;
+  if (dwell_solved_ > 0) {
+    const double n = static_cast<double>(dwell_solved_);
+    const Vec3 normal =
+        dwell_normal_.norm() > 0.0 ? Vec3(dwell_normal_.normalized()) : -Vec3::UnitZ();
+    RecordAt(dwell_point_ / n, normal, dwell_force_ / n, in.tip, out);
+    ++top_contacts_;
+  }
+  NextTopPoint(out);
+  out.reason = Reason::kTopContact;
+}
+
 void Explorer::Record(const ExplorerInputs& in, ExplorerOutputs& out) {
-  const double fn = std::fmax(0.0, in.normal_force);
+  RecordAt(in.contact_point, in.tip_normal, in.normal_force, in.tip, out);
+}
+
+void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, double normal_force,
+                        const Vec3& tip_centre, ExplorerOutputs& out) {
+  const double fn = std::fmax(0.0, normal_force);
   const double deformation = std::fmin(0.003, fn / stiffness_);
   out.record = true;
-  out.contact.point = in.contact_point - deformation * in.tip_normal;
-  out.contact.normal = -in.tip_normal;
+  out.contact.point = contact_point - deformation * tip_normal;
+  out.contact.normal = -tip_normal;
   out.contact.deformation = deformation;
   out.contact.stiffness = stiffness_;
   out.contact.normal_force = fn;
   out.contact.plane = top_probe_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
-  if (!top_probe_) planner_.AddContact(out.contact.point, in.tip);
+  if (!top_probe_) planner_.AddContact(out.contact.point, tip_centre);
 }
 
 void Explorer::BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason) {

@@ -99,6 +99,11 @@ struct ExplorerConfig {
   // above the object's sides there.
   double top_face_normal_z = 0.85;
   int top_probe_points = 5;  // centre plus a ring (at half the last contour's radius)
+  // A top touch holds at the force setpoint this many arm cycles (0.21 s) and records the
+  // mean of their solutions: its contact is near the tool axis, where the point's lateral
+  // position rests on the force's noise times the 110 mm lever (about 0.35 mm per filtered
+  // sample at 1.5 N).
+  int top_dwell_cycles = 60;
   Status Validate() const;
 };
 
@@ -175,6 +180,9 @@ class Explorer {
   void GiveUpPlane(ExplorerOutputs& out, Reason reason);
   void BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason);
   void Record(const ExplorerInputs& in, ExplorerOutputs& out);
+  void RecordAt(const Vec3& contact_point, const Vec3& tip_normal, double normal_force,
+                const Vec3& tip_centre, ExplorerOutputs& out);
+  void Dwell(const ExplorerInputs& in, ExplorerOutputs& out);
   bool OffTip(const ExplorerInputs& in);
 
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -191,7 +199,8 @@ class Explorer {
   Vec3 waypoints_[kMaxWaypoints];
   int waypoint_count_ = 0;
   int waypoint_index_ = 0;
-  bool transit_armed_ = false;  // contact-free seen since the transit began
+  bool transit_armed_ = false;      // contact-free seen since the transit began
+  bool transit_from_rest_ = false;  // the transit's brake to rest is done
 
   Vec3 direction_ = Vec3::Zero();  // of the guarded move or press
   Vec3 move_start_ = Vec3::Zero();
@@ -220,6 +229,12 @@ class Explorer {
   std::uint32_t fit_samples_ = 0;
   double travel_filtered_ = 0.0;
   bool travel_primed_ = false;
+  bool dwelling_ = false;  // a top touch holding at the setpoint
+  int dwell_cycles_ = 0;
+  int dwell_solved_ = 0;
+  Vec3 dwell_point_ = Vec3::Zero();
+  Vec3 dwell_normal_ = Vec3::Zero();
+  double dwell_force_ = 0.0;
   double along_sum_ = 0.0;
   Vec3 press_start_ = Vec3::Zero();
   int presses_ = 0;

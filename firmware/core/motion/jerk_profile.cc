@@ -66,6 +66,23 @@ Shape Unpadded(const State& start, double vp, const Limits& limits) {
           up.Duration() + down.Duration()};
 }
 
+// The cruise velocity of the time-optimal rest-to-rest move over `distance` (>= 0), in
+// closed form. Accelerating from rest to vp and braking back covers
+//   D(vp) = vp (vp / a + a / j)        when vp >= a^2 / j (the acceleration limit is held)
+//   D(vp) = 2 vp^(3/2) / sqrt(j)       below that,
+// so vp = v_max when D(v_max) <= distance (the rest is cruise), else D(vp) = distance.
+double RestToRestPeak(double distance, const Limits& limits) {
+  const double a = limits.acceleration, j = limits.jerk, v = limits.velocity;
+  const double corner = a * a / j;  // the vp from which the acceleration limit is reached
+  const double d_max = v >= corner ? v * (v / a + a / j) : 2.0 * v * std::sqrt(v / j);
+  if (d_max <= distance) return v;
+  if (distance >= 2.0 * corner * a / j) {  // D(corner) = 2 a^3 / j^2
+    const double b = a / j;
+    return 0.5 * a * (-b + std::sqrt(b * b + 4.0 * distance / a));
+  }
+  return std::cbrt(0.25 * distance * distance * j);  // (D sqrt(j) / 2)^(2/3)
+}
+
 }  // namespace
 
 void Profile::Push(double duration, double jerk, double end_acceleration) {
@@ -130,6 +147,10 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
 
 Status Profile::PlanPosition(const State& start, double target, const Limits& limits, double hint,
                              Profile& p) {
+  // Velocity and acceleration below this fraction of their limits count as rest: the end
+  // pins the target, so ignoring them moves nothing by more than ~1e-9 of a second's
+  // travel at the limit.
+  constexpr double kRest = 1e-9;
   p.start_ = start;
   p.count_ = 0;
   p.duration_ = 0.0;
@@ -151,6 +172,16 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
   // to vp, then stop) it can bulge, with more than one root: every bracketed root there is
   // refined and the fastest profile kept.
   double vp = 0.0, cruise = 0.0;
+  if (std::fabs(s.velocity) <= kRest * vmax &&
+      std::fabs(s.acceleration) <= kRest * limits.acceleration) {
+    // From rest: the closed form (the commonest plan, at every waypoint). A brake to rest
+    // leaves rounding (1e-170 m/s seen); below kRest of the limits the state is at rest.
+    const double sign = distance >= 0.0 ? 1.0 : -1.0;
+    vp = sign * RestToRestPeak(std::fabs(distance), limits);
+    if (std::fabs(vp) == vmax) cruise = std::fmax(0.0, -sign * residual(vp) / vmax);
+    p.Build(s, vp, cruise, m, target, limits);
+    return Status::kOk;
+  }
   const double hint_m = m * hint;
   const double at_vs = residual(v_s);
   const double at_zero = at_vs <= 0.0 ? 0.0 : residual(0.0);
@@ -199,18 +230,23 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
       f_lo = f_hi;
     }
   }
-  p.AppendVelocityChange(s.velocity, s.acceleration, vp, limits);
-  p.Push(cruise, 0.0, 0.0);
-  p.AppendVelocityChange(vp, 0.0, 0.0, limits);
-  for (int i = 0; i < p.count_; ++i) {
-    Segment& seg = p.segments_[static_cast<std::size_t>(i)];
+  p.Build(s, vp, cruise, m, target, limits);
+  return Status::kOk;
+}
+
+void Profile::Build(const State& s, double vp, double cruise, double m, double target,
+                    const Limits& limits) {
+  AppendVelocityChange(s.velocity, s.acceleration, vp, limits);
+  Push(cruise, 0.0, 0.0);
+  AppendVelocityChange(vp, 0.0, 0.0, limits);
+  for (int i = 0; i < count_; ++i) {
+    Segment& seg = segments_[static_cast<std::size_t>(i)];
     seg.jerk *= m;
     seg.end_acceleration *= m;
     seg.end_velocity *= m;
   }
-  p.PinPosition(target);
-  p.cruise_velocity_ = m * vp;
-  return Status::kOk;
+  PinPosition(target);
+  cruise_velocity_ = m * vp;
 }
 
 Result<Profile> Profile::ToPositionIn(const State& start, double target, const Limits& limits,

@@ -93,6 +93,10 @@ class Profile {
   void PinVelocity(double velocity);
   void PinPosition(double position);
   void AppendVelocityChange(double v0, double a0, double v1, const Limits& limits);
+  // The segments of a position plan from the mirrored start `s` (mirror m = +-1): change to
+  // vp, cruise, stop; mirrored back and pinned on the target.
+  void Build(const State& s, double vp, double cruise, double m, double target,
+             const Limits& limits);
 
   State start_;
   std::array<Segment, kMaxSegments> segments_{};

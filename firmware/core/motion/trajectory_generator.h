@@ -17,6 +17,13 @@
 //
 // Never NaN: a non-finite target or state gives a status and a jerk-limited brake from the
 // last good output.
+//
+// A position plan is kept while it is being followed: when the target, the cycle and the
+// limits are those of the last call and the current state is exactly that call's output,
+// the remaining part of the last plan is the time-optimal plan from here (the remainder of
+// a time-optimal, synchronised profile is one), so it is sampled one cycle further instead
+// of solved again. Any other state (a measured one, a refused command), target or mode
+// plans afresh.
 #pragma once
 
 #include <array>
@@ -68,6 +75,7 @@ class TrajectoryGenerator {
       if (!l.Valid()) return Status::kInvalidArgument;
     }
     limits_ = limits;
+    kept_.valid = false;
     return Status::kOk;
   }
   const std::array<Limits, kAxes>& limits() const { return limits_; }
@@ -75,6 +83,11 @@ class TrajectoryGenerator {
   Step ToPosition(const State& current, const Vec& target, double dt) {
     if (!current.AllFinite() || !target.allFinite() || !std::isfinite(dt))
       return BrakeStep(current, dt, true);
+    if (kept_.valid && Same(current, kept_.next) &&
+        (target.array() == kept_.target.array()).all() && dt == kept_.dt) {
+      return FollowKept();
+    }
+    kept_.valid = false;
     Step step;
     const Vec delta = target - current.position;
     Vec direction;
@@ -84,7 +97,8 @@ class TrajectoryGenerator {
       if (Profile::PlanPosition(StateOf(along, 0), delta.dot(direction), line, hint_line_,
                                 fastest_[0]) == Status::kOk) {
         hint_line_ = fastest_[0].peak_velocity_target();
-        return Finish(current, direction, fastest_[0], dt, Sync::kPhase);
+        StartKeeping(current, target, dt, true, direction, Sync::kPhase);
+        return Remember(Finish(current, direction, fastest_[0], dt, Sync::kPhase));
       }
     }
     // Each cycle's roots start next to the previous cycle's (warm start).
@@ -116,10 +130,14 @@ class TrajectoryGenerator {
     }
     Sample(profiles, dt, step);
     step.remaining_s = slowest;
-    return Keep(step);
+    StartKeeping(current, target, dt, false, Vec::Zero(), step.sync);
+    kept_.profiles = profiles;
+    kept_.duration = slowest;
+    return Remember(Keep(step));
   }
 
   Step ToVelocity(const State& current, const Vec& velocity, double dt) {
+    kept_.valid = false;  // VelocityStep plans into the profiles a kept plan uses
     if (!current.AllFinite() || !velocity.allFinite() || !std::isfinite(dt))
       return BrakeStep(current, dt, true);
     // Scale the whole target down to the tightest axis limit: its direction is kept.
@@ -133,7 +151,12 @@ class TrajectoryGenerator {
 
   // The jerk-limited brake to rest from `current` (or, if it is not finite, from the last
   // good output).
-  Step Brake(const State& current, double dt) { return BrakeStep(current, dt, false); }
+  Step Brake(const State& current, double dt) {
+    kept_.valid = false;
+    return BrakeStep(current, dt, false);
+  }
+  // Whether the last ToPosition followed a kept plan (for tests and cost figures).
+  bool followed_kept_plan() const { return followed_; }
 
  private:
   static std::size_t Idx(int i) { return static_cast<std::size_t>(i); }
@@ -245,6 +268,49 @@ class TrajectoryGenerator {
     return step;
   }
 
+  static bool Same(const State& a, const State& b) {
+    return (a.position.array() == b.position.array()).all() &&
+           (a.velocity.array() == b.velocity.array()).all() &&
+           (a.acceleration.array() == b.acceleration.array()).all();
+  }
+
+  // A fresh plan from `start`: what FollowKept needs to sample it later.
+  void StartKeeping(const State& start, const Vec& target, double dt, bool line,
+                    const Vec& direction, Sync sync) {
+    kept_.valid = true;
+    kept_.start = start;
+    kept_.target = target;
+    kept_.dt = dt;
+    kept_.cycles = 1;
+    kept_.line = line;
+    kept_.direction = direction;
+    kept_.sync = sync;
+    followed_ = false;
+  }
+  Step Remember(const Step& step) {
+    kept_.next = step.next;
+    return step;
+  }
+
+  // One cycle further along the kept plan (the cycle count times dt: no summed rounding).
+  Step FollowKept() {
+    ++kept_.cycles;
+    const double t = static_cast<double>(kept_.cycles) * kept_.dt;
+    Step step;
+    if (kept_.line) {
+      step = Finish(kept_.start, kept_.direction, fastest_[0], t, kept_.sync);
+    } else {
+      Sample(kept_.profiles, t, step);
+      step.sync = kept_.sync;
+      step.remaining_s = kept_.duration;
+      step = Keep(step);
+    }
+    step.remaining_s = std::fmax(0.0, step.remaining_s - t);
+    followed_ = true;
+    kept_.next = step.next;
+    return step;
+  }
+
   std::array<Limits, kAxes> limits_;
   State last_;
   // The previous cycle's roots, per axis: warm starts for the re-plan (never decisive).
@@ -254,6 +320,20 @@ class TrajectoryGenerator {
   // Scratch for the per-axis profiles of one update (kept here, not on the stack).
   std::array<Profile, kAxes> fastest_;
   std::array<Profile, kAxes> slowed_;
+  // The position plan being followed.
+  struct Kept {
+    bool valid = false;
+    State start, next;
+    Vec target = Vec::Zero();
+    Vec direction = Vec::Zero();
+    double dt = 0.0;
+    double duration = 0.0;
+    std::uint64_t cycles = 0;
+    bool line = false;
+    Sync sync = Sync::kPhase;
+    std::array<const Profile*, kAxes> profiles{};
+  } kept_;
+  bool followed_ = false;
 };
 
 }  // namespace tactus::motion

@@ -19,6 +19,9 @@ struct World {
   double height = 0.12;
   double stiffness = 2000.0;
   bool rezeroing = false;
+  bool top_face = false;  // the cylinder has a flat top (touched from above)
+  double jitter = 0.0;    // m, added to the reported point's x, alternating in sign
+  mutable int senses = 0;
 
   ExplorerInputs Sense() const {
     ExplorerInputs in;
@@ -41,6 +44,17 @@ struct World {
       in.contact_point = commanded - 0.010 * out;
       in.normal_force = f;
     }
+    const double top_depth = height + 0.010 - commanded.z();
+    if (object && top_face && rho < radius && top_depth > 0.0) {
+      const double f = stiffness * top_depth;
+      in.in_contact = f > 0.15;
+      in.force = f * Vec3::UnitZ();
+      in.contact_status = Status::kOk;
+      in.tip_normal = -Vec3::UnitZ();
+      in.contact_point = commanded - 0.010 * Vec3::UnitZ();
+      in.normal_force = f;
+    }
+    in.contact_point.x() += (++senses % 2 == 0 ? jitter : -jitter);
     return in;
   }
   void Apply(const ExplorerOutputs& o) {
@@ -216,6 +230,54 @@ TEST(Explorer, EmptyPlaneLeadsToTheTopProbeAndDone) {
   // The scripted world has no top face: every touch misses, then it finishes.
   ASSERT_GE(RunUntil(e, w, Reason::kFinished), 0);
   EXPECT_TRUE(e.done());
+}
+
+TEST(Explorer, ATransitStartsFromRest) {
+  // Following ends at the tangent speed; the transit that closes the plane first brakes
+  // (hold) so that its position plans start from rest.
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kPlaneClosed), 0);
+  ASSERT_TRUE(e.state() == State::kTransit);
+  w.velocity = Vec3(0.0, 0.035, 0.0);  // still moving as the plane closes
+  ExplorerOutputs o = e.Update(w.Sense());
+  EXPECT_TRUE(o.mode == MotionMode::kHold);
+  w.Apply(o);  // the plant stops
+  o = e.Update(w.Sense());
+  EXPECT_TRUE(o.mode == MotionMode::kPosition);
+}
+
+TEST(Explorer, ATopTouchDwellsAndRecordsTheMean) {
+  Explorer e;
+  ExplorerConfig c = Config();
+  c.top_dwell_cycles = 20;
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  w.height = 0.03;  // a low cylinder, its top face there once the top is found
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kTopFound), 0);
+  w.top_face = true;
+  w.jitter = 0.5e-3;  // +-0.5 mm on each solution: the dwell's mean cancels it
+  int holds = 0;
+  bool recorded = false;
+  for (int i = 0; i < 200000 && !recorded; ++i) {
+    const ExplorerOutputs o = e.Update(w.Sense());
+    w.Apply(o);
+    if (e.state() == State::kPress && o.mode == MotionMode::kHold) ++holds;
+    if (o.record) {
+      recorded = true;
+      EXPECT_EQ(o.contact.plane, Explorer::kTopPlane);
+      EXPECT_NEAR(o.contact.point.z(), 0.03, 1e-4);  // on the undeformed top
+      EXPECT_LT(std::fabs(o.contact.point.x() - (w.commanded.x())), 0.05e-3);
+      EXPECT_NEAR(o.contact.normal.z(), 1.0, 1e-9);
+    }
+  }
+  EXPECT_TRUE(recorded);
+  EXPECT_EQ(holds, 19);  // the 20th cycle records and leaves the press
 }
 
 TEST(Explorer, StopHolds) {

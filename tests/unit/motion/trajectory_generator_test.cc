@@ -1,6 +1,7 @@
 // The N-DoF online generator, re-planned every cycle against a plant that follows it.
 #include "firmware/core/motion/trajectory_generator.h"
 
+#include <cmath>
 #include <limits>
 
 #include "common/random.h"
@@ -108,6 +109,55 @@ TEST(TrajectoryGenerator, TimeSynchronisedFromAMovingState) {
     ExpectSynchronousArrival(run, state, target);
     for (int i = 0; i < 3; ++i) EXPECT_LE(run.jerk_reversals[i], 6);  // no chatter
   }
+}
+
+TEST(TrajectoryGenerator, AFollowedPlanIsKeptAndEqualsAFreshPlan) {
+  // Fed its own output with the same target, the generator samples the plan it made; a
+  // second generator, planning afresh from the same states (one that never saw them), must
+  // agree: the remainder of a time-optimal synchronised plan is a plan from there. Not
+  // always the same one: mid-move the velocity can turn parallel to what is left, and a
+  // fresh plan then takes the straight line instead (measured: up to 2e-7 m or m/s apart).
+  Random random(43);
+  for (int trial = 0; trial < 10; ++trial) {
+    Gen3 kept, fresh;
+    ASSERT_EQ(kept.SetLimits(TipLimits()), Status::kOk);
+    ASSERT_EQ(fresh.SetLimits(TipLimits()), Status::kOk);
+    Gen3::State state;
+    state.velocity = Vec(random.Uniform(-0.03, 0.03), random.Uniform(-0.03, 0.03), 0.0);
+    const Vec target(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    double worst = 0.0;
+    int followed = 0;
+    for (int k = 0; k < 3000; ++k) {
+      const Gen3::Step a = kept.ToPosition(state, target, kDt);
+      followed += kept.followed_kept_plan() ? 1 : 0;
+      Gen3 once;  // no memory: a fresh plan from exactly this state
+      ASSERT_EQ(once.SetLimits(TipLimits()), Status::kOk);
+      const Gen3::Step b = once.ToPosition(state, target, kDt);
+      worst = std::fmax(worst, (a.next.position - b.next.position).cwiseAbs().maxCoeff());
+      worst = std::fmax(worst, (a.next.velocity - b.next.velocity).cwiseAbs().maxCoeff());
+      state = a.next;
+    }
+    EXPECT_EQ(followed, 2999);  // every update after the first
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_LT((state.position - target).norm(), 1e-9);
+  }
+  // A state off the plan (a measured one), another target or a velocity command plans
+  // afresh.
+  Gen3 gen;
+  ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+  Gen3::State s;
+  const Vec target(0.05, 0.02, 0.01);
+  s = gen.ToPosition(s, target, kDt).next;
+  s = gen.ToPosition(s, target, kDt).next;
+  EXPECT_TRUE(gen.followed_kept_plan());
+  s.position(0) = std::nextafter(s.position(0), 1.0);
+  s = gen.ToPosition(s, target, kDt).next;
+  EXPECT_FALSE(gen.followed_kept_plan());
+  s = gen.ToPosition(s, target + Vec(0.001, 0.0, 0.0), kDt).next;
+  EXPECT_FALSE(gen.followed_kept_plan());
+  s = gen.ToVelocity(s, Vec::Zero(), kDt).next;
+  s = gen.ToPosition(s, target, kDt).next;
+  EXPECT_FALSE(gen.followed_kept_plan());
 }
 
 TEST(TrajectoryGenerator, VelocityModeKeepsTheDirection) {
