@@ -32,6 +32,8 @@ const char* StatusName(Status status) {
       return "singular";
     case Status::kBusy:
       return "busy";
+    case Status::kCorrupt:
+      return "corrupt";
   }
   return "unknown";
 }

@@ -20,6 +20,7 @@ enum class Status : std::uint8_t {
   kUnreachable,          // a target outside the arm's reach
   kJointLimit,           // reachable, but only outside the joint limits
   kSingular,             // at or near a kinematic singularity
+  kCorrupt,              // a malformed message: framing, version, length or checksum
 };
 
 // A stable, human-readable name for logs and telemetry ("ok", "off_tip", ...).

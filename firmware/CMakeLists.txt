@@ -6,3 +6,10 @@ if(TACTUS_TARGET_M7)
   # The firmware-in-the-loop image: the Controller and the simulated rig on the M7.
   tactus_firmware_image(fil_explore_m7 SOURCES fil/fil_main.cc LIBRARIES tactus_sim tactus_core)
 endif()
+if(TACTUS_TARGET_M7)
+  tactus_firmware_image(uart_echo_probe EXCLUDE_FROM_ALL SOURCES fil/uart_echo_probe.cc)
+endif()
+if(TACTUS_TARGET_M7)
+  # The processor-in-the-loop image: the Controller on the M7, its devices on the host.
+  tactus_firmware_image(pil_explore_m7 SOURCES pil/pil_main.cc LIBRARIES tactus_sim tactus_core)
+endif()

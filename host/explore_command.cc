@@ -12,13 +12,14 @@
 #include "host/commands.h"
 #include "host/explore_run.h"
 #include "host/object_files.h"
+#include "host/pil_rig.h"
 #include "host/run_folder.h"
 
 namespace tactus::host {
 
 const char* const kExploreUsage =
     "usage: tactus explore [--object NAME|FILE] [--out DIR] [--seed N] [--at X,Y] [--max-time S]\n"
-    "                      [--quiet]\n"
+    "                      [--planes N] [--rig sim|qemu] [--image FILE] [--quiet]\n"
     "\n"
     "explore  touches an unknown object with the fingertip on the simulated rig (MELFA RV-7FL,\n"
     "         Mini45 F/T sensor with noise, bias and drift, friction 0.3) and writes the run\n"
@@ -33,6 +34,12 @@ const char* const kExploreUsage =
     "  --at X,Y[,YAW]  where the object stands on the table, mm in the robot's base frame,\n"
     "              and its turn about the vertical in degrees (default 450,0,0)\n"
     "  --max-time  gives up after this much robot time, s (default 900)\n"
+    "  --planes    stops once N planes have closed (a short run: complete when they did)\n"
+    "  --rig       sim (default): the core runs in this process; qemu: the core runs on the\n"
+    "              Cortex-M7 in QEMU (processor in the loop), the rig here, each step over the\n"
+    "              emulated UART (lock-stepped, about 1 s of wall time per robot second)\n"
+    "  --image     the processor-in-the-loop image (default\n"
+    "              build/m7/firmware/pil_explore_m7.elf, from the m7 preset)\n"
     "  --quiet     no progress line\n"
     "Exit: 0 complete, 1 finished but incomplete (or a supervisor trip), 2 bad usage or input.\n";
 
@@ -57,6 +64,8 @@ int ExploreCommand(int argc, char** argv) {
   std::string out_dir = "tactus-run";
   ExploreOptions options;
   bool quiet = false;
+  std::string rig_kind = "sim";
+  std::string image = "build/m7/firmware/pil_explore_m7.elf";
   double at_x = 450.0, at_y = 0.0, at_yaw_deg = 0.0;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -105,6 +114,19 @@ int ExploreCommand(int argc, char** argv) {
     } else if (a == "--max-time") {
       if (!next() || !ParseDouble(v, options.max_robot_time_s) || options.max_robot_time_s <= 0.0)
         return Fail("--max-time wants a positive number of seconds");
+    } else if (a == "--planes") {
+      char* end = nullptr;
+      if (!next()) return Fail("--planes wants a positive integer");
+      const unsigned long n = std::strtoul(v.c_str(), &end, 10);
+      if (v.empty() || v[0] == '-' || *end != '\0' || n == 0 || n > 96)
+        return Fail("--planes wants an integer from 1 to 96, not '" + v + "'");
+      options.max_planes = static_cast<std::uint32_t>(n);
+    } else if (a == "--rig") {
+      if (!next() || (v != "sim" && v != "qemu")) return Fail("--rig wants sim or qemu");
+      rig_kind = v;
+    } else if (a == "--image") {
+      if (!next() || v.empty()) return Fail("--image wants a file");
+      image = v;
     } else if (a == "--quiet") {
       quiet = true;
     } else {
@@ -150,7 +172,19 @@ int ExploreCommand(int argc, char** argv) {
   const ProgressFn progress = [quiet](const std::string& line) {
     if (!quiet) std::cerr << "\rtactus explore: " << line << std::flush;
   };
-  const std::string problem = RunExplore(rig, controller, scene, options, progress, result);
+  QemuPilBackend pil;
+  ControllerBackend* backend = nullptr;
+  if (rig_kind == "qemu") {
+    // The image is configured for the default run (hal/sim/rig_loop.h): the object at
+    // 450,0 mm, upright.
+    if (at_x != 450.0 || at_y != 0.0 || at_yaw_deg != 0.0)
+      return Fail("--rig qemu explores the object at the default place (--at 450,0,0)");
+    const std::string started = pil.Start(image, controller);
+    if (!started.empty()) return Fail(started);
+    backend = &pil;
+  }
+  const std::string problem =
+      RunExplore(rig, controller, scene, options, progress, result, backend);
   if (!quiet) std::cerr << "\n";
   if (!problem.empty()) return Fail(problem);
   const std::string written = WriteRunFolder(out_dir, {object, options.seed}, result);

@@ -19,9 +19,39 @@ double ExploreResult::SurfaceErrorMax() const {
   return m;
 }
 
+namespace {
+
+// The Controller in this process.
+class LocalBackend final : public ControllerBackend {
+ public:
+  explicit LocalBackend(Controller& controller) : controller_(controller) {}
+  ControllerOutputs Step(sim::Rig& rig, bool start, bool, Status& arm_status) override {
+    return sim::StepRigAndController(rig, controller_, start, arm_status);
+  }
+  std::string Finish(ExploreResult& result) override {
+    const explore::Explorer& e = controller_.explorer();
+    result.planes = e.planes_closed();
+    for (std::size_t i = 0; i < e.planner().count(); ++i)
+      result.plane_summaries.push_back(e.planner().plane(i));
+    result.planes_given_up = e.planes_given_up();
+    result.top_contacts = e.top_contacts();
+    result.stiffness_n_per_m = e.stiffness();
+    result.supervisor_trips = controller_.supervisor().trip_count();
+    result.trip = controller_.supervisor().trip();
+    result.finished = e.done();
+    return "";
+  }
+
+ private:
+  Controller& controller_;
+};
+
+}  // namespace
+
 std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig& controller_config,
                        const sim::Scene& scene, const ExploreOptions& options,
-                       const ProgressFn& progress, ExploreResult& result) {
+                       const ProgressFn& progress, ExploreResult& result,
+                       ControllerBackend* backend) {
   if (rig_config.Validate() != Status::kOk) return "the rig configuration is invalid";
   Controller controller;
   const Status configured = controller.Configure(controller_config);
@@ -34,6 +64,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
            ")";
   }
   sim::Rig rig(rig_config, scene, q0.value());
+  LocalBackend local(controller);
+  ControllerBackend& run = backend != nullptr ? *backend : local;
+  std::uint32_t planes_closed = 0;
 
   const auto wall_start = std::chrono::steady_clock::now();
   auto last_progress = wall_start;
@@ -44,13 +77,15 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   Status arm_status = Status::kOk;
   safety::Trip last_trip = safety::Trip::kNone;
   for (std::uint64_t step = 0; step < max_steps; ++step) {
-    const ControllerOutputs out = sim::StepRigAndController(rig, controller, step == 0, arm_status);
+    const bool log_row = step % log_every == 0;
+    const ControllerOutputs out = run.Step(rig, step == 0, log_row, arm_status);
     const double t = static_cast<double>(rig.now_ns()) * 1e-9;
     if (arm_status != Status::kOk) ++result.arm_refusals;
 
     const sim::ContactState& truth = rig.contact();
     const Vec3 total = truth.tip.force + truth.shaft.force + truth.table.force;
     result.max_force_n = std::fmax(result.max_force_n, total.norm());
+    if (out.transitioned && out.reason == explore::Reason::kPlaneClosed) ++planes_closed;
     if (out.transitioned || out.trip != last_trip) {
       result.events.push_back({t, out.state, out.reason, out.trip, out.tip});
       last_trip = out.trip;
@@ -69,7 +104,7 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
       if (c.shaft_touching) ++result.shaft_contacts_recorded;
       result.contacts.push_back(c);
     }
-    if (step % log_every == 0) {
+    if (log_row) {
       result.log.push_back({t, out.world_from_sensor.translation(), out.wrench});
     }
     if (progress && (step & 1023) == 0) {
@@ -78,28 +113,26 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
         last_progress = now;
         char line[200];
         std::snprintf(line, sizeof line, "robot %6.1f s  planes %3u  contacts %5zu  z %6.1f mm  %s",
-                      t, controller.explorer().planes_closed(), result.contacts.size(),
-                      out.tip.z() * 1e3, explore::StateName(out.state));
+                      t, planes_closed, result.contacts.size(), out.tip.z() * 1e3,
+                      explore::StateName(out.state));
         progress(line);
       }
     }
     if (out.done || out.trip != safety::Trip::kNone) break;
+    if (options.max_planes > 0 && planes_closed >= options.max_planes) break;
   }
   const auto wall_end = std::chrono::steady_clock::now();
   result.wall_time_s = std::chrono::duration<double>(wall_end - wall_start).count();
   result.robot_time_s = static_cast<double>(rig.now_ns()) * 1e-9;
-  const explore::Explorer& e = controller.explorer();
-  result.planes = e.planes_closed();
-  for (std::size_t i = 0; i < e.planner().count(); ++i)
-    result.plane_summaries.push_back(e.planner().plane(i));
-  result.planes_given_up = e.planes_given_up();
-  result.top_contacts = e.top_contacts();
-  result.stiffness_n_per_m = e.stiffness();
-  result.supervisor_trips = controller.supervisor().trip_count();
-  result.trip = controller.supervisor().trip();
-  result.finished = e.done();
-  result.complete = result.finished && result.planes_given_up == 0 && result.top_contacts > 0 &&
-                    result.supervisor_trips == 0 && result.planes > 0;
+  std::string finished = run.Finish(result);
+  if (!finished.empty()) return finished;
+  if (options.max_planes > 0) {
+    result.complete = result.planes >= options.max_planes && result.planes_given_up == 0 &&
+                      result.supervisor_trips == 0;
+  } else {
+    result.complete = result.finished && result.planes_given_up == 0 && result.top_contacts > 0 &&
+                      result.supervisor_trips == 0 && result.planes > 0;
+  }
   return "";
 }
 

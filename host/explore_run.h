@@ -18,6 +18,7 @@ struct ExploreOptions {
   double max_robot_time_s = 900.0;  // gives up after this much simulated time
   double log_period_s = 0.01;       // the paper's record, decimated to 100 Hz
   Iso3 world_from_object = Iso3(Eigen::Translation3d(0.45, 0.0, 0.0));
+  std::uint32_t max_planes = 0;  // stop once this many planes have closed (0: explore all)
 };
 
 struct RecordedContact {
@@ -71,10 +72,27 @@ struct ExploreResult {
 // Progress: called about once a second of wall time with a one-line status.
 using ProgressFn = std::function<void(const std::string&)>;
 
+// Where the Controller runs: in this process (the default), or behind a link (the
+// processor in the loop, host/pil_rig.h). Either way the rig is simulated here.
+class ControllerBackend {
+ public:
+  virtual ~ControllerBackend() = default;
+  // One lock-step with the rig, as sim::StepRigAndController. `want_pose`: this step's
+  // outputs must carry the tip, the sensor pose and the wrench (a log row).
+  virtual ControllerOutputs Step(sim::Rig& rig, bool start, bool want_pose, Status& arm_status) = 0;
+  // The explorer's counters at the end (planes, top contacts, stiffness, trips). Empty, or
+  // why they could not be had.
+  virtual std::string Finish(ExploreResult& result) = 0;
+};
+
 // Runs the exploration of `scene` with the given rig and controller configuration. Returns
 // an empty string, or why it could not start (bad configuration, the start unreachable).
+// `backend`: where the Controller runs (nullptr: in this process, configured with
+// `controller_config`; a link's backend must run the same configuration). With
+// options.max_planes, `complete` means that many planes closed without a trip.
 std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig& controller_config,
                        const sim::Scene& scene, const ExploreOptions& options,
-                       const ProgressFn& progress, ExploreResult& result);
+                       const ProgressFn& progress, ExploreResult& result,
+                       ControllerBackend* backend = nullptr);
 
 }  // namespace tactus::host

@@ -1,6 +1,7 @@
 # Core tests: one set of test bodies, run under GoogleTest on the host and under
 # minitest on the Cortex-M7 (QEMU). See tests/support/test.h.
 set(TACTUS_CORE_TEST_SOURCES
+  unit/common/host_link_test.cc
   unit/contact/conditioning_test.cc
   unit/contact/friction_test.cc
   unit/contact/solvers_test.cc
@@ -51,6 +52,14 @@ if(TACTUS_TARGET_M7)
             -DIMAGE=$<TARGET_FILE:fil_explore_m7> -DOUT=${CMAKE_BINARY_DIR}/fil_equivalence.txt
             -DPLANES=3 -DHOST_TWIN=${TACTUS_FIL_HOST_TWIN} -P ${PROJECT_SOURCE_DIR}/cmake/RunFil.cmake)
   set_tests_properties(m7.fil_budget m7.fil_equivalence PROPERTIES TIMEOUT 300)
+
+  # Processor in the loop (firmware/pil/): the Controller on the M7 in QEMU, the rig in the
+  # host's tactus, every step over the emulated UART; one plane of the cylinder must
+  # complete (about a minute: the UART moves ~10 kB/s).
+  set(tactus_host "${PROJECT_SOURCE_DIR}/build/host-release/host/tactus")
+  add_test(NAME m7.pil_explore
+    COMMAND sh -c "test -x '${tactus_host}' || { echo 'm7.pil_explore: ${tactus_host} is missing: build the host-release preset first'; exit 1; }; exec '${tactus_host}' explore --rig qemu --image '$<TARGET_FILE:pil_explore_m7>' --object cylinder --planes 1 --out '${CMAKE_BINARY_DIR}/pil-run' --quiet")
+  set_tests_properties(m7.pil_explore PROPERTIES TIMEOUT 600)
 
   # The no-heap check must bite: an image that allocates may not build.
   tactus_firmware_image(alloc_probe_m7 EXCLUDE_FROM_ALL SOURCES target/alloc_probe.cc)
@@ -115,6 +124,15 @@ else()
   add_test(NAME cli.explore_bad_at COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--at;450;--out;cli-at" -DEXPECT_RC=2
            "-DEXPECT=--at wants X,Y" -P ${expect})
+  add_test(NAME cli.explore_qemu_without_image COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;qemu;--image;no-such.elf;--out;cli-pil" -DEXPECT_RC=2
+           "-DEXPECT=image 'no-such.elf' is missing" -P ${expect})
+  add_test(NAME cli.explore_qemu_elsewhere COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;qemu;--at;400,0;--out;cli-pil" -DEXPECT_RC=2
+           "-DEXPECT=--rig qemu explores the object at the default place" -P ${expect})
+  add_test(NAME cli.explore_bad_planes COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--planes;0;--out;cli-planes" -DEXPECT_RC=2
+           "-DEXPECT=--planes wants an integer from 1 to 96" -P ${expect})
   add_test(NAME cli.explore_help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--help"
            -DEXPECT_RC=0 "-DEXPECT=usage: tactus explore" -P ${expect})
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0

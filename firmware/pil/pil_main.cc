@@ -1,0 +1,133 @@
+// Processor-in-the-loop image for mps2-an500 (QEMU): the core's Controller alone on the
+// M7; its devices (the arm and the F/T sensor) are simulated on the host, which sends each
+// 1 kHz step's inputs over UART0 with the host link (common/host_link.h,
+// common/pil_messages.h) and applies the outputs this image sends back. Run by
+// `tactus explore --rig qemu` (host/pil_rig.h), which starts QEMU with UART0 on its pipes.
+//
+// The configuration is the default run's (hal/sim/rig_loop.h: the rig's nominal arm, tool
+// and rates, the object expected at x = 450 mm), built here from the same function the
+// host uses; no simulation runs on the target.
+//
+// Exit status: 0 after a summary was asked for and sent; 3 the link failed (too many
+// corrupt frames in a row).
+#include <cstdint>
+
+#include "common/host_link.h"
+#include "common/pil_messages.h"
+#include "firmware/boards/mps2_an500/uart.h"
+#include "firmware/core/controller.h"
+#include "hal/sim/rig_loop.h"
+
+namespace {
+
+using tactus::Controller;
+using tactus::ControllerInputs;
+using tactus::ControllerOutputs;
+namespace link = tactus::link;
+
+Controller g_controller;  // static: its ~28 KB stay off the stack
+
+void Send(link::FrameType type, const std::uint8_t* payload, std::size_t length,
+          std::uint8_t& sequence) {
+  std::uint8_t frame[link::kMaxFrameBytes];
+  const std::size_t n = link::EncodeFrame(type, sequence++, payload, length, frame);
+  tactus::board::UartWrite(frame, n);
+}
+
+ControllerInputs ToCore(const link::PilInputs& m) {
+  ControllerInputs in;
+  in.now_ns = m.now_ns;
+  in.ft_new = m.ft_new;
+  in.ft_raw.force = tactus::Vec3(m.ft_raw[0], m.ft_raw[1], m.ft_raw[2]);
+  in.ft_raw.torque = tactus::Vec3(m.ft_raw[3], m.ft_raw[4], m.ft_raw[5]);
+  in.ft_device_status = m.ft_device_status;
+  in.joints_new = m.joints_new;
+  for (int i = 0; i < 6; ++i) in.joints(i) = m.joints[static_cast<std::size_t>(i)];
+  in.arm_cycle = m.arm_cycle;
+  in.arm_status = static_cast<tactus::Status>(m.arm_status);
+  in.link_alive = m.link_alive;
+  in.command = static_cast<tactus::Command>(m.command);
+  return in;
+}
+
+template <std::size_t N, typename V>
+void Put(std::array<float, N>& out, const V& v) {
+  for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(v(static_cast<int>(i)));
+}
+
+link::PilOutputs FromCore(const ControllerOutputs& o, bool want_pose) {
+  link::PilOutputs m;
+  m.arm_command_valid = o.arm_command_valid;
+  m.transitioned = o.transitioned;
+  m.contact_recorded = o.contact_recorded;
+  m.in_contact = o.in_contact;
+  m.done = o.done;
+  m.state = static_cast<std::uint8_t>(o.state);
+  m.reason = static_cast<std::uint8_t>(o.reason);
+  m.trip = static_cast<std::uint8_t>(o.trip);
+  if (o.arm_command_valid) Put(m.arm_command, o.arm_command);
+  if (o.contact_recorded) {
+    Put(m.contact.point, o.contact.point);
+    Put(m.contact.normal, o.contact.normal);
+    m.contact.normal_force = static_cast<float>(o.contact.normal_force);
+    m.contact.deformation = static_cast<float>(o.contact.deformation);
+    m.contact.stiffness = static_cast<float>(o.contact.stiffness);
+    m.contact.plane = o.contact.plane;
+    m.contact.status = static_cast<std::uint8_t>(o.estimate.status);
+  }
+  m.pose = want_pose || o.transitioned || o.contact_recorded;
+  if (m.pose) {
+    Put(m.tip, o.tip);
+    Put(m.sensor_origin, o.world_from_sensor.translation());
+    tactus::Vec6 w;
+    w << o.wrench.force, o.wrench.torque;
+    Put(m.wrench, w);
+  }
+  return m;
+}
+
+}  // namespace
+
+int main(int, char**) {
+  tactus::board::UartInit();
+  tactus::sim::Scene scene;  // only for the expected placement: nothing is simulated here
+  scene.SetObject(nullptr, tactus::Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
+  const tactus::sim::RigConfig rig = tactus::sim::DefaultRigConfig(1);
+  if (g_controller.Configure(tactus::sim::DefaultControllerConfig(rig, scene)) !=
+      tactus::Status::kOk) {
+    return 2;
+  }
+  link::FrameDecoder decoder;
+  std::uint8_t sequence = 0;
+  std::uint8_t payload[link::kMaxPayload];
+  int corrupt_in_a_row = 0;
+  for (;;) {
+    const tactus::Status s = decoder.Push(tactus::board::UartReadByte());
+    if (s == tactus::Status::kBusy) continue;
+    link::PilInputs m;
+    if (s != tactus::Status::kOk || decoder.frame().type != link::FrameType::kPilInputs ||
+        link::Decode(decoder.frame().payload.data(), decoder.frame().length, m) !=
+            tactus::Status::kOk) {
+      if (++corrupt_in_a_row > 16) return 3;
+      continue;
+    }
+    corrupt_in_a_row = 0;
+    const ControllerOutputs out = g_controller.Step(ToCore(m));
+    std::size_t n = link::Encode(FromCore(out, m.want_pose), payload);
+    Send(link::FrameType::kPilOutputs, payload, n, sequence);
+    if (m.want_summary) {
+      const tactus::explore::Explorer& e = g_controller.explorer();
+      link::PilSummary summary;
+      summary.planes_closed = static_cast<std::uint8_t>(e.planes_closed());
+      summary.planes_given_up = static_cast<std::uint8_t>(e.planes_given_up());
+      summary.top_contacts = static_cast<std::uint8_t>(e.top_contacts());
+      summary.supervisor_trips = static_cast<std::uint16_t>(g_controller.supervisor().trip_count());
+      summary.trip = static_cast<std::uint8_t>(g_controller.supervisor().trip());
+      summary.stiffness = static_cast<float>(e.stiffness());
+      summary.done = e.done();
+      n = link::Encode(summary, payload);
+      Send(link::FrameType::kPilSummary, payload, n, sequence);
+      return 0;
+    }
+  }
+}
