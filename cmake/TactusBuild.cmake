@@ -19,8 +19,9 @@ if(TACTUS_TARGET_M7)
   # The core must not pull in the C library's heap: -fno-exceptions/-fno-rtti come from
   # the toolchain file; tactus_firmware_image checks the linked image.
   target_compile_definitions(tactus_build_flags INTERFACE EIGEN_NO_IO EIGEN_DONT_VECTORIZE)
-  # Each function's stack frame in a .su file next to its object (docs/target.md's table).
-  target_compile_options(tactus_build_flags INTERFACE -fstack-usage)
+  # Each function's stack frame (.su) and its call graph with the frames (.ci) next to its
+  # object: tests/target/stack-bound adds them up along the deepest path (docs/target.md).
+  target_compile_options(tactus_build_flags INTERFACE -fstack-usage -fcallgraph-info=su)
 else()
   # Host builds of the core can turn Eigen's own allocation check on at run time
   # (tests/unit/no_allocation_test.cc); defined everywhere so every TU agrees.

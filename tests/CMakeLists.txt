@@ -53,6 +53,10 @@ if(TACTUS_TARGET_M7)
             -DPLANES=3 -DHOST_TWIN=${TACTUS_FIL_HOST_TWIN} -P ${PROJECT_SOURCE_DIR}/cmake/RunFil.cmake)
   set_tests_properties(m7.fil_budget m7.fil_equivalence PROPERTIES TIMEOUT 300)
 
+  # The control step's worst-case stack from GCC's call graphs (docs/target.md), bounded.
+  add_test(NAME m7.stack_bound
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/target/stack-bound --max 8192 ${CMAKE_BINARY_DIR})
+
   # Processor in the loop (firmware/pil/): the Controller on the M7 in QEMU, the rig in the
   # host's tactus, every step over the emulated UART; one plane of the cylinder must
   # complete (about a minute: the UART moves ~10 kB/s).
