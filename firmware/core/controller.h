@@ -49,10 +49,10 @@ struct ControllerConfig {
   std::uint32_t rezero_samples = 100;  // 0.1 s at 1 kHz
   double force_retract_m = 0.005;      // after a force-limit trip
   double min_sliding_speed = 0.005;    // m/s along the surface to tell the solver it slides
-  // The sensor's zero drift (standard deviation after 10 min, F then T; Mini45 by
-  // default, as REFERENCE.md section 3): the solver weighs the wrench by its noise plus
-  // the drift since the last re-zeroing.
-  Vec6 drift_10min = (Vec6() << 0.05, 0.05, 0.172, 12e-3, 12e-3, 12e-3).finished();
+  // The sensor's zero drift (standard deviation after 10 min, F then T; the Mini45's by
+  // default): the solver weighs the wrench by its noise plus the drift since the last
+  // re-zeroing.
+  Vec6 drift_10min = contact::WrenchNoise::Mini45Drift10Min();
 
   ControllerConfig();  // filter and detector defaults matched to the Mini45 at 1 kHz
   Status Validate() const;

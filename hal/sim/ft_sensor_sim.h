@@ -23,7 +23,7 @@ struct FtSensorSimConfig {
   contact::WrenchNoise noise = contact::WrenchNoise::Mini45Sample();
   Vec6 bias = Vec6::Zero();
   // Standard deviation of the drift after 600 s, per axis (N, N*m).
-  Vec6 drift_10min = (Vec6() << 0.05, 0.05, 0.172, 12e-3, 12e-3, 12e-3).finished();
+  Vec6 drift_10min = contact::WrenchNoise::Mini45Drift10Min();
   Vec6 resolution = (Vec6() << 1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5).finished();
   Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();
   std::uint64_t seed = 1;

@@ -44,9 +44,7 @@ Result<kinematics::JointVector> StartJoints(const Controller& controller) {
   return controller.JointsForTip(home, seed_q);
 }
 
-ControllerOutputs StepRigAndController(Rig& rig, Controller& controller, bool start,
-                                       Status& arm_status, std::uint64_t (*counter)(),
-                                       std::uint64_t* cost) {
+ControllerInputs StepRig(Rig& rig, bool start, Status arm_status) {
   const Status sample = rig.Step();
   ControllerInputs in;
   in.now_ns = rig.now_ns();
@@ -58,6 +56,13 @@ ControllerOutputs StepRigAndController(Rig& rig, Controller& controller, bool st
   in.arm_cycle = rig.ArmCycleDue();
   in.arm_status = arm_status;
   in.command = start ? Command::kStart : Command::kNone;
+  return in;
+}
+
+ControllerOutputs StepRigAndController(Rig& rig, Controller& controller, bool start,
+                                       Status& arm_status, std::uint64_t (*counter)(),
+                                       std::uint64_t* cost) {
+  const ControllerInputs in = StepRig(rig, start, arm_status);
   const std::uint64_t before = counter != nullptr ? counter() : 0;
   ControllerOutputs out = controller.Step(in);
   if (counter != nullptr && cost != nullptr) *cost = counter() - before;

@@ -18,6 +18,11 @@ ControllerConfig DefaultControllerConfig(const RigConfig& rig, const Scene& scen
 // its search circle, in the configuration nearest a fixed elbow-up seed.
 Result<kinematics::JointVector> StartJoints(const Controller& controller);
 
+// The rig's step and the controller's inputs from it: the F/T sample, the MXT cycle with
+// its joint feedback, the arm's answer to the last command (`arm_status`); `start` sends
+// Command::kStart. Shared by the lock-step below and the processor-in-the-loop link.
+ControllerInputs StepRig(Rig& rig, bool start, Status arm_status);
+
 // One lock-step: the rig's step, the controller's inputs from it (the F/T sample, the MXT
 // cycle with its joint feedback, the arm's answer to the last command), the controller's
 // step, and its command back to the arm. `start` sends Command::kStart; `arm_status`

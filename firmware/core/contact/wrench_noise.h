@@ -17,6 +17,13 @@ struct WrenchNoise {
     return {Vec3{0.0029, 0.0040, 0.0155}, Vec3{0.20e-3, 0.20e-3, 0.14e-3}};
   }
 
+  // The Mini45's zero drift, the standard deviation of a random walk after 10 minutes, F
+  // (N) then T (N*m): Fz 0.172 N and torque ~1.2 mN*m/min as measured; Fx, Fy assumed
+  // smaller (REFERENCE.md section 3). One source for the sensor model and the solver.
+  static Vec6 Mini45Drift10Min() {
+    return (Vec6() << 0.05, 0.05, 0.172, 12e-3, 12e-3, 12e-3).finished();
+  }
+
   // This noise with a random-walk drift added: its standard deviation after 600 s is
   // `drift_10min` per axis (F then T), so after `seconds` it is drift_10min sqrt(s / 600).
   WrenchNoise WithDrift(const Vec6& drift_10min, double seconds) const {

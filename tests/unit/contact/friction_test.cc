@@ -1,6 +1,7 @@
 // Sliding with a learned friction ratio: the known-ratio fit, the learner that teaches
 // it, and the drift-widened noise model that weighs the wrench.
 #include <cmath>
+#include <cstdio>
 
 #include "firmware/core/contact/friction_learner.h"
 #include "firmware/core/contact/fusion_solver.h"
@@ -39,8 +40,7 @@ TEST(KnownRatio, StaysOnTheContactWhenTheTorqueHasDrifted) {
   // after a re-zeroing, at 2 sigma): the sliding fit takes the friction's size from the
   // torque and moves the point by millimetres; the known ratio keeps it within 0.3 mm.
   SolverConfig config;
-  config.noise =
-      config.noise.WithDrift((Vec6() << 0.05, 0.05, 0.172, 12e-3, 12e-3, 12e-3).finished(), 40.0);
+  config.noise = config.noise.WithDrift(WrenchNoise::Mini45Drift10Min(), 40.0);
   Random random(12);
   double sliding_max = 0.0, known_max = 0.0;
   for (int i = 0; i < 200; ++i) {
@@ -62,6 +62,10 @@ TEST(KnownRatio, StaysOnTheContactWhenTheTorqueHasDrifted) {
     EXPECT_TRUE(k.ok());
     known_max = std::fmax(known_max, (k.point - truth).norm());
   }
+#if !defined(TACTUS_MINITEST)  // the figures docs/contact.md quotes (newlib's printf allocates)
+  std::printf("    worst point: sliding fit %.3f mm, known ratio %.3f mm\n", sliding_max * 1e3,
+              known_max * 1e3);
+#endif
   EXPECT_GT(sliding_max, 1.0e-3);
   EXPECT_LT(known_max, 0.3e-3);
 }
@@ -142,7 +146,7 @@ TEST(FrictionLearner, ConfigRejectsNonsense) {
 
 TEST(WrenchNoise, DriftAddsItsVarianceOverTime) {
   const WrenchNoise base = WrenchNoise::Mini45Sample();
-  const Vec6 drift = (Vec6() << 0.05, 0.05, 0.172, 12e-3, 12e-3, 12e-3).finished();
+  const Vec6 drift = WrenchNoise::Mini45Drift10Min();
   const WrenchNoise now = base.WithDrift(drift, 0.0);
   EXPECT_NEAR(now.torque_sigma.x(), base.torque_sigma.x(), 1e-15);
   const WrenchNoise later = base.WithDrift(drift, 600.0);
