@@ -18,12 +18,6 @@ State Integrate(const State& s, double jerk, double t) {
 
 namespace {
 
-// Time, distance and shape of the time-optimal velocity change (v0, a0) -> (v1, 0).
-struct VelocityChange {
-  double t1 = 0, j1 = 0, t2 = 0, a_peak = 0, t3 = 0, j3 = 0;
-  double Duration() const { return t1 + t2 + t3; }
-};
-
 VelocityChange PlanVelocityChange(double v0, double a0, double v1, const Limits& limits) {
   const double j = limits.jerk;
   // Bringing a to zero at once ends at v_stop; the target above it means accelerate.
@@ -59,11 +53,22 @@ double Distance(const VelocityChange& c, double v0, double a0) {
 struct Shape {
   double distance, duration;
 };
+// The stop from (vp, 0) to rest, PlanVelocityChange(vp, 0, 0) in closed form: its peak
+// deceleration is min(sqrt(j |vp|), a), and its velocity is point-symmetric about its
+// middle, so it covers vp T / 2.
+Shape Stop(double vp, const Limits& limits) {
+  const double a = limits.acceleration, j = limits.jerk, speed = std::fabs(vp);
+  const double t = speed * j <= a * a ? 2.0 * std::sqrt(speed / j) : speed / a + a / j;
+  return {0.5 * vp * t, t};
+}
+Shape ShapeOf(const State& start, const VelocityChange& up, double vp, const Limits& limits) {
+  const Shape down = Stop(vp, limits);
+  return {Distance(up, start.velocity, start.acceleration) + down.distance,
+          up.Duration() + down.duration};
+}
 Shape Unpadded(const State& start, double vp, const Limits& limits) {
-  const VelocityChange up = PlanVelocityChange(start.velocity, start.acceleration, vp, limits);
-  const VelocityChange down = PlanVelocityChange(vp, 0.0, 0.0, limits);
-  return {Distance(up, start.velocity, start.acceleration) + Distance(down, vp, 0.0),
-          up.Duration() + down.Duration()};
+  return ShapeOf(start, PlanVelocityChange(start.velocity, start.acceleration, vp, limits), vp,
+                 limits);
 }
 
 // The cruise velocity of the time-optimal rest-to-rest move over `distance` (>= 0), in
@@ -107,7 +112,10 @@ void Profile::PinPosition(double position) {
 }
 
 void Profile::AppendVelocityChange(double v0, double a0, double v1, const Limits& limits) {
-  const VelocityChange c = PlanVelocityChange(v0, a0, v1, limits);
+  AppendChange(PlanVelocityChange(v0, a0, v1, limits), v1);
+}
+
+void Profile::AppendChange(const VelocityChange& c, double v1) {
   const int before = count_;
   Push(c.t1, c.j1, c.a_peak);
   Push(c.t2, 0.0, c.a_peak);
@@ -179,7 +187,8 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
     const double sign = distance >= 0.0 ? 1.0 : -1.0;
     vp = sign * RestToRestPeak(std::fabs(distance), limits);
     if (std::fabs(vp) == vmax) cruise = std::fmax(0.0, -sign * residual(vp) / vmax);
-    p.Build(s, vp, cruise, m, target, limits);
+    p.Build(PlanVelocityChange(s.velocity, s.acceleration, vp, limits), vp, cruise, m, target,
+            limits);
     return Status::kOk;
   }
   const double hint_m = m * hint;
@@ -190,23 +199,37 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
   const double rounding =
       1e-13 *
       (std::fabs(distance) + std::fabs(s.velocity) * s.velocity / limits.acceleration + 1e-12);
+  // The warm start's bracket around the hint. The far end of each bracket below is only
+  // evaluated when the hint has not found the root (NaN: not yet).
+  const double near = 1e-9 * vmax;
+  const double unknown = std::nan("");
   if (at_vs <= 0.0) {  // the target is beyond stopping from v_s: go at least that fast
-    const double at_max = residual(vmax);
-    if (at_max <= 0.0) {
-      vp = vmax;
-      cruise = -at_max / vmax;
-    } else {
-      vp = IncreasingRoot(residual, v_s, vmax, at_vs, at_max, hint_m);
+    double lo = v_s, hi = vmax, flo = at_vs, fhi = unknown;
+    if (!NarrowByHint(residual, hint_m, near, rounding, lo, hi, flo, fhi, vp)) {
+      if (std::isnan(fhi)) fhi = residual(vmax);
+      if (fhi <= 0.0) {  // hi is still vmax: the target is beyond reaching it, cruise
+        vp = vmax;
+        cruise = -fhi / vmax;
+      } else {
+        vp = IncreasingRoot(residual, lo, hi, flo, fhi, rounding);
+      }
     }
   } else if (std::fabs(at_zero) <= rounding) {
     vp = 0.0;
   } else if (at_zero > 0.0) {  // the target is short of the stopping point: come back
-    const double at_min = residual(-vmax);
-    if (at_min >= 0.0) {
-      vp = -vmax;
-      cruise = at_min / vmax;
+    // Mirrored in vp: -residual(-w) is increasing in w on [0, vmax].
+    auto back = [&](double w) { return -residual(-w); };
+    double lo = 0.0, hi = vmax, flo = -at_zero, fhi = unknown, w = 0.0;
+    if (NarrowByHint(back, -hint_m, near, rounding, lo, hi, flo, fhi, w)) {
+      vp = -w;
     } else {
-      vp = IncreasingRoot(residual, -vmax, 0.0, at_min, at_zero, hint_m);
+      if (std::isnan(fhi)) fhi = back(vmax);
+      if (fhi <= 0.0) {
+        vp = -vmax;
+        cruise = -fhi / vmax;
+      } else {
+        vp = -IncreasingRoot(back, lo, hi, flo, fhi, rounding);
+      }
     }
   } else {
     constexpr int kSamples = 8;
@@ -219,7 +242,7 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
         // A root in [lo, hi]: refine it with the function oriented upwards.
         const double sign = f_lo <= 0.0 ? 1.0 : -1.0;
         auto oriented = [&](double v) { return sign * residual(v); };
-        const double root = IncreasingRoot(oriented, lo, hi, sign * f_lo, sign * f_hi);
+        const double root = IncreasingRoot(oriented, lo, hi, sign * f_lo, sign * f_hi, rounding);
         const double time = Unpadded(s, root, limits).duration;
         if (time < best_time) {
           best_time = time;
@@ -230,13 +253,14 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
       f_lo = f_hi;
     }
   }
-  p.Build(s, vp, cruise, m, target, limits);
+  p.Build(PlanVelocityChange(s.velocity, s.acceleration, vp, limits), vp, cruise, m, target,
+          limits);
   return Status::kOk;
 }
 
-void Profile::Build(const State& s, double vp, double cruise, double m, double target,
+void Profile::Build(const VelocityChange& up, double vp, double cruise, double m, double target,
                     const Limits& limits) {
-  AppendVelocityChange(s.velocity, s.acceleration, vp, limits);
+  AppendChange(up, vp);
   Push(cruise, 0.0, 0.0);
   AppendVelocityChange(vp, 0.0, 0.0, limits);
   for (int i = 0; i < count_; ++i) {
@@ -275,32 +299,57 @@ Status Profile::PlanPositionIn(const State& start, double target, const Limits& 
   // Lower |vp| between the optimum and zero, cruising longer: total time grows from the
   // minimum towards infinity as vp -> 0 (when stopping now falls short of the target).
   const double vp_opt = fastest.peak_velocity_target();
-  const double stop_gap = distance - Unpadded(start, 0.0, limits).distance;
-  if (vp_opt == 0.0 || stop_gap * vp_opt <= 0.0) return Status::kInvalidArgument;
+  if (vp_opt == 0.0) return Status::kInvalidArgument;
   auto excess = [&](double vp) {  // duration(vp) - duration, decreasing in |vp|
     const Shape s = Unpadded(start, vp, limits);
     return s.duration + (distance - s.distance) / vp - duration;
   };
+  auto finish = [&](double vp) {
+    const VelocityChange up = PlanVelocityChange(start.velocity, start.acceleration, vp, limits);
+    return FinishIn(start, target, limits, duration, distance, vp, up,
+                    ShapeOf(start, up, vp, limits).distance, p);
+  };
   // In u = |vp| / |vp_opt| in (0, 1], -excess is increasing.
   auto g = [&](double u) { return -excess(u * vp_opt); };
-  double lo = 1e-9;
-  double glo = g(lo);
-  while (glo > 0.0 && lo > 1e-300) {
-    lo *= 1e-3;
-    glo = g(lo);
-  }
   const double ghi = duration - fastest.duration();  // g(1): the fastest profile
-  if (!(glo <= 0.0 && ghi >= 0.0)) return Status::kInvalidArgument;
-  const double vp = IncreasingRoot(g, lo, 1.0, glo, ghi, hint) * vp_opt;
-  const Shape s = Unpadded(start, vp, limits);
-  const double cruise = (distance - s.distance) / vp;
+  // The previous cycle's cruise velocity, as a fraction of this cycle's fastest: when the
+  // root is next to it (the re-plan of a synchronised move) the wide bracket below is
+  // never needed.
+  const double hint_u = hint / vp_opt;
+  const double ftol = 1e-14 * duration;
+  double u = 0.0, ulo = 0.0, uhi = 1.0, gulo = 0.0, guhi = ghi;
+  if (ghi >= 0.0 && NarrowByHint(g, hint_u, 1e-9 * hint_u, ftol, ulo, uhi, gulo, guhi, u)) {
+    return finish(u * vp_opt);
+  }
+  // Stopping now must fall short of the target, or no slower cruise reaches it.
+  const double stop_gap = distance - Unpadded(start, 0.0, limits).distance;
+  if (stop_gap * vp_opt <= 0.0) return Status::kInvalidArgument;
+  // What is left of (0, 1] after the hint: its low end is found by going down in decades
+  // unless the hint has given one.
+  double lo = ulo, glo = gulo;
+  if (!(lo > 0.0)) {
+    lo = std::fmin(1e-9, 0.5 * uhi);
+    glo = g(lo);
+    while (glo > 0.0 && lo > 1e-300) {
+      lo *= 1e-3;
+      glo = g(lo);
+    }
+  }
+  if (!(glo <= 0.0 && guhi >= 0.0)) return Status::kInvalidArgument;
+  return finish(IncreasingRoot(g, lo, uhi, glo, guhi, ftol) * vp_opt);
+}
+
+Status Profile::FinishIn(const State& start, double target, const Limits& limits, double duration,
+                         double distance, double vp, const VelocityChange& up, double unpadded,
+                         Profile& p) {
+  const double cruise = (distance - unpadded) / vp;
   // Slowing to vp can carry the axis further than the target (it is already committed to
   // stopping there): the duration is blocked for this family, not something to clamp.
   if (!(cruise >= -1e-12 * duration)) return Status::kInvalidArgument;
   p.start_ = start;
   p.count_ = 0;
   p.duration_ = 0.0;
-  p.AppendVelocityChange(start.velocity, start.acceleration, vp, limits);
+  p.AppendChange(up, vp);
   p.Push(std::fmax(0.0, cruise), 0.0, 0.0);
   p.AppendVelocityChange(vp, 0.0, 0.0, limits);
   p.PinPosition(target);

@@ -46,6 +46,13 @@ struct Segment {
   double end_position = 0.0;
 };
 
+// The time-optimal velocity change (v0, a0) -> (v1, 0): jerk j1 for t1 to the peak
+// acceleration a_peak, held for t2, jerk j3 for t3 back to zero acceleration.
+struct VelocityChange {
+  double t1 = 0, j1 = 0, t2 = 0, a_peak = 0, t3 = 0, j3 = 0;
+  double Duration() const { return t1 + t2 + t3; }
+};
+
 class Profile {
  public:
   static constexpr int kMaxSegments = 8;
@@ -58,7 +65,7 @@ class Profile {
   // The profile from `start` to rest at `target` taking exactly `duration` (>= the
   // minimum); kInvalidArgument when no profile of this family has that duration.
   // `fastest`: ToPosition's result for the same input, if the caller has it; `hint`: the
-  // previous cycle's cruise velocity as a fraction of the fastest one.
+  // previous cycle's cruise velocity (of the stretched profile).
   static Result<Profile> ToPositionIn(const State& start, double target, const Limits& limits,
                                       double duration, const Profile* fastest = nullptr,
                                       double hint = kNoHint);
@@ -93,10 +100,17 @@ class Profile {
   void PinVelocity(double velocity);
   void PinPosition(double position);
   void AppendVelocityChange(double v0, double a0, double v1, const Limits& limits);
+  void AppendChange(const VelocityChange& c, double v1);
   // The segments of a position plan from the mirrored start `s` (mirror m = +-1): change to
   // vp, cruise, stop; mirrored back and pinned on the target.
-  void Build(const State& s, double vp, double cruise, double m, double target,
+  void Build(const VelocityChange& up, double vp, double cruise, double m, double target,
              const Limits& limits);
+  // The stretched profile of PlanPositionIn once its cruise velocity `vp` is known;
+  // `up`: its first velocity change, `unpadded`: the displacement of its velocity changes
+  // without the cruise.
+  static Status FinishIn(const State& start, double target, const Limits& limits, double duration,
+                         double distance, double vp, const VelocityChange& up, double unpadded,
+                         Profile& out);
 
   State start_;
   std::array<Segment, kMaxSegments> segments_{};

@@ -66,7 +66,8 @@ class TrajectoryGenerator {
   TrajectoryGenerator() {
     limits_.fill(Limits{});
     hint_vp_.fill(Profile::kNoHint);
-    hint_u_.fill(Profile::kNoHint);
+    prev_vp_.fill(Profile::kNoHint);
+    hint_slowed_.fill(Profile::kNoHint);
   }
 
   // kInvalidArgument (limits unchanged) unless every axis's limits are valid.
@@ -105,7 +106,8 @@ class TrajectoryGenerator {
     double slowest = 0.0;
     for (int i = 0; i < N; ++i) {
       static_cast<void>(Profile::PlanPosition(StateOf(current, i), target(i), limits_[Idx(i)],
-                                              hint_vp_[Idx(i)], fastest_[Idx(i)]));
+                                              Extrapolated(i), fastest_[Idx(i)]));
+      prev_vp_[Idx(i)] = hint_vp_[Idx(i)];
       hint_vp_[Idx(i)] = fastest_[Idx(i)].peak_velocity_target();
       slowest = std::fmax(slowest, fastest_[Idx(i)].duration());
     }
@@ -118,12 +120,9 @@ class TrajectoryGenerator {
       // synchronised already.
       if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
       if (Profile::PlanPositionIn(StateOf(current, i), target(i), limits_[Idx(i)], slowest, fastest,
-                                  hint_u_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
+                                  hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
         profiles[Idx(i)] = &slowed_[Idx(i)];
-        hint_u_[Idx(i)] =
-            fastest.peak_velocity_target() != 0.0
-                ? slowed_[Idx(i)].peak_velocity_target() / fastest.peak_velocity_target()
-                : Profile::kNoHint;
+        hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
       } else {
         step.sync = Sync::kPartial;
       }
@@ -160,6 +159,13 @@ class TrajectoryGenerator {
 
  private:
   static std::size_t Idx(int i) { return static_cast<std::size_t>(i); }
+  // The last two cycles' roots continued one cycle (the root of an axis that is not on its
+  // own fastest profile drifts smoothly), or the last one alone.
+  double Extrapolated(int i) const {
+    const double r1 = hint_vp_[Idx(i)], r0 = prev_vp_[Idx(i)];
+    if (r1 == Profile::kNoHint || r0 == Profile::kNoHint) return r1;
+    return 2.0 * r1 - r0;
+  }
   static motion::State StateOf(const State& s, int i) {
     return {s.position(i), s.velocity(i), s.acceleration(i)};
   }
@@ -313,9 +319,12 @@ class TrajectoryGenerator {
 
   std::array<Limits, kAxes> limits_;
   State last_;
-  // The previous cycle's roots, per axis: warm starts for the re-plan (never decisive).
+  // The previous cycles' roots, per axis: warm starts for the re-plan (never decisive).
+  // hint_vp_, prev_vp_: the fastest profile's cruise velocity one and two cycles ago;
+  // hint_slowed_: the stretched profile's, one cycle ago.
   std::array<double, kAxes> hint_vp_;
-  std::array<double, kAxes> hint_u_;
+  std::array<double, kAxes> prev_vp_;
+  std::array<double, kAxes> hint_slowed_;
   double hint_line_ = Profile::kNoHint;
   // Scratch for the per-axis profiles of one update (kept here, not on the stack).
   std::array<Profile, kAxes> fastest_;
