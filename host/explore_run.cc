@@ -85,6 +85,10 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
     const sim::ContactState& truth = rig.contact();
     const Vec3 total = truth.tip.force + truth.shaft.force + truth.table.force;
     result.max_force_n = std::fmax(result.max_force_n, total.norm());
+    result.max_penetration_m =
+        std::fmax(result.max_penetration_m,
+                  std::fmax(truth.tip.penetration,
+                            std::fmax(truth.shaft.penetration, truth.table.penetration)));
     if (out.transitioned && out.reason == explore::Reason::kPlaneClosed) ++planes_closed;
     if (out.transitioned || out.trip != last_trip) {
       result.events.push_back({t, out.state, out.reason, out.trip, out.tip});

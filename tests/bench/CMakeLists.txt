@@ -22,3 +22,22 @@ target_include_directories(sim_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_bench PRIVATE tactus_sim tactus_host_lib tactus_build_flags)
 add_test(NAME bench.sim_figures COMMAND sim_bench --seconds 2 --check)
 set_tests_properties(bench.sim_figures PROPERTIES TIMEOUT 600)
+
+# Time-optimality of the one-axis profiles against an independent LP relaxation (GLPK).
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_executable(motion_minimality motion_minimality.cc)
+target_include_directories(motion_minimality PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(motion_minimality PRIVATE tactus_core ${GLPK_LIBRARY} tactus_build_flags)
+add_test(NAME bench.motion_minimality
+         COMMAND motion_minimality --cases 6 --intervals 200 --max-gap 0.02 --check)
+set_tests_properties(bench.motion_minimality PROPERTIES TIMEOUT 600)
+
+# Property runs: randomised explorations (issue 10). Release only: a debug exploration is
+# ~100 times slower.
+add_executable(explore_property explore_property.cc)
+target_include_directories(explore_property PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(explore_property PRIVATE tactus_host_lib tactus_build_flags)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME bench.explore_property COMMAND explore_property --runs 200 --check)
+  set_tests_properties(bench.explore_property PROPERTIES TIMEOUT 900)
+endif()
