@@ -15,6 +15,14 @@ if(TACTUS_SANITIZE)
   target_link_options(tactus_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(TACTUS_FUZZ)
+  # Preset fuzz (clang): every target carries the fuzzer's coverage and the sanitizers;
+  # only the harnesses in tests/fuzz/ link the fuzzer's main.
+  target_compile_options(tactus_build_flags INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(tactus_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
 if(TACTUS_TARGET_M7)
   # The core must not pull in the C library's heap: -fno-exceptions/-fno-rtti come from
   # the toolchain file; tactus_firmware_image checks the linked image.

@@ -25,6 +25,10 @@ bool ParseNumber(const std::string& text, double& value) {
 std::string LoadProfileCsv(const std::string& path, sim::ProfileShape& shape) {
   std::ifstream in(path);
   if (!in) return "cannot open '" + path + "'";
+  return ParseProfileCsv(in, path, shape);
+}
+
+std::string ParseProfileCsv(std::istream& in, const std::string& path, sim::ProfileShape& shape) {
   std::vector<sim::ProfilePoint> points;
   std::vector<long> lines;
   std::string line;

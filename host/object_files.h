@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@ namespace tactus::host {
 
 // Fills `shape`; returns "" or one message "file:line: problem" (shape untouched then).
 std::string LoadProfileCsv(const std::string& path, sim::ProfileShape& shape);
+// The same from a stream; `name` stands for the file in messages.
+std::string ParseProfileCsv(std::istream& in, const std::string& name, sim::ProfileShape& shape);
 
 // A closed triangle mesh of the solid of revolution (metres, counter-clockwise seen from
 // outside): `segments` around, one ring per profile point, fans closing base and top.

@@ -1,3 +1,9 @@
+# The fuzz preset builds and runs only the libFuzzer harnesses.
+if(TACTUS_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # Core tests: one set of test bodies, run under GoogleTest on the host and under
 # minitest on the Cortex-M7 (QEMU). See tests/support/test.h.
 set(TACTUS_CORE_TEST_SOURCES

@@ -106,7 +106,10 @@ std::string MeshShape::LoadStl(const std::string& path) {
   if (!in) return "cannot open '" + path + "'";
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  const std::string data = buffer.str();
+  return ParseStl(buffer.str(), path);
+}
+
+std::string MeshShape::ParseStl(const std::string& data, const std::string& path) {
   if (data.empty()) return path + ": empty file";
   std::vector<std::array<Vec3, 3>> triangles;
   std::uint32_t count = 0;

@@ -21,6 +21,8 @@ class MeshShape final : public Shape {
   // not closed (boundary edges), non-manifold (an edge on more than two triangles, or
   // inconsistently oriented), or inside out. The shape is unchanged on failure.
   std::string LoadStl(const std::string& path);
+  // The same from the file's bytes; `name` stands for the file in messages.
+  std::string ParseStl(const std::string& data, const std::string& name);
   // From triangles in metres (three vertices each, counter-clockwise seen from outside).
   std::string SetTriangles(const std::vector<std::array<Vec3, 3>>& triangles,
                            const std::string& name);
