@@ -77,8 +77,8 @@ struct ExplorerConfig {
   double guarded_speed = 0.015;                   // m/s
   double press_speed = 0.003;                     // m/s
   double force_setpoint_n = 1.5;
-  double force_gain = 0.006;            // m/s per N of force error (admittance)
-  double force_integral_gain = 0.03;    // m/s per N*s
+  double force_gain = 0.004;            // m/s per N of force error (admittance)
+  double force_integral_gain = 0.02;    // m/s per N*s
   double tangent_speed = 0.035;         // m/s on gentle curves
   double curvature_radius_ref = 0.025;  // m: tighter tip paths slow down in proportion
   double record_spacing = 0.002;        // m of tip travel between recorded contacts
