@@ -561,7 +561,22 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
 }
 
 void Explorer::BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason) {
-  const Vec3 dir = away.norm() > 1e-9 ? Vec3(away.normalized()) : Vec3::UnitZ();
+  Vec3 dir = away.norm() > 1e-9 ? Vec3(away.normalized()) : Vec3::UnitZ();
+  // Never into the table (z = 0): a shaft contact low on the object can push the probe
+  // down, and backing off along it drove the tip into the table (a 28 N trip in the
+  // property runs). The tip's lowest point stays a millimetre above the table.
+  const double lowest = config_.tip_radius + 0.001;
+  if (commanded_.z() + config_.backoff_distance * dir.z() < lowest) {
+    dir.z() = std::fmin(1.0, (lowest - commanded_.z()) / config_.backoff_distance);
+    const double horizontal = std::sqrt(std::fmax(0.0, 1.0 - dir.z() * dir.z()));
+    const double h = std::hypot(dir.x(), dir.y());
+    if (h > 1e-9) {
+      dir.x() *= horizontal / h;
+      dir.y() *= horizontal / h;
+    } else {
+      dir = Vec3::UnitZ();
+    }
+  }
   // From the tip's commanded position (the generator's state), so the move is continuous.
   waypoints_[0] = commanded_ + config_.backoff_distance * dir;
   waypoint_count_ = 1;
