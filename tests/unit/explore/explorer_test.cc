@@ -13,9 +13,10 @@ namespace {
 struct World {
   Vec3 commanded = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();
-  bool object = true;     // the cylinder is there
-  bool off_tip = false;   // the solver reports kOffTip
-  double radius = 0.035;  // m, the cylinder's, centred on (0.45, 0)
+  bool object = true;        // the cylinder is there
+  bool off_tip = false;      // the solver reports kOffTip
+  bool pushed_down = false;  // an off-tip (shaft) contact that pushes the probe down
+  double radius = 0.035;     // m, the cylinder's, centred on (0.45, 0)
   double height = 0.12;
   double stiffness = 2000.0;
   bool rezeroing = false;
@@ -40,6 +41,7 @@ struct World {
       in.in_contact = f > 0.15;
       in.force = f * out;
       in.contact_status = off_tip ? Status::kOffTip : Status::kOk;
+      if (off_tip && pushed_down) in.force = f * (0.3 * out - 0.95 * Vec3::UnitZ()).normalized();
       in.tip_normal = -out;
       in.contact_point = commanded - 0.010 * out;
       in.normal_force = f;
@@ -200,6 +202,29 @@ TEST(Explorer, OffTipContactBacksOffAndGivesUpThePlane) {
   EXPECT_GT(std::hypot(w.commanded.x() - 0.45, w.commanded.y()),
             std::hypot(before.x() - 0.45, before.y()) + 0.005);
   EXPECT_EQ(e.planes_given_up(), 1u);
+}
+
+TEST(Explorer, ABackOffNeverGoesIntoTheTable) {
+  Explorer e;
+  const ExplorerConfig c = Config();
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);  // following the first plane, 12 mm
+  for (int i = 0; i < 100; ++i) w.Apply(e.Update(w.Sense()));
+  w.off_tip = true;
+  w.pushed_down = true;  // backing off along this force would go 9.5 mm down
+  const Vec3 before = w.commanded;
+  for (int i = 0; i < 5 && e.state() != State::kBackOff; ++i) w.Apply(e.Update(w.Sense()));
+  EXPECT_TRUE(e.state() == State::kBackOff);
+  w.off_tip = false;
+  ASSERT_GE(RunUntil(e, w, Reason::kBackedOff, 100), 0);
+  // The tip's lowest point stays a millimetre above the table (z = 0), and it still moved
+  // away from the object.
+  EXPECT_GE(w.commanded.z(), c.tip_radius + 0.001 - 1e-12);
+  EXPECT_GT(std::hypot(w.commanded.x() - 0.45, w.commanded.y()),
+            std::hypot(before.x() - 0.45, before.y()) + 0.005);
 }
 
 TEST(Explorer, UnexpectedContactInTransitBacksOff) {
