@@ -213,14 +213,17 @@ int Run(const Options& o) {
     }
     // Bisection on the duration: lo infeasible, hi feasible.
     double lo = t * (1.0 - 2.0 * o.max_gap), hi = t;
+    const long undecided_before = undecided;
     if (feasible(start, target, l, lo)) {
       ++over;
       gaps.push_back(2.0 * o.max_gap);
       std::printf(
-          "case %ld: a %.1f%% shorter duration is admitted: T %.9g s, limits %.17g %.17g %.17g, "
-          "start %.17g %.17g %.17g, target %.17g\n",
-          i, 200.0 * o.max_gap, t, l.velocity, l.acceleration, l.jerk, start.position,
-          start.velocity, start.acceleration, target);
+          "case %ld: a %.1f%% shorter duration is admitted%s: T %.9g s, limits %.17g %.17g "
+          "%.17g, start %.17g %.17g %.17g, target %.17g\n",
+          i, 200.0 * o.max_gap,
+          undecided > undecided_before ? " (the LP was undecided, taken as feasible)" : "", t,
+          l.velocity, l.acceleration, l.jerk, start.position, start.velocity, start.acceleration,
+          target);
       continue;
     }
     for (int step = 0; step < 6; ++step) {
@@ -231,7 +234,8 @@ int Run(const Options& o) {
     gaps.push_back(gap);
     if (gap > o.max_gap) {
       ++over;
-      std::printf("case %ld: certified gap %.3g above %.3g\n", i, gap, o.max_gap);
+      std::printf("case %ld: certified gap %.3g above %.3g%s\n", i, gap, o.max_gap,
+                  undecided > undecided_before ? " (with undecided LPs, taken as feasible)" : "");
     }
     if ((i + 1) % 10 == 0)
       std::fprintf(stderr, "motion_minimality: %ld/%ld cases\n", i + 1, o.cases);
