@@ -112,7 +112,7 @@ Status ExplorerConfig::Validate() const {
   if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z))
     return Status::kNotFinite;
   if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16 ||
-      top_dwell_cycles < 1 || top_dwell_cycles > 1000)
+      top_dwell_cycles < 1 || top_dwell_cycles > 1000 || max_losses_per_plane < 1)
     return Status::kInvalidArgument;
   return Status::kOk;
 }
@@ -134,6 +134,7 @@ void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
 
 void Explorer::Start(const Vec3& tip) {
   planner_.Reset(config_.planes);
+  plane_losses_ = 0;
   phase_ = Phase::kSides;
   stiffness_ = config_.default_stiffness;
   presses_ = 0;
@@ -429,6 +430,10 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   }
   if (!in.in_contact) {
     if (++lost_cycles_ >= 2) {
+      if (++plane_losses_ > config_.max_losses_per_plane) {
+        GiveUpPlane(out, Reason::kPlaneGivenUp);
+        return;
+      }
       BeginGuarded(State::kReacquire, -last_normal_, config_.reacquire_travel, in.tip, out,
                    Reason::kContactLost);
     }
@@ -601,6 +606,7 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason) {
 }
 
 void Explorer::PlanNext(ExplorerOutputs& out) {
+  plane_losses_ = 0;
   double z = 0.0;
   const NextPlane next = planner_.NextZ(z);
   if (next != NextPlane::kPlane) {

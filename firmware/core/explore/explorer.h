@@ -92,6 +92,9 @@ struct ExplorerConfig {
   double max_press_travel = 0.006;    // m
   double close_distance = 0.004;      // m from the plane's first follow point
   double default_stiffness = 2000.0;  // N/m, until a press measures one
+  // A plane whose follow loses the surface more often than this is given up (a rounded
+  // corner on a slippery object kept one plane going for 880 s in the property runs).
+  int max_losses_per_plane = 200;
   // Time constant of the wrench filter ahead of the explorer (the controller sets it from
   // the conditioner's low-pass), s.
   double force_filter_time_constant_s = 0.0;
@@ -213,6 +216,7 @@ class Explorer {
   int settled_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   int lost_cycles_ = 0;
+  int plane_losses_ = 0;  // contact losses while following the current plane
 
   // Following.
   bool plane_started_ = false;

@@ -178,6 +178,27 @@ TEST(Explorer, ContactLostThenReacquired) {
   EXPECT_TRUE(e.state() == State::kFollow);
 }
 
+TEST(Explorer, APlaneThatKeepsLosingTheSurfaceIsGivenUp) {
+  Explorer e;
+  ExplorerConfig c = Config();
+  c.max_losses_per_plane = 3;
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
+  for (int loss = 1; loss <= 3; ++loss) {  // three losses, each reacquired: still following
+    w.object = false;
+    ASSERT_GE(RunUntil(e, w, Reason::kContactLost, 100), 0) << loss;
+    w.object = true;
+    ASSERT_GE(RunUntil(e, w, Reason::kForceReached, 4000), 0) << loss;
+    EXPECT_EQ(e.planes_given_up(), 0u);
+  }
+  w.object = false;  // the fourth: the plane is given up, the next one planned
+  ASSERT_GE(RunUntil(e, w, Reason::kPlaneGivenUp, 100), 0);
+  EXPECT_EQ(e.planes_given_up(), 1u);
+}
+
 TEST(Explorer, OffTipContactBacksOffAndGivesUpThePlane) {
   Explorer e;
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
