@@ -1,6 +1,7 @@
 #include "host/contact_log.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <vector>
@@ -31,6 +32,14 @@ bool ParseRow(const std::string& line, double (&values)[10], std::string& proble
     while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
     if (end == begin || *end != '\0' || errno != 0 || !std::isfinite(values[i])) {
       problem = "column " + std::to_string(i + 1) + " is not a finite number: '" + fields[i] + "'";
+      return false;
+    }
+    // Beyond any rig (s, mm, N, N*m): a corrupted row, not a measurement (and large enough
+    // to overflow the solvers' squares).
+    constexpr double kLimit[10] = {1e9, 1e6, 1e6, 1e6, 1e5, 1e5, 1e5, 1e4, 1e4, 1e4};
+    if (std::abs(values[i]) > kLimit[i]) {
+      problem = "column " + std::to_string(i + 1) + " is beyond any rig's range (+-" +
+                std::to_string(static_cast<long>(kLimit[i])) + "): '" + fields[i] + "'";
       return false;
     }
   }

@@ -20,6 +20,8 @@ bool ParseNumber(const std::string& text, double& value) {
   return end != begin && *end == '\0' && errno == 0 && std::isfinite(value);
 }
 
+constexpr double kMaxMm = 10000.0;  // the largest |z| and r a profile may have
+
 }  // namespace
 
 std::string LoadProfileCsv(const std::string& path, sim::ProfileShape& shape) {
@@ -55,6 +57,12 @@ std::string ParseProfileCsv(std::istream& in, const std::string& path, sim::Prof
       return message;
     }
     header_allowed = false;
+    // An object for a desk-top arm: anything beyond 10 m is a typo (and overflows the
+    // shape's volume; found by fuzzing).
+    if (std::abs(z) > kMaxMm || r > kMaxMm) {
+      return path + ":" + std::to_string(number) + ": beyond " + std::to_string(int(kMaxMm)) +
+             " mm: " + line;
+    }
     if (r < 0.0)
       return path + ":" + std::to_string(number) + ": negative radius " + line.substr(comma + 1);
     if (!points.empty() && !(z * 1e-3 > points.back().z)) {

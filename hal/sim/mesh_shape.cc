@@ -152,6 +152,9 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
     Face f{};
     for (std::size_t k = 0; k < 3; ++k) {
       const Vec3& p = triangles[t][k];
+      // Beyond 100 m is a corrupted file (and overflows the volume; found by fuzzing).
+      if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 100.0)
+        return name + ": triangle " + std::to_string(t) + ": a vertex beyond 100 m";
       const auto key = std::make_tuple(p.x(), p.y(), p.z());
       const auto it = index.find(key);
       if (it != index.end()) {

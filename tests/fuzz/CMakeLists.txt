@@ -3,6 +3,9 @@
 # in tests/fuzz/corpus/NAME (read only; what the fuzzer finds goes to build/fuzz/corpus/NAME).
 # docs/reliability.md lists the harnesses and the properties each checks.
 set(TACTUS_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz test runs")
+# A fixed seed makes a run repeatable (the same inputs in the same order, as far as the time
+# allows); set another to explore further.
+set(TACTUS_FUZZ_SEED 1 CACHE STRING "libFuzzer's -seed for the fuzz tests")
 
 function(tactus_fuzzer name)
   cmake_parse_arguments(ARG "" "CORPUS" "SOURCES;LIBRARIES" ${ARGN})
@@ -13,7 +16,7 @@ function(tactus_fuzzer name)
   set(found ${CMAKE_BINARY_DIR}/corpus/${ARG_CORPUS})
   add_test(NAME fuzz.${ARG_CORPUS}
            COMMAND sh -c "mkdir -p '${found}' && exec '$<TARGET_FILE:${name}>' \
--max_total_time=${TACTUS_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+-max_total_time=${TACTUS_FUZZ_SECONDS} -seed=${TACTUS_FUZZ_SEED} -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
 -print_final_stats=1 '${found}' '${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${ARG_CORPUS}'")
   set_tests_properties(fuzz.${ARG_CORPUS} PROPERTIES TIMEOUT 600)
 endfunction()

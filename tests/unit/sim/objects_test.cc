@@ -100,6 +100,9 @@ TEST(Objects, ProfileCsvErrorsNameFileAndLine) {
   EXPECT_EQ(host::LoadProfileCsv(p1, shape).rfind(p1 + ":4: z must increase", 0), 0u);
   const std::string p2 = WriteFile("neg.csv", "0,20\n50,-3\n");
   EXPECT_EQ(host::LoadProfileCsv(p2, shape).rfind(p2 + ":2: negative radius", 0), 0u);
+  // Found by fuzzing: a radius of 4e66 mm was accepted and the volume overflowed.
+  const std::string p2b = WriteFile("huge.csv", "0,20\n50,4e66\n");
+  EXPECT_EQ(host::LoadProfileCsv(p2b, shape).rfind(p2b + ":2: beyond 10000 mm", 0), 0u);
   const std::string p3 = WriteFile("junk.csv", "z_mm,r_mm\n0,20\n50,abc\n");
   EXPECT_EQ(host::LoadProfileCsv(p3, shape).rfind(p3 + ":3: expected two numbers", 0), 0u);
   const std::string p4 = WriteFile("empty.csv", "");
