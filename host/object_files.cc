@@ -60,8 +60,12 @@ std::string ParseProfileCsv(std::istream& in, const std::string& path, sim::Prof
     // An object for a desk-top arm: anything beyond 10 m is a typo (and overflows the
     // shape's volume; found by fuzzing).
     if (std::abs(z) > kMaxMm || r > kMaxMm) {
-      return path + ":" + std::to_string(number) + ": beyond " + std::to_string(int(kMaxMm)) +
-             " mm: " + line;
+      std::string message = path + ":" + std::to_string(number);
+      message += ": beyond ";
+      message += std::to_string(static_cast<int>(kMaxMm));
+      message += " mm: ";
+      message += line;
+      return message;
     }
     if (r < 0.0)
       return path + ":" + std::to_string(number) + ": negative radius " + line.substr(comma + 1);
