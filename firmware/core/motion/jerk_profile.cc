@@ -199,38 +199,30 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
   const double rounding =
       1e-13 *
       (std::fabs(distance) + std::fabs(s.velocity) * s.velocity / limits.acceleration + 1e-12);
-  // The warm start's bracket around the hint. The far end of each bracket below is only
-  // evaluated when the hint has not found the root (NaN: not yet).
-  const double near = 1e-9 * vmax;
-  const double unknown = std::nan("");
+  // The root of an increasing f on [lo, vmax] (f(lo) = flo <= 0), or vmax and the cruise
+  // that makes up for f(vmax) <= 0. The hint narrows the bracket first; vmax is evaluated
+  // only when the hint has not found the root (NaN: not yet).
+  struct Solved {
+    double w, cruise;
+  };
+  auto up_to_vmax = [&](auto f, double lo, double flo, double hint_w) {
+    double hi = vmax, fhi = std::nan(""), w = 0.0;
+    if (NarrowByHint(f, hint_w, 1e-9 * vmax, rounding, lo, hi, flo, fhi, w)) return Solved{w, 0.0};
+    if (std::isnan(fhi)) fhi = f(vmax);
+    if (fhi <= 0.0) return Solved{vmax, -fhi / vmax};  // hi is still vmax: cruise
+    return Solved{IncreasingRoot(f, lo, hi, flo, fhi, rounding), 0.0};
+  };
   if (at_vs <= 0.0) {  // the target is beyond stopping from v_s: go at least that fast
-    double lo = v_s, hi = vmax, flo = at_vs, fhi = unknown;
-    if (!NarrowByHint(residual, hint_m, near, rounding, lo, hi, flo, fhi, vp)) {
-      if (std::isnan(fhi)) fhi = residual(vmax);
-      if (fhi <= 0.0) {  // hi is still vmax: the target is beyond reaching it, cruise
-        vp = vmax;
-        cruise = -fhi / vmax;
-      } else {
-        vp = IncreasingRoot(residual, lo, hi, flo, fhi, rounding);
-      }
-    }
+    const Solved r = up_to_vmax(residual, v_s, at_vs, hint_m);
+    vp = r.w;
+    cruise = r.cruise;
   } else if (std::fabs(at_zero) <= rounding) {
     vp = 0.0;
   } else if (at_zero > 0.0) {  // the target is short of the stopping point: come back
     // Mirrored in vp: -residual(-w) is increasing in w on [0, vmax].
-    auto back = [&](double w) { return -residual(-w); };
-    double lo = 0.0, hi = vmax, flo = -at_zero, fhi = unknown, w = 0.0;
-    if (NarrowByHint(back, -hint_m, near, rounding, lo, hi, flo, fhi, w)) {
-      vp = -w;
-    } else {
-      if (std::isnan(fhi)) fhi = back(vmax);
-      if (fhi <= 0.0) {
-        vp = -vmax;
-        cruise = -fhi / vmax;
-      } else {
-        vp = -IncreasingRoot(back, lo, hi, flo, fhi, rounding);
-      }
-    }
+    const Solved r = up_to_vmax([&](double w) { return -residual(-w); }, 0.0, -at_zero, -hint_m);
+    vp = -r.w;
+    cruise = r.cruise;
   } else {
     constexpr int kSamples = 8;
     double best_time = 1e300;
@@ -304,11 +296,7 @@ Status Profile::PlanPositionIn(const State& start, double target, const Limits& 
     const Shape s = Unpadded(start, vp, limits);
     return s.duration + (distance - s.distance) / vp - duration;
   };
-  auto finish = [&](double vp) {
-    const VelocityChange up = PlanVelocityChange(start.velocity, start.acceleration, vp, limits);
-    return FinishIn(start, target, limits, duration, distance, vp, up,
-                    ShapeOf(start, up, vp, limits).distance, p);
-  };
+  auto finish = [&](double vp) { return FinishIn(start, target, limits, duration, vp, p); };
   // In u = |vp| / |vp_opt| in (0, 1], -excess is increasing.
   auto g = [&](double u) { return -excess(u * vp_opt); };
   const double ghi = duration - fastest.duration();  // g(1): the fastest profile
@@ -340,9 +328,9 @@ Status Profile::PlanPositionIn(const State& start, double target, const Limits& 
 }
 
 Status Profile::FinishIn(const State& start, double target, const Limits& limits, double duration,
-                         double distance, double vp, const VelocityChange& up, double unpadded,
-                         Profile& p) {
-  const double cruise = (distance - unpadded) / vp;
+                         double vp, Profile& p) {
+  const VelocityChange up = PlanVelocityChange(start.velocity, start.acceleration, vp, limits);
+  const double cruise = (target - start.position - ShapeOf(start, up, vp, limits).distance) / vp;
   // Slowing to vp can carry the axis further than the target (it is already committed to
   // stopping there): the duration is blocked for this family, not something to clamp.
   if (!(cruise >= -1e-12 * duration)) return Status::kInvalidArgument;

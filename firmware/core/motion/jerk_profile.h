@@ -105,12 +105,9 @@ class Profile {
   // vp, cruise, stop; mirrored back and pinned on the target.
   void Build(const VelocityChange& up, double vp, double cruise, double m, double target,
              const Limits& limits);
-  // The stretched profile of PlanPositionIn once its cruise velocity `vp` is known;
-  // `up`: its first velocity change, `unpadded`: the displacement of its velocity changes
-  // without the cruise.
+  // The stretched profile of PlanPositionIn once its cruise velocity `vp` is known.
   static Status FinishIn(const State& start, double target, const Limits& limits, double duration,
-                         double distance, double vp, const VelocityChange& up, double unpadded,
-                         Profile& out);
+                         double vp, Profile& out);
 
   State start_;
   std::array<Segment, kMaxSegments> segments_{};
