@@ -8,6 +8,7 @@
 #include <string>
 
 #include "host/contact_log.h"
+#include "tests/fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
@@ -17,11 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string problem =
       tactus::host::ConvertContactLog(in, "input.csv", options, out, summary);
   if (!problem.empty()) {
-    if (problem.rfind("input.csv", 0) != 0) {
-      __builtin_printf("fuzz_contact_log: a message that does not name the file: %s\n",
-                       problem.c_str());
-      std::abort();
-    }
+    tactus::fuzz::ExpectNamesInput("fuzz_contact_log", problem, "input.csv");
     return 0;
   }
   const std::string text = out.str();
@@ -29,9 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (char c : text) rows += c == '\n' ? 1 : 0;
   if (rows != summary.contacts + 1 || summary.contacts > summary.rows ||
       text.find("nan") != std::string::npos || text.find("inf") != std::string::npos) {
-    __builtin_printf("fuzz_contact_log: output rows %ld for %ld contacts, or a non-finite value\n",
-                     rows, summary.contacts);
-    std::abort();
+    tactus::fuzz::Fail("fuzz_contact_log", "output rows " + std::to_string(rows) + " for " +
+                                               std::to_string(summary.contacts) +
+                                               " contacts, or a non-finite value");
   }
   return 0;
 }

@@ -9,16 +9,14 @@
 
 #include "common/host_link.h"
 #include "common/pil_messages.h"
+#include "tests/fuzz/fuzz_check.h"
 
 namespace {
 
 using tactus::Status;
 namespace link = tactus::link;
 
-[[noreturn]] void Fail(const char* what) {
-  __builtin_printf("fuzz_host_link: property violated: %s\n", what);
-  std::abort();
-}
+[[noreturn]] void Fail(const char* what) { tactus::fuzz::Fail("fuzz_host_link", what); }
 
 template <typename Message>
 void RoundTrip(const std::uint8_t* payload, std::size_t length) {

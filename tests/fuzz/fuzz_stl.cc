@@ -8,23 +8,19 @@
 #include <string>
 
 #include "hal/sim/mesh_shape.h"
+#include "tests/fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   tactus::sim::MeshShape mesh;
   const std::string problem =
       mesh.ParseStl(std::string(reinterpret_cast<const char*>(data), size), "input.stl");
   if (!problem.empty()) {
-    if (problem.rfind("input.stl", 0) != 0) {
-      __builtin_printf("fuzz_stl: a message that does not name the file: %s\n", problem.c_str());
-      std::abort();
-    }
+    tactus::fuzz::ExpectNamesInput("fuzz_stl", problem, "input.stl");
     return 0;
   }
   const tactus::sim::Bounds box = mesh.Box();
   if (mesh.triangles() < 4 || !(mesh.Volume() > 0.0) || !std::isfinite(mesh.Volume()) ||
-      !box.lower.allFinite() || !box.upper.allFinite()) {
-    __builtin_printf("fuzz_stl: an accepted mesh that is not a closed solid\n");
-    std::abort();
-  }
+      !box.lower.allFinite() || !box.upper.allFinite())
+    tactus::fuzz::Fail("fuzz_stl", "an accepted mesh that is not a closed solid");
   return 0;
 }
