@@ -103,6 +103,10 @@ TEST(ContactLog, BadInputNamesTheFileAndLine) {
       "timestamp,x,y,z,Fx,Fy,Fz,Tx,Ty,Tz\n0,1,2,3,4,5,6,7,8,9\n0.1,1,2,3,abc,5,6,7,8,9\n");
   EXPECT_EQ(ConvertContactLog(bad_number, "run.csv", options, out, summary),
             "run.csv:3: column 5 is not a finite number: 'abc'");
+  // Found by fuzzing the loaders: values beyond any rig are refused, not solved.
+  std::istringstream huge_force("0,1,2,3,4,5,6,7,8,9\n0.1,1,2,3,4e200,5,6,7,8,9\n");
+  EXPECT_EQ(ConvertContactLog(huge_force, "run.csv", options, out, summary),
+            "run.csv:2: column 5 is beyond any rig's range (+-100000): '4e200'");
   std::istringstream short_row("0,1,2,3,4,5,6,7,8,9\n0,1,2\n");
   EXPECT_EQ(ConvertContactLog(short_row, "run.csv", options, out, summary),
             "run.csv:2: expected 10 comma-separated values (timestamp, x, y, z, Fx, Fy, Fz, Tx, "

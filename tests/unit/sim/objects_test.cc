@@ -173,6 +173,12 @@ TEST(Mesh, StlFileErrorsNameTheFile) {
                                     "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
                                     "   vertex 1 0 0\n  endloop\n endfacet\nendsolid x\n");
   EXPECT_EQ(mesh.LoadStl(two).rfind(two + ":6: a facet's loop needs exactly three", 0), 0u);
+  // Found by fuzzing the loaders: a vertex beyond 100 m is a corrupted file.
+  const std::string far = WriteFile("far.stl",
+                                    "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                                    "   vertex 1e9 0 0\n   vertex 0 1 0\n  endloop\n endfacet\n"
+                                    "endsolid x\n");
+  EXPECT_EQ(mesh.LoadStl(far), far + ": triangle 0: a vertex beyond 100 m");
   // An ASCII tetrahedron that is closed but has one face turned: non-manifold orientation.
   const std::string tet = WriteFile(
       "tet.stl",
