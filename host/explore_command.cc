@@ -11,6 +11,7 @@
 #include "hal/sim/objects.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
+#include "host/model_files.h"
 #include "host/object_files.h"
 #include "host/pil_rig.h"
 #include "host/run_folder.h"
@@ -187,8 +188,23 @@ int ExploreCommand(int argc, char** argv) {
       RunExplore(rig, controller, scene, options, progress, result, backend);
   if (!quiet) std::cerr << "\n";
   if (!problem.empty()) return Fail(problem);
-  const std::string written = WriteRunFolder(out_dir, {object, options.seed}, result);
+  // The model: a run too short for one (fewer than two planes) still writes its folder.
+  ModelOutputs model;
+  const std::string no_model =
+      MakeModelFiles(ModelPoints(result), &scene, ModelFileOptions{}, model);
+  if (!no_model.empty()) {
+    std::cerr << "tactus explore: no model: " << no_model << "\n";
+    model.files.clear();
+  }
+  const RunInfo info{object, options.seed, at_x, at_y, at_yaw_deg};
+  const std::string written = WriteRunFolder(out_dir, info, result, model.files);
   if (!written.empty()) return Fail(written);
+  if (model.has_metrics) {
+    const model::Metrics& m = model.metrics;
+    std::cerr << "tactus explore: model " << (m.watertight ? "watertight" : "NOT WATERTIGHT")
+              << ", chamfer " << m.chamfer_mm << " mm, hausdorff " << m.hausdorff_mm << " mm, p95 "
+              << m.p95_mm << " mm, volume error " << m.volume_error_pct << " %\n";
+  }
   std::cerr << "tactus explore: " << (result.complete ? "complete" : "INCOMPLETE") << ", "
             << result.planes << " planes, " << result.contacts.size() << " contacts, "
             << "surface error RMS " << result.SurfaceErrorRms() * 1e3 << " mm (max "

@@ -95,6 +95,8 @@ std::string Summary(const RunInfo& info, const ExploreResult& r) {
   o << "{\n"
     << "  \"object\": \"" << Escape(info.object) << "\",\n"
     << "  \"seed\": " << info.seed << ",\n"
+    << "  \"at_mm\": [" << info.at_x_mm << ", " << info.at_y_mm << "],\n"
+    << "  \"yaw_deg\": " << info.yaw_deg << ",\n"
     << "  \"contacts\": " << r.contacts.size() << ",\n"
     << "  \"planes\": " << r.planes << ",\n"
     << "  \"planes_given_up\": " << r.planes_given_up << ",\n"
@@ -118,14 +120,21 @@ std::string Summary(const RunInfo& info, const ExploreResult& r) {
 
 }  // namespace
 
-std::string WriteRunFolder(const std::string& dir, const RunInfo& info, const ExploreResult& r) {
+std::string WriteRunFolder(const std::string& dir, const RunInfo& info, const ExploreResult& r,
+                           const std::vector<std::pair<std::string, std::string>>& extra) {
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"contacts.csv", Contacts(r)}, {"contacts.ply", Ply(r)},  {"log.csv", Log(r)},
+      {"events.csv", Events(r)},     {"planes.csv", Planes(r)}, {"summary.json", Summary(info, r)}};
+  files.insert(files.end(), extra.begin(), extra.end());
+  return WriteFilesAtomically(dir, files);
+}
+
+std::string WriteFilesAtomically(const std::string& dir,
+                                 const std::vector<std::pair<std::string, std::string>>& files) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return "cannot create '" + dir + "': " + ec.message();
-  const std::vector<std::pair<std::string, std::string>> files = {
-      {"contacts.csv", Contacts(r)}, {"contacts.ply", Ply(r)},  {"log.csv", Log(r)},
-      {"events.csv", Events(r)},     {"planes.csv", Planes(r)}, {"summary.json", Summary(info, r)}};
   std::vector<fs::path> written;
   for (const auto& [name, text] : files) {
     const fs::path tmp = fs::path(dir) / (name + ".partial");

@@ -111,9 +111,10 @@ else()
   target_link_libraries(fil_host PRIVATE tactus_sim tactus_build_flags)
 
   # The host app.
-  add_executable(host_tests unit/host/contact_log_test.cc)
+  add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
+                 unit/host/model_build_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(host_tests PRIVATE tactus_host_lib GTest::gtest_main tactus_build_flags)
+  target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
   set(expect ${PROJECT_SOURCE_DIR}/cmake/ExpectCommand.cmake)
   add_test(NAME cli.missing_log COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;contact;no-such.csv"
@@ -147,6 +148,20 @@ else()
            -DEXPECT_RC=0 "-DEXPECT=usage: tactus explore" -P ${expect})
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
            "-DEXPECT=usage: tactus contact" -P ${expect})
+
+  # The default bottle run's model (issue 7's bounds), read by admesh, assimp and the
+  # Khronos glTF validator (tests/integration/check_model_files.py). Release only: the
+  # debug exploration takes most of a minute (the model code's unit tests run everywhere).
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME model.explore_bottle
+           COMMAND $<TARGET_FILE:tactus> explore --quiet --out ${CMAKE_BINARY_DIR}/model-run)
+  set_tests_properties(model.explore_bottle PROPERTIES FIXTURES_SETUP bottle_run)
+  add_test(NAME model.bottle_files
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/check_model_files.py
+                   ${CMAKE_BINARY_DIR}/model-run --chamfer 0.3 --hausdorff 1.5 --volume 1
+                   --js ${PROJECT_SOURCE_DIR}/tests/js)
+  set_tests_properties(model.bottle_files PROPERTIES FIXTURES_REQUIRED bottle_run)
+  endif()
 
   if(NOT TACTUS_SANITIZE)
     add_executable(no_allocation_test unit/no_allocation_test.cc)

@@ -1,0 +1,136 @@
+#include "host/model_files.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "host/model/export.h"
+#include "host/model/fit.h"
+
+namespace tactus::host {
+namespace {
+
+std::string Number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream o;
+  o.precision(6);
+  o << v;
+  return o.str();
+}
+
+std::string Contours(const model::Model& m) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "contour,plane,contacts,segment,x_mm,y_mm,z_mm,nx,ny,nz\n";
+  for (std::size_t k = 0; k < m.contours.size(); ++k) {
+    const model::Contour& c = m.contours[k];
+    for (std::size_t j = 0; j < c.points.size(); ++j) {
+      const Vec3 p = c.points[j] * 1e3;
+      const Vec3& n = c.normals[j];
+      o << k << ',' << c.plane << ',' << c.contacts << ',' << j << ',' << p.x() << ',' << p.y()
+        << ',' << p.z() << ',' << n.x() << ',' << n.y() << ',' << n.z() << '\n';
+    }
+  }
+  return o.str();
+}
+
+std::string Vector(const Vec3& v, double scale) {
+  std::ostringstream o;  // not operator+: GCC 12's -Wrestrict misfires on that chain
+  o << '[' << Number(v.x() * scale) << ", " << Number(v.y() * scale) << ", "
+    << Number(v.z() * scale) << ']';
+  return o.str();
+}
+
+std::string Primitives(const std::vector<model::SurfacePoint>& points, const model::Model& m) {
+  std::vector<Vec3> wall, normals;
+  for (const model::SurfacePoint& p : points) {
+    if (p.plane == model::kTopPlane) continue;
+    wall.push_back(p.point);
+    normals.push_back(p.normal);
+  }
+  std::vector<Vec3> all;
+  for (const model::SurfacePoint& p : points) all.push_back(p.point);
+  const model::SphereFit sphere = model::FitSphere(all);
+  const model::CylinderFit cylinder = model::FitCylinder(wall, normals);
+  std::ostringstream o;
+  o << "{\n  \"units\": \"mm\",\n";
+  o << "  \"sphere\": {\"ok\": " << (sphere.ok ? "true" : "false")
+    << ", \"centre\": " << Vector(sphere.centre, 1e3)
+    << ", \"radius\": " << Number(sphere.radius * 1e3) << ", \"rms\": " << Number(sphere.rms * 1e3)
+    << "},\n";
+  o << "  \"cylinder\": {\"ok\": " << (cylinder.ok ? "true" : "false")
+    << ", \"axis_point\": " << Vector(cylinder.point, 1e3)
+    << ", \"axis\": " << Vector(cylinder.axis, 1.0)
+    << ", \"radius\": " << Number(cylinder.radius * 1e3)
+    << ", \"rms\": " << Number(cylinder.rms * 1e3) << "},\n";
+  o << "  \"circles\": [";
+  for (std::size_t k = 0; k < m.contours.size(); ++k) {
+    const model::CircleFit c = model::FitCircle(m.contours[k].points);
+    o << (k ? ",\n    " : "\n    ") << "{\"z\": " << Number(m.contours[k].mean_z * 1e3)
+      << ", \"centre\": [" << Number(c.cx * 1e3) << ", " << Number(c.cy * 1e3)
+      << "], \"radius\": " << Number(c.radius * 1e3) << ", \"rms\": " << Number(c.rms * 1e3) << "}";
+  }
+  o << "\n  ]\n}\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<model::SurfacePoint> ModelPoints(const ExploreResult& result) {
+  std::vector<model::SurfacePoint> points;
+  points.reserve(result.contacts.size());
+  for (const RecordedContact& c : result.contacts) {
+    const int plane = c.contact.plane == explore::Explorer::kTopPlane
+                          ? model::kTopPlane
+                          : static_cast<int>(c.contact.plane);
+    points.push_back({c.contact.point, c.contact.normal, plane});
+  }
+  return points;
+}
+
+std::string MetricsJson(const model::Metrics& m) {
+  std::ostringstream o;
+  auto known = [](double v) { return v >= 0.0 ? Number(v) : std::string("null"); };
+  o << "{\n"
+    << "  \"chamfer_mm\": " << Number(m.chamfer_mm) << ",\n"
+    << "  \"hausdorff_mm\": " << Number(m.hausdorff_mm) << ",\n"
+    << "  \"p95_mm\": " << Number(m.p95_mm) << ",\n"
+    << "  \"hausdorff_at_mm\": " << Vector(m.worst_at, 1e3) << ",\n"
+    << "  \"model_to_truth_mean_mm\": " << Number(m.model_to_truth_mean_mm) << ",\n"
+    << "  \"truth_to_model_mean_mm\": " << Number(m.truth_to_model_mean_mm) << ",\n"
+    << "  \"volume_error_pct\": " << Number(m.volume_error_pct) << ",\n"
+    << "  \"model_volume_ml\": " << Number(m.model_volume_ml) << ",\n"
+    << "  \"true_volume_ml\": " << known(m.true_volume_ml) << ",\n"
+    << "  \"watertight\": " << (m.watertight ? "true" : "false") << ",\n"
+    << "  \"boundary_edges\": " << m.boundary_edges << ",\n"
+    << "  \"radius_profile_rms_mm\": " << known(m.radius_profile_rms_mm) << ",\n"
+    << "  \"radius_profile_max_mm\": " << known(m.radius_profile_max_mm) << ",\n"
+    << "  \"contours\": " << m.contours << ",\n"
+    << "  \"samples_each_way\": " << m.samples << "\n"
+    << "}\n";
+  return o.str();
+}
+
+std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const sim::Scene* truth,
+                           const ModelFileOptions& options, ModelOutputs& out) {
+  out = ModelOutputs{};
+  std::string problem = model::BuildModel(points, options.loft, out.model);
+  if (!problem.empty()) return problem;
+  for (model::MeshFormat f : {model::MeshFormat::kStl, model::MeshFormat::kObj,
+                              model::MeshFormat::kPly, model::MeshFormat::kGlb}) {
+    std::string bytes;
+    problem = model::ExportMesh(out.model.mesh, f, bytes);
+    if (!problem.empty()) return problem;
+    out.files.emplace_back(std::string("model") + model::Extension(f), std::move(bytes));
+  }
+  out.files.emplace_back("contours.csv", Contours(out.model));
+  out.files.emplace_back("primitives.json", Primitives(points, out.model));
+  if (truth != nullptr) {
+    problem = model::ComputeMetrics(out.model, *truth, options.metrics, out.metrics);
+    if (!problem.empty()) return problem;
+    out.has_metrics = true;
+    out.files.emplace_back("metrics.json", MetricsJson(out.metrics));
+  }
+  return "";
+}
+
+}  // namespace tactus::host

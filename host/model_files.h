@@ -1,0 +1,41 @@
+// The model part of a run folder: built from the contacts, exported, fitted and, on the
+// simulated rig, measured against the true object (docs/host.md lists the files).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hal/sim/objects.h"
+#include "host/explore_run.h"
+#include "host/model/loft.h"
+#include "host/model/metrics.h"
+
+namespace tactus::host {
+
+using NamedFile = std::pair<std::string, std::string>;  // file name, bytes
+
+struct ModelFileOptions {
+  model::LoftOptions loft;
+  model::MetricsOptions metrics;
+};
+
+struct ModelOutputs {
+  model::Model model;
+  model::Metrics metrics;
+  bool has_metrics = false;
+  std::vector<NamedFile> files;  // model.{stl,obj,ply,glb}, contours.csv, primitives.json,
+                                 // metrics.json (with a truth)
+};
+
+// `truth`: the simulated scene, or nullptr (a real rig: no metrics). "" or the problem.
+std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const sim::Scene* truth,
+                           const ModelFileOptions& options, ModelOutputs& out);
+
+// The contacts of a run as the model's input.
+std::vector<model::SurfacePoint> ModelPoints(const ExploreResult& result);
+
+// metrics.json's text (NaN and unknown values as null).
+std::string MetricsJson(const model::Metrics& m);
+
+}  // namespace tactus::host
