@@ -11,4 +11,8 @@ extern const char* const kExploreUsage;
 int ObjectCommand(int argc, char** argv);
 extern const char* const kObjectUsage;
 
+// tactus replay RUN_DIR [--out DIR] ...: the model, its files and metrics from a saved run
+int ReplayCommand(int argc, char** argv);
+extern const char* const kReplayUsage;
+
 }  // namespace tactus::host

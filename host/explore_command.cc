@@ -7,8 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "hal/sim/mesh_shape.h"
-#include "hal/sim/objects.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
 #include "host/model_files.h"
@@ -135,36 +133,13 @@ int ExploreCommand(int argc, char** argv) {
     }
   }
 
-  static sim::BuiltinObjects builtins;
-  static sim::ProfileShape profile;
-  static sim::MeshShape mesh;
-  const sim::Shape* shape = builtins.Find(object.c_str());
-  if (shape == nullptr) {
-    const bool looks_like_file =
-        object.find('/') != std::string::npos || object.find('.') != std::string::npos;
-    if (!looks_like_file) {
-      std::string names;
-      for (std::size_t i = 0; sim::BuiltinObjects::Name(i) != nullptr; ++i)
-        names += std::string(i ? ", " : "") + sim::BuiltinObjects::Name(i);
-      return Fail("unknown object '" + object + "' (built in: " + names +
-                  "; or a profile CSV or STL file)");
-    }
-    const bool stl = object.size() > 4 && (object.compare(object.size() - 4, 4, ".stl") == 0 ||
-                                           object.compare(object.size() - 4, 4, ".STL") == 0);
-    if (stl) {
-      const std::string problem = mesh.LoadStl(object);
-      if (!problem.empty()) return Fail(problem);
-      shape = &mesh;
-    } else {
-      const std::string problem = LoadProfileCsv(object, profile);
-      if (!problem.empty()) return Fail(problem);
-      shape = &profile;
-    }
-  }
+  static ObjectStore objects;  // static: the mesh and profile are large
+  const sim::Shape* shape = nullptr;
+  const std::string unknown = ResolveObject(object, objects, shape);
+  if (!unknown.empty()) return Fail(unknown);
   sim::Scene scene;
-  options.world_from_object =
-      Eigen::Translation3d(at_x * 1e-3, at_y * 1e-3, 0.0) *
-      Eigen::AngleAxisd(at_yaw_deg * 3.14159265358979323846 / 180.0, Vec3::UnitZ());
+  const RunInfo info{object, options.seed, at_x, at_y, at_yaw_deg};
+  options.world_from_object = WorldFromObject(info);
   scene.SetObject(shape, options.world_from_object);
 
   const sim::RigConfig rig = sim::DefaultRigConfig(options.seed);
@@ -196,7 +171,6 @@ int ExploreCommand(int argc, char** argv) {
     std::cerr << "tactus explore: no model: " << no_model << "\n";
     model.files.clear();
   }
-  const RunInfo info{object, options.seed, at_x, at_y, at_yaw_deg};
   const std::string written = WriteRunFolder(out_dir, info, result, model.files);
   if (!written.empty()) return Fail(written);
   if (model.has_metrics) {

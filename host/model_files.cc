@@ -48,6 +48,7 @@ std::string Primitives(const std::vector<model::SurfacePoint>& points, const mod
     normals.push_back(p.normal);
   }
   std::vector<Vec3> all;
+  all.reserve(points.size());
   for (const model::SurfacePoint& p : points) all.push_back(p.point);
   const model::SphereFit sphere = model::FitSphere(all);
   const model::CylinderFit cylinder = model::FitCylinder(wall, normals);

@@ -137,4 +137,31 @@ std::string WriteBinaryStl(const std::string& path,
   return out ? "" : "cannot write '" + path + "'";
 }
 
+std::string ResolveObject(const std::string& name, ObjectStore& store, const sim::Shape*& shape) {
+  shape = store.builtins.Find(name.c_str());
+  if (shape != nullptr) return "";
+  const bool looks_like_file =
+      name.find('/') != std::string::npos || name.find('.') != std::string::npos;
+  if (!looks_like_file) {
+    std::string names;
+    for (std::size_t i = 0; sim::BuiltinObjects::Name(i) != nullptr; ++i) {
+      names += i ? ", " : "";
+      names += sim::BuiltinObjects::Name(i);
+    }
+    return "unknown object '" + name + "' (built in: " + names + "; or a profile CSV or STL file)";
+  }
+  const bool stl = name.size() > 4 && (name.compare(name.size() - 4, 4, ".stl") == 0 ||
+                                       name.compare(name.size() - 4, 4, ".STL") == 0);
+  if (stl) {
+    std::string problem = store.mesh.LoadStl(name);
+    if (!problem.empty()) return problem;
+    shape = &store.mesh;
+    return "";
+  }
+  std::string problem = LoadProfileCsv(name, store.profile);
+  if (!problem.empty()) return problem;
+  shape = &store.profile;
+  return "";
+}
+
 }  // namespace tactus::host

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "hal/sim/mesh_shape.h"
+#include "hal/sim/objects.h"
 #include "hal/sim/profile_shape.h"
 
 namespace tactus::host {
@@ -23,5 +25,16 @@ std::vector<std::array<Vec3, 3>> RevolveProfile(const sim::ProfileShape& shape, 
 // Writes triangles (metres) as a binary STL in millimetres; "" or the problem.
 std::string WriteBinaryStl(const std::string& path,
                            const std::vector<std::array<Vec3, 3>>& triangles);
+
+// Somewhere for the object named on a command line to live: one of each kind.
+struct ObjectStore {
+  sim::BuiltinObjects builtins;
+  sim::ProfileShape profile;
+  sim::MeshShape mesh;
+};
+
+// `name`: a built-in object, a profile CSV or an STL file (by its extension). Sets `shape`
+// (into `store`); "" or one message (an unknown name lists the built-in ones).
+std::string ResolveObject(const std::string& name, ObjectStore& store, const sim::Shape*& shape);
 
 }  // namespace tactus::host

@@ -120,6 +120,11 @@ std::string Summary(const RunInfo& info, const ExploreResult& r) {
 
 }  // namespace
 
+Iso3 WorldFromObject(const RunInfo& info) {
+  return Iso3(Eigen::Translation3d(info.at_x_mm * 1e-3, info.at_y_mm * 1e-3, 0.0) *
+              Eigen::AngleAxisd(info.yaw_deg * 3.14159265358979323846 / 180.0, Vec3::UnitZ()));
+}
+
 std::string WriteRunFolder(const std::string& dir, const RunInfo& info, const ExploreResult& r,
                            const std::vector<std::pair<std::string, std::string>>& extra) {
   std::vector<std::pair<std::string, std::string>> files = {

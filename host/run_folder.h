@@ -15,6 +15,9 @@ struct RunInfo {
   double at_x_mm = 450.0, at_y_mm = 0.0, yaw_deg = 0.0;  // the object's place on the table
 };
 
+// The object's pose in the world: standing on the table at (x, y), turned by yaw.
+Iso3 WorldFromObject(const RunInfo& info);
+
 // Writes every file of the run into `dir` (created if missing). Each file is written
 // beside its final name and renamed into place once all are written, so a failed run leaves
 // nothing half-written. Returns "" or the problem.

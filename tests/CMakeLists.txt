@@ -112,7 +112,7 @@ else()
 
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
-                 unit/host/model_build_test.cc)
+                 unit/host/model_build_test.cc unit/host/run_reader_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
@@ -146,6 +146,17 @@ else()
            "-DEXPECT=--planes wants an integer from 1 to 96" -P ${expect})
   add_test(NAME cli.explore_help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--help"
            -DEXPECT_RC=0 "-DEXPECT=usage: tactus explore" -P ${expect})
+  add_test(NAME cli.replay_missing COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;replay;no-such-run" -DEXPECT_RC=2
+           "-DEXPECT=cannot open 'no-such-run/summary.json'" -P ${expect})
+  file(WRITE ${CMAKE_BINARY_DIR}/truncated-run/summary.json "{\"object\": \"bottle\", \"seed\": 1}\n")
+  file(WRITE ${CMAKE_BINARY_DIR}/truncated-run/contacts.csv
+       "timestamp_s,x_mm,y_mm,z_mm,nx,ny,nz,normal_force_N,deformation_mm,stiffness_N_per_m,plane,point_sigma_mm,status,surface_error_mm,shaft_touching\n1.0,450,32,12,0,1,0,1.6,0.7,2000,0,2,ok,0.05,0\n1.1,450,32")
+  add_test(NAME cli.replay_truncated COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;replay;${CMAKE_BINARY_DIR}/truncated-run;--out;${CMAKE_BINARY_DIR}/truncated-out"
+           -DEXPECT_RC=2 "-DEXPECT=contacts.csv:3: 3 fields, the header has 15" -P ${expect})
+  add_test(NAME cli.replay_wrote_nothing COMMAND sh -c "! test -e '${CMAKE_BINARY_DIR}/truncated-out'")
+  set_tests_properties(cli.replay_wrote_nothing PROPERTIES DEPENDS cli.replay_truncated)
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
            "-DEXPECT=usage: tactus contact" -P ${expect})
 
@@ -161,6 +172,10 @@ else()
                    ${CMAKE_BINARY_DIR}/model-run --chamfer 0.3 --hausdorff 1.5 --volume 1
                    --js ${PROJECT_SOURCE_DIR}/tests/js)
   set_tests_properties(model.bottle_files PROPERTIES FIXTURES_REQUIRED bottle_run)
+  # replay rebuilds the same model and metrics from the folder alone.
+  add_test(NAME model.replay_bottle
+           COMMAND sh -c "'$<TARGET_FILE:tactus>' replay '${CMAKE_BINARY_DIR}/model-run' --out '${CMAKE_BINARY_DIR}/model-replay' && python3 -c \"import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); bad=[k for k in ('chamfer_mm','hausdorff_mm','p95_mm','volume_error_pct') if abs(a[k]-b[k]) > 1e-4*max(1.0,abs(a[k]))]; print('replay', {k: b[k] for k in ('chamfer_mm','hausdorff_mm','volume_error_pct')}); sys.exit(1 if bad or a['watertight'] != b['watertight'] else 0)\" '${CMAKE_BINARY_DIR}/model-run/metrics.json' '${CMAKE_BINARY_DIR}/model-replay/metrics.json'")
+  set_tests_properties(model.replay_bottle PROPERTIES FIXTURES_REQUIRED bottle_run)
   endif()
 
   if(NOT TACTUS_SANITIZE)

@@ -209,7 +209,7 @@ TEST(ModelExport, EveryFormatReadsBackThroughAssimpWithTheSameSolid) {
     EXPECT_TRUE(CheckMesh(back).watertight) << path;
   }
   std::filesystem::remove_all(dir);
-  MeshFormat f;
+  MeshFormat f = MeshFormat::kStl;
   EXPECT_TRUE(ParseMeshFormat("gltf", f));
   EXPECT_EQ(f, MeshFormat::kGlb);
   EXPECT_FALSE(ParseMeshFormat("dxf", f));

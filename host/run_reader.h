@@ -1,0 +1,24 @@
+// Reading a saved run folder back (tactus replay, tactus export): summary.json and
+// contacts.csv as `tactus explore` writes them (docs/host.md). Errors name the file and,
+// in a CSV, the line.
+#pragma once
+
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "host/model/loft.h"
+#include "host/run_folder.h"
+
+namespace tactus::host {
+
+// summary.json's object, seed and place. "" or the problem.
+std::string ReadRunSummary(const std::string& path, RunInfo& info);
+std::string ParseRunSummary(const std::string& text, const std::string& name, RunInfo& info);
+
+// contacts.csv's points (mm -> m), normals and planes. "" or "file:line: problem".
+std::string ReadContactsCsv(const std::string& path, std::vector<model::SurfacePoint>& points);
+std::string ParseContactsCsv(std::istream& in, const std::string& name,
+                             std::vector<model::SurfacePoint>& points);
+
+}  // namespace tactus::host
