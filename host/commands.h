@@ -15,4 +15,8 @@ extern const char* const kObjectUsage;
 int ReplayCommand(int argc, char** argv);
 extern const char* const kReplayUsage;
 
+// tactus verify [--friction MU,...] ...: the paper's verification on the simulated rig
+int VerifyCommand(int argc, char** argv);
+extern const char* const kVerifyUsage;
+
 }  // namespace tactus::host

@@ -112,7 +112,8 @@ else()
 
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
-                 unit/host/model_build_test.cc unit/host/run_reader_test.cc)
+                 unit/host/model_build_test.cc unit/host/run_reader_test.cc
+                 unit/host/verify_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
@@ -176,6 +177,11 @@ else()
   add_test(NAME model.replay_bottle
            COMMAND sh -c "'$<TARGET_FILE:tactus>' replay '${CMAKE_BINARY_DIR}/model-run' --out '${CMAKE_BINARY_DIR}/model-replay' && python3 -c \"import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); bad=[k for k in ('chamfer_mm','hausdorff_mm','p95_mm','volume_error_pct') if abs(a[k]-b[k]) > 1e-4*max(1.0,abs(a[k]))]; print('replay', {k: b[k] for k in ('chamfer_mm','hausdorff_mm','volume_error_pct')}); sys.exit(1 if bad or a['watertight'] != b['watertight'] else 0)\" '${CMAKE_BINARY_DIR}/model-run/metrics.json' '${CMAKE_BINARY_DIR}/model-replay/metrics.json'")
   set_tests_properties(model.replay_bottle PROPERTIES FIXTURES_REQUIRED bottle_run)
+  # The paper's verification: within issue 7's bounds, and a tip 0.2 mm off its model caught.
+  add_test(NAME verify.check COMMAND $<TARGET_FILE:tactus> verify --check --out ${CMAKE_BINARY_DIR}/verify)
+  add_test(NAME verify.catches_a_wrong_tip COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;verify;--check;--friction;0;--tip-error;0.2;--out;${CMAKE_BINARY_DIR}/verify-wrong-tip"
+           -DEXPECT_RC=1 "-DEXPECT=OUTSIDE the bounds" -P ${expect})
   endif()
 
   if(NOT TACTUS_SANITIZE)

@@ -131,6 +131,21 @@ TEST(VerificationProbe, PressesAlongTheArcAndTheWrenchFindsEachPoint) {
   }
 }
 
+TEST(VerificationProbe, RollsOnAtTheSlideRateWhileDwellingAndHoldsOtherwise) {
+  VerificationProbeConfig pc;
+  pc.slide_deg_per_s = 2.0;
+  const VerificationProbe probe(pc, Vec3(0.45, 0, 0.15), -Vec3::UnitZ(), Vec3::UnitX(), 0.01);
+  const double deg = 3.14159265358979323846 / 180.0;
+  // Touch 1: approach 5-6 s, dwell 6-9 s (middle 7.5 s), retreat 9-10 s.
+  EXPECT_LT((probe.DirectionAt(7.5) - probe.Direction(1)).norm(), 1e-12);
+  EXPECT_NEAR(std::acos(probe.DirectionAt(8.5).dot(probe.Direction(1))), 2.0 * deg, 1e-9);
+  EXPECT_NEAR(std::acos(probe.DirectionAt(6.0).dot(probe.Direction(1))), 3.0 * deg, 1e-9);
+  EXPECT_LT((probe.DirectionAt(5.2) - probe.DirectionAt(6.0)).norm(), 1e-12);  // held
+  EXPECT_LT((probe.DirectionAt(9.7) - probe.DirectionAt(9.0)).norm(), 1e-12);
+  pc.slide_deg_per_s = 100.0;
+  EXPECT_EQ(pc.Validate(), Status::kInvalidArgument);
+}
+
 TEST(ArmSim, RefusesWhatTheControllerWouldRefuseAndHolds) {
   ArmSimConfig config;
   JointVector q0;

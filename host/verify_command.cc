@@ -1,0 +1,198 @@
+// tactus verify: the paper's verification on the simulated rig (docs/host.md).
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "host/commands.h"
+#include "host/run_folder.h"
+#include "host/verify.h"
+
+namespace tactus::host {
+
+const char* const kVerifyUsage =
+    "usage: tactus verify [--friction MU[,MU...]] [--seed N] [--out DIR] [--arc-touches N]\n"
+    "                     [--hemisphere-arcs N] [--tip-error R[,X,Y,Z]] [--no-drift] [--check]\n"
+    "\n"
+    "verify   the paper's section IV on the simulated rig: the fingertip held still, a 10 mm\n"
+    "         sphere pressed on it (1.6 N, rolling on at 2 deg/s so friction acts), one touch\n"
+    "         every 5 s along the paper's arc (-30 to 90 degrees) and along arcs over the\n"
+    "         whole hemisphere; each 0.25 s of a dwell gives a contact point from the mean\n"
+    "         wrench (re-zeroed before each touch); a sphere is fitted (algebraic start,\n"
+    "         then geometric least squares) for the paper's rule, the full-wrench solver and\n"
+    "         the fusion solver, and compared with the true tip.\n"
+    "  --friction         friction ratios to run (default 0,0.3)\n"
+    "  --seed             noise seed (default 1)\n"
+    "  --out              writes verify.json and verify_points.csv here (default tactus-verify)\n"
+    "  --arc-touches      touches on the paper's arc (default 9)\n"
+    "  --hemisphere-arcs  arcs over the apex, turned evenly (default 3, 17 touches each; 0: none)\n"
+    "  --tip-error        the real tip differs from the solvers' model by R mm in radius and\n"
+    "                     X,Y,Z mm in centre (sensor frame): what the verification is to catch\n"
+    "  --no-drift         a sensor without drift\n"
+    "  --check            exit 1 unless, over the hemisphere at every friction, the full-wrench\n"
+    "                     fit's radius is within 0.05 mm of the tip and its RMS residual within\n"
+    "                     1.5 times the noise floor\n"
+    "Exit: 0 done (and, with --check, within bounds), 1 outside the bounds, 2 bad usage.\n";
+
+namespace {
+
+int Fail(const std::string& message) {
+  std::cerr << "tactus verify: " << message << "\n";
+  return 2;
+}
+
+std::string Fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+}  // namespace
+
+int VerifyCommand(int argc, char** argv) {
+  std::vector<double> frictions = {0.0, 0.3};
+  std::string out_dir = "tactus-verify";
+  VerifyOptions options;
+  bool check = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    std::string v;
+    auto next = [&]() {
+      if (i + 1 >= argc) return false;
+      v = argv[++i];
+      return true;
+    };
+    char* end = nullptr;
+    if (a == "--help" || a == "-h") {
+      std::cout << kVerifyUsage;
+      return 0;
+    } else if (a == "--friction") {
+      frictions.clear();
+      if (next()) {
+        std::stringstream ss(v);
+        std::string part;
+        while (std::getline(ss, part, ',')) {
+          errno = 0;
+          const double mu = std::strtod(part.c_str(), &end);
+          if (part.empty() || *end != '\0' || errno != 0 || !(mu >= 0.0 && mu <= 1.0)) {
+            frictions.clear();
+            break;
+          }
+          frictions.push_back(mu);
+        }
+      }
+      if (frictions.empty()) return Fail("--friction wants ratios from 0 to 1, as 0,0.3");
+    } else if (a == "--seed") {
+      errno = 0;
+      if (!next() || v.empty() || v[0] == '-') return Fail("--seed wants a non-negative integer");
+      options.seed = std::strtoull(v.c_str(), &end, 10);
+      if (*end != '\0' || errno != 0) return Fail("--seed wants a non-negative integer");
+    } else if (a == "--out") {
+      if (!next() || v.empty()) return Fail("--out needs a folder");
+      out_dir = v;
+    } else if (a == "--arc-touches" || a == "--hemisphere-arcs") {
+      const long lo = a == "--arc-touches" ? 3 : 0, hi = a == "--arc-touches" ? 200 : 24;
+      const long n = next() ? std::strtol(v.c_str(), &end, 10) : -1;
+      if (v.empty() || end == nullptr || *end != '\0' || n < lo || n > hi)
+        return Fail(a + " wants " + std::to_string(lo) + " to " + std::to_string(hi));
+      (a == "--arc-touches" ? options.arc_touches : options.hemisphere_arcs) = static_cast<int>(n);
+    } else if (a == "--tip-error") {
+      // R[,X,Y,Z]: the real tip's radius and centre minus the model's, mm (sensor frame).
+      std::vector<double> values;
+      if (next()) {
+        std::stringstream ss(v);
+        std::string part;
+        while (std::getline(ss, part, ',')) {
+          errno = 0;
+          const double d = std::strtod(part.c_str(), &end);
+          if (part.empty() || *end != '\0' || errno != 0 || !(std::abs(d) <= 5.0)) {
+            values.clear();
+            break;
+          }
+          values.push_back(d);
+        }
+      }
+      if (values.size() != 1 && values.size() != 4)
+        return Fail("--tip-error wants R or R,X,Y,Z in mm, each within 5");
+      options.tip_radius_error = values[0] * 1e-3;
+      if (values.size() == 4)
+        options.tip_centre_error = Vec3(values[1], values[2], values[3]) * 1e-3;
+    } else if (a == "--no-drift") {
+      options.drift = false;
+    } else if (a == "--check") {
+      check = true;
+    } else {
+      return Fail("unknown option '" + a + "'\n" + kVerifyUsage);
+    }
+  }
+
+  std::ostringstream table, json, csv;
+  table << "friction  set         solver  points  radius_mm  radius_err_mm  centre_err_mm  "
+           "rms_mm  floor_mm  rms/floor  point_err_mm  friction_seen\n";
+  json << "{\n  \"units\": \"mm\",\n  \"runs\": [";
+  csv << "friction,touch,t_s,solver,x_mm,y_mm,z_mm,true_x_mm,true_y_mm,true_z_mm,"
+         "radial_sigma_mm,friction_ratio\n";
+  bool within = true;
+  bool first = true;
+  for (double mu : frictions) {
+    options.friction = mu;
+    VerifyResult r;
+    std::cerr << "tactus verify: friction " << mu << " ..." << std::flush;
+    const std::string problem = RunVerify(options, r);
+    if (!problem.empty()) return Fail(problem);
+    std::cerr << " " << r.robot_time_s << " s of robot time\n";
+    for (const VerifyFit& f : r.fits) {
+      const double ratio = f.noise_floor > 0.0 ? f.fit.rms / f.noise_floor : 0.0;
+      table << Fixed(mu, 2) << "      " << f.set << std::string(12 - f.set.size(), ' ')
+            << VerifySolverName(f.solver)
+            << std::string(8 - std::string(VerifySolverName(f.solver)).size(), ' ') << f.points
+            << "      " << Fixed(f.fit.radius * 1e3, 4) << "     " << Fixed(f.radius_error * 1e3, 4)
+            << "        " << Fixed(f.centre_error * 1e3, 4) << "         "
+            << Fixed(f.fit.rms * 1e3, 4) << "  " << Fixed(f.noise_floor * 1e3, 4) << "    "
+            << Fixed(ratio, 2) << "       " << Fixed(f.point_error_rms * 1e3, 4) << "        "
+            << Fixed(f.friction_ratio, 3) << "\n";
+      json << (first ? "\n" : ",\n") << "    {\"friction\": " << mu << ", \"set\": \"" << f.set
+           << "\", \"solver\": \"" << VerifySolverName(f.solver) << "\", \"points\": " << f.points
+           << ", \"centre\": [" << f.fit.centre.x() * 1e3 << ", " << f.fit.centre.y() * 1e3 << ", "
+           << f.fit.centre.z() * 1e3 << "], \"radius\": " << f.fit.radius * 1e3
+           << ", \"algebraic_radius\": " << f.fit.algebraic_radius * 1e3
+           << ", \"radius_error\": " << f.radius_error * 1e3
+           << ", \"centre_error\": " << f.centre_error * 1e3 << ", \"rms\": " << f.fit.rms * 1e3
+           << ", \"noise_floor\": " << f.noise_floor * 1e3 << ", \"rms_over_floor\": " << ratio
+           << ", \"point_error_rms\": " << f.point_error_rms * 1e3
+           << ", \"friction_seen\": " << f.friction_ratio << ", \"true_centre\": ["
+           << r.tip_centre.x() * 1e3 << ", " << r.tip_centre.y() * 1e3 << ", "
+           << r.tip_centre.z() * 1e3 << "], \"true_radius\": " << r.tip_radius * 1e3 << "}";
+      first = false;
+      if (f.set == "hemisphere" && f.solver == VerifySolver::kWrench &&
+          !(std::abs(f.radius_error) <= 0.05e-3 && ratio <= 1.5 && f.points > 0)) {
+        within = false;
+      }
+    }
+    csv.precision(9);
+    for (const VerifyPoint& p : r.points) {
+      csv << mu << ',' << p.touch << ',' << p.t_s << ',' << VerifySolverName(p.solver) << ','
+          << p.estimate.x() * 1e3 << ',' << p.estimate.y() * 1e3 << ',' << p.estimate.z() * 1e3
+          << ',' << p.truth.x() * 1e3 << ',' << p.truth.y() * 1e3 << ',' << p.truth.z() * 1e3 << ','
+          << p.radial_sigma * 1e3 << ',' << p.friction_ratio << '\n';
+    }
+  }
+  json << "\n  ]\n}\n";
+  const std::string written = WriteFilesAtomically(
+      out_dir, {{"verify.json", json.str()}, {"verify_points.csv", csv.str()}});
+  if (!written.empty()) return Fail(written);
+  std::cout << table.str();
+  std::cerr << "tactus verify: written to " << out_dir << "/\n";
+  if (check && !within) {
+    std::cerr << "tactus verify: OUTSIDE the bounds (hemisphere, full-wrench: radius within "
+                 "0.05 mm, RMS within 1.5x the noise floor)\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace tactus::host
