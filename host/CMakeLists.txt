@@ -9,7 +9,8 @@ target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim PRIVATE tact
 # reading run folders back; the paper's verification (it fits spheres).
 find_package(assimp REQUIRED)
 add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.cc model/fit.cc
-            model/metrics.cc model/export.cc model_files.cc run_reader.cc verify.cc)
+            model/metrics.cc model/export.cc model_files.cc run_reader.cc verify.cc
+            mcap_writer.cc run_mcap.cc)
 target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_sim
                       PRIVATE assimp::assimp tactus_build_flags)

@@ -13,6 +13,7 @@
 #include "host/object_files.h"
 #include "host/pil_rig.h"
 #include "host/run_folder.h"
+#include "host/run_mcap.h"
 
 namespace tactus::host {
 
@@ -171,6 +172,8 @@ int ExploreCommand(int argc, char** argv) {
     std::cerr << "tactus explore: no model: " << no_model << "\n";
     model.files.clear();
   }
+  model.files.emplace_back("run.mcap",
+                           RunMcap(result, controller.tool_orientation, rig.tool.tip_centre));
   const std::string written = WriteRunFolder(out_dir, info, result, model.files);
   if (!written.empty()) return Fail(written);
   if (model.has_metrics) {

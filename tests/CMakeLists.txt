@@ -113,7 +113,7 @@ else()
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
-                 unit/host/verify_test.cc)
+                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
@@ -173,6 +173,10 @@ else()
                    ${CMAKE_BINARY_DIR}/model-run --chamfer 0.3 --hausdorff 1.5 --volume 1
                    --js ${PROJECT_SOURCE_DIR}/tests/js)
   set_tests_properties(model.bottle_files PROPERTIES FIXTURES_REQUIRED bottle_run)
+  # The run's MCAP through Foxglove's own reader (@mcap/core, tests/js/read_mcap.mjs).
+  add_test(NAME model.bottle_mcap COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/read_mcap.mjs
+                                          ${CMAKE_BINARY_DIR}/model-run)
+  set_tests_properties(model.bottle_mcap PROPERTIES FIXTURES_REQUIRED bottle_run)
   # replay rebuilds the same model and metrics from the folder alone.
   add_test(NAME model.replay_bottle
            COMMAND sh -c "'$<TARGET_FILE:tactus>' replay '${CMAKE_BINARY_DIR}/model-run' --out '${CMAKE_BINARY_DIR}/model-replay' && python3 -c \"import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); bad=[k for k in ('chamfer_mm','hausdorff_mm','p95_mm','volume_error_pct') if abs(a[k]-b[k]) > 1e-4*max(1.0,abs(a[k]))]; print('replay', {k: b[k] for k in ('chamfer_mm','hausdorff_mm','volume_error_pct')}); sys.exit(1 if bad or a['watertight'] != b['watertight'] else 0)\" '${CMAKE_BINARY_DIR}/model-run/metrics.json' '${CMAKE_BINARY_DIR}/model-replay/metrics.json'")
