@@ -15,7 +15,26 @@ target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_sim
                       PRIVATE assimp::assimp tactus_build_flags)
 
+# The report: SVG plots and one HTML page whose 3-D view is three.js, bundled by esbuild
+# from host/report/node_modules (scripts/bootstrap runs npm ci there) and embedded.
+set(viewer_bundle ${CMAKE_CURRENT_BINARY_DIR}/report_viewer.bundle.js)
+set(viewer_source ${CMAKE_CURRENT_BINARY_DIR}/report_viewer.cc)
+add_custom_command(
+  OUTPUT ${viewer_source}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/node_modules/.bin/esbuild
+          ${CMAKE_CURRENT_SOURCE_DIR}/report/viewer.js --bundle --minify --format=iife
+          --target=es2020 --log-level=warning --outfile=${viewer_bundle}
+  COMMAND ${CMAKE_COMMAND} -DIN=${viewer_bundle} -DOUT=${viewer_source} -DNAME=kViewerScript
+          -DNAMESPACE=tactus::host::report -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/viewer.js ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/report/package-lock.json
+  COMMENT "Bundling the report's 3-D view (three.js) with esbuild"
+  VERBATIM)
+add_library(tactus_report STATIC report/report.cc report/svg_plot.cc ${viewer_source})
+target_include_directories(tactus_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tactus_report PUBLIC tactus_model PRIVATE tactus_build_flags)
+
 # The commands.
 add_executable(tactus main.cc explore_command.cc object_command.cc replay_command.cc
-               verify_command.cc)
-target_link_libraries(tactus PRIVATE tactus_host_lib tactus_model tactus_build_flags)
+               verify_command.cc report_command.cc)
+target_link_libraries(tactus PRIVATE tactus_host_lib tactus_model tactus_report tactus_build_flags)

@@ -19,4 +19,8 @@ extern const char* const kReplayUsage;
 int VerifyCommand(int argc, char** argv);
 extern const char* const kVerifyUsage;
 
+// tactus report RUN_DIR [--out DIR]: report.html and the SVG plots from a run folder
+int ReportCommand(int argc, char** argv);
+extern const char* const kReportUsage;
+
 }  // namespace tactus::host

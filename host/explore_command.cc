@@ -12,6 +12,7 @@
 #include "host/model_files.h"
 #include "host/object_files.h"
 #include "host/pil_rig.h"
+#include "host/report/report.h"
 #include "host/run_folder.h"
 #include "host/run_mcap.h"
 
@@ -176,6 +177,10 @@ int ExploreCommand(int argc, char** argv) {
                            RunMcap(result, controller.tool_orientation, rig.tool.tip_centre));
   const std::string written = WriteRunFolder(out_dir, info, result, model.files);
   if (!written.empty()) return Fail(written);
+  if (!model.files.empty()) {
+    const std::string report = report::WriteReport(out_dir, out_dir);
+    if (!report.empty()) return Fail("the report: " + report);
+  }
   if (model.has_metrics) {
     const model::Metrics& m = model.metrics;
     std::cerr << "tactus explore: model " << (m.watertight ? "watertight" : "NOT WATERTIGHT")

@@ -25,6 +25,7 @@ constexpr const char* kUsage =
     "       tactus object NAME|PROFILE.csv --stl FILE [--segments N]\n"
     "       tactus replay RUN_DIR [--out DIR] (tactus replay --help)\n"
     "       tactus verify [--friction MU,...] [--out DIR] (tactus verify --help)\n"
+    "       tactus report RUN_DIR [--out DIR] (tactus report --help)\n"
     "       tactus --help | --version\n"
     "\n"
     "contact  turns a log in the paper's record format (CSV: timestamp_s, x_mm, y_mm, z_mm of the\n"
@@ -135,5 +136,6 @@ int main(int argc, char** argv) {
   if (command == "object") return tactus::host::ObjectCommand(argc, argv);
   if (command == "replay") return tactus::host::ReplayCommand(argc, argv);
   if (command == "verify") return tactus::host::VerifyCommand(argc, argv);
+  if (command == "report") return tactus::host::ReportCommand(argc, argv);
   return Fail("unknown command '" + command + "'\n" + kUsage);
 }

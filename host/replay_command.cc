@@ -9,6 +9,7 @@
 #include "host/commands.h"
 #include "host/model_files.h"
 #include "host/object_files.h"
+#include "host/report/report.h"
 #include "host/run_reader.h"
 
 namespace tactus::host {
@@ -116,6 +117,9 @@ int ReplayCommand(int argc, char** argv) {
   if (!problem.empty()) return Fail(problem);
   problem = WriteFilesAtomically(out_dir, model.files);
   if (!problem.empty()) return Fail(problem);
+  // The report reads the new model from out_dir and the rest of the run from run_dir.
+  problem = report::WriteReport(run_dir, out_dir, object, out_dir);
+  if (!problem.empty()) return Fail("the report: " + problem);
   std::cerr << "tactus replay: " << points.size() << " contacts, " << model.model.contours.size()
             << " contours, " << model.model.mesh.faces.size() << " triangles";
   if (model.has_metrics) {

@@ -177,9 +177,13 @@ else()
   add_test(NAME model.bottle_mcap COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/read_mcap.mjs
                                           ${CMAKE_BINARY_DIR}/model-run)
   set_tests_properties(model.bottle_mcap PROPERTIES FIXTURES_REQUIRED bottle_run)
+  # The HTML report draws its 3-D view in headless Chromium, offline.
+  add_test(NAME model.bottle_report COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/check_report.py
+                                            ${CMAKE_BINARY_DIR}/model-run)
+  set_tests_properties(model.bottle_report PROPERTIES FIXTURES_REQUIRED bottle_run TIMEOUT 300)
   # replay rebuilds the same model and metrics from the folder alone.
   add_test(NAME model.replay_bottle
-           COMMAND sh -c "'$<TARGET_FILE:tactus>' replay '${CMAKE_BINARY_DIR}/model-run' --out '${CMAKE_BINARY_DIR}/model-replay' && python3 -c \"import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); bad=[k for k in ('chamfer_mm','hausdorff_mm','p95_mm','volume_error_pct') if abs(a[k]-b[k]) > 1e-4*max(1.0,abs(a[k]))]; print('replay', {k: b[k] for k in ('chamfer_mm','hausdorff_mm','volume_error_pct')}); sys.exit(1 if bad or a['watertight'] != b['watertight'] else 0)\" '${CMAKE_BINARY_DIR}/model-run/metrics.json' '${CMAKE_BINARY_DIR}/model-replay/metrics.json'")
+           COMMAND sh -c "'$<TARGET_FILE:tactus>' replay '${CMAKE_BINARY_DIR}/model-run' --out '${CMAKE_BINARY_DIR}/model-replay' && test -s '${CMAKE_BINARY_DIR}/model-replay/report.html' && python3 -c \"import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); bad=[k for k in ('chamfer_mm','hausdorff_mm','p95_mm','volume_error_pct') if abs(a[k]-b[k]) > 1e-4*max(1.0,abs(a[k]))]; print('replay', {k: b[k] for k in ('chamfer_mm','hausdorff_mm','volume_error_pct')}); sys.exit(1 if bad or a['watertight'] != b['watertight'] else 0)\" '${CMAKE_BINARY_DIR}/model-run/metrics.json' '${CMAKE_BINARY_DIR}/model-replay/metrics.json'")
   set_tests_properties(model.replay_bottle PROPERTIES FIXTURES_REQUIRED bottle_run)
   # The paper's verification: within issue 7's bounds, and a tip 0.2 mm off its model caught.
   add_test(NAME verify.check COMMAND $<TARGET_FILE:tactus> verify --check --out ${CMAKE_BINARY_DIR}/verify)
