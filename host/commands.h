@@ -1,10 +1,12 @@
 // The `tactus` subcommands (host/main.cc dispatches to them).
 #pragma once
 
+#include "host/config.h"
+
 namespace tactus::host {
 
 // tactus explore [--object NAME|FILE] [--out DIR] [--seed N] [--at X,Y] [--max-time S] [--quiet]
-int ExploreCommand(int argc, char** argv);
+int ExploreCommand(int argc, char** argv, const HostConfig& config);
 extern const char* const kExploreUsage;
 
 // tactus object NAME|PROFILE.csv --stl FILE [--segments N]: the rig's object as a closed STL
@@ -12,15 +14,19 @@ int ObjectCommand(int argc, char** argv);
 extern const char* const kObjectUsage;
 
 // tactus replay RUN_DIR [--out DIR] ...: the model, its files and metrics from a saved run
-int ReplayCommand(int argc, char** argv);
+int ReplayCommand(int argc, char** argv, const HostConfig& config);
 extern const char* const kReplayUsage;
 
 // tactus verify [--friction MU,...] ...: the paper's verification on the simulated rig
-int VerifyCommand(int argc, char** argv);
+int VerifyCommand(int argc, char** argv, const HostConfig& config);
 extern const char* const kVerifyUsage;
 
 // tactus report RUN_DIR [--out DIR]: report.html and the SVG plots from a run folder
 int ReportCommand(int argc, char** argv);
 extern const char* const kReportUsage;
+
+// tactus calibrate [--poses N] [--save FILE]: bias and tool gravity, saved to the configuration
+int CalibrateCommand(int argc, char** argv, const HostConfig& config);
+extern const char* const kCalibrateUsage;
 
 }  // namespace tactus::host

@@ -27,6 +27,7 @@ const char* const kExploreUsage =
     "         folder: contacts.csv and contacts.ply (points corrected to the undeformed surface,\n"
     "         outward normals, mm), log.csv (the paper's record), events.csv (every state\n"
     "         transition with its reason), planes.csv and summary.json.\n"
+    "  (defaults from the configuration's [explore] and [rig]: tactus config --dump)\n"
     "  --object    bottle (default), sphere, cylinder, rounded_box, cone, a revolved profile\n"
     "              CSV file (z_mm,r_mm rows, base at z = 0), or a closed STL mesh (.stl, binary\n"
     "              or ASCII, millimetres, base at z = 0)\n"
@@ -60,14 +61,18 @@ bool ParseDouble(const std::string& text, double& value) {
 
 }  // namespace
 
-int ExploreCommand(int argc, char** argv) {
-  std::string object = "bottle";
-  std::string out_dir = "tactus-run";
+int ExploreCommand(int argc, char** argv, const HostConfig& config) {
+  std::string object = config.explore.object;
+  std::string out_dir = config.explore.out;
   ExploreOptions options;
+  options.seed = config.explore.seed;
+  options.max_robot_time_s = config.explore.max_time_s;
+  options.max_planes = static_cast<std::uint32_t>(config.explore.planes);
   bool quiet = false;
   std::string rig_kind = "sim";
   std::string image = "build/m7/firmware/pil_explore_m7.elf";
-  double at_x = 450.0, at_y = 0.0, at_yaw_deg = 0.0;
+  double at_x = config.explore.at_mm[0], at_y = config.explore.at_mm[1],
+         at_yaw_deg = config.explore.yaw_deg;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     std::string v;
@@ -144,8 +149,20 @@ int ExploreCommand(int argc, char** argv) {
   options.world_from_object = WorldFromObject(info);
   scene.SetObject(shape, options.world_from_object);
 
-  const sim::RigConfig rig = sim::DefaultRigConfig(options.seed);
-  const ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
+  sim::RigConfig rig = sim::DefaultRigConfig(options.seed);
+  rig.material.kinetic_friction = config.rig.kinetic_friction;
+  rig.material.static_friction = config.rig.static_friction;
+  rig.material.stiffness_n_per_m = config.rig.stiffness_n_per_m;
+  ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
+  if (config.calibration.valid) {  // the tool as `tactus calibrate` found it
+    const HostConfig::Calibration& c = config.calibration;
+    contact::ToolGravity& g = controller.conditioner.gravity;
+    g.mass = c.tool_mass_kg;
+    g.mass_moment =
+        c.tool_mass_kg * Vec3(c.tool_com_mm[0], c.tool_com_mm[1], c.tool_com_mm[2]) * 1e-3;
+    g.force_offset = Vec3(c.force_offset_n[0], c.force_offset_n[1], c.force_offset_n[2]);
+    g.torque_offset = Vec3(c.torque_offset_nm[0], c.torque_offset_nm[1], c.torque_offset_nm[2]);
+  }
   ExploreResult result;
   const ProgressFn progress = [quiet](const std::string& line) {
     if (!quiet) std::cerr << "\rtactus explore: " << line << std::flush;
@@ -168,7 +185,7 @@ int ExploreCommand(int argc, char** argv) {
   // The model: a run too short for one (fewer than two planes) still writes its folder.
   ModelOutputs model;
   const std::string no_model =
-      MakeModelFiles(ModelPoints(result), &scene, ModelFileOptions{}, model);
+      MakeModelFiles(ModelPoints(result), &scene, ModelOptionsFrom(config), model);
   if (!no_model.empty()) {
     std::cerr << "tactus explore: no model: " << no_model << "\n";
     model.files.clear();
@@ -177,7 +194,7 @@ int ExploreCommand(int argc, char** argv) {
                            RunMcap(result, controller.tool_orientation, rig.tool.tip_centre));
   const std::string written = WriteRunFolder(out_dir, info, result, model.files);
   if (!written.empty()) return Fail(written);
-  if (!model.files.empty()) {
+  if (no_model.empty()) {
     const std::string report = report::WriteReport(out_dir, out_dir);
     if (!report.empty()) return Fail("the report: " + report);
   }

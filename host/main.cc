@@ -26,7 +26,12 @@ constexpr const char* kUsage =
     "       tactus replay RUN_DIR [--out DIR] (tactus replay --help)\n"
     "       tactus verify [--friction MU,...] [--out DIR] (tactus verify --help)\n"
     "       tactus report RUN_DIR [--out DIR] (tactus report --help)\n"
+    "       tactus calibrate [--poses N] [--save FILE] (tactus calibrate --help)\n"
+    "       tactus config --dump\n"
     "       tactus --help | --version\n"
+    "Every command also takes --config FILE (TOML: every parameter; tactus config --dump\n"
+    "prints them with their defaults) and --set section.key=VALUE, applied in order before\n"
+    "the command's own options.\n"
     "\n"
     "contact  turns a log in the paper's record format (CSV: timestamp_s, x_mm, y_mm, z_mm of the\n"
     "         sensor origin, Fx, Fy, Fz in N, Tx, Ty, Tz in N*m; a header line is allowed) into\n"
@@ -49,6 +54,14 @@ bool ParseDouble(const std::string& text, double& value) {
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   return end != text.c_str() && *end == '\0' && std::isfinite(value);
+}
+
+int Config(int argc, char** argv, const tactus::host::HostConfig& config) {
+  if (argc == 3 && std::string(argv[2]) == "--dump") {
+    std::cout << tactus::host::DumpConfig(config);
+    return 0;
+  }
+  return Fail("usage: tactus [--config FILE] [--set K=V] config --dump");
 }
 
 int Contact(int argc, char** argv) {
@@ -121,6 +134,9 @@ int Contact(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tactus::host::HostConfig config;
+  const std::string bad_config = tactus::host::ApplyGlobalOptions(argc, argv, config);
+  if (!bad_config.empty()) return Fail(bad_config);
   if (argc < 2) return Fail(std::string("no command\n") + kUsage);
   const std::string command = argv[1];
   if (command == "--help" || command == "-h") {
@@ -132,10 +148,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "contact") return Contact(argc, argv);
-  if (command == "explore") return tactus::host::ExploreCommand(argc, argv);
+  if (command == "explore") return tactus::host::ExploreCommand(argc, argv, config);
+  if (command == "config") return Config(argc, argv, config);
   if (command == "object") return tactus::host::ObjectCommand(argc, argv);
-  if (command == "replay") return tactus::host::ReplayCommand(argc, argv);
-  if (command == "verify") return tactus::host::VerifyCommand(argc, argv);
+  if (command == "replay") return tactus::host::ReplayCommand(argc, argv, config);
+  if (command == "verify") return tactus::host::VerifyCommand(argc, argv, config);
   if (command == "report") return tactus::host::ReportCommand(argc, argv);
+  if (command == "calibrate") return tactus::host::CalibrateCommand(argc, argv, config);
   return Fail("unknown command '" + command + "'\n" + kUsage);
 }

@@ -76,6 +76,15 @@ std::string Primitives(const std::vector<model::SurfacePoint>& points, const mod
 
 }  // namespace
 
+ModelFileOptions ModelOptionsFrom(const HostConfig& config) {
+  ModelFileOptions o;
+  o.loft.segments = static_cast<int>(config.model.segments);
+  o.loft.subdivisions = static_cast<int>(config.model.subdivisions);
+  o.loft.base_chamfer = config.model.base_chamfer_mm * 1e-3;
+  o.metrics.samples = static_cast<std::size_t>(config.model.samples);
+  return o;
+}
+
 std::vector<model::SurfacePoint> ModelPoints(const ExploreResult& result) {
   std::vector<model::SurfacePoint> points;
   points.reserve(result.contacts.size());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hal/sim/objects.h"
+#include "host/config.h"
 #include "host/explore_run.h"
 #include "host/model/loft.h"
 #include "host/model/metrics.h"
@@ -19,6 +20,8 @@ struct ModelFileOptions {
   model::LoftOptions loft;
   model::MetricsOptions metrics;
 };
+// The configuration's [model] keys.
+ModelFileOptions ModelOptionsFrom(const HostConfig& config);
 
 struct ModelOutputs {
   model::Model model;

@@ -22,6 +22,7 @@ const char* const kReplayUsage =
     "         contacts.csv and summary.json, without the rig: model.{stl,obj,ply,glb},\n"
     "         contours.csv, primitives.json and, against the simulated object named in\n"
     "         summary.json, metrics.json. All are written, or none.\n"
+    "  (defaults from the configuration's [model]: tactus config --dump)\n"
     "  --out           where to write them (default: RUN_DIR itself)\n"
     "  --object        the true object for the metrics instead of summary.json's\n"
     "  --segments      points per contour (default 128, 3 to 4096)\n"
@@ -47,9 +48,9 @@ bool ParseLong(const std::string& v, long lo, long hi, long& out) {
 
 }  // namespace
 
-int ReplayCommand(int argc, char** argv) {
+int ReplayCommand(int argc, char** argv, const HostConfig& config) {
   std::string run_dir, out_dir, object;
-  ModelFileOptions options;
+  ModelFileOptions options = ModelOptionsFrom(config);
   bool metrics = true;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];

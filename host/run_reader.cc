@@ -117,8 +117,13 @@ std::string ParseContactsCsv(std::istream& in, const std::string& name,
       char* end = nullptr;
       errno = 0;
       const long index = std::strtol(plane.c_str(), &end, 10);
-      if (plane.empty() || *end != '\0' || errno != 0 || index < 0 || index > 65534)
-        return where + "'plane' is neither an index nor 'top': '" + plane + "'";
+      if (plane.empty() || *end != '\0' || errno != 0 || index < 0 || index > 65534) {
+        std::string problem = where;
+        problem += "'plane' is neither an index nor 'top': '";
+        problem += plane;
+        problem += "'";
+        return problem;
+      }
       p.plane = static_cast<int>(index);
     }
     out.push_back(p);

@@ -25,6 +25,7 @@ const char* const kVerifyUsage =
     "         wrench (re-zeroed before each touch); a sphere is fitted (algebraic start,\n"
     "         then geometric least squares) for the paper's rule, the full-wrench solver and\n"
     "         the fusion solver, and compared with the true tip.\n"
+    "  (defaults from the configuration's [verify]: tactus config --dump)\n"
     "  --friction         friction ratios to run (default 0,0.3)\n"
     "  --seed             noise seed (default 1)\n"
     "  --out              writes verify.json and verify_points.csv here (default tactus-verify)\n"
@@ -53,10 +54,16 @@ std::string Fixed(double v, int digits) {
 
 }  // namespace
 
-int VerifyCommand(int argc, char** argv) {
-  std::vector<double> frictions = {0.0, 0.3};
-  std::string out_dir = "tactus-verify";
+int VerifyCommand(int argc, char** argv, const HostConfig& config) {
+  std::vector<double> frictions = config.verify.frictions;
+  std::string out_dir = config.verify.out;
   VerifyOptions options;
+  options.seed = config.explore.seed;
+  options.arc_touches = static_cast<int>(config.verify.arc_touches);
+  options.hemisphere_arcs = static_cast<int>(config.verify.hemisphere_arcs);
+  options.slide_deg_per_s = config.verify.slide_deg_per_s;
+  options.window_s = config.verify.window_s;
+  options.drift = config.verify.drift;
   bool check = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];

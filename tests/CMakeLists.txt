@@ -113,7 +113,8 @@ else()
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
-                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc)
+                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/config_test.cc
+                 unit/host/calibrate_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
@@ -158,6 +159,15 @@ else()
            -DEXPECT_RC=2 "-DEXPECT=contacts.csv:3: 3 fields, the header has 15" -P ${expect})
   add_test(NAME cli.replay_wrote_nothing COMMAND sh -c "! test -e '${CMAKE_BINARY_DIR}/truncated-out'")
   set_tests_properties(cli.replay_wrote_nothing PROPERTIES DEPENDS cli.replay_truncated)
+  add_test(NAME cli.config_unknown_key COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;--set;model.segmnts=3;config;--dump" -DEXPECT_RC=2
+           "-DEXPECT=unknown key 'model.segmnts'" -P ${expect})
+  add_test(NAME cli.config_dump COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;--set;explore.object=cone;config;--dump" -DEXPECT_RC=0
+           "-DEXPECT=object = \"cone\"" -P ${expect})
+  # calibrate saves a configuration that explore then reads and uses.
+  add_test(NAME cli.calibrate_then_explore
+           COMMAND sh -c "'$<TARGET_FILE:tactus>' calibrate --save '${CMAKE_BINARY_DIR}/calibrated.toml' && grep -q '^valid = true' '${CMAKE_BINARY_DIR}/calibrated.toml' && '$<TARGET_FILE:tactus>' --config '${CMAKE_BINARY_DIR}/calibrated.toml' explore --planes 1 --quiet --out '${CMAKE_BINARY_DIR}/calibrated-run'")
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
            "-DEXPECT=usage: tactus contact" -P ${expect})
 

@@ -46,7 +46,13 @@ std::string ReadCsv(const std::string& path, const std::vector<std::string>& nee
   if (!std::getline(in, line)) return path + ": empty";
   t.header = Split(line);
   for (const std::string& n : need) {
-    if (t.Column(n) < 0) return path + ":1: no column '" + n + "'";
+    if (t.Column(n) < 0) {
+      std::string problem = path;
+      problem += ":1: no column '";
+      problem += n;
+      problem += "'";
+      return problem;
+    }
   }
   long number = 1;
   while (std::getline(in, line)) {

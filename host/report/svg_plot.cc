@@ -57,7 +57,10 @@ std::vector<double> NiceTicks(double lo, double hi, int count) {
     step = m * power;
     if (step >= raw) break;
   }
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
+  const double first = std::ceil(lo / step);
+  for (int k = 0; k < 1000; ++k) {
+    const double t = (first + k) * step;
+    if (t > hi + 1e-9 * step) break;
     ticks.push_back(t);
   }
   return ticks;

@@ -1,0 +1,124 @@
+// tactus calibrate: bias and tool gravity on the simulated rig, saved to the configuration.
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "host/calibrate.h"
+#include "host/commands.h"
+#include "host/run_folder.h"
+
+namespace tactus::host {
+
+const char* const kCalibrateUsage =
+    "usage: tactus calibrate [--poses N] [--seed N] [--no-drift] [--save FILE]\n"
+    "\n"
+    "calibrate  moves the tool through N orientations (tilted 0, 30 and 60 degrees from\n"
+    "           tool-down, turned about the vertical), holds each still, touching nothing,\n"
+    "           and fits the mass below the sensor, its centre of mass and the sensor's six\n"
+    "           offsets (10 parameters, weighted least squares). Prints each with its\n"
+    "           standard error and the simulated truth, and writes the whole configuration\n"
+    "           with [calibration] filled in (valid = true) to FILE, which\n"
+    "           `tactus --config FILE explore` then uses.\n"
+    "  --poses  orientations (default 12, 4 to 200)\n"
+    "  --seed   noise seed (default: the configuration's explore.seed)\n"
+    "  --no-drift  a sensor without drift\n"
+    "  --save   the configuration file to write (default tactus.toml)\n"
+    "Exit: 0 calibrated and saved, 1 the poses did not determine the tool, 2 bad usage.\n";
+
+namespace {
+
+int Fail(const std::string& message) {
+  std::cerr << "tactus calibrate: " << message << "\n";
+  return 2;
+}
+
+}  // namespace
+
+int CalibrateCommand(int argc, char** argv, const HostConfig& config) {
+  CalibrateOptions options;
+  options.seed = config.explore.seed;
+  std::string save = "tactus.toml";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    const std::string v = i + 1 < argc ? argv[i + 1] : "";
+    char* end = nullptr;
+    errno = 0;
+    if (a == "--help" || a == "-h") {
+      std::cout << kCalibrateUsage;
+      return 0;
+    } else if (a == "--poses") {
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 4 || n > 200) return Fail("--poses wants 4 to 200");
+      options.poses = static_cast<int>(n);
+      ++i;
+    } else if (a == "--seed") {
+      options.seed = std::strtoull(v.c_str(), &end, 10);
+      if (v.empty() || v[0] == '-' || *end != '\0' || errno != 0)
+        return Fail("--seed wants a non-negative integer");
+      ++i;
+    } else if (a == "--no-drift") {
+      options.drift = false;
+    } else if (a == "--save") {
+      if (v.empty()) return Fail("--save needs a file");
+      save = v;
+      ++i;
+    } else {
+      return Fail("unknown option '" + a + "'\n" + kCalibrateUsage);
+    }
+  }
+  CalibrateResult r;
+  const std::string problem = RunCalibration(options, r);
+  if (!problem.empty()) {
+    std::cerr << "tactus calibrate: " << problem << "\n";
+    return 1;
+  }
+  const auto se = r.fit.StandardErrors();
+  const contact::ToolGravity& g = r.fit.gravity;
+  const Vec3 com = g.CentreOfMass(), true_com = r.truth.CentreOfMass();
+  char line[200];
+  std::cout << "parameter            estimate      std error     truth\n";
+  std::snprintf(line, sizeof line, "mass_kg              %-12.6f  %-12.6f  %.6f\n", g.mass, se(0),
+                r.truth.mass);
+  std::cout << line;
+  const char* axes = "xyz";
+  for (int k = 0; k < 3; ++k) {
+    const double se_com = g.mass > 0.0 ? se(1 + k) / g.mass * 1e3 : 0.0;
+    std::snprintf(line, sizeof line, "com_%c_mm             %-12.4f  %-12.4f  %.4f\n", axes[k],
+                  com(k) * 1e3, se_com, true_com(k) * 1e3);
+    std::cout << line;
+  }
+  for (int k = 0; k < 3; ++k) {
+    std::snprintf(line, sizeof line, "force_offset_%c_n     %-12.6f  %-12.6f  %.6f\n", axes[k],
+                  g.force_offset(k), se(4 + k), r.truth.force_offset(k));
+    std::cout << line;
+  }
+  for (int k = 0; k < 3; ++k) {
+    std::snprintf(line, sizeof line, "torque_offset_%c_nm   %-12.7f  %-12.7f  %.7f\n", axes[k],
+                  g.torque_offset(k), se(7 + k), r.truth.torque_offset(k));
+    std::cout << line;
+  }
+  std::snprintf(line, sizeof line, "poses %d, condition %.1f, chi2/dof %.2f, robot time %.1f s\n",
+                r.poses_used, r.fit.condition, r.fit.chi2_per_dof, r.robot_time_s);
+  std::cout << line;
+
+  HostConfig saved = config;
+  saved.calibration.valid = true;
+  saved.calibration.tool_mass_kg = g.mass;
+  saved.calibration.tool_com_mm = {com.x() * 1e3, com.y() * 1e3, com.z() * 1e3};
+  saved.calibration.force_offset_n = {g.force_offset.x(), g.force_offset.y(), g.force_offset.z()};
+  saved.calibration.torque_offset_nm = {g.torque_offset.x(), g.torque_offset.y(),
+                                        g.torque_offset.z()};
+  saved.calibration.poses = static_cast<std::uint64_t>(r.poses_used);
+  // Beside its name, then renamed: a failed write leaves the old file whole.
+  const std::string dir =
+      save.find('/') == std::string::npos ? "." : save.substr(0, save.rfind('/'));
+  const std::string name = save.substr(save.rfind('/') + 1);
+  const std::string written = WriteFilesAtomically(dir, {{name, DumpConfig(saved)}});
+  if (!written.empty()) return Fail(written);
+  std::cerr << "tactus calibrate: saved to " << save << "\n";
+  return 0;
+}
+
+}  // namespace tactus::host

@@ -1,0 +1,67 @@
+// The host's configuration: every parameter of the commands in one TOML file. Defaults
+// here; `--config FILE` reads a file over them, `--set section.key=VALUE` sets one key
+// after that, and a command's own options come last. `tactus config --dump` prints every
+// key with its default and meaning (docs/host.md lists them too).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tactus::host {
+
+struct HostConfig {
+  struct Explore {
+    std::string object = "bottle";
+    std::uint64_t seed = 1;
+    std::vector<double> at_mm = {450.0, 0.0};
+    double yaw_deg = 0.0;
+    double max_time_s = 900.0;
+    std::uint64_t planes = 0;
+    std::string out = "tactus-run";
+  } explore;
+  struct Rig {
+    double kinetic_friction = 0.30;
+    double static_friction = 0.35;
+    double stiffness_n_per_m = 2000.0;
+  } rig;
+  struct Model {
+    std::uint64_t segments = 128;
+    std::uint64_t subdivisions = 4;
+    double base_chamfer_mm = 2.0;
+    std::uint64_t samples = 20000;
+  } model;
+  struct Verify {
+    std::vector<double> frictions = {0.0, 0.3};
+    std::uint64_t arc_touches = 9;
+    std::uint64_t hemisphere_arcs = 3;
+    double slide_deg_per_s = 2.0;
+    double window_s = 0.25;
+    bool drift = true;
+    std::string out = "tactus-verify";
+  } verify;
+  struct Calibration {  // written by `tactus calibrate`
+    bool valid = false;
+    double tool_mass_kg = 0.060;
+    std::vector<double> tool_com_mm = {0.0, 0.0, 50.0};
+    std::vector<double> force_offset_n = {0.0, 0.0, 0.0};
+    std::vector<double> torque_offset_nm = {0.0, 0.0, 0.0};
+    std::uint64_t poses = 0;
+  } calibration;
+};
+
+// Reads `path` over `config` (only the keys it names change). "" or one message
+// "path:line: problem" (an unknown key, a wrong type, a value out of range, bad TOML);
+// `config` is unchanged on failure.
+std::string LoadConfigFile(const std::string& path, HostConfig& config);
+// `assignment` is "section.key=VALUE" with VALUE in TOML syntax (a string may be bare).
+std::string SetConfigKey(const std::string& assignment, HostConfig& config);
+// The whole configuration as TOML, each key with its meaning as a comment.
+std::string DumpConfig(const HostConfig& config);
+
+// Takes --config FILE and --set K=V out of argv (wherever they are) and applies them to
+// `config` in order. "" or the problem.
+std::string ApplyGlobalOptions(int& argc, char** argv, HostConfig& config);
+
+}  // namespace tactus::host
