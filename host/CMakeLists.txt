@@ -11,7 +11,7 @@ find_package(assimp REQUIRED)
 find_package(tomlplusplus REQUIRED)
 add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.cc model/fit.cc
             model/metrics.cc model/export.cc model_files.cc run_reader.cc verify.cc
-            mcap_writer.cc run_mcap.cc config.cc calibrate.cc)
+            mcap_writer.cc run_mcap.cc config.cc calibrate.cc teleop.cc)
 target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_sim
                       PRIVATE assimp::assimp tomlplusplus::tomlplusplus tactus_build_flags)
@@ -37,5 +37,5 @@ target_link_libraries(tactus_report PUBLIC tactus_model PRIVATE tactus_build_fla
 
 # The commands.
 add_executable(tactus main.cc explore_command.cc object_command.cc replay_command.cc
-               verify_command.cc report_command.cc calibrate_command.cc)
+               verify_command.cc report_command.cc calibrate_command.cc teleop_command.cc)
 target_link_libraries(tactus PRIVATE tactus_host_lib tactus_model tactus_report tactus_build_flags)

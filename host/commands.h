@@ -29,4 +29,8 @@ extern const char* const kReportUsage;
 int CalibrateCommand(int argc, char** argv, const HostConfig& config);
 extern const char* const kCalibrateUsage;
 
+// tactus teleop [--stylus FILE] [--out DIR]: the manual exploration with the Omni
+int TeleopCommand(int argc, char** argv, const HostConfig& config);
+extern const char* const kTeleopUsage;
+
 }  // namespace tactus::host

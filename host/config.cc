@@ -100,9 +100,13 @@ Key List(const std::string& name, const std::string& help, std::vector<double>& 
             return s + "]";
           },
           [&v, size, lo, hi](const toml::node& n) -> std::string {
-            const std::string want = (size ? "wants " + std::to_string(size) + " numbers"
-                                           : std::string("wants numbers")) +
-                                     " from " + Real(lo) + " to " + Real(hi) + " in [ ]";
+            std::string want =
+                size ? "wants " + std::to_string(size) + " numbers" : "wants numbers";
+            want += " from ";
+            want += Real(lo);
+            want += " to ";
+            want += Real(hi);
+            want += " in [ ]";
             if (!n.is_array()) return want;
             const toml::array& a = *n.as_array();
             if (a.empty() || (size && a.size() != size)) return want;
@@ -177,7 +181,7 @@ std::string Apply(const toml::table& table, const std::string& prefix, std::vect
         prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     const std::string line = std::to_string(node.source().begin.line);
     if (node.is_table()) {
-      const std::string problem = Apply(*node.as_table(), name, keys);
+      std::string problem = Apply(*node.as_table(), name, keys);
       if (!problem.empty()) return problem;
       continue;
     }
@@ -185,10 +189,21 @@ std::string Apply(const toml::table& table, const std::string& prefix, std::vect
     for (Key& candidate : keys) {
       if (candidate.name == name) key = &candidate;
     }
-    if (key == nullptr)
-      return line + ": unknown key '" + name + "' (tactus config --dump lists them)";
+    std::string message = line;
+    if (key == nullptr) {
+      message += ": unknown key '";
+      message += name;
+      message += "' (tactus config --dump lists them)";
+      return message;
+    }
     const std::string problem = key->set(node);
-    if (!problem.empty()) return line + ": '" + name + "' " + problem;
+    if (!problem.empty()) {
+      message += ": '";
+      message += name;
+      message += "' ";
+      message += problem;
+      return message;
+    }
   }
   return "";
 }
@@ -279,8 +294,7 @@ std::string ApplyGlobalOptions(int& argc, char** argv, HostConfig& config) {
     if (a == "--config" || a == "--set") {
       if (i + 1 >= argc) return a + " needs a value";
       const std::string v = argv[++i];
-      const std::string problem =
-          a == "--config" ? LoadConfigFile(v, config) : SetConfigKey(v, config);
+      std::string problem = a == "--config" ? LoadConfigFile(v, config) : SetConfigKey(v, config);
       if (!problem.empty()) return problem;
       continue;
     }

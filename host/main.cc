@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "       tactus verify [--friction MU,...] [--out DIR] (tactus verify --help)\n"
     "       tactus report RUN_DIR [--out DIR] (tactus report --help)\n"
     "       tactus calibrate [--poses N] [--save FILE] (tactus calibrate --help)\n"
+    "       tactus teleop [--stylus FILE.csv] [--out DIR] (tactus teleop --help)\n"
     "       tactus config --dump\n"
     "       tactus --help | --version\n"
     "Every command also takes --config FILE (TOML: every parameter; tactus config --dump\n"
@@ -155,5 +156,6 @@ int main(int argc, char** argv) {
   if (command == "verify") return tactus::host::VerifyCommand(argc, argv, config);
   if (command == "report") return tactus::host::ReportCommand(argc, argv);
   if (command == "calibrate") return tactus::host::CalibrateCommand(argc, argv, config);
+  if (command == "teleop") return tactus::host::TeleopCommand(argc, argv, config);
   return Fail("unknown command '" + command + "'\n" + kUsage);
 }

@@ -1,0 +1,180 @@
+// tactus teleop: the paper's manual exploration with the (simulated) Phantom Omni.
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "host/commands.h"
+#include "host/run_folder.h"
+#include "host/teleop.h"
+
+namespace tactus::host {
+
+const char* const kTeleopUsage =
+    "usage: tactus teleop [--out DIR] [--stylus FILE.csv] [--write-stylus FILE.csv]\n"
+    "                     [--scale S] [--force-scale K] [--stale-ms MS]\n"
+    "\n"
+    "teleop   drives the fingertip from a Phantom Omni on the simulated rig (the bottle at\n"
+    "         450, 0 mm): while the grey button (the clutch) is held the tip follows the\n"
+    "         stylus, scaled, the Omni's +x as the robot's -y, +y as +z, +z as -x; the\n"
+    "         contact force comes back to the stylus, scaled, clipped to 3.3 N, and off as\n"
+    "         soon as the stream is stale. Contacts are recorded as in exploration.\n"
+    "  --stylus        the stylus as CSV: timestamp_s, x_mm, y_mm, z_mm (device frame),\n"
+    "                  grey, white (0/1), times increasing (default: the built-in\n"
+    "                  demonstration: three touches round the bottle, a 0.3 s gap)\n"
+    "  --write-stylus  writes the demonstration's stylus CSV and exits\n"
+    "  --out           writes contacts.csv, feedback.csv and summary.json here\n"
+    "                  (default tactus-teleop)\n"
+    "  --scale         tip metres per stylus metre (default 1)\n"
+    "  --force-scale   stylus newtons per contact newton (default 1)\n"
+    "  --stale-ms      no stylus sample for this long: feedback off, tip holds (default 50)\n"
+    "Exit: 0 done, 2 bad usage or input (one line naming the file and line).\n";
+
+namespace {
+
+int Fail(const std::string& message) {
+  std::cerr << "tactus teleop: " << message << "\n";
+  return 2;
+}
+
+bool Number(const std::string& s, double& v) {
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(s.c_str(), &end);
+  return end != s.c_str() && *end == '\0' && errno == 0 && std::isfinite(v);
+}
+
+std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& out) {
+  std::ifstream in(path);
+  if (!in) return "cannot open '" + path + "'";
+  std::string line;
+  long n = 0;
+  double last_t = -1.0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#' || (n == 1 && line.rfind("timestamp_s", 0) == 0)) continue;
+    std::stringstream ss(line);
+    std::string f;
+    double v[6];
+    int k = 0;
+    while (std::getline(ss, f, ',')) {
+      if (k >= 6 || !Number(f, v[k])) {
+        return path + ":" + std::to_string(n) +
+               ": want 6 numbers (timestamp_s, x_mm, y_mm, z_mm, grey, white)";
+      }
+      ++k;
+    }
+    if (k != 6)
+      return path + ":" + std::to_string(n) +
+             ": want 6 numbers (timestamp_s, x_mm, y_mm, z_mm, grey, white)";
+    if (!(v[0] > last_t) || v[0] > 1e6)
+      return path + ":" + std::to_string(n) + ": times must increase";
+    if (std::abs(v[1]) > 1000 || std::abs(v[2]) > 1000 || std::abs(v[3]) > 1000)
+      return path + ":" + std::to_string(n) + ": the stylus is beyond a metre";
+    last_t = v[0];
+    hal::StylusSample s;
+    s.timestamp_ns = static_cast<std::uint64_t>(std::llround(v[0] * 1e9));
+    s.position = Vec3(v[1], v[2], v[3]) * 1e-3;
+    s.grey = v[4] != 0.0;
+    s.white = v[5] != 0.0;
+    out.push_back(s);
+  }
+  if (out.empty()) return path + ": no stylus samples";
+  return "";
+}
+
+}  // namespace
+
+int TeleopCommand(int argc, char** argv, const HostConfig& config) {
+  TeleopOptions o;
+  o.seed = config.explore.seed;
+  std::string out_dir = "tactus-teleop", stylus_file, write_stylus;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    const std::string v = i + 1 < argc ? argv[i + 1] : "";
+    double d = 0.0;
+    if (a == "--help" || a == "-h") {
+      std::cout << kTeleopUsage;
+      return 0;
+    } else if (a == "--out" || a == "--stylus" || a == "--write-stylus") {
+      if (v.empty()) return Fail(a + " needs a value");
+      (a == "--out" ? out_dir : a == "--stylus" ? stylus_file : write_stylus) = v;
+      ++i;
+    } else if (a == "--scale" || a == "--force-scale" || a == "--stale-ms") {
+      if (!Number(v, d) || d <= 0.0 || d > 1000.0) return Fail(a + " wants a positive number");
+      (a == "--scale"         ? o.scale
+       : a == "--force-scale" ? o.force_scale
+                              : o.stale_s) = a == "--stale-ms" ? d * 1e-3 : d;
+      ++i;
+    } else {
+      return Fail("unknown option '" + a + "'\n" + kTeleopUsage);
+    }
+  }
+  std::vector<hal::StylusSample> stylus;
+  if (stylus_file.empty()) {
+    stylus = DemoStylusScript(o);
+  } else {
+    const std::string problem = ReadStylus(stylus_file, stylus);
+    if (!problem.empty()) return Fail(problem);
+  }
+  if (!write_stylus.empty()) {
+    std::ostringstream csv;
+    csv.precision(9);
+    csv << "timestamp_s,x_mm,y_mm,z_mm,grey,white\n";
+    for (const hal::StylusSample& s : stylus) {
+      csv << static_cast<double>(s.timestamp_ns) * 1e-9 << ',' << s.position.x() * 1e3 << ','
+          << s.position.y() * 1e3 << ',' << s.position.z() * 1e3 << ',' << (s.grey ? 1 : 0) << ','
+          << (s.white ? 1 : 0) << '\n';
+    }
+    std::ofstream f(write_stylus);
+    if (!(f << csv.str())) return Fail("cannot write '" + write_stylus + "'");
+    return 0;
+  }
+  TeleopResult r;
+  const std::string problem = RunTeleop(o, stylus, r);
+  if (!problem.empty()) return Fail(problem);
+  std::ostringstream contacts, feedback, summary;
+  contacts.precision(9);
+  feedback.precision(6);
+  contacts << "timestamp_s,x_mm,y_mm,z_mm,nx,ny,nz,normal_force_N,surface_error_mm\n";
+  double sum2 = 0.0, worst = 0.0;
+  for (const TeleopContact& c : r.contacts) {
+    const Vec3 p = c.point * 1e3;
+    contacts << c.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << c.normal.x() << ','
+             << c.normal.y() << ',' << c.normal.z() << ',' << c.normal_force << ','
+             << c.surface_error * 1e3 << '\n';
+    sum2 += c.surface_error * c.surface_error;
+    worst = std::max(worst, c.surface_error);
+  }
+  feedback << "timestamp_s,fx_N,fy_N,fz_N,rendered_x_N,rendered_y_N,rendered_z_N,stale,clutch\n";
+  for (const FeedbackRow& f : r.feedback) {
+    feedback << f.t_s << ',' << f.commanded.x() << ',' << f.commanded.y() << ',' << f.commanded.z()
+             << ',' << f.rendered.x() << ',' << f.rendered.y() << ',' << f.rendered.z() << ','
+             << (f.stale ? 1 : 0) << ',' << (f.clutch ? 1 : 0) << '\n';
+  }
+  const double rms = r.contacts.empty() ? 0.0 : std::sqrt(sum2 / double(r.contacts.size()));
+  summary << "{\n  \"contacts\": " << r.contacts.size()
+          << ",\n  \"robot_time_s\": " << r.robot_time_s
+          << ",\n  \"max_contact_force_n\": " << r.max_contact_force
+          << ",\n  \"max_feedback_n\": " << r.max_feedback
+          << ",\n  \"stale_steps\": " << r.stale_steps
+          << ",\n  \"stale_max_rendered_n\": " << r.stale_max_rendered
+          << ",\n  \"force_limit_held_steps\": " << r.held_steps
+          << ",\n  \"surface_error_rms_mm\": " << rms * 1e3
+          << ",\n  \"surface_error_max_mm\": " << worst * 1e3 << "\n}\n";
+  const std::string written = WriteFilesAtomically(out_dir, {{"contacts.csv", contacts.str()},
+                                                             {"feedback.csv", feedback.str()},
+                                                             {"summary.json", summary.str()}});
+  if (!written.empty()) return Fail(written);
+  std::cerr << "tactus teleop: " << r.contacts.size() << " contacts, max contact force "
+            << r.max_contact_force << " N, max feedback " << r.max_feedback << " N, "
+            << r.stale_steps << " stale steps (feedback then at most " << r.stale_max_rendered
+            << " N), surface error RMS " << rms * 1e3 << " mm; written to " << out_dir << "/\n";
+  return 0;
+}
+
+}  // namespace tactus::host
