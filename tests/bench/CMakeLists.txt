@@ -3,7 +3,14 @@
 add_executable(contact_bench contact_bench.cc contact_crb.cc)
 target_include_directories(contact_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(contact_bench PRIVATE tactus_core tactus_build_flags)
-add_test(NAME bench.contact_figures COMMAND contact_bench --trials 4000 --check)
+# 4000 trials in Release (docs/contact.md's figures); 1000 in the debug and sanitized builds,
+# where the same checks hold (seeded) and 4000 took 220 s under ASan.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(contact_trials 4000)
+else()
+  set(contact_trials 1000)
+endif()
+add_test(NAME bench.contact_figures COMMAND contact_bench --trials ${contact_trials} --check)
 set_tests_properties(bench.contact_figures PROPERTIES TIMEOUT 600)
 
 add_executable(motion_bench motion_bench.cc)

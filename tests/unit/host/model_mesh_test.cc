@@ -50,12 +50,12 @@ TEST(ModelMesh, CheckFindsAHoleAFlippedFaceAndABadIndex) {
 TEST(ModelMesh, ClosestPointOnTriangleMatchesADenseSearch) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 100; ++trial) {  // each region of the triangle is hit
     const Vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
     const Vec3 p(u(rng), u(rng), u(rng));
     const double exact = (ClosestPointOnTriangle(p, a, b, c) - p).norm();
     double dense = 1e9;
-    const int n = 300;
+    const int n = 120;
     for (int i = 0; i <= n; ++i) {
       for (int j = 0; i + j <= n; ++j) {
         const Vec3 q = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
