@@ -53,7 +53,8 @@ std::string RunCalibration(const CalibrateOptions& o, CalibrateResult& result) {
     const auto target = kinematics::SolveNearest(config.arm.model, sensor_pose(i), q);
     if (!target.ok()) continue;  // out of reach: the next
     // Joint-space move at 0.5 rad/s on the largest joint, one MXT target a cycle.
-    const kinematics::JointVector from = q, to = target.value();
+    const kinematics::JointVector from = q;
+    const kinematics::JointVector& to = target.value();
     const double move_s = std::max(0.2, (to - from).cwiseAbs().maxCoeff() / 0.5);
     const double start = t;
     const long steps = static_cast<long>(std::lround((move_s + o.settle_s + o.average_s) / dt));

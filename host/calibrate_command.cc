@@ -6,6 +6,7 @@
 #include <string>
 
 #include "host/calibrate.h"
+#include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/run_folder.h"
 
@@ -29,10 +30,7 @@ const char* const kCalibrateUsage =
 
 namespace {
 
-int Fail(const std::string& message) {
-  std::cerr << "tactus calibrate: " << message << "\n";
-  return 2;
-}
+int Fail(const std::string& message) { return cli::Fail("calibrate", message); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
 #include "host/model_files.h"
@@ -47,17 +48,7 @@ const char* const kExploreUsage =
 
 namespace {
 
-int Fail(const std::string& message) {
-  std::cerr << "tactus explore: " << message << "\n";
-  return 2;
-}
-
-bool ParseDouble(const std::string& text, double& value) {
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtod(text.c_str(), &end);
-  return end != text.c_str() && *end == '\0' && errno == 0 && std::isfinite(value);
-}
+int Fail(const std::string& message) { return cli::Fail("explore", message); }
 
 }  // namespace
 
@@ -100,25 +91,15 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     } else if (a == "--at") {
       // X,Y[,YAW]: millimetres, and the object's turn about the vertical in degrees.
       std::vector<double> values;
-      if (next()) {
-        std::stringstream ss(v);
-        std::string part;
-        double d = 0.0;
-        while (std::getline(ss, part, ',')) {
-          if (!ParseDouble(part, d)) {
-            values.clear();
-            break;
-          }
-          values.push_back(d);
-        }
-      }
+      if (!next() || !cli::ParseDoubles(v, values)) values.clear();
       if (values.size() != 2 && values.size() != 3)
         return Fail("--at wants X,Y in millimetres, optionally ,YAW in degrees");
       at_x = values[0];
       at_y = values[1];
       at_yaw_deg = values.size() == 3 ? values[2] : 0.0;
     } else if (a == "--max-time") {
-      if (!next() || !ParseDouble(v, options.max_robot_time_s) || options.max_robot_time_s <= 0.0)
+      if (!next() || !cli::ParseDouble(v, options.max_robot_time_s) ||
+          options.max_robot_time_s <= 0.0)
         return Fail("--max-time wants a positive number of seconds");
     } else if (a == "--planes") {
       char* end = nullptr;

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/model_files.h"
 #include "host/object_files.h"
@@ -34,17 +35,7 @@ const char* const kReplayUsage =
 
 namespace {
 
-int Fail(const std::string& message) {
-  std::cerr << "tactus replay: " << message << "\n";
-  return 2;
-}
-
-bool ParseLong(const std::string& v, long lo, long hi, long& out) {
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtol(v.c_str(), &end, 10);
-  return !v.empty() && *end == '\0' && errno == 0 && out >= lo && out <= hi;
-}
+int Fail(const std::string& message) { return cli::Fail("replay", message); }
 
 }  // namespace
 
@@ -71,19 +62,19 @@ int ReplayCommand(int argc, char** argv, const HostConfig& config) {
       if (!next() || v.empty()) return Fail("--object needs a name or a file");
       object = v;
     } else if (a == "--segments") {
-      if (!next() || !ParseLong(v, 3, 4096, n)) return Fail("--segments wants 3 to 4096");
+      if (!next() || !cli::ParseLong(v, 3, 4096, n)) return Fail("--segments wants 3 to 4096");
       options.loft.segments = static_cast<int>(n);
     } else if (a == "--subdivisions") {
-      if (!next() || !ParseLong(v, 1, 64, n)) return Fail("--subdivisions wants 1 to 64");
+      if (!next() || !cli::ParseLong(v, 1, 64, n)) return Fail("--subdivisions wants 1 to 64");
       options.loft.subdivisions = static_cast<int>(n);
     } else if (a == "--base-chamfer") {
-      char* end = nullptr;
-      const double mm = next() ? std::strtod(v.c_str(), &end) : -1.0;
-      if (end == nullptr || *end != '\0' || !(mm >= 0.0 && mm <= 50.0))
+      double mm = -1.0;
+      if (!next() || !cli::ParseDouble(v, mm) || !(mm >= 0.0 && mm <= 50.0))
         return Fail("--base-chamfer wants 0 to 50 mm");
       options.loft.base_chamfer = mm * 1e-3;
     } else if (a == "--samples") {
-      if (!next() || !ParseLong(v, 100, 10000000, n)) return Fail("--samples wants 100 to 1e7");
+      if (!next() || !cli::ParseLong(v, 100, 10000000, n))
+        return Fail("--samples wants 100 to 1e7");
       options.metrics.samples = static_cast<std::size_t>(n);
     } else if (a == "--no-metrics") {
       metrics = false;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/run_folder.h"
 #include "host/teleop.h"
@@ -35,17 +36,7 @@ const char* const kTeleopUsage =
 
 namespace {
 
-int Fail(const std::string& message) {
-  std::cerr << "tactus teleop: " << message << "\n";
-  return 2;
-}
-
-bool Number(const std::string& s, double& v) {
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtod(s.c_str(), &end);
-  return end != s.c_str() && *end == '\0' && errno == 0 && std::isfinite(v);
-}
+int Fail(const std::string& message) { return cli::Fail("teleop", message); }
 
 std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& out) {
   std::ifstream in(path);
@@ -62,7 +53,7 @@ std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& 
     double v[6];
     int k = 0;
     while (std::getline(ss, f, ',')) {
-      if (k >= 6 || !Number(f, v[k])) {
+      if (k >= 6 || !cli::ParseDouble(f, v[k])) {
         return path + ":" + std::to_string(n) +
                ": want 6 numbers (timestamp_s, x_mm, y_mm, z_mm, grey, white)";
       }
@@ -105,7 +96,8 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
       (a == "--out" ? out_dir : a == "--stylus" ? stylus_file : write_stylus) = v;
       ++i;
     } else if (a == "--scale" || a == "--force-scale" || a == "--stale-ms") {
-      if (!Number(v, d) || d <= 0.0 || d > 1000.0) return Fail(a + " wants a positive number");
+      if (!cli::ParseDouble(v, d) || d <= 0.0 || d > 1000.0)
+        return Fail(a + " wants a positive number");
       (a == "--scale"         ? o.scale
        : a == "--force-scale" ? o.force_scale
                               : o.stale_s) = a == "--stale-ms" ? d * 1e-3 : d;

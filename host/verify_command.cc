@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/run_folder.h"
 #include "host/verify.h"
@@ -41,10 +42,7 @@ const char* const kVerifyUsage =
 
 namespace {
 
-int Fail(const std::string& message) {
-  std::cerr << "tactus verify: " << message << "\n";
-  return 2;
-}
+int Fail(const std::string& message) { return cli::Fail("verify", message); }
 
 std::string Fixed(double v, int digits) {
   char buffer[64];
@@ -78,19 +76,9 @@ int VerifyCommand(int argc, char** argv, const HostConfig& config) {
       std::cout << kVerifyUsage;
       return 0;
     } else if (a == "--friction") {
-      frictions.clear();
-      if (next()) {
-        std::stringstream ss(v);
-        std::string part;
-        while (std::getline(ss, part, ',')) {
-          errno = 0;
-          const double mu = std::strtod(part.c_str(), &end);
-          if (part.empty() || *end != '\0' || errno != 0 || !(mu >= 0.0 && mu <= 1.0)) {
-            frictions.clear();
-            break;
-          }
-          frictions.push_back(mu);
-        }
+      if (!next() || !cli::ParseDoubles(v, frictions)) frictions.clear();
+      for (double mu : frictions) {
+        if (!(mu >= 0.0 && mu <= 1.0)) frictions.clear();
       }
       if (frictions.empty()) return Fail("--friction wants ratios from 0 to 1, as 0,0.3");
     } else if (a == "--seed") {
@@ -110,18 +98,9 @@ int VerifyCommand(int argc, char** argv, const HostConfig& config) {
     } else if (a == "--tip-error") {
       // R[,X,Y,Z]: the real tip's radius and centre minus the model's, mm (sensor frame).
       std::vector<double> values;
-      if (next()) {
-        std::stringstream ss(v);
-        std::string part;
-        while (std::getline(ss, part, ',')) {
-          errno = 0;
-          const double d = std::strtod(part.c_str(), &end);
-          if (part.empty() || *end != '\0' || errno != 0 || !(std::abs(d) <= 5.0)) {
-            values.clear();
-            break;
-          }
-          values.push_back(d);
-        }
+      if (!next() || !cli::ParseDoubles(v, values)) values.clear();
+      for (double d : values) {
+        if (!(std::abs(d) <= 5.0)) values.clear();
       }
       if (values.size() != 1 && values.size() != 4)
         return Fail("--tip-error wants R or R,X,Y,Z in mm, each within 5");
