@@ -1,4 +1,5 @@
 // tactus calibrate: bias and tool gravity on the simulated rig, saved to the configuration.
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -12,21 +13,14 @@
 
 namespace tactus::host {
 
-const char* const kCalibrateUsage =
-    "usage: tactus calibrate [--poses N] [--seed N] [--no-drift] [--save FILE]\n"
-    "\n"
-    "calibrate  moves the tool through N orientations (tilted 0, 30 and 60 degrees from\n"
-    "           tool-down, turned about the vertical), holds each still, touching nothing,\n"
-    "           and fits the mass below the sensor, its centre of mass and the sensor's six\n"
-    "           offsets (10 parameters, weighted least squares). Prints each with its\n"
-    "           standard error and the simulated truth, and writes the whole configuration\n"
-    "           with [calibration] filled in (valid = true) to FILE, which\n"
-    "           `tactus --config FILE explore` then uses.\n"
-    "  --poses  orientations (default 12, 4 to 200)\n"
-    "  --seed   noise seed (default: the configuration's explore.seed)\n"
-    "  --no-drift  a sensor without drift\n"
-    "  --save   the configuration file to write (default tactus.toml)\n"
-    "Exit: 0 calibrated and saved, 1 the poses did not determine the tool, 2 bad usage.\n";
+const char* const kCalibrateHelp =
+    "Moves the tool through N orientations (tilted 0, 30 and 60 degrees from tool-down, turned "
+    "about the vertical), holds each still, touching nothing, and fits the mass below the "
+    "sensor, its centre of mass and the sensor's six offsets (10 parameters, weighted least "
+    "squares). Prints each with its standard error and the simulated truth, and writes the "
+    "whole configuration with [calibration] filled in (valid = true) to FILE, which `tactus "
+    "--config FILE explore` then uses. Exit: 0 calibrated and saved, 1 the poses did not "
+    "determine the tool, 2 bad usage.";
 
 namespace {
 
@@ -38,34 +32,18 @@ int CalibrateCommand(int argc, char** argv, const HostConfig& config) {
   CalibrateOptions options;
   options.seed = config.explore.seed;
   std::string save = "tactus.toml";
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    const std::string v = i + 1 < argc ? argv[i + 1] : "";
-    char* end = nullptr;
-    errno = 0;
-    if (a == "--help" || a == "-h") {
-      std::cout << kCalibrateUsage;
-      return 0;
-    } else if (a == "--poses") {
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 4 || n > 200) return Fail("--poses wants 4 to 200");
-      options.poses = static_cast<int>(n);
-      ++i;
-    } else if (a == "--seed") {
-      options.seed = std::strtoull(v.c_str(), &end, 10);
-      if (v.empty() || v[0] == '-' || *end != '\0' || errno != 0)
-        return Fail("--seed wants a non-negative integer");
-      ++i;
-    } else if (a == "--no-drift") {
-      options.drift = false;
-    } else if (a == "--save") {
-      if (v.empty()) return Fail("--save needs a file");
-      save = v;
-      ++i;
-    } else {
-      return Fail("unknown option '" + a + "'\n" + kCalibrateUsage);
-    }
-  }
+  bool no_drift = false;
+  CLI::App app{kCalibrateHelp, "tactus calibrate"};
+  app.add_option("--poses", options.poses, "orientations")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 200));
+  app.add_option("--seed", options.seed, "noise seed (default: the configuration's explore.seed)")
+      ->capture_default_str();
+  app.add_flag("--no-drift", no_drift, "a sensor without drift");
+  app.add_option("--save", save, "the configuration file to write")->capture_default_str();
+  if (const int rc = cli::Parse(app, argc, argv, "calibrate"); rc >= 0) return rc;
+  if (no_drift) options.drift = false;
+  if (save.empty()) return Fail("--save needs a file");
   CalibrateResult r;
   const std::string problem = RunCalibration(options, r);
   if (!problem.empty()) {

@@ -1,5 +1,6 @@
 #include "host/cli_args.h"
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,19 @@
 #include <sstream>
 
 namespace tactus::host::cli {
+
+int Parse(CLI::App& app, int argc, char** argv, const char* command) {
+  try {
+    app.parse(argc - 1, argv + 1);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "tactus " << command << ": " << e.what() << " (tactus " << command << " --help)\n";
+    return 2;
+  }
+  return -1;
+}
 
 int Fail(const char* command, const std::string& message) {
   std::cerr << "tactus " << command << ": " << message << "\n";

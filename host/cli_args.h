@@ -5,7 +5,16 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace tactus::host::cli {
+
+// Parses a command's options with CLI11: argv[1] is the command's name, its options follow.
+// Returns -1 to go on, 0 after printing --help, 2 after printing "tactus <command>: <what
+// CLI11 found>" for bad usage.
+int Parse(CLI::App& app, int argc, char** argv, const char* command);
 
 // Prints "tactus <command>: <message>" on standard error; returns 2 (bad usage or input).
 int Fail(const char* command, const std::string& message);

@@ -1,4 +1,5 @@
 // tactus explore: the autonomous exploration on the simulated rig (docs/host.md).
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -19,32 +20,15 @@
 
 namespace tactus::host {
 
-const char* const kExploreUsage =
-    "usage: tactus explore [--object NAME|FILE] [--out DIR] [--seed N] [--at X,Y] [--max-time S]\n"
-    "                      [--planes N] [--rig sim|qemu] [--image FILE] [--quiet]\n"
-    "\n"
-    "explore  touches an unknown object with the fingertip on the simulated rig (MELFA RV-7FL,\n"
-    "         Mini45 F/T sensor with noise, bias and drift, friction 0.3) and writes the run\n"
-    "         folder: contacts.csv and contacts.ply (points corrected to the undeformed surface,\n"
-    "         outward normals, mm), log.csv (the paper's record), events.csv (every state\n"
-    "         transition with its reason), planes.csv and summary.json.\n"
-    "  (defaults from the configuration's [explore] and [rig]: tactus config --dump)\n"
-    "  --object    bottle (default), sphere, cylinder, rounded_box, cone, a revolved profile\n"
-    "              CSV file (z_mm,r_mm rows, base at z = 0), or a closed STL mesh (.stl, binary\n"
-    "              or ASCII, millimetres, base at z = 0)\n"
-    "  --out       the run folder (default tactus-run)\n"
-    "  --seed      seeds every noise source (default 1): the same seed gives the same run\n"
-    "  --at X,Y[,YAW]  where the object stands on the table, mm in the robot's base frame,\n"
-    "              and its turn about the vertical in degrees (default 450,0,0)\n"
-    "  --max-time  gives up after this much robot time, s (default 900)\n"
-    "  --planes    stops once N planes have closed (a short run: complete when they did)\n"
-    "  --rig       sim (default): the core runs in this process; qemu: the core runs on the\n"
-    "              Cortex-M7 in QEMU (processor in the loop), the rig here, each step over the\n"
-    "              emulated UART (lock-stepped, about 1 s of wall time per robot second)\n"
-    "  --image     the processor-in-the-loop image (default\n"
-    "              build/m7/firmware/pil_explore_m7.elf, from the m7 preset)\n"
-    "  --quiet     no progress line\n"
-    "Exit: 0 complete, 1 finished but incomplete (or a supervisor trip), 2 bad usage or input.\n";
+const char* const kExploreHelp =
+    "Touches an unknown object with the fingertip on the simulated rig (MELFA RV-7FL, Mini45 "
+    "F/T sensor with noise, bias and drift, friction 0.3) and writes the run folder: "
+    "contacts.csv and contacts.ply (points corrected to the undeformed surface, outward "
+    "normals, mm), log.csv (the paper's record), events.csv (every state transition with its "
+    "reason), planes.csv, summary.json, the model (model.stl/.obj/.ply/.glb, contours.csv, "
+    "primitives.json, metrics.json), run.mcap (Foxglove) and report.html. Defaults come from "
+    "the configuration's [explore] and [rig] (tactus config --dump). Exit: 0 complete, 1 "
+    "finished but incomplete (or a supervisor trip), 2 bad usage or input.";
 
 namespace {
 
@@ -64,62 +48,50 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   std::string image = "build/m7/firmware/pil_explore_m7.elf";
   double at_x = config.explore.at_mm[0], at_y = config.explore.at_mm[1],
          at_yaw_deg = config.explore.yaw_deg;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    std::string v;
-    auto next = [&]() {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kExploreUsage;
-      return 0;
-    } else if (a == "--object") {
-      if (!next()) return Fail("--object needs a name or a file");
-      object = v;
-    } else if (a == "--out") {
-      if (!next() || v.empty()) return Fail("--out needs a folder");
-      out_dir = v;
-    } else if (a == "--seed") {
-      char* end = nullptr;
-      if (!next() || v.empty() || v[0] == '-') return Fail("--seed wants a non-negative integer");
-      errno = 0;
-      options.seed = std::strtoull(v.c_str(), &end, 10);
-      if (*end != '\0' || errno != 0)
-        return Fail("--seed wants a non-negative integer, not '" + v + "'");
-    } else if (a == "--at") {
-      // X,Y[,YAW]: millimetres, and the object's turn about the vertical in degrees.
-      std::vector<double> values;
-      if (!next() || !cli::ParseDoubles(v, values)) values.clear();
-      if (values.size() != 2 && values.size() != 3)
-        return Fail("--at wants X,Y in millimetres, optionally ,YAW in degrees");
-      at_x = values[0];
-      at_y = values[1];
-      at_yaw_deg = values.size() == 3 ? values[2] : 0.0;
-    } else if (a == "--max-time") {
-      if (!next() || !cli::ParseDouble(v, options.max_robot_time_s) ||
-          options.max_robot_time_s <= 0.0)
-        return Fail("--max-time wants a positive number of seconds");
-    } else if (a == "--planes") {
-      char* end = nullptr;
-      if (!next()) return Fail("--planes wants a positive integer");
-      const unsigned long n = std::strtoul(v.c_str(), &end, 10);
-      if (v.empty() || v[0] == '-' || *end != '\0' || n == 0 || n > 96)
-        return Fail("--planes wants an integer from 1 to 96, not '" + v + "'");
-      options.max_planes = static_cast<std::uint32_t>(n);
-    } else if (a == "--rig") {
-      if (!next() || (v != "sim" && v != "qemu")) return Fail("--rig wants sim or qemu");
-      rig_kind = v;
-    } else if (a == "--image") {
-      if (!next() || v.empty()) return Fail("--image wants a file");
-      image = v;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else {
-      return Fail("unknown option '" + a + "'\n" + kExploreUsage);
-    }
+  std::string at_text, planes_text;
+  CLI::App app{kExploreHelp, "tactus explore"};
+  app.add_option("--object", object,
+                 "bottle, sphere, cylinder, rounded_box, cone, a revolved profile CSV (z_mm,r_mm "
+                 "rows, base at z = 0) or a closed STL mesh (.stl, mm, base at z = 0)")
+      ->capture_default_str();
+  app.add_option("--out", out_dir, "the run folder")->capture_default_str();
+  app.add_option("--seed", options.seed, "seeds every noise source: the same seed, the same run")
+      ->capture_default_str();
+  app.add_option("--at", at_text,
+                 "X,Y[,YAW]: where the object stands on the table, mm, robot base frame, and "
+                 "its turn about the vertical, degrees (default 450,0,0)");
+  app.add_option("--max-time", options.max_robot_time_s, "gives up after this much robot time, s")
+      ->capture_default_str();
+  app.add_option("--planes", planes_text,
+                 "stops once N planes (1 to 96) have closed: complete when they did");
+  app.add_option("--rig", rig_kind,
+                 "sim: the core runs in this process; qemu: on the Cortex-M7 in QEMU "
+                 "(processor in the loop), each step over the emulated UART, about 1 s of wall "
+                 "time per robot second")
+      ->capture_default_str();
+  app.add_option("--image", image, "the processor-in-the-loop image (the m7 preset builds it)")
+      ->capture_default_str();
+  app.add_flag("--quiet", quiet, "no progress line");
+  if (const int rc = cli::Parse(app, argc, argv, "explore"); rc >= 0) return rc;
+  if (!at_text.empty()) {
+    std::vector<double> values;
+    if (!cli::ParseDoubles(at_text, values) || (values.size() != 2 && values.size() != 3))
+      return Fail("--at wants X,Y in millimetres, optionally ,YAW in degrees");
+    at_x = values[0];
+    at_y = values[1];
+    at_yaw_deg = values.size() == 3 ? values[2] : 0.0;
   }
+  if (!planes_text.empty()) {
+    long n = 0;
+    if (!cli::ParseLong(planes_text, 1, 96, n))
+      return Fail("--planes wants an integer from 1 to 96, not '" + planes_text + "'");
+    options.max_planes = static_cast<std::uint32_t>(n);
+  }
+  if (!(options.max_robot_time_s > 0.0) || !std::isfinite(options.max_robot_time_s))
+    return Fail("--max-time wants a positive number of seconds");
+  if (rig_kind != "sim" && rig_kind != "qemu") return Fail("--rig wants sim or qemu");
+  if (object.empty() || out_dir.empty() || image.empty())
+    return Fail("--object, --out and --image want a value");
 
   static ObjectStore objects;  // static: the mesh and profile are large
   const sim::Shape* shape = nullptr;

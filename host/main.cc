@@ -1,11 +1,9 @@
-// tactus: the host command line.
+// tactus: the host command line. Each command parses its own options with CLI11
+// (host/cli_args.h); the global --config FILE and --set K=V are taken out first.
 //
-//   tactus contact [--solver paper|wrench|fusion] [--rpy R,P,Y] [--min-force N] [--out FILE]
-//   LOG.csv tactus explore [--object NAME|FILE] [--out DIR] [--seed N] ... tactus --help |
-//   --version
-//
-// Exit codes: 0 done; 1 done, but some contacts were flagged (off the tip, inconsistent,
-// outside the friction cone); 2 bad usage or bad input (one message naming the file and line).
+// Exit codes: 0 done; 1 done, but not all is well (the command's --help says what); 2 bad
+// usage or bad input (one message naming the file and line).
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -13,106 +11,88 @@
 #include <sstream>
 #include <string>
 
+#include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/contact_log.h"
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: tactus contact [--solver paper|wrench|fusion] [--rpy R,P,Y] [--min-force N] [--out "
-    "FILE] LOG.csv\n"
-    "       tactus explore [--object NAME|FILE] [--out DIR] [--seed N] (tactus explore --help)\n"
-    "       tactus object NAME|PROFILE.csv --stl FILE [--segments N]\n"
-    "       tactus replay RUN_DIR [--out DIR] (tactus replay --help)\n"
-    "       tactus verify [--friction MU,...] [--out DIR] (tactus verify --help)\n"
-    "       tactus report RUN_DIR [--out DIR] (tactus report --help)\n"
-    "       tactus calibrate [--poses N] [--save FILE] (tactus calibrate --help)\n"
-    "       tactus teleop [--stylus FILE.csv] [--out DIR] (tactus teleop --help)\n"
-    "       tactus config --dump\n"
-    "       tactus --help | --version\n"
-    "Every command also takes --config FILE (TOML: every parameter; tactus config --dump\n"
-    "prints them with their defaults) and --set section.key=VALUE, applied in order before\n"
-    "the command's own options.\n"
+    "usage: tactus [--config FILE] [--set section.key=VALUE]... COMMAND [OPTIONS]\n"
     "\n"
-    "contact  turns a log in the paper's record format (CSV: timestamp_s, x_mm, y_mm, z_mm of the\n"
-    "         sensor origin, Fx, Fy, Fz in N, Tx, Ty, Tz in N*m; a header line is allowed) into\n"
-    "         contact points on the object in the world frame (mm), one CSV row per sample whose\n"
-    "         force exceeds --min-force (default 0.3 N), with the tip normal, the normal and\n"
-    "         tangential force and the solver's status.\n"
-    "  --solver   paper (the paper's rule), wrench (line of action), fusion (default: maximum\n"
-    "             likelihood, told the sliding direction from the logged motion)\n"
-    "  --rpy      the sensor frame's constant orientation in the world, degrees (default 180,0,0:\n"
-    "             the tool pointing down)\n"
-    "  --out      write the contacts here instead of standard output\n"
-    "Exit: 0 done, 1 done with flagged contacts, 2 bad usage or input.\n";
+    "commands (tactus COMMAND --help for each):\n"
+    "  explore    the autonomous exploration on the simulated rig: the run folder, the model,\n"
+    "             run.mcap (Foxglove) and report.html\n"
+    "  replay     the model, its metrics and the report again from a saved run folder\n"
+    "  report     the report again from a run folder with its model\n"
+    "  verify     the paper's verification: a sphere pressed on the tip, then a sphere fit\n"
+    "  calibrate  bias and tool gravity, saved to the configuration\n"
+    "  teleop     the manual exploration with the (simulated) Phantom Omni\n"
+    "  contact    the paper's record (CSV) to world contact points\n"
+    "  object     a rig object as a closed STL\n"
+    "  config     --dump: every configuration key with its value\n"
+    "\n"
+    "--config FILE reads a TOML file over the defaults; --set section.key=VALUE sets one key;\n"
+    "both apply in order before the command's own options. tactus --version prints the\n"
+    "version. Exit: 0 done, 1 done but not all is well, 2 bad usage or input.\n";
+
+constexpr const char* kContactHelp =
+    "Turns a log in the paper's record format (CSV: timestamp_s, x_mm, y_mm, z_mm of the sensor "
+    "origin, Fx, Fy, Fz in N, Tx, Ty, Tz in N*m; a header line is allowed) into contact points "
+    "on the object in the world frame (mm), one CSV row per sample whose force exceeds "
+    "--min-force, with the tip normal, the normal and tangential force and the solver's status. "
+    "Exit: 0 done, 1 done with flagged contacts, 2 bad usage or input.";
 
 int Fail(const std::string& message) {
   std::cerr << "tactus: " << message << "\n";
   return 2;
 }
 
-bool ParseDouble(const std::string& text, double& value) {
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end != text.c_str() && *end == '\0' && std::isfinite(value);
-}
-
 int Config(int argc, char** argv, const tactus::host::HostConfig& config) {
-  if (argc == 3 && std::string(argv[2]) == "--dump") {
-    std::cout << tactus::host::DumpConfig(config);
-    return 0;
-  }
-  return Fail("usage: tactus [--config FILE] [--set K=V] config --dump");
+  bool dump = false;
+  CLI::App app{
+      "Prints the configuration (the defaults, then --config FILE and --set K=V) as "
+      "TOML, every key with its meaning: a complete file to edit.",
+      "tactus config"};
+  app.add_flag("--dump", dump, "print it")->required();
+  if (const int rc = tactus::host::cli::Parse(app, argc, argv, "config"); rc >= 0) return rc;
+  std::cout << tactus::host::DumpConfig(config);
+  return 0;
 }
 
 int Contact(int argc, char** argv) {
   tactus::host::ContactLogOptions options;
-  std::string out_path, log_path;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&](std::string& v) {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--solver") {
-      if (!next(v)) return Fail("--solver needs a value (paper, wrench or fusion)");
-      if (v == "paper")
-        options.solver = tactus::host::SolverChoice::kPaper;
-      else if (v == "wrench")
-        options.solver = tactus::host::SolverChoice::kWrench;
-      else if (v == "fusion")
-        options.solver = tactus::host::SolverChoice::kFusion;
-      else
-        return Fail("unknown solver '" + v + "' (paper, wrench or fusion)");
-    } else if (a == "--rpy") {
-      if (!next(v)) return Fail("--rpy needs R,P,Y in degrees");
-      std::stringstream ss(v);
-      std::string part;
-      int k = 0;
-      while (std::getline(ss, part, ',')) {
-        double d = 0.0;
-        if (k >= 3 || !ParseDouble(part, d))
-          return Fail("--rpy wants three numbers R,P,Y, not '" + v + "'");
-        options.rpy_deg(k++) = d;
-      }
-      if (k != 3) return Fail("--rpy wants three numbers R,P,Y, not '" + v + "'");
-    } else if (a == "--min-force") {
-      if (!next(v) || !ParseDouble(v, options.min_force_n) || options.min_force_n <= 0.0) {
-        return Fail("--min-force wants a positive number of newtons");
-      }
-    } else if (a == "--out") {
-      if (!next(out_path)) return Fail("--out needs a file name");
-    } else if (!a.empty() && a[0] == '-') {
-      return Fail("unknown option '" + a + "'\n" + kUsage);
-    } else if (log_path.empty()) {
-      log_path = a;
-    } else {
-      return Fail("one log file at a time");
-    }
+  std::string out_path, log_path, solver = "fusion", rpy;
+  CLI::App app{kContactHelp, "tactus contact"};
+  app.add_option("LOG", log_path, "the log (CSV)")->required();
+  app.add_option("--solver", solver,
+                 "paper (the paper's rule), wrench (line of action) or fusion (maximum "
+                 "likelihood, told the sliding direction from the logged motion)")
+      ->capture_default_str();
+  app.add_option("--rpy", rpy,
+                 "R,P,Y: the sensor frame's constant orientation in the world, degrees "
+                 "(default 180,0,0: the tool pointing down)");
+  app.add_option("--min-force", options.min_force_n, "rows below this force are not contacts, N")
+      ->capture_default_str();
+  app.add_option("--out", out_path, "write the contacts here instead of standard output");
+  if (const int rc = tactus::host::cli::Parse(app, argc, argv, "contact"); rc >= 0) return rc;
+  if (solver == "paper") {
+    options.solver = tactus::host::SolverChoice::kPaper;
+  } else if (solver == "wrench") {
+    options.solver = tactus::host::SolverChoice::kWrench;
+  } else if (solver == "fusion") {
+    options.solver = tactus::host::SolverChoice::kFusion;
+  } else {
+    return Fail("unknown solver '" + solver + "' (paper, wrench or fusion)");
   }
-  if (log_path.empty()) return Fail(std::string("contact needs a log file\n") + kUsage);
+  if (!rpy.empty()) {
+    std::vector<double> v;
+    if (!tactus::host::cli::ParseDoubles(rpy, v) || v.size() != 3)
+      return Fail("--rpy wants three numbers R,P,Y, not '" + rpy + "'");
+    options.rpy_deg = tactus::Vec3(v[0], v[1], v[2]);
+  }
+  if (!(options.min_force_n > 0.0) || !std::isfinite(options.min_force_n))
+    return Fail("--min-force wants a positive number of newtons");
   std::ifstream in(log_path);
   if (!in) return Fail("cannot open '" + log_path + "'");
   // Written to memory first: nothing half-written on bad input.

@@ -1,5 +1,6 @@
 // tactus replay: the model, its files and its metrics again from a saved run folder, without
 // the rig (docs/host.md).
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -15,23 +16,12 @@
 
 namespace tactus::host {
 
-const char* const kReplayUsage =
-    "usage: tactus replay RUN_DIR [--out DIR] [--object NAME|FILE] [--segments N]\n"
-    "                     [--subdivisions N] [--base-chamfer MM] [--samples N] [--no-metrics]\n"
-    "\n"
-    "replay   rebuilds the model of a saved run (tactus explore's folder) from its\n"
-    "         contacts.csv and summary.json, without the rig: model.{stl,obj,ply,glb},\n"
-    "         contours.csv, primitives.json and, against the simulated object named in\n"
-    "         summary.json, metrics.json. All are written, or none.\n"
-    "  (defaults from the configuration's [model]: tactus config --dump)\n"
-    "  --out           where to write them (default: RUN_DIR itself)\n"
-    "  --object        the true object for the metrics instead of summary.json's\n"
-    "  --segments      points per contour (default 128, 3 to 4096)\n"
-    "  --subdivisions  rings per gap between contours (default 4, 1 to 64)\n"
-    "  --base-chamfer  the 45-degree chamfer closing the base, mm (default 2, 0 to 50)\n"
-    "  --samples       surface samples each way for the metrics (default 20000, 100 to 1e7)\n"
-    "  --no-metrics    no metrics.json (a run from a real rig has no truth)\n"
-    "Exit: 0 written, 2 bad usage or input (one line naming the file and problem).\n";
+const char* const kReplayHelp =
+    "Rebuilds the model of a saved run (tactus explore's folder) from its contacts.csv and "
+    "summary.json, without the rig: model.{stl,obj,ply,glb}, contours.csv, primitives.json, "
+    "metrics.json against the simulated object summary.json names, and the report. All are "
+    "written, or none. Defaults from the configuration's [model] (tactus config --dump). "
+    "Exit: 0 written, 2 bad usage or input (one line naming the file and problem).";
 
 namespace {
 
@@ -43,50 +33,33 @@ int ReplayCommand(int argc, char** argv, const HostConfig& config) {
   std::string run_dir, out_dir, object;
   ModelFileOptions options = ModelOptionsFrom(config);
   bool metrics = true;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    std::string v;
-    auto next = [&]() {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
-    long n = 0;
-    if (a == "--help" || a == "-h") {
-      std::cout << kReplayUsage;
-      return 0;
-    } else if (a == "--out") {
-      if (!next() || v.empty()) return Fail("--out needs a folder");
-      out_dir = v;
-    } else if (a == "--object") {
-      if (!next() || v.empty()) return Fail("--object needs a name or a file");
-      object = v;
-    } else if (a == "--segments") {
-      if (!next() || !cli::ParseLong(v, 3, 4096, n)) return Fail("--segments wants 3 to 4096");
-      options.loft.segments = static_cast<int>(n);
-    } else if (a == "--subdivisions") {
-      if (!next() || !cli::ParseLong(v, 1, 64, n)) return Fail("--subdivisions wants 1 to 64");
-      options.loft.subdivisions = static_cast<int>(n);
-    } else if (a == "--base-chamfer") {
-      double mm = -1.0;
-      if (!next() || !cli::ParseDouble(v, mm) || !(mm >= 0.0 && mm <= 50.0))
-        return Fail("--base-chamfer wants 0 to 50 mm");
-      options.loft.base_chamfer = mm * 1e-3;
-    } else if (a == "--samples") {
-      if (!next() || !cli::ParseLong(v, 100, 10000000, n))
-        return Fail("--samples wants 100 to 1e7");
-      options.metrics.samples = static_cast<std::size_t>(n);
-    } else if (a == "--no-metrics") {
-      metrics = false;
-    } else if (!a.empty() && a[0] == '-') {
-      return Fail("unknown option '" + a + "'\n" + kReplayUsage);
-    } else if (run_dir.empty()) {
-      run_dir = a;
-    } else {
-      return Fail("one run folder at a time");
-    }
-  }
-  if (run_dir.empty()) return Fail(std::string("replay needs a run folder\n") + kReplayUsage);
+  int segments = options.loft.segments, subdivisions = options.loft.subdivisions;
+  double chamfer_mm = options.loft.base_chamfer * 1e3;
+  std::size_t samples = options.metrics.samples;
+  bool no_metrics = false;
+  CLI::App app{kReplayHelp, "tactus replay"};
+  app.add_option("RUN_DIR", run_dir, "the run folder")->required();
+  app.add_option("--out", out_dir, "where to write (default: RUN_DIR itself)");
+  app.add_option("--object", object, "the true object for the metrics instead of summary.json's");
+  app.add_option("--segments", segments, "points per contour")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 4096));
+  app.add_option("--subdivisions", subdivisions, "rings per gap between contours")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.add_option("--base-chamfer", chamfer_mm, "the 45-degree chamfer closing the base, mm")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 50.0));
+  app.add_option("--samples", samples, "surface samples each way for the metrics")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{100}, std::size_t{10000000}));
+  app.add_flag("--no-metrics", no_metrics, "no metrics.json (a run from a real rig has no truth)");
+  if (const int rc = cli::Parse(app, argc, argv, "replay"); rc >= 0) return rc;
+  options.loft.segments = segments;
+  options.loft.subdivisions = subdivisions;
+  options.loft.base_chamfer = chamfer_mm * 1e-3;
+  options.metrics.samples = samples;
+  metrics = !no_metrics;
   if (out_dir.empty()) out_dir = run_dir;
 
   RunInfo info;

@@ -1,4 +1,5 @@
 // tactus teleop: the paper's manual exploration with the (simulated) Phantom Omni.
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -14,25 +15,13 @@
 
 namespace tactus::host {
 
-const char* const kTeleopUsage =
-    "usage: tactus teleop [--out DIR] [--stylus FILE.csv] [--write-stylus FILE.csv]\n"
-    "                     [--scale S] [--force-scale K] [--stale-ms MS]\n"
-    "\n"
-    "teleop   drives the fingertip from a Phantom Omni on the simulated rig (the bottle at\n"
-    "         450, 0 mm): while the grey button (the clutch) is held the tip follows the\n"
-    "         stylus, scaled, the Omni's +x as the robot's -y, +y as +z, +z as -x; the\n"
-    "         contact force comes back to the stylus, scaled, clipped to 3.3 N, and off as\n"
-    "         soon as the stream is stale. Contacts are recorded as in exploration.\n"
-    "  --stylus        the stylus as CSV: timestamp_s, x_mm, y_mm, z_mm (device frame),\n"
-    "                  grey, white (0/1), times increasing (default: the built-in\n"
-    "                  demonstration: three touches round the bottle, a 0.3 s gap)\n"
-    "  --write-stylus  writes the demonstration's stylus CSV and exits\n"
-    "  --out           writes contacts.csv, feedback.csv and summary.json here\n"
-    "                  (default tactus-teleop)\n"
-    "  --scale         tip metres per stylus metre (default 1)\n"
-    "  --force-scale   stylus newtons per contact newton (default 1)\n"
-    "  --stale-ms      no stylus sample for this long: feedback off, tip holds (default 50)\n"
-    "Exit: 0 done, 2 bad usage or input (one line naming the file and line).\n";
+const char* const kTeleopHelp =
+    "Drives the fingertip from a Phantom Omni on the simulated rig (the bottle at 450, 0 mm): "
+    "while the grey button (the clutch) is held the tip follows the stylus, scaled, the "
+    "Omni's +x as the robot's -y, +y as +z, +z as -x; the contact force comes back to the "
+    "stylus, scaled, clipped to 3.3 N, and off as soon as the stream is stale. Contacts are "
+    "recorded as in exploration. Writes contacts.csv, feedback.csv and summary.json. Exit: 0 "
+    "done, 2 bad usage or input (one line naming the file and line).";
 
 namespace {
 
@@ -84,28 +73,25 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   TeleopOptions o;
   o.seed = config.explore.seed;
   std::string out_dir = "tactus-teleop", stylus_file, write_stylus;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    const std::string v = i + 1 < argc ? argv[i + 1] : "";
-    double d = 0.0;
-    if (a == "--help" || a == "-h") {
-      std::cout << kTeleopUsage;
-      return 0;
-    } else if (a == "--out" || a == "--stylus" || a == "--write-stylus") {
-      if (v.empty()) return Fail(a + " needs a value");
-      (a == "--out" ? out_dir : a == "--stylus" ? stylus_file : write_stylus) = v;
-      ++i;
-    } else if (a == "--scale" || a == "--force-scale" || a == "--stale-ms") {
-      if (!cli::ParseDouble(v, d) || d <= 0.0 || d > 1000.0)
-        return Fail(a + " wants a positive number");
-      (a == "--scale"         ? o.scale
-       : a == "--force-scale" ? o.force_scale
-                              : o.stale_s) = a == "--stale-ms" ? d * 1e-3 : d;
-      ++i;
-    } else {
-      return Fail("unknown option '" + a + "'\n" + kTeleopUsage);
-    }
-  }
+  double stale_ms = o.stale_s * 1e3;
+  CLI::App app{kTeleopHelp, "tactus teleop"};
+  app.add_option("--stylus", stylus_file,
+                 "the stylus as CSV: timestamp_s, x_mm, y_mm, z_mm (device frame), grey, white "
+                 "(0/1), times increasing (default: the built-in demonstration: three touches "
+                 "round the bottle, a 0.3 s gap)");
+  app.add_option("--write-stylus", write_stylus, "writes the demonstration's stylus CSV and exits");
+  app.add_option("--out", out_dir, "the output folder")->capture_default_str();
+  app.add_option("--scale", o.scale, "tip metres per stylus metre")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 100.0));
+  app.add_option("--force-scale", o.force_scale, "stylus newtons per contact newton")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--stale-ms", stale_ms, "no stylus sample for this long: feedback off, tip holds")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 10000.0));
+  if (const int rc = cli::Parse(app, argc, argv, "teleop"); rc >= 0) return rc;
+  o.stale_s = stale_ms * 1e-3;
   std::vector<hal::StylusSample> stylus;
   if (stylus_file.empty()) {
     stylus = DemoStylusScript(o);

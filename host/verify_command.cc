@@ -1,4 +1,5 @@
 // tactus verify: the paper's verification on the simulated rig (docs/host.md).
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -15,30 +16,16 @@
 
 namespace tactus::host {
 
-const char* const kVerifyUsage =
-    "usage: tactus verify [--friction MU[,MU...]] [--seed N] [--out DIR] [--arc-touches N]\n"
-    "                     [--hemisphere-arcs N] [--tip-error R[,X,Y,Z]] [--no-drift] [--check]\n"
-    "\n"
-    "verify   the paper's section IV on the simulated rig: the fingertip held still, a 10 mm\n"
-    "         sphere pressed on it (1.6 N, rolling on at 2 deg/s so friction acts), one touch\n"
-    "         every 5 s along the paper's arc (-30 to 90 degrees) and along arcs over the\n"
-    "         whole hemisphere; each 0.25 s of a dwell gives a contact point from the mean\n"
-    "         wrench (re-zeroed before each touch); a sphere is fitted (algebraic start,\n"
-    "         then geometric least squares) for the paper's rule, the full-wrench solver and\n"
-    "         the fusion solver, and compared with the true tip.\n"
-    "  (defaults from the configuration's [verify]: tactus config --dump)\n"
-    "  --friction         friction ratios to run (default 0,0.3)\n"
-    "  --seed             noise seed (default 1)\n"
-    "  --out              writes verify.json and verify_points.csv here (default tactus-verify)\n"
-    "  --arc-touches      touches on the paper's arc (default 9)\n"
-    "  --hemisphere-arcs  arcs over the apex, turned evenly (default 3, 17 touches each; 0: none)\n"
-    "  --tip-error        the real tip differs from the solvers' model by R mm in radius and\n"
-    "                     X,Y,Z mm in centre (sensor frame): what the verification is to catch\n"
-    "  --no-drift         a sensor without drift\n"
-    "  --check            exit 1 unless, over the hemisphere at every friction, the full-wrench\n"
-    "                     fit's radius is within 0.05 mm of the tip and its RMS residual within\n"
-    "                     1.5 times the noise floor\n"
-    "Exit: 0 done (and, with --check, within bounds), 1 outside the bounds, 2 bad usage.\n";
+const char* const kVerifyHelp =
+    "The paper's section IV on the simulated rig: the fingertip held still, a 10 mm sphere "
+    "pressed on it (1.6 N, rolling on at 2 deg/s so friction acts), one touch every 5 s along "
+    "the paper's arc (-30 to 90 degrees) and along arcs over the whole hemisphere; each 0.25 s "
+    "of a dwell gives a contact point from the mean wrench (zeroed before and after each "
+    "touch); a sphere is fitted (algebraic start, then geometric least squares) for the "
+    "paper's rule, the full-wrench solver and the fusion solver, and compared with the true "
+    "tip. Writes verify.json and verify_points.csv. Defaults from the configuration's "
+    "[verify] (tactus config --dump). Exit: 0 done (and, with --check, within bounds), 1 "
+    "outside the bounds, 2 bad usage.";
 
 namespace {
 
@@ -63,57 +50,47 @@ int VerifyCommand(int argc, char** argv, const HostConfig& config) {
   options.window_s = config.verify.window_s;
   options.drift = config.verify.drift;
   bool check = false;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    std::string v;
-    auto next = [&]() {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
-    char* end = nullptr;
-    if (a == "--help" || a == "-h") {
-      std::cout << kVerifyUsage;
-      return 0;
-    } else if (a == "--friction") {
-      if (!next() || !cli::ParseDoubles(v, frictions)) frictions.clear();
-      for (double mu : frictions) {
-        if (!(mu >= 0.0 && mu <= 1.0)) frictions.clear();
-      }
-      if (frictions.empty()) return Fail("--friction wants ratios from 0 to 1, as 0,0.3");
-    } else if (a == "--seed") {
-      errno = 0;
-      if (!next() || v.empty() || v[0] == '-') return Fail("--seed wants a non-negative integer");
-      options.seed = std::strtoull(v.c_str(), &end, 10);
-      if (*end != '\0' || errno != 0) return Fail("--seed wants a non-negative integer");
-    } else if (a == "--out") {
-      if (!next() || v.empty()) return Fail("--out needs a folder");
-      out_dir = v;
-    } else if (a == "--arc-touches" || a == "--hemisphere-arcs") {
-      const long lo = a == "--arc-touches" ? 3 : 0, hi = a == "--arc-touches" ? 200 : 24;
-      const long n = next() ? std::strtol(v.c_str(), &end, 10) : -1;
-      if (v.empty() || end == nullptr || *end != '\0' || n < lo || n > hi)
-        return Fail(a + " wants " + std::to_string(lo) + " to " + std::to_string(hi));
-      (a == "--arc-touches" ? options.arc_touches : options.hemisphere_arcs) = static_cast<int>(n);
-    } else if (a == "--tip-error") {
-      // R[,X,Y,Z]: the real tip's radius and centre minus the model's, mm (sensor frame).
-      std::vector<double> values;
-      if (!next() || !cli::ParseDoubles(v, values)) values.clear();
-      for (double d : values) {
-        if (!(std::abs(d) <= 5.0)) values.clear();
-      }
-      if (values.size() != 1 && values.size() != 4)
-        return Fail("--tip-error wants R or R,X,Y,Z in mm, each within 5");
-      options.tip_radius_error = values[0] * 1e-3;
-      if (values.size() == 4)
-        options.tip_centre_error = Vec3(values[1], values[2], values[3]) * 1e-3;
-    } else if (a == "--no-drift") {
-      options.drift = false;
-    } else if (a == "--check") {
-      check = true;
-    } else {
-      return Fail("unknown option '" + a + "'\n" + kVerifyUsage);
+  std::string friction_text, tip_error_text;
+  bool no_drift = false;
+  CLI::App app{kVerifyHelp, "tactus verify"};
+  app.add_option("--friction", friction_text, "friction ratios to run, 0 to 1 (default 0,0.3)");
+  app.add_option("--seed", options.seed, "noise seed")->capture_default_str();
+  app.add_option("--out", out_dir, "where verify.json and verify_points.csv go")
+      ->capture_default_str();
+  app.add_option("--arc-touches", options.arc_touches, "touches on the paper's arc")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 200));
+  app.add_option("--hemisphere-arcs", options.hemisphere_arcs,
+                 "arcs over the apex, turned evenly, 17 touches each (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 24));
+  app.add_option("--tip-error", tip_error_text,
+                 "R[,X,Y,Z]: the real tip differs from the solvers' model by R mm in radius and "
+                 "X,Y,Z mm in centre (sensor frame): what the verification is to catch");
+  app.add_flag("--no-drift", no_drift, "a sensor without drift");
+  app.add_flag("--check", check,
+               "exit 1 unless, over the hemisphere at every friction, the full-wrench fit's "
+               "radius is within 0.05 mm of the tip and its RMS residual within 1.5 times the "
+               "noise floor");
+  if (const int rc = cli::Parse(app, argc, argv, "verify"); rc >= 0) return rc;
+  if (no_drift) options.drift = false;
+  if (!friction_text.empty()) {
+    if (!cli::ParseDoubles(friction_text, frictions)) frictions.clear();
+    for (double mu : frictions) {
+      if (!(mu >= 0.0 && mu <= 1.0)) frictions.clear();
     }
+    if (frictions.empty()) return Fail("--friction wants ratios from 0 to 1, as 0,0.3");
+  }
+  if (!tip_error_text.empty()) {
+    std::vector<double> values;
+    if (!cli::ParseDoubles(tip_error_text, values)) values.clear();
+    for (double d : values) {
+      if (!(std::abs(d) <= 5.0)) values.clear();
+    }
+    if (values.size() != 1 && values.size() != 4)
+      return Fail("--tip-error wants R or R,X,Y,Z in mm, each within 5");
+    options.tip_radius_error = values[0] * 1e-3;
+    if (values.size() == 4) options.tip_centre_error = Vec3(values[1], values[2], values[3]) * 1e-3;
   }
 
   std::ostringstream table, json, csv;

@@ -147,7 +147,7 @@ else()
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--planes;0;--out;cli-planes" -DEXPECT_RC=2
            "-DEXPECT=--planes wants an integer from 1 to 96" -P ${expect})
   add_test(NAME cli.explore_help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--help"
-           -DEXPECT_RC=0 "-DEXPECT=usage: tactus explore" -P ${expect})
+           -DEXPECT_RC=0 "-DEXPECT=Usage: tactus explore.*--object" -P ${expect})
   add_test(NAME cli.replay_missing COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;replay;no-such-run" -DEXPECT_RC=2
            "-DEXPECT=cannot open 'no-such-run/summary.json'" -P ${expect})
@@ -169,7 +169,10 @@ else()
   add_test(NAME cli.calibrate_then_explore
            COMMAND sh -c "'$<TARGET_FILE:tactus>' calibrate --save '${CMAKE_BINARY_DIR}/calibrated.toml' && grep -q '^valid = true' '${CMAKE_BINARY_DIR}/calibrated.toml' && '$<TARGET_FILE:tactus>' --config '${CMAKE_BINARY_DIR}/calibrated.toml' explore --planes 1 --quiet --out '${CMAKE_BINARY_DIR}/calibrated-run'")
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
-           "-DEXPECT=usage: tactus contact" -P ${expect})
+           "-DEXPECT=usage: tactus .*explore.*teleop" -P ${expect})
+  add_test(NAME cli.unknown_option COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;replay;run;--bogus" -DEXPECT_RC=2
+           "-DEXPECT=tactus replay: The following argument was not expected: --bogus" -P ${expect})
 
   # The default bottle run's model (issue 7's bounds), read by admesh, assimp and the
   # Khronos glTF validator (tests/integration/check_model_files.py). Release only: the
