@@ -33,4 +33,8 @@ extern const char* const kCalibrateHelp;
 int TeleopCommand(int argc, char** argv, const HostConfig& config);
 extern const char* const kTeleopHelp;
 
+// tactus export RUN_DIR --format stl|obj|ply|glb [--out FILE]: the model in one format
+int ExportCommand(int argc, char** argv);
+extern const char* const kExportHelp;
+
 }  // namespace tactus::host

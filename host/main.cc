@@ -25,6 +25,7 @@ constexpr const char* kUsage =
     "             run.mcap (Foxglove) and report.html\n"
     "  replay     the model, its metrics and the report again from a saved run folder\n"
     "  report     the report again from a run folder with its model\n"
+    "  export     a run's model mesh as STL, OBJ, PLY or glTF\n"
     "  verify     the paper's verification: a sphere pressed on the tip, then a sphere fit\n"
     "  calibrate  bias and tool gravity, saved to the configuration\n"
     "  teleop     the manual exploration with the (simulated) Phantom Omni\n"
@@ -137,5 +138,6 @@ int main(int argc, char** argv) {
   if (command == "report") return tactus::host::ReportCommand(argc, argv);
   if (command == "calibrate") return tactus::host::CalibrateCommand(argc, argv, config);
   if (command == "teleop") return tactus::host::TeleopCommand(argc, argv, config);
+  if (command == "export") return tactus::host::ExportCommand(argc, argv);
   return Fail("unknown command '" + command + "'\n" + kUsage);
 }

@@ -194,6 +194,13 @@ else()
   add_test(NAME model.bottle_report COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/check_report.py
                                             ${CMAKE_BINARY_DIR}/model-run)
   set_tests_properties(model.bottle_report PROPERTIES FIXTURES_REQUIRED bottle_run TIMEOUT 300)
+  # export writes the model in one format; admesh reads the STL back as one closed part.
+  add_test(NAME model.export_stl
+           COMMAND sh -c "'$<TARGET_FILE:tactus>' export '${CMAKE_BINARY_DIR}/model-run' --format stl --out '${CMAKE_BINARY_DIR}/exported.stl' && admesh '${CMAKE_BINARY_DIR}/exported.stl' | grep -Eq 'Number of parts +: +1 ' && '$<TARGET_FILE:tactus>' export '${CMAKE_BINARY_DIR}/model-run' --format gltf --out '${CMAKE_BINARY_DIR}/exported.glb' && node '${PROJECT_SOURCE_DIR}/tests/js/validate_gltf.mjs' '${CMAKE_BINARY_DIR}/exported.glb'")
+  set_tests_properties(model.export_stl PROPERTIES FIXTURES_REQUIRED bottle_run)
+  add_test(NAME cli.export_bad_format COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;export;somewhere;--format;dxf" -DEXPECT_RC=2
+           "-DEXPECT=unknown format 'dxf'" -P ${expect})
   # replay rebuilds the same model and metrics from the folder alone.
   add_test(NAME model.replay_bottle
            COMMAND sh -c "'$<TARGET_FILE:tactus>' replay '${CMAKE_BINARY_DIR}/model-run' --out '${CMAKE_BINARY_DIR}/model-replay' && test -s '${CMAKE_BINARY_DIR}/model-replay/report.html' && python3 -c \"import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); bad=[k for k in ('chamfer_mm','hausdorff_mm','p95_mm','volume_error_pct') if abs(a[k]-b[k]) > 1e-4*max(1.0,abs(a[k]))]; print('replay', {k: b[k] for k in ('chamfer_mm','hausdorff_mm','volume_error_pct')}); sys.exit(1 if bad or a['watertight'] != b['watertight'] else 0)\" '${CMAKE_BINARY_DIR}/model-run/metrics.json' '${CMAKE_BINARY_DIR}/model-replay/metrics.json'")
