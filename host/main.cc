@@ -113,9 +113,7 @@ int Contact(int argc, char** argv) {
   return summary.flagged > 0 ? 1 : 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   tactus::host::HostConfig config;
   const std::string bad_config = tactus::host::ApplyGlobalOptions(argc, argv, config);
   if (!bad_config.empty()) return Fail(bad_config);
@@ -140,4 +138,17 @@ int main(int argc, char** argv) {
   if (command == "teleop") return tactus::host::TeleopCommand(argc, argv, config);
   if (command == "export") return tactus::host::ExportCommand(argc, argv);
   return Fail("unknown command '" + command + "'\n" + kUsage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {  // a library's surprise, never a crash
+    std::cerr << "tactus: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "tactus: internal error\n";
+  }
+  return 2;
 }
