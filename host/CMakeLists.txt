@@ -10,6 +10,7 @@ target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim PRIVATE tact
 find_package(assimp REQUIRED)
 find_package(tomlplusplus REQUIRED)
 add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.cc model/fit.cc
+            model/implicit.cc
             model/metrics.cc model/export.cc model_files.cc run_reader.cc verify.cc
             mcap_writer.cc run_mcap.cc config.cc calibrate.cc teleop.cc)
 target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})

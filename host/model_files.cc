@@ -5,6 +5,7 @@
 
 #include "host/model/export.h"
 #include "host/model/fit.h"
+#include "host/model/implicit.h"
 
 namespace tactus::host {
 namespace {
@@ -97,7 +98,7 @@ std::vector<model::SurfacePoint> ModelPoints(const ExploreResult& result) {
   return points;
 }
 
-std::string MetricsJson(const model::Metrics& m) {
+std::string MetricsJson(const model::Metrics& m, const model::Metrics* surface) {
   std::ostringstream o;
   auto known = [](double v) { return v >= 0.0 ? Number(v) : std::string("null"); };
   o << "{\n"
@@ -115,8 +116,15 @@ std::string MetricsJson(const model::Metrics& m) {
     << "  \"radius_profile_rms_mm\": " << known(m.radius_profile_rms_mm) << ",\n"
     << "  \"radius_profile_max_mm\": " << known(m.radius_profile_max_mm) << ",\n"
     << "  \"contours\": " << m.contours << ",\n"
-    << "  \"samples_each_way\": " << m.samples << "\n"
-    << "}\n";
+    << "  \"samples_each_way\": " << m.samples;
+  if (surface != nullptr) {  // the unordered-cloud reconstruction, surface.stl
+    o << ",\n  \"surface_chamfer_mm\": " << Number(surface->chamfer_mm)
+      << ",\n  \"surface_hausdorff_mm\": " << Number(surface->hausdorff_mm)
+      << ",\n  \"surface_p95_mm\": " << Number(surface->p95_mm)
+      << ",\n  \"surface_volume_error_pct\": " << Number(surface->volume_error_pct)
+      << ",\n  \"surface_watertight\": " << (surface->watertight ? "true" : "false");
+  }
+  o << "\n}\n";
   return o.str();
 }
 
@@ -132,13 +140,28 @@ std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const
     if (!problem.empty()) return problem;
     out.files.emplace_back(std::string("model") + model::Extension(f), std::move(bytes));
   }
+  // The general reconstruction, from the points alone (no planes, no order).
+  model::ImplicitOptions implicit;
+  implicit.table_z = options.loft.table_z;
+  problem = model::ReconstructImplicit(points, implicit, out.surface);
+  if (!problem.empty()) return "the surface reconstruction: " + problem;
+  {
+    std::string bytes;
+    problem = model::ExportMesh(out.surface, model::MeshFormat::kStl, bytes);
+    if (!problem.empty()) return problem;
+    out.files.emplace_back("surface.stl", std::move(bytes));
+  }
   out.files.emplace_back("contours.csv", Contours(out.model));
   out.files.emplace_back("primitives.json", Primitives(points, out.model));
   if (truth != nullptr) {
     problem = model::ComputeMetrics(out.model, *truth, options.metrics, out.metrics);
     if (!problem.empty()) return problem;
     out.has_metrics = true;
-    out.files.emplace_back("metrics.json", MetricsJson(out.metrics));
+    model::Model surface;
+    surface.mesh = out.surface;
+    problem = model::ComputeMetrics(surface, *truth, options.metrics, out.surface_metrics);
+    if (!problem.empty()) return problem;
+    out.files.emplace_back("metrics.json", MetricsJson(out.metrics, &out.surface_metrics));
   }
   return "";
 }

@@ -27,8 +27,10 @@ struct ModelOutputs {
   model::Model model;
   model::Metrics metrics;
   bool has_metrics = false;
-  std::vector<NamedFile> files;  // model.{stl,obj,ply,glb}, contours.csv, primitives.json,
-                                 // metrics.json (with a truth)
+  model::TriMesh surface;          // the unordered-cloud reconstruction (implicit.h)
+  model::Metrics surface_metrics;  // its metrics (with a truth)
+  std::vector<NamedFile> files;    // model.{stl,obj,ply,glb}, contours.csv, primitives.json,
+                                   // metrics.json (with a truth)
 };
 
 // `truth`: the simulated scene, or nullptr (a real rig: no metrics). "" or the problem.
@@ -39,6 +41,7 @@ std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const
 std::vector<model::SurfacePoint> ModelPoints(const ExploreResult& result);
 
 // metrics.json's text (NaN and unknown values as null).
-std::string MetricsJson(const model::Metrics& m);
+// `surface`: the unordered-cloud reconstruction's metrics, as surface_* keys.
+std::string MetricsJson(const model::Metrics& m, const model::Metrics* surface = nullptr);
 
 }  // namespace tactus::host
