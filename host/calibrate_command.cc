@@ -31,7 +31,8 @@ int Fail(const std::string& message) { return cli::Fail("calibrate", message); }
 int CalibrateCommand(int argc, char** argv, const HostConfig& config) {
   CalibrateOptions options;
   options.seed = config.explore.seed;
-  std::string save = "tactus.toml";
+  options.poses = static_cast<int>(config.calibrate.poses);
+  std::string save = config.calibrate.save;
   bool no_drift = false;
   CLI::App app{kCalibrateHelp, "tactus calibrate"};
   app.add_option("--poses", options.poses, "orientations")

@@ -137,6 +137,9 @@ std::vector<Key> Keys(HostConfig& c) {
       UInt("explore.planes", "stop once this many planes have closed (0: all)", c.explore.planes, 0,
            96),
       Str("explore.out", "the run folder", c.explore.out),
+      Str("explore.rig", "sim (the core in this process) or qemu (on the M7 in QEMU)",
+          c.explore.rig),
+      Str("explore.image", "the processor-in-the-loop image for rig = qemu", c.explore.image),
       Num("rig.kinetic_friction", "friction of fingertip on object while sliding",
           c.rig.kinetic_friction, 0.0, 2.0),
       Num("rig.static_friction", "friction before sliding (at least the kinetic)",
@@ -159,6 +162,20 @@ std::vector<Key> Keys(HostConfig& c) {
           c.verify.window_s, 0.01, 2.5),
       Bool("verify.drift", "the simulated sensor drifts", c.verify.drift),
       Str("verify.out", "the verification's folder", c.verify.out),
+      Num("teleop.scale", "tip metres per stylus metre", c.teleop.scale, 1e-3, 100.0),
+      Num("teleop.force_scale", "stylus newtons per contact newton", c.teleop.force_scale, 0.0,
+          100.0),
+      Num("teleop.max_feedback_n", "feedback clipped here (the Omni's peak is 3.3 N)",
+          c.teleop.max_feedback_n, 0.0, 3.3),
+      Num("teleop.stale_ms", "no stylus sample for this long: feedback off, tip holds",
+          c.teleop.stale_ms, 1.0, 10000.0),
+      Num("teleop.max_tip_speed_mm_s", "the tip's speed limit", c.teleop.max_tip_speed_mm_s, 1.0,
+          500.0),
+      Num("teleop.max_contact_force_n", "going further in stops at this measured force",
+          c.teleop.max_contact_force_n, 0.1, 50.0),
+      Str("teleop.out", "the teleoperation's folder", c.teleop.out),
+      UInt("calibrate.poses", "orientations the calibration visits", c.calibrate.poses, 4, 200),
+      Str("calibrate.save", "the configuration file it writes", c.calibrate.save),
       Bool("calibration.valid", "the values below come from `tactus calibrate` and are used",
            c.calibration.valid),
       Num("calibration.tool_mass_kg", "the mass below the sensor", c.calibration.tool_mass_kg, 0.0,
@@ -211,6 +228,7 @@ std::string Apply(const toml::table& table, const std::string& prefix, std::vect
 std::string CheckConsistency(const HostConfig& c) {
   if (c.rig.static_friction < c.rig.kinetic_friction)
     return "rig.static_friction must be at least rig.kinetic_friction";
+  if (c.explore.rig != "sim" && c.explore.rig != "qemu") return "explore.rig must be sim or qemu";
   return "";
 }
 

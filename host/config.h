@@ -20,6 +20,8 @@ struct HostConfig {
     double max_time_s = 900.0;
     std::uint64_t planes = 0;
     std::string out = "tactus-run";
+    std::string rig = "sim";
+    std::string image = "build/m7/firmware/pil_explore_m7.elf";
   } explore;
   struct Rig {
     double kinetic_friction = 0.30;
@@ -41,6 +43,19 @@ struct HostConfig {
     bool drift = true;
     std::string out = "tactus-verify";
   } verify;
+  struct Teleop {
+    double scale = 1.0;
+    double force_scale = 1.0;
+    double max_feedback_n = 3.3;
+    double stale_ms = 50.0;
+    double max_tip_speed_mm_s = 50.0;
+    double max_contact_force_n = 6.0;
+    std::string out = "tactus-teleop";
+  } teleop;
+  struct Calibrate {
+    std::uint64_t poses = 12;
+    std::string save = "tactus.toml";
+  } calibrate;
   struct Calibration {  // written by `tactus calibrate`
     bool valid = false;
     double tool_mass_kg = 0.060;

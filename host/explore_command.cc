@@ -44,8 +44,8 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   options.max_robot_time_s = config.explore.max_time_s;
   options.max_planes = static_cast<std::uint32_t>(config.explore.planes);
   bool quiet = false;
-  std::string rig_kind = "sim";
-  std::string image = "build/m7/firmware/pil_explore_m7.elf";
+  std::string rig_kind = config.explore.rig;
+  std::string image = config.explore.image;
   double at_x = config.explore.at_mm[0], at_y = config.explore.at_mm[1],
          at_yaw_deg = config.explore.yaw_deg;
   std::string at_text, planes_text;

@@ -28,15 +28,13 @@ std::uint32_t CrcUpdate(std::uint32_t crc, const char* data, std::size_t n) {
   return crc;
 }
 
-void PutU16(std::string& s, std::uint16_t v) {
-  for (int i = 0; i < 2; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFFu));
+// Little-endian: the low byte first.
+void PutLittleEndian(std::string& s, std::uint64_t v, unsigned bytes) {
+  for (unsigned i = 0; i < bytes; ++i) s.push_back(static_cast<char>((v >> (8u * i)) & 0xFFu));
 }
-void PutU32(std::string& s, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFFu));
-}
-void PutU64(std::string& s, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xFFu));
-}
+void PutU16(std::string& s, std::uint16_t v) { PutLittleEndian(s, v, 2); }
+void PutU32(std::string& s, std::uint32_t v) { PutLittleEndian(s, v, 4); }
+void PutU64(std::string& s, std::uint64_t v) { PutLittleEndian(s, v, 8); }
 void PutString(std::string& s, const std::string& v) {  // uint32 length, then the bytes
   PutU32(s, static_cast<std::uint32_t>(v.size()));
   s += v;

@@ -77,6 +77,7 @@ int ReplayCommand(int argc, char** argv, const HostConfig& config) {
     if (!problem.empty()) return Fail(problem);
     scene.SetObject(shape, WorldFromObject(info));
   }
+  std::cerr << "tactus replay: building the model from " << points.size() << " contacts...\n";
   ModelOutputs model;
   problem = MakeModelFiles(points, metrics ? &scene : nullptr, options, model);
   if (!problem.empty()) return Fail(problem);

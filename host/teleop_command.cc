@@ -72,7 +72,13 @@ std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& 
 int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   TeleopOptions o;
   o.seed = config.explore.seed;
-  std::string out_dir = "tactus-teleop", stylus_file, write_stylus;
+  o.scale = config.teleop.scale;
+  o.force_scale = config.teleop.force_scale;
+  o.max_feedback_n = config.teleop.max_feedback_n;
+  o.stale_s = config.teleop.stale_ms * 1e-3;
+  o.max_tip_speed = config.teleop.max_tip_speed_mm_s * 1e-3;
+  o.max_contact_force_n = config.teleop.max_contact_force_n;
+  std::string out_dir = config.teleop.out, stylus_file, write_stylus;
   double stale_ms = o.stale_s * 1e3;
   CLI::App app{kTeleopHelp, "tactus teleop"};
   app.add_option("--stylus", stylus_file,
