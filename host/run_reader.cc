@@ -17,7 +17,11 @@ bool ParseNumber(const std::string& text, double& value) {
   return end != text.c_str() && *end == '\0' && errno == 0 && std::isfinite(value);
 }
 
-std::vector<std::string> Split(const std::string& line) {
+constexpr double kMaxMm = 1e6;  // no rig reaches a kilometre
+
+}  // namespace
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
   std::string field;
@@ -25,10 +29,6 @@ std::vector<std::string> Split(const std::string& line) {
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
-
-constexpr double kMaxMm = 1e6;  // no rig reaches a kilometre
-
-}  // namespace
 
 std::string ParseRunSummary(const std::string& text, const std::string& name, RunInfo& info) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
@@ -75,7 +75,7 @@ std::string ParseContactsCsv(std::istream& in, const std::string& name,
   ++number;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   // The columns by name: the file may gain columns, never lose these.
-  const std::vector<std::string> header = Split(line);
+  const std::vector<std::string> header = SplitCsvLine(line);
   const char* wanted[] = {"x_mm", "y_mm", "z_mm", "nx", "ny", "nz", "plane"};
   std::size_t column[7];
   for (std::size_t k = 0; k < 7; ++k) {
@@ -91,7 +91,7 @@ std::string ParseContactsCsv(std::istream& in, const std::string& name,
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const std::vector<std::string> f = Split(line);
+    const std::vector<std::string> f = SplitCsvLine(line);
     const std::string where = name + ":" + std::to_string(number) + ": ";
     if (f.size() != header.size()) {
       return where + std::to_string(f.size()) + " fields, the header has " +

@@ -12,6 +12,9 @@
 
 namespace tactus::host {
 
+// One CSV line's comma-separated fields (a trailing comma gives an empty last field).
+std::vector<std::string> SplitCsvLine(const std::string& line);
+
 // summary.json's object, seed and place. "" or the problem.
 std::string ReadRunSummary(const std::string& path, RunInfo& info);
 std::string ParseRunSummary(const std::string& text, const std::string& name, RunInfo& info);

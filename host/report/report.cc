@@ -31,20 +31,12 @@ struct Table {
   }
 };
 
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string f;
-  while (std::getline(ss, f, ',')) out.push_back(f);
-  return out;
-}
-
 std::string ReadCsv(const std::string& path, const std::vector<std::string>& need, Table& t) {
   std::ifstream in(path);
   if (!in) return "cannot open '" + path + "'";
   std::string line;
   if (!std::getline(in, line)) return path + ": empty";
-  t.header = Split(line);
+  t.header = SplitCsvLine(line);
   for (const std::string& n : need) {
     if (t.Column(n) < 0) {
       std::string problem = path;
@@ -58,7 +50,7 @@ std::string ReadCsv(const std::string& path, const std::vector<std::string>& nee
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    std::vector<std::string> f = Split(line);
+    std::vector<std::string> f = SplitCsvLine(line);
     if (f.size() != t.header.size()) {
       return path + ":" + std::to_string(number) + ": " + std::to_string(f.size()) +
              " fields, the header has " + std::to_string(t.header.size()) + " (truncated?)";
@@ -123,8 +115,9 @@ std::string TopView(const Table& contours) {
   return plot.Render();
 }
 
-std::string RadiusProfile(const nlohmann::json& primitives, const sim::Shape* truth,
-                          double object_z) {
+// The objects stand on the table at z = 0 (the run's place is a turn and a move in x, y), so
+// object and world heights agree.
+std::string RadiusProfile(const nlohmann::json& primitives, const sim::Shape* truth) {
   SvgPlot plot("Radius profile r(z): fitted circle per plane against the true object", "z (mm)",
                "radius (mm)");
   Series fitted{"fitted circles", "#c0392b", {}, {}, true, 3.0};
@@ -144,7 +137,7 @@ std::string RadiusProfile(const nlohmann::json& primitives, const sim::Shape* tr
       const double z = b.lower.z() + (b.upper.z() - b.lower.z()) * i / 400.0;
       const double r = truth->SectionRadius(z);
       if (r < 0.0) continue;
-      line.x.push_back((z + object_z) * 1e3);
+      line.x.push_back(z * 1e3);
       line.y.push_back(r * 1e3);
     }
     if (!line.x.empty()) plot.Add(std::move(line));
@@ -234,7 +227,7 @@ std::string WriteReport(const std::string& run_dir, const std::string& out_dir,
     truth = nullptr;
   }
   const std::string top = TopView(contours);
-  const std::string radius = RadiusProfile(primitives, truth, 0.0);
+  const std::string radius = RadiusProfile(primitives, truth);
   const std::string force = ForceState(log, events);
 
   std::ostringstream data;  // the 3-D view's input, mm
