@@ -9,11 +9,13 @@ namespace {
 template <int N>
 using Vec = Eigen::Matrix<double, N, 1>;
 
-// Levenberg-Marquardt on residuals(x) -> r (numerical Jacobian, central differences).
+// Levenberg-Marquardt on residuals(x) -> r (numerical Jacobian, central differences). The
+// normal equations are summed row by row in fixed size: no dynamic matrix product.
 template <int N, typename Residuals>
 Vec<N> Minimise(Vec<N> x, std::size_t count, const Residuals& residuals, int iterations = 50) {
-  Eigen::VectorXd r(static_cast<Eigen::Index>(count)), rp(r.size()), rm(r.size());
-  Eigen::MatrixXd j(r.size(), N);
+  const auto n = static_cast<Eigen::Index>(count);
+  Eigen::VectorXd r(n), rp(n), rm(n);
+  Eigen::Matrix<double, Eigen::Dynamic, N> j(n, N);
   residuals(x, r);
   double cost = r.squaredNorm();
   double lambda = 1e-3;
@@ -27,8 +29,13 @@ Vec<N> Minimise(Vec<N> x, std::size_t count, const Residuals& residuals, int ite
       residuals(xm, rm);
       j.col(k) = (rp - rm) / (2.0 * h);
     }
-    const Eigen::Matrix<double, N, N> jtj = j.transpose() * j;
-    const Vec<N> g = j.transpose() * r;
+    Eigen::Matrix<double, N, N> jtj = Eigen::Matrix<double, N, N>::Zero();
+    Vec<N> g = Vec<N>::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Vec<N> row = j.row(i).transpose();
+      jtj.noalias() += row * row.transpose();
+      g += row * r(i);
+    }
     bool improved = false;
     for (int tries = 0; tries < 10 && !improved; ++tries) {
       Eigen::Matrix<double, N, N> a = jtj;
@@ -54,35 +61,53 @@ Vec<N> Minimise(Vec<N> x, std::size_t count, const Residuals& residuals, int ite
   return x;
 }
 
+// The algebraic (Kasa) start for a circle (D = 2, x and y of each point) or a sphere
+// (D = 3): |p|^2 = 2 c.p + k, linear in (c, k), solved by normal equations on coordinates
+// centred on the points' mean (which keeps them well conditioned). False when the points
+// do not determine it (on a line for the circle, on a plane for the sphere).
+template <int D>
+bool KasaFit(const std::vector<Vec3>& points, Vec<D>& centre, double& radius) {
+  Vec<D> mean = Vec<D>::Zero();
+  for (const Vec3& p : points) mean += p.head<D>();
+  mean /= double(points.size());
+  Eigen::Matrix<double, D + 1, D + 1> ata = Eigen::Matrix<double, D + 1, D + 1>::Zero();
+  Vec<D + 1> atb = Vec<D + 1>::Zero();
+  for (const Vec3& p : points) {
+    const Vec<D> q = p.head<D>() - mean;
+    Vec<D + 1> row;
+    row << 2.0 * q, 1.0;
+    ata.noalias() += row * row.transpose();
+    atb += row * q.squaredNorm();
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, D + 1, D + 1>> ldlt(ata);
+  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
+  const Vec<D + 1> s = ldlt.solve(atb);
+  const double r2 = s(D) + s.template head<D>().squaredNorm();
+  if (!std::isfinite(r2) || !(r2 > 0.0)) return false;
+  centre = mean + s.template head<D>();
+  radius = std::sqrt(r2);
+  return true;
+}
+
 }  // namespace
 
 CircleFit FitCircle(const std::vector<Vec3>& points) {
   CircleFit fit;
   const auto n = static_cast<Eigen::Index>(points.size());
   if (n < 3) return fit;
-  // Algebraic (Kasa): x^2 + y^2 = 2 a x + 2 b y + c.
-  Eigen::MatrixXd a(n, 3);
-  Eigen::VectorXd b(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vec3& p = points[static_cast<std::size_t>(i)];
-    a.row(i) << 2.0 * p.x(), 2.0 * p.y(), 1.0;
-    b(i) = p.x() * p.x() + p.y() * p.y();
-  }
-  const Eigen::Vector3d s = a.colPivHouseholderQr().solve(b);
-  const double r2 = s(2) + s(0) * s(0) + s(1) * s(1);
-  if (!std::isfinite(r2) || !(r2 > 0.0)) return fit;
-  Vec<3> x(s(0), s(1), std::sqrt(r2));
-  x = Minimise<3>(x, points.size(), [&](const Vec<3>& v, Eigen::VectorXd& r) {
+  Vec<2> c;
+  double radius = 0.0;
+  if (!KasaFit<2>(points, c, radius)) return fit;
+  auto residuals = [&](const Vec<3>& v, Eigen::VectorXd& r) {
     for (Eigen::Index i = 0; i < n; ++i) {
       const Vec3& p = points[static_cast<std::size_t>(i)];
       r(i) = std::hypot(p.x() - v(0), p.y() - v(1)) - v(2);
     }
-  });
+  };
+  Vec<3> x(c(0), c(1), radius);
+  x = Minimise<3>(x, points.size(), residuals);
   Eigen::VectorXd r(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vec3& p = points[static_cast<std::size_t>(i)];
-    r(i) = std::hypot(p.x() - x(0), p.y() - x(1)) - x(2);
-  }
+  residuals(x, r);
   fit = {x.allFinite() && x(2) > 0.0, x(0), x(1), x(2), std::sqrt(r.squaredNorm() / double(n))};
   return fit;
 }
@@ -91,20 +116,13 @@ SphereFit FitSphere(const std::vector<Vec3>& points) {
   SphereFit fit;
   const auto n = static_cast<Eigen::Index>(points.size());
   if (n < 4) return fit;
-  Eigen::MatrixXd a(n, 4);
-  Eigen::VectorXd b(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vec3& p = points[static_cast<std::size_t>(i)];
-    a.row(i) << 2.0 * p.x(), 2.0 * p.y(), 2.0 * p.z(), 1.0;
-    b(i) = p.squaredNorm();
-  }
-  const Eigen::Vector4d s = a.colPivHouseholderQr().solve(b);
-  const double r2 = s(3) + s.head<3>().squaredNorm();
-  if (!std::isfinite(r2) || !(r2 > 0.0)) return fit;
-  fit.algebraic_centre = s.head<3>();
-  fit.algebraic_radius = std::sqrt(r2);
+  Vec<3> c;
+  double radius = 0.0;
+  if (!KasaFit<3>(points, c, radius)) return fit;
+  fit.algebraic_centre = c;
+  fit.algebraic_radius = radius;
   Vec<4> x;
-  x << s.head<3>(), std::sqrt(r2);
+  x << c, radius;
   auto residuals = [&](const Vec<4>& v, Eigen::VectorXd& r) {
     for (Eigen::Index i = 0; i < n; ++i) {
       r(i) = (points[static_cast<std::size_t>(i)] - v.head<3>()).norm() - v(3);

@@ -65,9 +65,10 @@ TEST(Explore, BottleEndToEnd) {
 }
 
 TEST(Explore, StlObjectEndToEnd) {
-  // The cylinder as a 96-facet binary STL, explored like the analytic one.
+  // A cylinder as a 96-facet binary STL, explored like the analytic one (60 mm tall, half the
+  // built-in one: the whole run is in every preset, sanitized too).
   sim::ProfileShape cylinder;
-  const sim::ProfilePoint points[] = {{0.0, 0.035}, {0.120, 0.035}};
+  const sim::ProfilePoint points[] = {{0.0, 0.035}, {0.060, 0.035}};
   ASSERT_EQ(cylinder.Set(points, 2), Status::kOk);
   const std::string path = ::testing::TempDir() + "explore_cylinder.stl";
   ASSERT_EQ(WriteBinaryStl(path, RevolveProfile(cylinder, 96)), "");
