@@ -34,6 +34,8 @@ const char* StatusName(Status status) {
       return "busy";
     case Status::kCorrupt:
       return "corrupt";
+    case Status::kOffline:
+      return "offline";
   }
   return "unknown";
 }

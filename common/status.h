@@ -21,6 +21,7 @@ enum class Status : std::uint8_t {
   kJointLimit,           // reachable, but only outside the joint limits
   kSingular,             // at or near a kinematic singularity
   kCorrupt,              // a malformed message: framing, version, length or checksum
+  kOffline,              // a device, link or bus that does not answer or is off (bus-off)
 };
 
 // A stable, human-readable name for logs and telemetry ("ok", "off_tip", ...).

@@ -3,6 +3,12 @@ add_library(tactus_hal INTERFACE)
 target_include_directories(tactus_hal INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_hal INTERFACE tactus_common)
 
+# Device drivers over the HAL's bus interfaces (ATI Net CAN OEM, MELFA MXT): heap-free, no OS,
+# the same code in tactus-fw on Linux and on the co-processor (where the toolchain drops
+# exceptions and RTTI; on the host they keep RTTI for UBSan's vptr check, like hal/sim).
+add_library(tactus_drivers STATIC drivers/ati_netcan.cc drivers/mxt_packet.cc drivers/mxt_arm.cc)
+target_link_libraries(tactus_drivers PUBLIC tactus_hal PRIVATE tactus_build_flags)
+
 if(NOT TACTUS_TARGET_M7)
   # Linux backends.
   add_library(tactus_hal_linux STATIC linux/monotonic_clock.cc)
@@ -13,8 +19,9 @@ endif()
 # loop images run it).
 add_library(tactus_sim STATIC sim/ft_sensor_sim.cc sim/shape.cc sim/profile_shape.cc sim/objects.cc
             sim/contact_physics.cc sim/arm_sim.cc sim/rig.cc sim/omni_sim.cc
-            sim/verification_probe.cc sim/ati_netcan_sim.cc sim/rig_loop.cc sim/fil_run.cc)
-target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_core PRIVATE tactus_build_flags)
+            sim/verification_probe.cc sim/ati_netcan_sim.cc sim/ati_can_bus.cc
+            sim/mxt_controller_sim.cc sim/rig_loop.cc sim/fil_run.cc)
+target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_drivers tactus_core PRIVATE tactus_build_flags)
 if(NOT TACTUS_TARGET_M7)
   # Mesh objects allocate: host builds only.
   target_sources(tactus_sim PRIVATE sim/mesh_shape.cc)

@@ -11,6 +11,8 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/contact/conditioning_test.cc
   unit/contact/friction_test.cc
   unit/contact/solvers_test.cc
+  unit/drivers/ati_netcan_test.cc
+  unit/drivers/mxt_test.cc
   unit/explore/explorer_test.cc
   unit/explore/plane_planner_test.cc
   unit/kinematics/kinematics_test.cc
@@ -26,7 +28,7 @@ if(TACTUS_TARGET_M7)
 
   tactus_firmware_image(core_tests_m7
     SOURCES ${TACTUS_CORE_TEST_SOURCES}
-    LIBRARIES tactus_core tactus_minitest)
+    LIBRARIES tactus_core tactus_drivers tactus_sim tactus_minitest)
   add_test(NAME m7.core_tests COMMAND core_tests_m7)
   set_tests_properties(m7.core_tests PROPERTIES TIMEOUT 300)
 
@@ -85,7 +87,7 @@ else()
 
   add_executable(core_tests ${TACTUS_CORE_TEST_SOURCES})
   target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(core_tests PRIVATE tactus_core GTest::gtest_main tactus_build_flags)
+  target_link_libraries(core_tests PRIVATE tactus_core tactus_drivers tactus_sim GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(core_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
   add_subdirectory(bench)
