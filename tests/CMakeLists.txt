@@ -94,7 +94,8 @@ else()
 
   # The simulated rig (hal/sim), host side.
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
-                           unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc)
+                           unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
+                           unit/linux/udp_port_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)
@@ -215,6 +216,16 @@ else()
   endif()
 
   if(NOT TACTUS_SANITIZE)
+    # The SocketCAN backend against a real kernel's CAN stack: a static program run in
+    # Debian's kernel under qemu-system-x86_64 with vcan0 (tests/kernel/run-guest).
+    add_executable(socketcan_guest kernel/socketcan_guest.cc)
+    target_include_directories(socketcan_guest PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(socketcan_guest PRIVATE tactus_hal_linux tactus_drivers tactus_sim tactus_build_flags)
+    target_link_options(socketcan_guest PRIVATE -static)
+    add_test(NAME kernel.socketcan
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/kernel/run-guest $<TARGET_FILE:socketcan_guest>)
+    set_tests_properties(kernel.socketcan PROPERTIES TIMEOUT 180)
+
     add_executable(no_allocation_test unit/no_allocation_test.cc)
     target_include_directories(no_allocation_test PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(no_allocation_test PRIVATE tactus_core tactus_host_lib GTest::gtest_main tactus_build_flags)

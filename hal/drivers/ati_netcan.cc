@@ -184,8 +184,8 @@ bool AtiNetCan::TakeStartupReply(const CanFrame& f) {
       if (op < kOpMatrix || op > kOpMatrix + 2) return false;
       if (f.len != 8) return malformed();
       const int row = step_ - kStepMatrix, part = op - kOpMatrix;
-      info_.matrix(row, 2 * part) = GetF32(d);
-      info_.matrix(row, 2 * part + 1) = GetF32(d + 4);
+      info_.matrix(row, 2 * part) = double(GetF32(d));
+      info_.matrix(row, 2 * part + 1) = double(GetF32(d + 4));
       parts_ = static_cast<std::uint8_t>(parts_ | (1U << part));
       return parts_ == 0x7;
     }
