@@ -6,12 +6,14 @@ target_link_libraries(tactus_hal INTERFACE tactus_common)
 # Device drivers over the HAL's bus interfaces (ATI Net CAN OEM, MELFA MXT): heap-free, no OS,
 # the same code in tactus-fw on Linux and on the co-processor (where the toolchain drops
 # exceptions and RTTI; on the host they keep RTTI for UBSan's vptr check, like hal/sim).
-add_library(tactus_drivers STATIC drivers/ati_netcan.cc drivers/mxt_packet.cc drivers/mxt_arm.cc)
+add_library(tactus_drivers STATIC drivers/ati_netcan.cc drivers/mxt_packet.cc drivers/mxt_arm.cc
+            drivers/omni_bridge.cc)
 target_link_libraries(tactus_drivers PUBLIC tactus_hal PRIVATE tactus_build_flags)
 
 if(NOT TACTUS_TARGET_M7)
   # Linux backends.
-  add_library(tactus_hal_linux STATIC linux/monotonic_clock.cc linux/udp_port.cc linux/socketcan_bus.cc)
+  add_library(tactus_hal_linux STATIC linux/monotonic_clock.cc linux/udp_port.cc linux/socketcan_bus.cc
+              linux/rt_loop.cc)
   target_link_libraries(tactus_hal_linux PUBLIC tactus_hal PRIVATE tactus_build_flags)
 endif()
 

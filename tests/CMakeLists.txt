@@ -13,6 +13,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/contact/solvers_test.cc
   unit/drivers/ati_netcan_test.cc
   unit/drivers/mxt_test.cc
+  unit/drivers/omni_bridge_test.cc
   unit/explore/explorer_test.cc
   unit/explore/plane_planner_test.cc
   unit/kinematics/kinematics_test.cc
@@ -95,7 +96,7 @@ else()
   # The simulated rig (hal/sim), host side.
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
                            unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
-                           unit/linux/udp_port_test.cc)
+                           unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)
