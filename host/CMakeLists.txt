@@ -5,17 +5,24 @@ add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc obje
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim PRIVATE tactus_build_flags)
 
+# The files the host reads: the TOML configuration and run folders (small, so the fuzzers
+# link them without the model).
+find_package(tomlplusplus REQUIRED)
+add_library(tactus_host_files STATIC config.cc run_reader.cc)
+target_include_directories(tactus_host_files PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tactus_host_files PUBLIC tactus_host_lib
+                      PRIVATE tomlplusplus::tomlplusplus tactus_build_flags)
+
 # The model: contours, loft, fits, metrics against the simulated truth, export (Assimp);
 # reading run folders back; the paper's verification (it fits spheres).
 find_package(assimp REQUIRED)
-find_package(tomlplusplus REQUIRED)
 add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.cc model/fit.cc
             model/implicit.cc
-            model/metrics.cc model/export.cc model_files.cc run_reader.cc verify.cc
-            mcap_writer.cc run_mcap.cc config.cc calibrate.cc teleop.cc)
+            model/metrics.cc model/export.cc model_files.cc verify.cc
+            mcap_writer.cc run_mcap.cc calibrate.cc teleop.cc)
 target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_sim
-                      PRIVATE assimp::assimp tomlplusplus::tomlplusplus tactus_build_flags)
+target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_host_files tactus_sim
+                      PRIVATE assimp::assimp tactus_build_flags)
 
 # The report: SVG plots and one HTML page whose 3-D view is three.js, bundled by esbuild
 # from host/report/node_modules (scripts/bootstrap runs npm ci there) and embedded.

@@ -239,18 +239,22 @@ std::string LoadConfigFile(const std::string& path, HostConfig& config) {
   if (!in) return "cannot open '" + path + "'";
   std::ostringstream text;
   text << in.rdbuf();
+  return ParseConfigText(text.str(), path, config);
+}
+
+std::string ParseConfigText(const std::string& text, const std::string& name, HostConfig& config) {
   toml::table table;
   try {
-    table = toml::parse(text.str(), path);
+    table = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    return path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description());
+    return name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description());
   }
   HostConfig next = config;
   std::vector<Key> keys = Keys(next);
   const std::string problem = Apply(table, "", keys);
-  if (!problem.empty()) return path + ":" + problem;
+  if (!problem.empty()) return name + ":" + problem;
   const std::string inconsistent = CheckConsistency(next);
-  if (!inconsistent.empty()) return path + ": " + inconsistent;
+  if (!inconsistent.empty()) return name + ": " + inconsistent;
   config = next;
   return "";
 }

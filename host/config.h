@@ -70,6 +70,8 @@ struct HostConfig {
 // "path:line: problem" (an unknown key, a wrong type, a value out of range, bad TOML);
 // `config` is unchanged on failure.
 std::string LoadConfigFile(const std::string& path, HostConfig& config);
+// The same for TOML text already read; `name` stands for the file in messages.
+std::string ParseConfigText(const std::string& text, const std::string& name, HostConfig& config);
 // `assignment` is "section.key=VALUE" with VALUE in TOML syntax (a string may be bare).
 std::string SetConfigKey(const std::string& assignment, HostConfig& config);
 // The whole configuration as TOML, each key with its meaning as a comment.

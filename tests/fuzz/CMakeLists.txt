@@ -2,7 +2,7 @@
 # target). Each ctest entry fuzzes one harness for TACTUS_FUZZ_SECONDS from the seed corpus
 # in tests/fuzz/corpus/NAME (read only; what the fuzzer finds goes to build/fuzz/corpus/NAME).
 # docs/reliability.md lists the harnesses and the properties each checks.
-set(TACTUS_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz test runs")
+set(TACTUS_FUZZ_SECONDS 45 CACHE STRING "Seconds each fuzz test runs (45: nine harnesses in the 30-minute test budget)")
 # A fixed seed makes a run repeatable (the same inputs in the same order, as far as the time
 # allows); set another to explore further.
 set(TACTUS_FUZZ_SEED 1 CACHE STRING "libFuzzer's -seed for the fuzz tests")
@@ -27,6 +27,12 @@ tactus_fuzzer(fuzz_profile_csv SOURCES fuzz_profile_csv.cc LIBRARIES tactus_host
 tactus_fuzzer(fuzz_stl SOURCES fuzz_stl.cc LIBRARIES tactus_sim CORPUS stl)
 tactus_fuzzer(fuzz_contact_log SOURCES fuzz_contact_log.cc LIBRARIES tactus_host_lib
               CORPUS contact_log)
+tactus_fuzzer(fuzz_ati SOURCES fuzz_ati.cc LIBRARIES tactus_drivers CORPUS ati)
+tactus_fuzzer(fuzz_mxt SOURCES fuzz_mxt.cc LIBRARIES tactus_drivers CORPUS mxt)
+tactus_fuzzer(fuzz_omni SOURCES fuzz_omni.cc LIBRARIES tactus_common CORPUS omni)
+tactus_fuzzer(fuzz_config SOURCES fuzz_config.cc LIBRARIES tactus_host_files CORPUS config)
+tactus_fuzzer(fuzz_run_reader SOURCES fuzz_run_reader.cc LIBRARIES tactus_host_files
+              CORPUS run_reader)
 
 # Regenerates tests/fuzz/corpus/host_link from the real encoders (not run by the tests).
 add_executable(write_host_link_seeds write_host_link_seeds.cc)

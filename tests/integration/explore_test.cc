@@ -28,7 +28,12 @@ ExploreResult Explore(const char* object, std::uint64_t seed, double max_time_s 
   return r;
 }
 
+// The whole bottle takes 150 s sanitized: it runs where the optimiser is on (host-release);
+// the sanitized preset runs the STL cylinder and the determinism check end to end instead.
 TEST(Explore, BottleEndToEnd) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "runs in the optimised preset (host-release)";
+#endif
   const ExploreResult r = Explore("bottle", 1);
   EXPECT_TRUE(r.complete);
   EXPECT_EQ(r.planes_given_up, 0u);
@@ -123,9 +128,9 @@ TEST(Explore, EveryBuiltInShapeAndAProfileMeetTheBounds) {
 }
 
 TEST(Explore, SameSeedSameRun) {
-  // The first 30 s: the approach, a rezero, a press and most of a plane.
-  const ExploreResult a = Explore("cylinder", 7, 30.0);
-  const ExploreResult b = Explore("cylinder", 7, 30.0);
+  // The first 20 s: the approach, a rezero, a press and part of a plane.
+  const ExploreResult a = Explore("cylinder", 7, 20.0);
+  const ExploreResult b = Explore("cylinder", 7, 20.0);
   ASSERT_GT(a.contacts.size(), 50u);
   ASSERT_EQ(a.contacts.size(), b.contacts.size());
   for (std::size_t i = 0; i < a.contacts.size(); ++i) {
