@@ -112,7 +112,12 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     }
   }
   if (in.link_alive) last_link_ns_ = in.now_ns;
-  if (running_ && in.arm_status != Status::kOk) supervisor_.Latch(safety::Trip::kArmRefused);
+  // The arm's link reported lost (the MXT driver after its missed replies): an arm timeout;
+  // anything else not ok is a refusal.
+  if (running_ && in.arm_status != Status::kOk) {
+    supervisor_.Latch(in.arm_status == Status::kOffline ? safety::Trip::kArmTimeout
+                                                        : safety::Trip::kArmRefused);
+  }
 
   switch (in.command) {
     case Command::kStart:

@@ -67,9 +67,13 @@ struct ControllerInputs {
   std::uint16_t ft_device_status = 0;
   bool joints_new = false;  // arm feedback arrived this step
   JointVector joints = JointVector::Zero();
-  bool arm_cycle = false;           // the arm waits for its next command
-  Status arm_status = Status::kOk;  // the arm's answer to the previous command
-  bool link_alive = false;          // a host-link message arrived this step
+  bool arm_cycle = false;  // the arm waits for its next command
+  // The arm's answer to the previous command: kOk, kOffline (its link is lost: the MXT
+  // driver after hold_after_missed missed replies; latches an arm timeout) or a refusal
+  // (any other status; latches arm_refused). A single missed reply is not a status: it is
+  // joints_new = false.
+  Status arm_status = Status::kOk;
+  bool link_alive = false;  // a host-link message arrived this step
   Command command = Command::kNone;
 };
 

@@ -91,6 +91,18 @@ Status ReadUntilSample(AtiNetCan& ft, std::uint64_t& now, FtSample& s, int limit
   return st;
 }
 
+// The board on its bus and the driver, started and past its first sample.
+struct Started {
+  sim::AtiNetCanSim board;
+  sim::AtiCanBus bus{board};
+  AtiNetCan ft{bus, AtiNetCanConfig{}};
+  std::uint64_t now = 0;
+  FtSample s;
+  bool Start() {
+    return ft.Start(now) == Status::kOk && ReadUntilSample(ft, now, s) == Status::kOk;
+  }
+};
+
 TEST(AtiNetCan, StartsUpAgainstTheBoardAndReadsItsWrench) {
   sim::AtiNetCanSim board;
   sim::AtiCanBus bus(board);
@@ -126,13 +138,12 @@ TEST(AtiNetCan, StartsUpAgainstTheBoardAndReadsItsWrench) {
 }
 
 TEST(AtiNetCan, CriticalStatusReachesTheSupervisorAndCanErrorResets) {
-  sim::AtiNetCanSim board;
-  sim::AtiCanBus bus(board);
-  AtiNetCan ft(bus, AtiNetCanConfig{});
-  std::uint64_t now = 0;
-  ASSERT_EQ(ft.Start(now), Status::kOk);
-  FtSample s;
-  ASSERT_EQ(ReadUntilSample(ft, now, s), Status::kOk);
+  Started r;
+  ASSERT_TRUE(r.Start());
+  sim::AtiNetCanSim& board = r.board;
+  AtiNetCan& ft = r.ft;
+  std::uint64_t& now = r.now;
+  FtSample& s = r.s;
   // The board answers a poll when it gets it: the first read after a change still holds
   // the poll sent before it.
   board.SetWrench(Wrench{}, 0x0010);  // supply voltage: critical
@@ -168,13 +179,12 @@ TEST(AtiNetCan, ASilentBoardGoesOfflineAfterItsRetries) {
 }
 
 TEST(AtiNetCan, LostPollsAreCountedThenOffline) {
-  sim::AtiNetCanSim board;
-  sim::AtiCanBus bus(board);
-  AtiNetCan ft(bus, AtiNetCanConfig{});
-  std::uint64_t now = 0;
-  ASSERT_EQ(ft.Start(now), Status::kOk);
-  FtSample s;
-  ASSERT_EQ(ReadUntilSample(ft, now, s), Status::kOk);
+  Started r;
+  ASSERT_TRUE(r.Start());
+  sim::AtiCanBus& bus = r.bus;
+  AtiNetCan& ft = r.ft;
+  std::uint64_t& now = r.now;
+  FtSample& s = r.s;
   bus.drop_replies = true;
   ASSERT_EQ(ReadUntilSample(ft, now, s), Status::kOk);  // the poll already answered
   EXPECT_EQ(ReadUntilSample(ft, now, s, 400), Status::kOffline);
@@ -182,13 +192,12 @@ TEST(AtiNetCan, LostPollsAreCountedThenOffline) {
 }
 
 TEST(AtiNetCan, GarbledFramesAreNeverASample) {
-  sim::AtiNetCanSim board;
-  sim::AtiCanBus bus(board);
-  AtiNetCan ft(bus, AtiNetCanConfig{});
-  std::uint64_t now = 0;
-  ASSERT_EQ(ft.Start(now), Status::kOk);
-  FtSample s;
-  ASSERT_EQ(ReadUntilSample(ft, now, s), Status::kOk);
+  Started r;
+  ASSERT_TRUE(r.Start());
+  sim::AtiCanBus& bus = r.bus;
+  AtiNetCan& ft = r.ft;
+  std::uint64_t& now = r.now;
+  FtSample& s = r.s;
   bus.garble_length = true;
   ASSERT_EQ(ReadUntilSample(ft, now, s), Status::kOk);  // the poll already answered
   const std::uint32_t samples = ft.counters().samples;

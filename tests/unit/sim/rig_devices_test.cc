@@ -8,8 +8,10 @@
 #include "firmware/core/contact/fusion_solver.h"
 #include "firmware/core/kinematics/forward.h"
 #include "firmware/core/kinematics/inverse.h"
+#include "hal/sim/objects.h"
 #include "hal/sim/omni_sim.h"
 #include "hal/sim/rig.h"
+#include "hal/sim/rig_loop.h"
 #include "hal/sim/verification_probe.h"
 
 namespace tactus::sim {
@@ -190,6 +192,43 @@ TEST(ArmSim, PoseTargetsGoThroughTheControllersInverseKinematics) {
   EXPECT_EQ(arm.refused(), 1u);
   for (int i = 0; i < 100; ++i) arm.Step(0.001);
   EXPECT_LT((arm.FlangePose().translation() - target.translation()).norm(), 1e-6);  // held
+}
+
+}  // namespace
+}  // namespace tactus::sim
+
+namespace tactus::sim {
+namespace {
+
+// The arm driver's verdicts reach the supervisor: a lost link (MXT after its missed
+// replies) latches an arm timeout, a refused command an arm refusal; both stay latched.
+TEST(ArmStatus, ALostLinkLatchesAnArmTimeoutAndARefusalLatchesArmRefused) {
+  for (const Status verdict : {Status::kOffline, Status::kJointLimit}) {
+    BuiltinObjects objects;
+    Scene scene;
+    scene.SetObject(objects.Find("bottle"), Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
+    const RigConfig rig_config = DefaultRigConfig(1);
+    Controller controller;
+    ASSERT_EQ(controller.Configure(DefaultControllerConfig(rig_config, scene)), Status::kOk);
+    JointVector seed;
+    seed << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
+    const Result<JointVector> q0 = controller.JointsForTip(Vec3(0.36, 0.0, 0.30), seed);
+    ASSERT_TRUE(q0.ok());
+    Rig rig(rig_config, scene, q0.value());
+    Status arm_status = Status::kOk;
+    for (int step = 0; step < 200; ++step)
+      (void)StepRigAndController(rig, controller, step == 0, arm_status);
+    ASSERT_FALSE(controller.supervisor().tripped());
+    arm_status = verdict;
+    ControllerOutputs out = StepRigAndController(rig, controller, false, arm_status);
+    EXPECT_TRUE(controller.supervisor().tripped());
+    EXPECT_TRUE(
+        controller.supervisor().trip() ==
+        (verdict == Status::kOffline ? safety::Trip::kArmTimeout : safety::Trip::kArmRefused));
+    for (int step = 0; step < 10; ++step)
+      out = StepRigAndController(rig, controller, false, arm_status);
+    EXPECT_TRUE(controller.supervisor().tripped());  // latched
+  }
 }
 
 }  // namespace
