@@ -19,11 +19,23 @@ struct Key {
   std::function<std::string(const toml::node&)> set;  // "" or what is wrong with the value
 };
 
+// A TOML basic string: quote and backslash escaped, control characters as \uXXXX (a value
+// read from "\r" or "\u0001" must dump to something that reads back: fuzz_config found it).
 std::string Quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7F) {
+      static const char kHex[] = "0123456789ABCDEF";
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xF];
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }

@@ -15,6 +15,19 @@ std::string Write(const std::string& name, const std::string& text) {
   return path.string();
 }
 
+// fuzz_config's first finding: a string read from escapes ("\r", a backslash, a quote)
+// dumped raw and did not read back.
+TEST(Config, StringsWithEscapesDumpToTomlThatReadsBack) {
+  HostConfig c;
+  ASSERT_EQ(ParseConfigText("[explore]\nout = \"a\\\\b\\r\\\"c\\u0001\"\n", "in.toml", c), "");
+  EXPECT_EQ(c.explore.out, std::string("a\\b\r\"c\x01"));
+  const std::string dump = DumpConfig(c);
+  HostConfig back;
+  ASSERT_EQ(ParseConfigText(dump, "dump.toml", back), "");
+  EXPECT_EQ(back.explore.out, c.explore.out);
+  EXPECT_EQ(DumpConfig(back), dump);
+}
+
 TEST(Config, TheDumpReadsBackToTheSameConfiguration) {
   HostConfig changed;
   ASSERT_EQ(SetConfigKey("explore.object=cone", changed), "");
