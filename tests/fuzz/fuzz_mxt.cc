@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "common/byte_order.h"
 #include "hal/drivers/mxt_arm.h"
 #include "hal/drivers/mxt_packet.h"
 #include "tests/fuzz/fuzz_check.h"
@@ -23,7 +24,7 @@ class ScriptedPort final : public tactus::hal::DatagramPort {
 
  private:
   tactus::Status DoSend(const std::uint8_t* d, std::size_t n) override {
-    if (n == mxt::kPacketBytes) std::memcpy(&last_count, d + 60, 4);  // little-endian host
+    if (n == mxt::kPacketBytes) last_count = tactus::GetLe32(d + 60);
     return tactus::Status::kOk;
   }
   tactus::Status DoReceive(std::uint8_t* d, std::size_t capacity, std::size_t& n) override {
@@ -34,7 +35,7 @@ class ScriptedPort final : public tactus::hal::DatagramPort {
     n = std::min<std::size_t>(mxt::kPacketBytes, size_ - pos_);
     if (n > capacity) return tactus::Status::kBusy;
     std::memcpy(d, data_ + pos_, n);
-    if (n == mxt::kPacketBytes && (data_[pos_ + 6] & 1) != 0) std::memcpy(d + 60, &last_count, 4);
+    if (n == mxt::kPacketBytes && (data_[pos_ + 6] & 1) != 0) tactus::PutLe32(d + 60, last_count);
     pos_ += n;
     served_ = true;
     return tactus::Status::kOk;
