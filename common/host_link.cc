@@ -14,6 +14,18 @@ std::uint16_t Crc16(const std::uint8_t* data, std::size_t length) {
   return crc;
 }
 
+bool KnownType(std::uint8_t type) {
+  switch (static_cast<FrameType>(type)) {
+    case FrameType::kPilInputs:
+    case FrameType::kPilOutputs:
+    case FrameType::kPilSummary:
+    case FrameType::kTelemetry:
+    case FrameType::kCommand:
+      return true;
+  }
+  return false;
+}
+
 std::size_t EncodeFrame(FrameType type, std::uint8_t sequence, const std::uint8_t* payload,
                         std::size_t length, std::uint8_t* out) {
   if (length > kMaxPayload) return 0;
@@ -45,10 +57,7 @@ Status FrameDecoder::Push(std::uint8_t byte) {
       return Status::kBusy;
     case Stage::kType:
       checked_[1] = byte;
-      if (byte < static_cast<std::uint8_t>(FrameType::kPilInputs) ||
-          byte > static_cast<std::uint8_t>(FrameType::kPilSummary)) {
-        break;
-      }
+      if (!KnownType(byte)) break;
       frame_.type = static_cast<FrameType>(byte);
       stage_ = Stage::kSequence;
       return Status::kBusy;

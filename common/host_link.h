@@ -32,7 +32,13 @@ enum class FrameType : std::uint8_t {
   kPilInputs = 0x01,   // host -> core: one controller step's inputs (processor in the loop)
   kPilOutputs = 0x02,  // core -> host: that step's outputs
   kPilSummary = 0x03,  // core -> host: the exploration's counters, when it has ended
+                       // (also tactus-fw's answer to a summary request)
+  kTelemetry = 0x10,   // tactus-fw -> host: a control step's outputs (common/fw_messages.h)
+  kCommand = 0x11,     // host -> tactus-fw: command, heartbeat, limits (common/fw_messages.h)
 };
+
+// One of the FrameType values (the decoder drops frames of any other type).
+bool KnownType(std::uint8_t type);
 
 std::uint16_t Crc16(const std::uint8_t* data, std::size_t length);
 

@@ -11,5 +11,16 @@ if(TACTUS_TARGET_M7)
 endif()
 if(TACTUS_TARGET_M7)
   # The processor-in-the-loop image: the Controller on the M7, its devices on the host.
-  tactus_firmware_image(pil_explore_m7 SOURCES pil/pil_main.cc LIBRARIES tactus_sim tactus_core)
+  tactus_firmware_image(pil_explore_m7 SOURCES pil/pil_main.cc LIBRARIES tactus_fw_node tactus_sim tactus_core)
+endif()
+
+# The firmware node: the Controller with its devices and the host link (heap-free; the
+# co-processor's build runs it in tests, tactus-fw on Linux).
+add_library(tactus_fw_node STATIC node/fw_node.cc)
+target_link_libraries(tactus_fw_node PUBLIC tactus_core tactus_drivers PRIVATE tactus_build_flags)
+if(NOT TACTUS_TARGET_M7)
+  # tactus-fw: the node as a Linux process (firmware/linux/fw_main.cc), next to tactus.
+  add_executable(tactus-fw linux/fw_main.cc)
+  target_link_libraries(tactus-fw PRIVATE tactus_fw_node tactus_hal_linux tactus_sim tactus_build_flags)
+  set_target_properties(tactus-fw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/host)
 endif()

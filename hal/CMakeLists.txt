@@ -7,7 +7,7 @@ target_link_libraries(tactus_hal INTERFACE tactus_common)
 # the same code in tactus-fw on Linux and on the co-processor (where the toolchain drops
 # exceptions and RTTI; on the host they keep RTTI for UBSan's vptr check, like hal/sim).
 add_library(tactus_drivers STATIC drivers/ati_netcan.cc drivers/mxt_packet.cc drivers/mxt_arm.cc
-            drivers/omni_bridge.cc)
+            drivers/omni_bridge.cc drivers/datagram_can_bus.cc)
 target_link_libraries(tactus_drivers PUBLIC tactus_hal PRIVATE tactus_build_flags)
 
 if(NOT TACTUS_TARGET_M7)
@@ -22,7 +22,7 @@ endif()
 add_library(tactus_sim STATIC sim/ft_sensor_sim.cc sim/shape.cc sim/profile_shape.cc sim/objects.cc
             sim/contact_physics.cc sim/arm_sim.cc sim/rig.cc sim/omni_sim.cc
             sim/verification_probe.cc sim/ati_netcan_sim.cc sim/ati_can_bus.cc
-            sim/mxt_controller_sim.cc sim/rig_loop.cc sim/fil_run.cc)
+            sim/mxt_controller_sim.cc sim/rig_loop.cc sim/fil_run.cc sim/rig_peer.cc)
 target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_drivers tactus_core PRIVATE tactus_build_flags)
 if(NOT TACTUS_TARGET_M7)
   # Mesh objects allocate: host builds only.

@@ -1,9 +1,9 @@
 # The host app: the `tactus` command line. It uses the core only through its public API.
 # The rig side of the host (runs, logs, objects): also what the tests and fuzzers link.
-add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc object_files.cc
+add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc loopback_rig.cc object_files.cc
             run_folder.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim PRIVATE tactus_build_flags)
+target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim tactus_hal_linux PRIVATE tactus_build_flags)
 
 # The files the host reads: the TOML configuration and run folders (small, so the fuzzers
 # link them without the model).
@@ -46,5 +46,5 @@ target_link_libraries(tactus_report PUBLIC tactus_model PRIVATE tactus_build_fla
 # The commands.
 add_executable(tactus main.cc cli_args.cc explore_command.cc object_command.cc replay_command.cc
                verify_command.cc report_command.cc calibrate_command.cc teleop_command.cc
-               export_command.cc)
+               export_command.cc peer_command.cc)
 target_link_libraries(tactus PRIVATE tactus_host_lib tactus_model tactus_report tactus_build_flags)

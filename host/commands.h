@@ -37,4 +37,9 @@ extern const char* const kTeleopHelp;
 int ExportCommand(int argc, char** argv);
 extern const char* const kExportHelp;
 
+// tactus peer [--object NAME] [--mxt-port P] [--can-port P] ...: the simulated rig as networked
+// devices in real time (the loopback rig's far end)
+int PeerCommand(int argc, char** argv, const HostConfig& config);
+extern const char* const kPeerHelp;
+
 }  // namespace tactus::host

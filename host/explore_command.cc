@@ -1,4 +1,6 @@
 // tactus explore: the autonomous exploration on the simulated rig (docs/host.md).
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
+#include "host/loopback_rig.h"
 #include "host/model_files.h"
 #include "host/object_files.h"
 #include "host/pil_rig.h"
@@ -33,6 +36,14 @@ const char* const kExploreHelp =
 namespace {
 
 int Fail(const std::string& message) { return cli::Fail("explore", message); }
+
+std::string SelfPath() {
+  char path[4096];
+  const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) return "tactus";
+  path[n] = '\0';
+  return path;
+}
 
 }  // namespace
 
@@ -67,8 +78,15 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   app.add_option("--rig", rig_kind,
                  "sim: the core runs in this process; qemu: on the Cortex-M7 in QEMU "
                  "(processor in the loop), each step over the emulated UART, about 1 s of wall "
-                 "time per robot second")
+                 "time per robot second; loopback: tactus-fw with the real drivers and `tactus "
+                 "peer` (the simulated devices on UDP) as separate processes, in real time")
       ->capture_default_str();
+  std::string fw_path, fault;
+  app.add_option("--fw", fw_path, "tactus-fw for --rig loopback (default: next to tactus)");
+  app.add_option("--fault", fault,
+                 "--rig loopback: KIND@S, a device fault from S seconds after the first arm "
+                 "move: lose-mxt (the arm's replies lost), late-mxt (each a packet late), "
+                 "lose-can (the F/T sensor's replies lost)");
   app.add_option("--image", image, "the processor-in-the-loop image (the m7 preset builds it)")
       ->capture_default_str();
   app.add_flag("--quiet", quiet, "no progress line");
@@ -89,7 +107,8 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   }
   if (!(options.max_robot_time_s > 0.0) || !std::isfinite(options.max_robot_time_s))
     return Fail("--max-time wants a positive number of seconds");
-  if (rig_kind != "sim" && rig_kind != "qemu") return Fail("--rig wants sim or qemu");
+  if (rig_kind != "sim" && rig_kind != "qemu" && rig_kind != "loopback")
+    return Fail("--rig wants sim, qemu or loopback");
   if (object.empty() || out_dir.empty() || image.empty())
     return Fail("--object, --out and --image want a value");
 
@@ -131,10 +150,46 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     if (!started.empty()) return Fail(started);
     backend = &pil;
   }
-  const std::string problem =
-      RunExplore(rig, controller, scene, options, progress, result, backend);
-  if (!quiet) std::cerr << "\n";
-  if (!problem.empty()) return Fail(problem);
+  std::string problem;
+  if (rig_kind != "loopback" && !fault.empty()) return Fail("--fault is for --rig loopback");
+  if (rig_kind == "loopback") {
+    if (config.calibration.valid)
+      std::cerr << "tactus explore: --rig loopback: tactus-fw runs the nominal tool, not the "
+                   "saved calibration\n";
+    LoopbackOptions lo;
+    lo.self = SelfPath();
+    lo.fw = fw_path.empty() ? lo.self.substr(0, lo.self.rfind('/') + 1) + "tactus-fw" : fw_path;
+    std::ostringstream at;
+    at << at_x << "," << at_y << "," << at_yaw_deg;
+    lo.peer_args = {"--object", object, "--at", at.str(), "--seed", std::to_string(options.seed)};
+    if (!fault.empty()) {
+      const std::size_t at_sign = fault.find('@');
+      const std::string kind = fault.substr(0, at_sign);
+      double after_s = 0.0;
+      if (at_sign == std::string::npos || !cli::ParseDouble(fault.substr(at_sign + 1), after_s) ||
+          after_s < 0.0 || (kind != "lose-mxt" && kind != "late-mxt" && kind != "lose-can"))
+        return Fail("--fault wants lose-mxt@S, late-mxt@S or lose-can@S, not '" + fault + "'");
+      lo.peer_args.push_back("--" + kind + "-after");
+      lo.peer_args.push_back(fault.substr(at_sign + 1));
+    }
+    const Vec3 expected = options.world_from_object.translation() * 1e3;
+    std::ostringstream fw_at;
+    fw_at << expected.x() << "," << expected.y() << "," << expected.z();
+    lo.fw_args = {"--at", fw_at.str()};
+    lo.tip_radius_m = rig.tool.tip_radius;
+    LoopbackFigures figures;
+    problem = RunLoopback(lo, scene, options, progress, result, figures);
+    if (!quiet) std::cerr << "\n";
+    if (!problem.empty()) return Fail(problem);
+    std::cerr << figures.fw_report << "tactus explore: loopback: " << figures.telemetry
+              << " telemetry frames (" << figures.telemetry_lost << " lost), " << figures.commands
+              << " commands (" << figures.rejected << " rejected); trip "
+              << safety::TripName(result.trip) << "; peer: " << figures.peer_truth << "\n";
+  } else {
+    problem = RunExplore(rig, controller, scene, options, progress, result, backend);
+    if (!quiet) std::cerr << "\n";
+    if (!problem.empty()) return Fail(problem);
+  }
   // The model: a run too short for one (fewer than two planes) still writes its folder.
   ModelOutputs model;
   const std::string no_model =

@@ -29,6 +29,8 @@ constexpr const char* kUsage =
     "  verify     the paper's verification: a sphere pressed on the tip, then a sphere fit\n"
     "  calibrate  bias and tool gravity, saved to the configuration\n"
     "  teleop     the manual exploration with the (simulated) Phantom Omni\n"
+    "  peer       the simulated rig as networked devices (MXT, CAN over UDP) in real time,\n"
+    "             for tactus-fw: the loopback rig's far end\n"
     "  contact    the paper's record (CSV) to world contact points\n"
     "  object     a rig object as a closed STL\n"
     "  config     --dump: every configuration key with its value\n"
@@ -136,6 +138,7 @@ int Run(int argc, char** argv) {
   if (command == "report") return tactus::host::ReportCommand(argc, argv);
   if (command == "calibrate") return tactus::host::CalibrateCommand(argc, argv, config);
   if (command == "teleop") return tactus::host::TeleopCommand(argc, argv, config);
+  if (command == "peer") return tactus::host::PeerCommand(argc, argv, config);
   if (command == "export") return tactus::host::ExportCommand(argc, argv);
   return Fail("unknown command '" + command + "'\n" + kUsage);
 }

@@ -8,6 +8,7 @@ endif()
 # minitest on the Cortex-M7 (QEMU). See tests/support/test.h.
 set(TACTUS_CORE_TEST_SOURCES
   unit/common/host_link_test.cc
+  unit/common/fw_messages_test.cc
   unit/contact/conditioning_test.cc
   unit/contact/friction_test.cc
   unit/contact/solvers_test.cc
@@ -17,6 +18,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/explorer_test.cc
   unit/explore/plane_planner_test.cc
   unit/kinematics/kinematics_test.cc
+  unit/node/fw_node_test.cc
   unit/motion/jerk_profile_test.cc
   unit/motion/trajectory_generator_test.cc
   unit/safety/supervisor_test.cc)
@@ -29,7 +31,7 @@ if(TACTUS_TARGET_M7)
 
   tactus_firmware_image(core_tests_m7
     SOURCES ${TACTUS_CORE_TEST_SOURCES}
-    LIBRARIES tactus_core tactus_drivers tactus_sim tactus_minitest)
+    LIBRARIES tactus_fw_node tactus_core tactus_drivers tactus_sim tactus_minitest)
   add_test(NAME m7.core_tests COMMAND core_tests_m7)
   set_tests_properties(m7.core_tests PROPERTIES TIMEOUT 300)
 
@@ -88,7 +90,7 @@ else()
 
   add_executable(core_tests ${TACTUS_CORE_TEST_SOURCES})
   target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(core_tests PRIVATE tactus_core tactus_drivers tactus_sim GTest::gtest_main tactus_build_flags)
+  target_link_libraries(core_tests PRIVATE tactus_fw_node tactus_core tactus_drivers tactus_sim GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(core_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
   add_subdirectory(bench)
@@ -214,6 +216,28 @@ else()
   add_test(NAME verify.catches_a_wrong_tip COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;verify;--check;--friction;0;--tip-error;0.2;--out;${CMAKE_BINARY_DIR}/verify-wrong-tip"
            -DEXPECT_RC=1 "-DEXPECT=OUTSIDE the bounds" -P ${expect})
+  endif()
+
+  if(NOT TACTUS_SANITIZE)
+    # The loopback rig (issue 8): tactus-fw with the real drivers, `tactus peer` (the MELFA
+    # controller on MXT, the ATI board on CAN over UDP) and tactus as separate processes in
+    # real time. Two planes of the cylinder complete; lost or late MXT replies mid-run end in
+    # a hold (arm timeout), never a jump (the simulated controller stops on one); a lost
+    # sensor trips the F/T watchdog. Serial: they run against the wall clock.
+    add_test(NAME loopback.two_planes COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;2;--out;${CMAKE_BINARY_DIR}/loopback-run;--quiet"
+             -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*complete, 2 planes" -P ${expect})
+    foreach(fault lose-mxt late-mxt lose-can)
+      set(trip arm_timeout)
+      if(fault STREQUAL "lose-can")
+        set(trip ft_timeout)
+      endif()
+      add_test(NAME loopback.${fault}_holds COMMAND ${CMAKE_COMMAND}
+               "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;2;--fault;${fault}@3;--out;${CMAKE_BINARY_DIR}/loopback-${fault};--quiet"
+               -DEXPECT_RC=1 "-DEXPECT=trip ${trip}; peer: .*arm_stopped=0" -P ${expect})
+    endforeach()
+    set_tests_properties(loopback.two_planes loopback.lose-mxt_holds loopback.late-mxt_holds
+                         loopback.lose-can_holds PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
   endif()
 
   if(NOT TACTUS_SANITIZE)

@@ -79,6 +79,14 @@ safety::SupervisorInputs Controller::SupervisorView(std::uint64_t now) const {
   return s;
 }
 
+Status Controller::SetForceLimit(double newtons) {
+  safety::SupervisorLimits limits = supervisor_.limits();
+  limits.force_limit_n = newtons;
+  const Status s = supervisor_.SetLimits(limits);
+  if (s == Status::kOk) config_.limits = limits;
+  return s;
+}
+
 ControllerOutputs Controller::Step(const ControllerInputs& in) {
   ControllerOutputs out;
   if (!configured_) return out;

@@ -107,6 +107,11 @@ class Controller {
 
   ControllerOutputs Step(const ControllerInputs& in);
 
+  // The supervisor's force limit, changed at run time (a host-link command): above zero and
+  // at most the compiled maximum (safety::kMaxForceLimitN), else kInvalidArgument and the
+  // limit is unchanged. A link can lower the limit, or raise it back up to that maximum.
+  Status SetForceLimit(double newtons);
+
   const explore::Explorer& explorer() const { return explorer_; }
   const safety::Supervisor& supervisor() const { return supervisor_; }
   bool running() const { return running_; }

@@ -16,6 +16,7 @@
 #include "common/pil_messages.h"
 #include "firmware/boards/mps2_an500/uart.h"
 #include "firmware/core/controller.h"
+#include "firmware/node/fw_node.h"
 #include "hal/sim/rig_loop.h"
 
 namespace {
@@ -50,42 +51,6 @@ ControllerInputs ToCore(const link::PilInputs& m) {
   return in;
 }
 
-template <std::size_t N, typename V>
-void Put(std::array<float, N>& out, const V& v) {
-  for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(v(static_cast<int>(i)));
-}
-
-link::PilOutputs FromCore(const ControllerOutputs& o, bool want_pose) {
-  link::PilOutputs m;
-  m.arm_command_valid = o.arm_command_valid;
-  m.transitioned = o.transitioned;
-  m.contact_recorded = o.contact_recorded;
-  m.in_contact = o.in_contact;
-  m.done = o.done;
-  m.state = static_cast<std::uint8_t>(o.state);
-  m.reason = static_cast<std::uint8_t>(o.reason);
-  m.trip = static_cast<std::uint8_t>(o.trip);
-  if (o.arm_command_valid) Put(m.arm_command, o.arm_command);
-  if (o.contact_recorded) {
-    Put(m.contact.point, o.contact.point);
-    Put(m.contact.normal, o.contact.normal);
-    m.contact.normal_force = static_cast<float>(o.contact.normal_force);
-    m.contact.deformation = static_cast<float>(o.contact.deformation);
-    m.contact.stiffness = static_cast<float>(o.contact.stiffness);
-    m.contact.plane = o.contact.plane;
-    m.contact.status = static_cast<std::uint8_t>(o.estimate.status);
-  }
-  m.pose = want_pose || o.transitioned || o.contact_recorded;
-  if (m.pose) {
-    Put(m.tip, o.tip);
-    Put(m.sensor_origin, o.world_from_sensor.translation());
-    tactus::Vec6 w;
-    w << o.wrench.force, o.wrench.torque;
-    Put(m.wrench, w);
-  }
-  return m;
-}
-
 }  // namespace
 
 int main(int, char**) {
@@ -113,7 +78,8 @@ int main(int, char**) {
     }
     corrupt_in_a_row = 0;
     const ControllerOutputs out = g_controller.Step(ToCore(m));
-    std::size_t n = link::Encode(FromCore(out, m.want_pose), payload);
+    std::size_t n = link::Encode(
+        tactus::fw::ToWire(out, m.want_pose || out.transitioned || out.contact_recorded), payload);
     Send(link::FrameType::kPilOutputs, payload, n, sequence);
     if (m.want_summary) {
       const tactus::explore::Explorer& e = g_controller.explorer();

@@ -33,6 +33,7 @@ class UdpPort final : public DatagramPort {
   void Close();
   bool is_open() const { return fd_ >= 0; }
   std::uint16_t local_port() const { return local_port_; }
+  int fd() const { return fd_; }  // for poll(): readable when a datagram waits
 
  private:
   Status DoSend(const std::uint8_t* data, std::size_t length) override;

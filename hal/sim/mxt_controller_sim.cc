@@ -26,8 +26,9 @@ bool MxtControllerSim::Handle(const std::uint8_t* in, std::size_t length, std::u
   mxt::Packet reply;
   reply.command = p.command;
   reply.recv_type = mxt::DataType::kJoint;
+  const Vec6& position = report_measured_ ? reported_ : joints_;
   for (int j = 0; j < 6; ++j)
-    reply.dat.f[static_cast<std::size_t>(j)] = static_cast<float>(joints_(j));
+    reply.dat.f[static_cast<std::size_t>(j)] = static_cast<float>(position(j));
   reply.recv_extra = p.recv_extra;
   for (std::size_t k = 0; k < 3; ++k) {
     if (p.recv_extra[k] == mxt::DataType::kJointEncoder ||

@@ -23,13 +23,22 @@ class MxtControllerSim {
   // One packet in; true with a 196-byte reply in `out`. Malformed packets are ignored.
   bool Handle(const std::uint8_t* in, std::size_t length, std::uint8_t* out);
 
-  const Vec6& joints() const { return joints_; }
-  bool stopped() const { return stopped_; }  // a jump stopped it
+  // What the replies report from now on: the measured joints of an arm simulated elsewhere
+  // (the loopback rig's peer). Until called, replies report the last accepted command.
+  void Report(const Vec6& measured) {
+    reported_ = measured;
+    report_measured_ = true;
+  }
+
+  const Vec6& joints() const { return joints_; }  // the last accepted command
+  bool stopped() const { return stopped_; }       // a jump stopped it
   std::uint32_t moves() const { return moves_; }
   double largest_step_rad() const { return largest_step_; }
 
  private:
   Vec6 joints_;
+  Vec6 reported_ = Vec6::Zero();
+  bool report_measured_ = false;
   double max_step_rad_;
   bool stopped_ = false;
   std::uint32_t moves_ = 0;

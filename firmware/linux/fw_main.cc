@@ -1,0 +1,197 @@
+// tactus-fw: the control core as its own Linux process, with real devices or the simulated
+// peers (docs/hardware.md, docs/host_link.md). The FwNode (firmware/node/fw_node.h) runs in
+// a 1 kHz real-time loop (hal/linux/rt_loop.h) with
+//   the F/T sensor:  the ATI Net CAN OEM driver on SocketCAN (--can IFACE) or on CAN frames
+//                    in UDP datagrams (--can-udp HOST:PORT: a gateway, or `tactus peer`);
+//   the arm:         the MELFA MXT driver over UDP (--mxt HOST:PORT);
+//   the host link:   UDP, bound to --link-bind:--link-port (loopback by default), telemetry
+//                    to --host HOST:PORT, commands only from that host.
+// It prints "tactus-fw: link ADDRESS:PORT" once its sockets are open (the port it bound),
+// runs until SIGINT, SIGTERM, a quit command or --duration, then prints its figures.
+//
+// The controller is the default run's (hal/sim/rig_loop.h: the nominal RV-7FL, Mini45 and
+// probe) with the object expected at --at. Exit: 0 stopped cleanly; 1 a device never came
+// up; 2 bad usage or a socket that would not open.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "firmware/node/fw_node.h"
+#include "hal/drivers/ati_netcan.h"
+#include "hal/drivers/datagram_can_bus.h"
+#include "hal/drivers/mxt_arm.h"
+#include "hal/linux/monotonic_clock.h"
+#include "hal/linux/rt_loop.h"
+#include "hal/linux/socketcan_bus.h"
+#include "hal/linux/udp_port.h"
+#include "hal/sim/rig_loop.h"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void OnSignal(int) { g_stop = 1; }
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "tactus-fw: %s\n", message.c_str());
+  return 2;
+}
+
+// "HOST:PORT" (IPv4 dotted quad, port 1..65535).
+bool ParseEndpoint(const std::string& text, std::string& host, std::uint16_t& port) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) return false;
+  char* end = nullptr;
+  const long p = std::strtol(text.c_str() + colon + 1, &end, 10);
+  if (end == text.c_str() + colon + 1 || *end != '\0' || p < 1 || p > 65535) return false;
+  host = text.substr(0, colon);
+  port = static_cast<std::uint16_t>(p);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mxt_text = "192.168.0.20:10000", can_iface, can_udp_text, host_text;
+  std::string link_bind = "127.0.0.1";
+  int link_port = 10100;
+  std::vector<double> at_mm = {450.0, 0.0, 0.0};
+  double duration_s = 0.0;
+  int priority = 80;
+  bool no_rt = false, quiet = false;
+  CLI::App app{
+      "The control core as a Linux process: the ATI F/T sensor on CAN, the MELFA arm on "
+      "MXT, the host link on UDP (docs/hardware.md).",
+      "tactus-fw"};
+  app.add_option("--mxt", mxt_text, "the MELFA controller's MXT address HOST:PORT")
+      ->capture_default_str();
+  app.add_option("--can", can_iface, "the F/T sensor's SocketCAN interface (e.g. can0)");
+  app.add_option("--can-udp", can_udp_text,
+                 "or: the F/T sensor's CAN frames in UDP datagrams at HOST:PORT");
+  app.add_option("--link-bind", link_bind, "the host link's local address")->capture_default_str();
+  app.add_option("--link-port", link_port, "the host link's local port (0: any free one)")
+      ->capture_default_str();
+  app.add_option("--host", host_text,
+                 "the host's HOST:PORT (telemetry goes there; commands are "
+                 "taken from it alone)")
+      ->required();
+  app.add_option("--at", at_mm, "X,Y,Z: where the object is expected, mm (base frame)")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--duration", duration_s, "stop after this many seconds (0: run until stopped)");
+  app.add_option("--rt-priority", priority, "SCHED_FIFO priority, 1..99")->capture_default_str();
+  app.add_flag("--no-rt", no_rt, "normal scheduling, no memory locking");
+  app.add_flag("--quiet", quiet, "only warnings and errors");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  std::string mxt_host, host_host, can_host;
+  std::uint16_t mxt_port = 0, host_port = 0, can_port = 0;
+  if (!ParseEndpoint(mxt_text, mxt_host, mxt_port)) return Fail("--mxt wants HOST:PORT");
+  if (!ParseEndpoint(host_text, host_host, host_port)) return Fail("--host wants HOST:PORT");
+  if (can_iface.empty() == can_udp_text.empty())
+    return Fail("give the F/T sensor's bus: --can IFACE or --can-udp HOST:PORT");
+  if (!can_udp_text.empty() && !ParseEndpoint(can_udp_text, can_host, can_port))
+    return Fail("--can-udp wants HOST:PORT");
+  if (link_port < 0 || link_port > 65535) return Fail("--link-port wants 0..65535");
+  if (priority < 1 || priority > 99) return Fail("--rt-priority wants 1..99");
+  if (duration_s < 0.0) return Fail("--duration wants a positive number of seconds");
+
+  // The controller: the default run's, the object expected at --at.
+  tactus::sim::Scene scene;
+  scene.SetObject(nullptr, tactus::Iso3(Eigen::Translation3d(at_mm[0] * 1e-3, at_mm[1] * 1e-3,
+                                                             at_mm[2] * 1e-3)));
+  const tactus::sim::RigConfig rig = tactus::sim::DefaultRigConfig(1);
+  tactus::ControllerConfig config = tactus::sim::DefaultControllerConfig(rig, scene);
+  config.limits.link_timeout_ns = tactus::safety::kMaxWatchdogNs;  // the host must be heard
+  static tactus::Controller controller;  // static: its ~28 KB stay off the stack
+  if (controller.Configure(config) != tactus::Status::kOk)
+    return Fail("the controller's configuration is invalid");
+
+  // The ports.
+  tactus::hal::UdpPort mxt_port_udp, can_port_udp, link;
+  tactus::hal::UdpConfig mc;
+  mc.bind_address = "0.0.0.0";
+  if (mxt_host == "127.0.0.1") mc.bind_address = "127.0.0.1";
+  mc.peer_address = mxt_host;
+  mc.peer_port = mxt_port;
+  std::string error = mxt_port_udp.Open(mc);
+  if (!error.empty()) return Fail("the MXT port: " + error);
+  std::unique_ptr<tactus::hal::SocketCanBus> socketcan;
+  std::unique_ptr<tactus::hal::DatagramCanBus> tunnel;
+  tactus::hal::CanBus* bus = nullptr;
+  if (!can_iface.empty()) {
+    socketcan = std::make_unique<tactus::hal::SocketCanBus>();
+    tactus::hal::SocketCanConfig sc;
+    sc.interface = can_iface;
+    error = socketcan->Open(sc);
+    if (!error.empty()) return Fail("the CAN bus: " + error);
+    bus = socketcan.get();
+  } else {
+    tactus::hal::UdpConfig cc;
+    cc.bind_address = can_host == "127.0.0.1" ? "127.0.0.1" : "0.0.0.0";
+    cc.peer_address = can_host;
+    cc.peer_port = can_port;
+    error = can_port_udp.Open(cc);
+    if (!error.empty()) return Fail("the CAN-over-UDP port: " + error);
+    tunnel = std::make_unique<tactus::hal::DatagramCanBus>(can_port_udp);
+    bus = tunnel.get();
+  }
+  tactus::hal::UdpConfig lc;
+  lc.bind_address = link_bind;
+  lc.bind_port = static_cast<std::uint16_t>(link_port);
+  lc.peer_address = host_host;
+  lc.peer_port = host_port;
+  error = link.Open(lc);
+  if (!error.empty()) return Fail("the host link: " + error);
+  std::printf("tactus-fw: link %s:%u\n", link_bind.c_str(), unsigned{link.local_port()});
+  std::fflush(stdout);
+
+  // The devices and the node.
+  tactus::hal::AtiNetCan sensor(*bus, tactus::hal::AtiNetCanConfig{});
+  tactus::hal::MxtArm arm(mxt_port_udp, tactus::hal::MxtArmConfig{});
+  tactus::hal::RtLoop loop;
+  tactus::hal::RtLoopConfig rc;
+  rc.priority = priority;
+  rc.lock_memory = !no_rt;
+  const std::string warnings = no_rt ? std::string() : loop.Setup(rc);
+  if (!warnings.empty()) std::fprintf(stderr, "tactus-fw: %s", warnings.c_str());
+  tactus::fw::FwNodeConfig nc;
+  nc.arm_cycle_ns = static_cast<std::uint64_t>(config.arm_cycle_s * 1e9 + 0.5);
+  nc.realtime = loop.realtime();
+  tactus::fw::FwNode node(controller, sensor, arm, link, nc);
+  tactus::hal::MonotonicClock clock;
+  const std::uint64_t t0 = clock.NowNs();
+  if (sensor.Start(0) != tactus::Status::kOk || node.Start(0) != tactus::Status::kOk)
+    return Fail("the drivers' configuration is invalid");
+
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const std::uint64_t max_cycles =
+      duration_s > 0.0 ? static_cast<std::uint64_t>(duration_s * 1000.0) : UINT64_MAX;
+  loop.Run(
+      [&](std::uint64_t) {
+        node.Tick(clock.NowNs() - t0);
+        return g_stop == 0 && !node.quit_requested();
+      },
+      max_cycles);
+  const std::string timing = loop.Summary();  // before Restore: it names the scheduling
+  loop.Restore();
+
+  const tactus::fw::FwNodeCounters& n = node.counters();
+  const tactus::hal::MxtArmCounters& a = arm.counters();
+  const tactus::hal::AtiNetCanCounters& s = sensor.counters();
+  if (!quiet) {
+    std::printf(
+        "tactus-fw: %u ticks, %u samples, %u arm cycles (%u replies, %u missed, %u late, "
+        "%u refused), %u commands (%u rejected), %u telemetry (%u dropped), "
+        "sensor %u missed polls, %u malformed\n",
+        n.ticks, n.samples, n.arm_cycles, n.arm_replies, a.missed, a.late, a.refused_jumps,
+        n.commands, n.rejected, n.telemetry, n.telemetry_busy, s.missed_polls, s.malformed);
+    std::fflush(stdout);
+  }
+  return sensor.ready() && arm.ready() ? 0 : 1;
+}

@@ -1,0 +1,176 @@
+#include "firmware/node/fw_node.h"
+
+namespace tactus::fw {
+namespace {
+
+template <std::size_t N, typename V>
+void Put(std::array<float, N>& out, const V& v) {
+  for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(v(static_cast<int>(i)));
+}
+
+}  // namespace
+
+link::PilOutputs ToWire(const ControllerOutputs& o, bool pose) {
+  link::PilOutputs m;
+  m.arm_command_valid = o.arm_command_valid;
+  m.transitioned = o.transitioned;
+  m.contact_recorded = o.contact_recorded;
+  m.in_contact = o.in_contact;
+  m.done = o.done;
+  m.state = static_cast<std::uint8_t>(o.state);
+  m.reason = static_cast<std::uint8_t>(o.reason);
+  m.trip = static_cast<std::uint8_t>(o.trip);
+  if (o.arm_command_valid) Put(m.arm_command, o.arm_command);
+  if (o.contact_recorded) {
+    Put(m.contact.point, o.contact.point);
+    Put(m.contact.normal, o.contact.normal);
+    m.contact.normal_force = static_cast<float>(o.contact.normal_force);
+    m.contact.deformation = static_cast<float>(o.contact.deformation);
+    m.contact.stiffness = static_cast<float>(o.contact.stiffness);
+    m.contact.plane = o.contact.plane;
+    m.contact.status = static_cast<std::uint8_t>(o.estimate.status);
+  }
+  m.pose = pose;
+  if (pose) {
+    Put(m.tip, o.tip);
+    Put(m.sensor_origin, o.world_from_sensor.translation());
+    Vec6 w;
+    w << o.wrench.force, o.wrench.torque;
+    Put(m.wrench, w);
+  }
+  return m;
+}
+
+Status FwNode::Start(std::uint64_t now_ns) {
+  if (config_.arm_cycle_ns == 0 || config_.pose_every == 0) return Status::kInvalidArgument;
+  next_arm_ns_ = now_ns;
+  return arm_.Start();
+}
+
+void FwNode::Tick(std::uint64_t now_ns) {
+  now_ns_ = now_ns;
+  ++counters_.ticks;
+  ControllerInputs in;
+  in.now_ns = now_ns;
+
+  hal::FtSample sample;
+  if (sensor_.Read(now_ns, sample) == Status::kOk) {
+    in.ft_new = true;
+    in.ft_raw = sample.raw;
+    in.ft_device_status = sample.device_status;
+    sensor_running_ = true;
+    ++counters_.samples;
+  }
+
+  if (now_ns >= next_arm_ns_) {
+    next_arm_ns_ += config_.arm_cycle_ns;
+    if (next_arm_ns_ <= now_ns) next_arm_ns_ = now_ns + config_.arm_cycle_ns;  // fell behind
+    const Status arm = arm_.Cycle(have_command_ ? &command_ : nullptr);
+    have_command_ = false;
+    ++counters_.arm_cycles;
+    if (arm_.ready()) {
+      in.arm_cycle = true;
+      if (arm == Status::kOk) {
+        in.joints_new = true;
+        in.joints = arm_.joints();
+        ++counters_.arm_replies;
+      }
+      // A single missed reply is no status (joints_new stays false); the lost link and a
+      // refused command are.
+      if (arm == Status::kOffline || arm == Status::kInvalidArgument) in.arm_status = arm;
+    }
+  }
+
+  TakeLink(in);
+  const ControllerOutputs out = controller_.Step(in);
+  if (out.arm_command_valid) {
+    command_ = out.arm_command;
+    have_command_ = true;
+  }
+  const bool event = out.transitioned || out.contact_recorded || out.trip != last_.trip ||
+                     out.done != last_.done || out.state != last_.state;
+  const bool pose = ++since_pose_ >= config_.pose_every;
+  if (pose) since_pose_ = 0;
+  if (event || pose) SendTelemetry(out, pose || event);
+  if (summary_wanted_) {
+    SendSummary();
+    summary_wanted_ = false;
+  }
+  last_ = out;
+}
+
+void FwNode::TakeLink(ControllerInputs& in) {
+  std::uint8_t bytes[link::kMaxFrameBytes];
+  for (int datagrams = 0; datagrams < 8; ++datagrams) {
+    std::size_t n = 0;
+    if (link_.Receive(bytes, sizeof bytes, n) != Status::kOk) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Status s = decoder_.Push(bytes[i]);
+      if (s == Status::kOk) Handle(decoder_.frame(), in);
+      if (s == Status::kCorrupt) ++counters_.link_corrupt;
+    }
+  }
+}
+
+void FwNode::Handle(const link::Frame& frame, ControllerInputs& in) {
+  if (frame.type != link::FrameType::kCommand) {
+    ++counters_.rejected;
+    last_rejected_ = true;
+    return;
+  }
+  link::LinkCommand c;
+  bool ok = link::Decode(frame.payload.data(), frame.length, c) == Status::kOk;
+  // The limit first: a command whose limit the supervisor refuses is refused whole.
+  if (ok && c.set_force_limit) {
+    ok = controller_.SetForceLimit(static_cast<double>(c.force_limit_n)) == Status::kOk;
+  }
+  last_rejected_ = !ok;
+  if (!ok) {
+    ++counters_.rejected;
+    return;
+  }
+  ++counters_.commands;
+  in.link_alive = true;
+  if (c.command != 0) in.command = static_cast<Command>(c.command);
+  if (c.want_summary) summary_wanted_ = true;
+  if (c.quit) quit_ = true;
+}
+
+void FwNode::SendTelemetry(const ControllerOutputs& out, bool pose) {
+  link::Telemetry t;
+  t.now_ns = now_ns_;
+  t.health = static_cast<std::uint8_t>((sensor_running_ ? link::kHealthSensor : 0) |
+                                       (arm_.ready() ? link::kHealthArm : 0) |
+                                       (config_.realtime ? link::kHealthRealtime : 0) |
+                                       (last_rejected_ ? link::kHealthRejected : 0));
+  t.rejected = static_cast<std::uint8_t>(counters_.rejected);
+  t.outputs = ToWire(out, pose);
+  std::uint8_t payload[link::kMaxPayload];
+  Send(link::FrameType::kTelemetry, payload, link::Encode(t, payload));
+}
+
+void FwNode::SendSummary() {
+  const explore::Explorer& e = controller_.explorer();
+  link::PilSummary s;
+  s.planes_closed = static_cast<std::uint8_t>(e.planes_closed());
+  s.planes_given_up = static_cast<std::uint8_t>(e.planes_given_up());
+  s.top_contacts = static_cast<std::uint8_t>(e.top_contacts());
+  s.supervisor_trips = static_cast<std::uint16_t>(controller_.supervisor().trip_count());
+  s.trip = static_cast<std::uint8_t>(controller_.supervisor().trip());
+  s.stiffness = static_cast<float>(e.stiffness());
+  s.done = e.done();
+  std::uint8_t payload[link::kMaxPayload];
+  Send(link::FrameType::kPilSummary, payload, link::Encode(s, payload));
+}
+
+void FwNode::Send(link::FrameType type, const std::uint8_t* payload, std::size_t length) {
+  std::uint8_t frame[link::kMaxFrameBytes];
+  const std::size_t n = link::EncodeFrame(type, sequence_++, payload, length, frame);
+  if (link_.Send(frame, n) == Status::kOk) {
+    if (type == link::FrameType::kTelemetry) ++counters_.telemetry;
+  } else {
+    ++counters_.telemetry_busy;
+  }
+}
+
+}  // namespace tactus::fw

@@ -1,0 +1,383 @@
+#include "host/loopback_rig.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "common/fw_messages.h"
+#include "common/host_link.h"
+#include "hal/linux/udp_port.h"
+
+namespace tactus::host {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A child process with its standard output on a pipe (standard error is ours).
+class Child {
+ public:
+  Child() = default;
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() { Stop(); }
+
+  std::string Start(std::vector<std::string> args) {
+    int out[2];
+    if (pipe(out) != 0) return std::string("pipe: ") + std::strerror(errno);
+    pid_ = fork();
+    if (pid_ < 0) return std::string("fork: ") + std::strerror(errno);
+    if (pid_ == 0) {
+      dup2(out[1], STDOUT_FILENO);
+      close(out[0]);
+      close(out[1]);
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      std::fprintf(stderr, "tactus: cannot run %s: %s\n", argv[0], std::strerror(errno));
+      _exit(127);
+    }
+    close(out[1]);
+    fd_ = out[0];
+    return "";
+  }
+
+  // The next line of its output within `timeout_ms`; false on a time-out or its end.
+  bool ReadLine(int timeout_ms, std::string& line) {
+    const auto until = Clock::now() + std::chrono::milliseconds(timeout_ms);
+    for (;;) {
+      const std::size_t nl = buffer_.find('\n');
+      if (nl != std::string::npos) {
+        line = buffer_.substr(0, nl);
+        buffer_.erase(0, nl + 1);
+        return true;
+      }
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now()).count();
+      if (left <= 0) return false;
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, static_cast<int>(left)) <= 0) continue;
+      char chunk[512];
+      const ssize_t n = read(fd_, chunk, sizeof chunk);
+      if (n <= 0) return false;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+  }
+
+  // Waits up to `timeout_ms` for it to exit (then SIGTERM, then SIGKILL); the rest of its
+  // output, and its exit status (-1 if killed).
+  int Finish(int timeout_ms, std::string& rest) {
+    int status = -1;
+    if (pid_ > 0) {
+      const auto until = Clock::now() + std::chrono::milliseconds(timeout_ms);
+      int raw = 0;
+      while (waitpid(pid_, &raw, WNOHANG) == 0) {
+        if (Clock::now() > until) {
+          kill(pid_, SIGTERM);
+          if (!Reap(raw, 2000)) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, &raw, 0);
+          }
+          break;
+        }
+        usleep(5000);
+      }
+      status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+      pid_ = -1;
+    }
+    std::string line;
+    while (ReadLine(200, line)) rest += line + "\n";
+    return status;
+  }
+  void Terminate() {
+    if (pid_ > 0) kill(pid_, SIGTERM);
+  }
+
+ private:
+  bool Reap(int& raw, int timeout_ms) {
+    for (int waited = 0; waited < timeout_ms; waited += 5) {
+      if (waitpid(pid_, &raw, WNOHANG) != 0) return true;
+      usleep(5000);
+    }
+    return false;
+  }
+  void Stop() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    if (fd_ >= 0) close(fd_);
+  }
+  int pid_ = -1;
+  int fd_ = -1;
+  std::string buffer_;
+};
+
+Vec3 ToVec3(const std::array<float, 3>& a) {
+  return {static_cast<double>(a[0]), static_cast<double>(a[1]), static_cast<double>(a[2])};
+}
+
+// The port at the end of "... HOST:PORT" after `key`.
+bool PortAfter(const std::string& line, const std::string& key, std::uint16_t& port) {
+  const std::size_t at = line.find(key);
+  if (at == std::string::npos) return false;
+  const std::size_t colon = line.find(':', at + key.size());
+  if (colon == std::string::npos) return false;
+  const long p = std::strtol(line.c_str() + colon + 1, nullptr, 10);
+  if (p <= 0 || p > 65535) return false;
+  port = static_cast<std::uint16_t>(p);
+  return true;
+}
+
+double TruthValue(const std::string& truth, const std::string& key) {
+  const std::size_t at = truth.find(key + "=");
+  if (at == std::string::npos) return 0.0;
+  return std::strtod(truth.c_str() + at + key.size() + 1, nullptr);
+}
+
+// The host's side of the run: telemetry in, into the result.
+class Collector {
+ public:
+  Collector(const sim::Scene& scene, const LoopbackOptions& o, ExploreResult& r)
+      : scene_(scene), options_(o), result_(r) {}
+
+  void Take(const link::Telemetry& t) {
+    const link::PilOutputs& o = t.outputs;
+    health_ = t.health;
+    rejected_ = t.rejected;
+    state_ = static_cast<explore::State>(o.state);
+    if (!started_ && state_ != explore::State::kIdle) {
+      started_ = true;
+      start_ns_ = t.now_ns;
+    }
+    const double time = started_ ? static_cast<double>(t.now_ns - start_ns_) * 1e-9 : 0.0;
+    now_s_ = time;
+    if (o.pose) {
+      tip_ = ToVec3(o.tip);
+      origin_ = ToVec3(o.sensor_origin);
+      for (int i = 0; i < 3; ++i) {
+        wrench_.force(i) = static_cast<double>(o.wrench[static_cast<std::size_t>(i)]);
+        wrench_.torque(i) = static_cast<double>(o.wrench[static_cast<std::size_t>(i) + 3]);
+      }
+      if (started_) result_.log.push_back({time, origin_, wrench_});
+    }
+    const safety::Trip trip = static_cast<safety::Trip>(o.trip);
+    if (o.transitioned || trip != trip_) {
+      result_.events.push_back({time, state_, static_cast<explore::Reason>(o.reason), trip, tip_});
+      if (o.transitioned && static_cast<explore::Reason>(o.reason) == explore::Reason::kPlaneClosed)
+        ++planes_;
+    }
+    trip_ = trip;
+    done_ = o.done;
+    if (o.contact_recorded) {
+      RecordedContact c;
+      c.t_s = time;
+      c.contact.point = ToVec3(o.contact.point);
+      c.contact.normal = ToVec3(o.contact.normal);
+      c.contact.normal_force = static_cast<double>(o.contact.normal_force);
+      c.contact.deformation = static_cast<double>(o.contact.deformation);
+      c.contact.stiffness = static_cast<double>(o.contact.stiffness);
+      c.contact.plane = o.contact.plane;
+      c.status = static_cast<Status>(o.contact.status);
+      c.tip_centre = tip_;
+      c.tip_point = tip_ - options_.tip_radius_m * c.contact.normal;
+      c.wrench = wrench_;
+      c.surface_error_m = std::abs(scene_.QueryObject(c.contact.point).distance);
+      result_.contacts.push_back(c);
+    }
+  }
+
+  bool devices_up() const {
+    return (health_ & link::kHealthSensor) != 0 && (health_ & link::kHealthArm) != 0;
+  }
+  bool started() const { return started_; }
+  bool done() const { return done_; }
+  safety::Trip trip() const { return trip_; }
+  std::uint32_t planes() const { return planes_; }
+  double now_s() const { return now_s_; }
+  explore::State state() const { return state_; }
+  const Vec3& tip() const { return tip_; }
+  std::uint8_t rejected() const { return rejected_; }
+
+ private:
+  const sim::Scene& scene_;
+  const LoopbackOptions& options_;
+  ExploreResult& result_;
+  std::uint8_t health_ = 0, rejected_ = 0;
+  bool started_ = false, done_ = false;
+  std::uint64_t start_ns_ = 0;
+  double now_s_ = 0.0;
+  explore::State state_ = explore::State::kIdle;
+  safety::Trip trip_ = safety::Trip::kNone;
+  std::uint32_t planes_ = 0;
+  Vec3 tip_ = Vec3::Zero(), origin_ = Vec3::Zero();
+  Wrench wrench_;
+};
+
+}  // namespace
+
+std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene,
+                        const ExploreOptions& options, const ProgressFn& progress,
+                        ExploreResult& result, LoopbackFigures& figures) {
+  if (access(loopback.fw.c_str(), X_OK) != 0) {
+    return "tactus-fw is not at '" + loopback.fw +
+           "': build it (cmake --build --preset host-release --target tactus-fw) or give --fw";
+  }
+  signal(SIGPIPE, SIG_IGN);
+  // The host's end of the link first: tactus-fw is told where it is.
+  hal::UdpPort link_port;
+  hal::UdpConfig lc;  // loopback, any port; replies to tactus-fw's port once it spoke
+  std::string error = link_port.Open(lc);
+  if (!error.empty()) return "the host link: " + error;
+
+  Child peer, fw;
+  std::vector<std::string> peer_args = {loopback.self, "peer",       "--mxt-port",
+                                        "0",           "--can-port", "0"};
+  peer_args.insert(peer_args.end(), loopback.peer_args.begin(), loopback.peer_args.end());
+  error = peer.Start(peer_args);
+  if (!error.empty()) return "tactus peer: " + error;
+  std::string line;
+  std::uint16_t mxt_port = 0, can_port = 0;
+  if (!peer.ReadLine(20000, line) || !PortAfter(line, "mxt ", mxt_port) ||
+      !PortAfter(line, "can ", can_port)) {
+    return "tactus peer did not start (it said '" + line + "')";
+  }
+  std::vector<std::string> fw_args = {loopback.fw,
+                                      "--mxt",
+                                      "127.0.0.1:" + std::to_string(mxt_port),
+                                      "--can-udp",
+                                      "127.0.0.1:" + std::to_string(can_port),
+                                      "--link-port",
+                                      "0",
+                                      "--host",
+                                      "127.0.0.1:" + std::to_string(link_port.local_port())};
+  fw_args.insert(fw_args.end(), loopback.fw_args.begin(), loopback.fw_args.end());
+  error = fw.Start(fw_args);
+  if (!error.empty()) return "tactus-fw: " + error;
+  std::uint16_t fw_port = 0;
+  if (!fw.ReadLine(10000, line) || !PortAfter(line, "link ", fw_port)) {
+    return "tactus-fw did not start (it said '" + line + "')";
+  }
+
+  Collector collector(scene, loopback, result);
+  link::FrameDecoder decoder;
+  std::uint8_t sequence = 0, expected = 0;
+  bool have_sequence = false, have_summary = false, finishing = false;
+  link::PilSummary summary;
+  const auto wall_start = Clock::now();
+  auto last_command = wall_start, last_progress = wall_start, finish_began = wall_start;
+  const auto give_up = wall_start + std::chrono::duration<double>(options.max_robot_time_s + 30.0);
+  auto send = [&](const link::LinkCommand& c) {
+    std::uint8_t payload[link::kMaxPayload], frame[link::kMaxFrameBytes];
+    const std::size_t n = link::EncodeFrame(link::FrameType::kCommand, sequence++, payload,
+                                            link::Encode(c, payload), frame);
+    if (link_port.Send(frame, n) == Status::kOk) ++figures.commands;
+  };
+  bool limit_sent = false;
+  for (;;) {
+    pollfd p{link_port.fd(), POLLIN, 0};
+    poll(&p, 1, 5);
+    std::uint8_t bytes[link::kMaxFrameBytes];
+    std::size_t n = 0;
+    while (link_port.Receive(bytes, sizeof bytes, n) == Status::kOk) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (decoder.Push(bytes[i]) != Status::kOk) continue;
+        const link::Frame& f = decoder.frame();
+        if (have_sequence && f.sequence != expected)
+          figures.telemetry_lost += static_cast<std::uint8_t>(f.sequence - expected);
+        expected = static_cast<std::uint8_t>(f.sequence + 1);
+        have_sequence = true;
+        if (f.type == link::FrameType::kTelemetry) {
+          link::Telemetry t;
+          if (link::Decode(f.payload.data(), f.length, t) == Status::kOk) {
+            ++figures.telemetry;
+            collector.Take(t);
+          }
+        } else if (f.type == link::FrameType::kPilSummary &&
+                   link::Decode(f.payload.data(), f.length, summary) == Status::kOk) {
+          have_summary = true;
+        }
+      }
+    }
+    const auto now = Clock::now();
+    const bool ended = collector.done() || collector.trip() != safety::Trip::kNone ||
+                       (options.max_planes > 0 && collector.planes() >= options.max_planes) ||
+                       collector.now_s() > options.max_robot_time_s || now > give_up;
+    if (ended && !finishing) {
+      finishing = true;
+      finish_began = now;
+    }
+    if (have_summary || (finishing && now - finish_began > std::chrono::seconds(2))) break;
+    if (have_sequence && now - last_command >= std::chrono::milliseconds(20)) {
+      last_command = now;
+      link::LinkCommand c;
+      if (!collector.started() && collector.devices_up() && !finishing)
+        c.command = static_cast<std::uint8_t>(Command::kStart);
+      if (loopback.force_limit_n > 0.0 && !limit_sent) {
+        c.set_force_limit = true;
+        c.force_limit_n = static_cast<float>(loopback.force_limit_n);
+        limit_sent = true;
+      }
+      c.want_summary = finishing;
+      send(c);
+    }
+    if (progress && now - last_progress > std::chrono::seconds(1)) {
+      last_progress = now;
+      char text[200];
+      std::snprintf(text, sizeof text, "robot %6.1f s  planes %3u  contacts %5zu  z %6.1f mm  %s",
+                    collector.now_s(), collector.planes(), result.contacts.size(),
+                    collector.tip().z() * 1e3, explore::StateName(collector.state()));
+      progress(text);
+    }
+  }
+  link::LinkCommand quit;
+  quit.quit = true;
+  for (int i = 0; i < 3; ++i) send(quit);
+  fw.Finish(3000, figures.fw_report);
+  peer.Terminate();
+  std::string truth;
+  peer.Finish(3000, truth);
+  const std::size_t at = truth.find("truth ");
+  figures.peer_truth = at == std::string::npos ? "" : truth.substr(at + 6);
+  while (!figures.peer_truth.empty() && figures.peer_truth.back() == '\n')
+    figures.peer_truth.pop_back();
+  figures.rejected = collector.rejected();
+  result.max_force_n = TruthValue(figures.peer_truth, "max_force_n");
+  result.max_penetration_m = TruthValue(figures.peer_truth, "max_penetration_m");
+  figures.largest_step_rad = TruthValue(figures.peer_truth, "largest_step_rad");
+  figures.arm_stopped = TruthValue(figures.peer_truth, "arm_stopped") != 0.0;
+  result.arm_refusals = static_cast<std::uint32_t>(TruthValue(figures.peer_truth, "arm_refused"));
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.robot_time_s = collector.now_s();
+  if (!have_sequence) return "no telemetry from tactus-fw";
+  if (have_summary) {
+    result.planes = summary.planes_closed;
+    result.planes_given_up = summary.planes_given_up;
+    result.top_contacts = summary.top_contacts;
+    result.stiffness_n_per_m = static_cast<double>(summary.stiffness);
+    result.supervisor_trips = summary.supervisor_trips;
+    result.trip = static_cast<safety::Trip>(summary.trip);
+    result.finished = summary.done;
+  } else {
+    result.planes = collector.planes();
+    result.trip = collector.trip();
+  }
+  if (options.max_planes > 0) {
+    result.complete = result.planes >= options.max_planes && result.planes_given_up == 0 &&
+                      result.supervisor_trips == 0 && result.trip == safety::Trip::kNone;
+  } else {
+    result.complete = result.finished && result.planes_given_up == 0 && result.top_contacts > 0 &&
+                      result.supervisor_trips == 0 && result.planes > 0;
+  }
+  return "";
+}
+
+}  // namespace tactus::host
