@@ -13,7 +13,7 @@ target_link_libraries(tactus_drivers PUBLIC tactus_hal PRIVATE tactus_build_flag
 if(NOT TACTUS_TARGET_M7)
   # Linux backends.
   add_library(tactus_hal_linux STATIC linux/monotonic_clock.cc linux/udp_port.cc linux/socketcan_bus.cc
-              linux/rt_loop.cc)
+              linux/rt_loop.cc linux/serial_port.cc)
   target_link_libraries(tactus_hal_linux PUBLIC tactus_hal PRIVATE tactus_build_flags)
 endif()
 
@@ -22,7 +22,7 @@ endif()
 add_library(tactus_sim STATIC sim/ft_sensor_sim.cc sim/shape.cc sim/profile_shape.cc sim/objects.cc
             sim/contact_physics.cc sim/arm_sim.cc sim/rig.cc sim/omni_sim.cc
             sim/verification_probe.cc sim/ati_netcan_sim.cc sim/ati_can_bus.cc
-            sim/mxt_controller_sim.cc sim/rig_loop.cc sim/fil_run.cc sim/rig_peer.cc)
+            sim/mxt_controller_sim.cc sim/rig_loop.cc sim/fil_run.cc sim/rig_peer.cc sim/fault_injection.cc)
 target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_drivers tactus_core PRIVATE tactus_build_flags)
 if(NOT TACTUS_TARGET_M7)
   # Mesh objects allocate: host builds only.

@@ -19,6 +19,7 @@
 #include "host/pil_rig.h"
 #include "host/report/report.h"
 #include "host/run_folder.h"
+#include "host/run_journal.h"
 #include "host/run_mcap.h"
 
 namespace tactus::host {
@@ -151,7 +152,21 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     backend = &pil;
   }
   std::string problem;
-  if (rig_kind != "loopback" && !fault.empty()) return Fail("--fault is for --rig loopback");
+  if (!fault.empty()) {
+    if (rig_kind != "loopback") return Fail("--fault is for --rig loopback");
+    const std::size_t at_sign = fault.find('@');
+    const std::string kind = fault.substr(0, at_sign);
+    double after_s = 0.0;
+    if (at_sign == std::string::npos || !cli::ParseDouble(fault.substr(at_sign + 1), after_s) ||
+        after_s < 0.0 || (kind != "lose-mxt" && kind != "late-mxt" && kind != "lose-can"))
+      return Fail("--fault wants lose-mxt@S, late-mxt@S or lose-can@S, not '" + fault + "'");
+  }
+  // The folder is written as the run goes (a crash loses at most the last 50 ms of
+  // records), and replaced whole at the end.
+  RunJournal journal;
+  const std::string journal_problem = journal.Open(out_dir, info);
+  if (!journal_problem.empty()) return Fail(journal_problem);
+  options.journal = &journal;
   if (rig_kind == "loopback") {
     if (config.calibration.valid)
       std::cerr << "tactus explore: --rig loopback: tactus-fw runs the nominal tool, not the "
@@ -164,18 +179,15 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     lo.peer_args = {"--object", object, "--at", at.str(), "--seed", std::to_string(options.seed)};
     if (!fault.empty()) {
       const std::size_t at_sign = fault.find('@');
-      const std::string kind = fault.substr(0, at_sign);
-      double after_s = 0.0;
-      if (at_sign == std::string::npos || !cli::ParseDouble(fault.substr(at_sign + 1), after_s) ||
-          after_s < 0.0 || (kind != "lose-mxt" && kind != "late-mxt" && kind != "lose-can"))
-        return Fail("--fault wants lose-mxt@S, late-mxt@S or lose-can@S, not '" + fault + "'");
-      lo.peer_args.push_back("--" + kind + "-after");
+      lo.peer_args.push_back("--" + fault.substr(0, at_sign) + "-after");
       lo.peer_args.push_back(fault.substr(at_sign + 1));
     }
     const Vec3 expected = options.world_from_object.translation() * 1e3;
     std::ostringstream fw_at;
     fw_at << expected.x() << "," << expected.y() << "," << expected.z();
-    lo.fw_args = {"--at", fw_at.str()};
+    // This machine is a virtual machine whose wake-ups are up to ~10 ms late now and then
+    // (docs/hardware.md): the devices may go silent 50 ms before the hold, not 5.
+    lo.fw_args = {"--at", fw_at.str(), "--tolerate-silence", "50"};
     lo.tip_radius_m = rig.tool.tip_radius;
     LoopbackFigures figures;
     problem = RunLoopback(lo, scene, options, progress, result, figures);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "host/run_journal.h"
+
 namespace tactus::host {
 
 double ExploreResult::SurfaceErrorRms() const {
@@ -110,6 +112,7 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
     }
     if (log_row) {
       result.log.push_back({t, out.world_from_sensor.translation(), out.wrench});
+      if (options.journal != nullptr) options.journal->Update(result);
     }
     if (progress && (step & 1023) == 0) {
       const auto now = std::chrono::steady_clock::now();
@@ -124,6 +127,10 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
     }
     if (out.done || out.trip != safety::Trip::kNone) break;
     if (options.max_planes > 0 && planes_closed >= options.max_planes) break;
+  }
+  if (options.journal != nullptr) {
+    options.journal->Update(result);
+    options.journal->Flush();
   }
   const auto wall_end = std::chrono::steady_clock::now();
   result.wall_time_s = std::chrono::duration<double>(wall_end - wall_start).count();

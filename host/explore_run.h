@@ -13,12 +13,15 @@
 
 namespace tactus::host {
 
+class RunJournal;  // host/run_journal.h
+
 struct ExploreOptions {
   std::uint64_t seed = 1;
   double max_robot_time_s = 900.0;  // gives up after this much simulated time
   double log_period_s = 0.01;       // the paper's record, decimated to 100 Hz
   Iso3 world_from_object = Iso3(Eigen::Translation3d(0.45, 0.0, 0.0));
-  std::uint32_t max_planes = 0;  // stop once this many planes have closed (0: explore all)
+  std::uint32_t max_planes = 0;   // stop once this many planes have closed (0: explore all)
+  RunJournal* journal = nullptr;  // the run folder written as the run goes (crash-safe)
 };
 
 struct RecordedContact {

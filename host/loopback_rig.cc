@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include "common/fw_messages.h"
 #include "common/host_link.h"
 #include "hal/linux/udp_port.h"
+#include "host/run_journal.h"
 
 namespace tactus::host {
 namespace {
@@ -35,10 +37,12 @@ class Child {
     pid_ = fork();
     if (pid_ < 0) return std::string("fork: ") + std::strerror(errno);
     if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed host takes its processes with it
       dup2(out[1], STDOUT_FILENO);
       close(out[0]);
       close(out[1]);
       std::vector<char*> argv;
+      argv.reserve(args.size() + 1);
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
       execv(argv[0], argv.data());
@@ -307,6 +311,7 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
         }
       }
     }
+    if (options.journal != nullptr) options.journal->Update(result);
     const auto now = Clock::now();
     const bool ended = collector.done() || collector.trip() != safety::Trip::kNone ||
                        (options.max_planes > 0 && collector.planes() >= options.max_planes) ||
@@ -338,6 +343,7 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
       progress(text);
     }
   }
+  if (options.journal != nullptr) options.journal->Flush();
   link::LinkCommand quit;
   quit.quit = true;
   for (int i = 0; i < 3; ++i) send(quit);

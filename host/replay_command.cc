@@ -66,8 +66,19 @@ int ReplayCommand(int argc, char** argv, const HostConfig& config) {
   std::string problem = ReadRunSummary(run_dir + "/summary.json", info);
   if (!problem.empty()) return Fail(problem);
   std::vector<model::SurfacePoint> points;
-  problem = ReadContactsCsv(run_dir + "/contacts.csv", points);
+  std::size_t incomplete = 0;
+  problem = ReadContactsCsv(run_dir + "/contacts.csv", points, &incomplete);
   if (!problem.empty()) return Fail(problem);
+  if (incomplete > 0) {
+    std::cerr << "tactus replay: contacts.csv ends with a record cut short (the run did not "
+                 "finish): read up to the last complete one\n";
+  }
+  if (info.partial) {
+    std::cerr << "tactus replay: " << run_dir
+              << " is a run that did not finish (its "
+                 "journal): "
+              << points.size() << " contacts were on disk\n";
+  }
 
   static ObjectStore objects;
   sim::Scene scene;

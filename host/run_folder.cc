@@ -10,22 +10,9 @@ namespace tactus::host {
 namespace {
 
 std::string Contacts(const ExploreResult& r) {
-  std::ostringstream o;
-  o.precision(9);
-  o << "timestamp_s,x_mm,y_mm,z_mm,nx,ny,nz,normal_force_N,deformation_mm,stiffness_N_per_m,plane,"
-       "point_sigma_mm,status,surface_error_mm,shaft_touching\n";
-  for (const RecordedContact& c : r.contacts) {
-    const Vec3 p = c.contact.point * 1e3;
-    const Vec3& n = c.contact.normal;
-    o << c.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << n.x() << ',' << n.y()
-      << ',' << n.z() << ',' << c.contact.normal_force << ',' << c.contact.deformation * 1e3 << ','
-      << c.contact.stiffness << ','
-      << (c.contact.plane == explore::Explorer::kTopPlane ? std::string("top")
-                                                          : std::to_string(c.contact.plane))
-      << ',' << c.point_sigma_m * 1e3 << ',' << StatusName(c.status) << ','
-      << c.surface_error_m * 1e3 << ',' << (c.shaft_touching ? 1 : 0) << '\n';
-  }
-  return o.str();
+  std::string o = kContactsHeader;
+  for (const RecordedContact& c : r.contacts) o += ContactLine(c);
+  return o;
 }
 
 std::string Ply(const ExploreResult& r) {
@@ -45,28 +32,15 @@ std::string Ply(const ExploreResult& r) {
 }
 
 std::string Log(const ExploreResult& r) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "timestamp_s,x_mm,y_mm,z_mm,Fx_N,Fy_N,Fz_N,Tx_Nm,Ty_Nm,Tz_Nm\n";
-  for (const LogRow& row : r.log) {
-    const Vec3 p = row.sensor_origin * 1e3;
-    o << row.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << row.wrench.force.x()
-      << ',' << row.wrench.force.y() << ',' << row.wrench.force.z() << ',' << row.wrench.torque.x()
-      << ',' << row.wrench.torque.y() << ',' << row.wrench.torque.z() << '\n';
-  }
-  return o.str();
+  std::string o = kLogHeader;
+  for (const LogRow& row : r.log) o += LogLine(row);
+  return o;
 }
 
 std::string Events(const ExploreResult& r) {
-  std::ostringstream o;
-  o.precision(9);
-  o << "timestamp_s,state,reason,trip,x_mm,y_mm,z_mm\n";
-  for (const Event& e : r.events) {
-    o << e.t_s << ',' << explore::StateName(e.state) << ',' << explore::ReasonName(e.reason) << ','
-      << safety::TripName(e.trip) << ',' << e.tip.x() * 1e3 << ',' << e.tip.y() * 1e3 << ','
-      << e.tip.z() * 1e3 << '\n';
-  }
-  return o.str();
+  std::string o = kEventsHeader;
+  for (const Event& e : r.events) o += EventLine(e);
+  return o;
 }
 
 std::string Planes(const ExploreResult& r) {
@@ -89,7 +63,43 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
-std::string Summary(const RunInfo& info, const ExploreResult& r) {
+}  // namespace
+
+std::string ContactLine(const RecordedContact& c) {
+  std::ostringstream o;
+  o.precision(9);
+  const Vec3 p = c.contact.point * 1e3;
+  const Vec3& n = c.contact.normal;
+  o << c.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << n.x() << ',' << n.y() << ','
+    << n.z() << ',' << c.contact.normal_force << ',' << c.contact.deformation * 1e3 << ','
+    << c.contact.stiffness << ','
+    << (c.contact.plane == explore::Explorer::kTopPlane ? std::string("top")
+                                                        : std::to_string(c.contact.plane))
+    << ',' << c.point_sigma_m * 1e3 << ',' << StatusName(c.status) << ',' << c.surface_error_m * 1e3
+    << ',' << (c.shaft_touching ? 1 : 0) << '\n';
+  return o.str();
+}
+
+std::string LogLine(const LogRow& row) {
+  std::ostringstream o;
+  o.precision(10);
+  const Vec3 p = row.sensor_origin * 1e3;
+  o << row.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << row.wrench.force.x() << ','
+    << row.wrench.force.y() << ',' << row.wrench.force.z() << ',' << row.wrench.torque.x() << ','
+    << row.wrench.torque.y() << ',' << row.wrench.torque.z() << '\n';
+  return o.str();
+}
+
+std::string EventLine(const Event& e) {
+  std::ostringstream o;
+  o.precision(9);
+  o << e.t_s << ',' << explore::StateName(e.state) << ',' << explore::ReasonName(e.reason) << ','
+    << safety::TripName(e.trip) << ',' << e.tip.x() * 1e3 << ',' << e.tip.y() * 1e3 << ','
+    << e.tip.z() * 1e3 << '\n';
+  return o.str();
+}
+
+std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
   std::ostringstream o;
   o.precision(6);
   o << "{\n"
@@ -118,8 +128,6 @@ std::string Summary(const RunInfo& info, const ExploreResult& r) {
   return o.str();
 }
 
-}  // namespace
-
 Iso3 WorldFromObject(const RunInfo& info) {
   return Iso3(Eigen::Translation3d(info.at_x_mm * 1e-3, info.at_y_mm * 1e-3, 0.0) *
               Eigen::AngleAxisd(info.yaw_deg * 3.14159265358979323846 / 180.0, Vec3::UnitZ()));
@@ -128,8 +136,9 @@ Iso3 WorldFromObject(const RunInfo& info) {
 std::string WriteRunFolder(const std::string& dir, const RunInfo& info, const ExploreResult& r,
                            const std::vector<std::pair<std::string, std::string>>& extra) {
   std::vector<std::pair<std::string, std::string>> files = {
-      {"contacts.csv", Contacts(r)}, {"contacts.ply", Ply(r)},  {"log.csv", Log(r)},
-      {"events.csv", Events(r)},     {"planes.csv", Planes(r)}, {"summary.json", Summary(info, r)}};
+      {"contacts.csv", Contacts(r)}, {"contacts.ply", Ply(r)},
+      {"log.csv", Log(r)},           {"events.csv", Events(r)},
+      {"planes.csv", Planes(r)},     {"summary.json", SummaryJson(info, r)}};
   files.insert(files.end(), extra.begin(), extra.end());
   return WriteFilesAtomically(dir, files);
 }

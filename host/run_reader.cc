@@ -52,6 +52,10 @@ std::string ParseRunSummary(const std::string& text, const std::string& name, Ru
     if (!j["yaw_deg"].is_number()) return name + ": \"yaw_deg\" is not a number";
     out.yaw_deg = j["yaw_deg"].get<double>();
   }
+  if (j.contains("partial")) {
+    if (!j["partial"].is_boolean()) return name + ": \"partial\" is not true or false";
+    out.partial = j["partial"].get<bool>();
+  }
   if (!std::isfinite(out.at_x_mm) || !std::isfinite(out.at_y_mm) || !std::isfinite(out.yaw_deg) ||
       std::abs(out.at_x_mm) > kMaxMm || std::abs(out.at_y_mm) > kMaxMm)
     return name + ": the object's place is out of range";
@@ -68,7 +72,7 @@ std::string ReadRunSummary(const std::string& path, RunInfo& info) {
 }
 
 std::string ParseContactsCsv(std::istream& in, const std::string& name,
-                             std::vector<model::SurfacePoint>& points) {
+                             std::vector<model::SurfacePoint>& points, std::size_t* incomplete) {
   std::string line;
   long number = 0;
   if (!std::getline(in, line)) return name + ": empty (no header line)";
@@ -89,6 +93,12 @@ std::string ParseContactsCsv(std::istream& in, const std::string& name,
   std::vector<model::SurfacePoint> out;
   while (std::getline(in, line)) {
     ++number;
+    // tactus ends every record with a newline: a last line without one was cut by a crash
+    // (the journal's files, host/run_journal.h). It is skipped, and said.
+    if (in.eof() && !line.empty()) {
+      if (incomplete != nullptr) ++*incomplete;
+      break;
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::vector<std::string> f = SplitCsvLine(line);
@@ -133,10 +143,11 @@ std::string ParseContactsCsv(std::istream& in, const std::string& name,
   return "";
 }
 
-std::string ReadContactsCsv(const std::string& path, std::vector<model::SurfacePoint>& points) {
+std::string ReadContactsCsv(const std::string& path, std::vector<model::SurfacePoint>& points,
+                            std::size_t* incomplete) {
   std::ifstream in(path);
   if (!in) return "cannot open '" + path + "'";
-  return ParseContactsCsv(in, path, points);
+  return ParseContactsCsv(in, path, points, incomplete);
 }
 
 }  // namespace tactus::host

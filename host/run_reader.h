@@ -19,9 +19,13 @@ std::vector<std::string> SplitCsvLine(const std::string& line);
 std::string ReadRunSummary(const std::string& path, RunInfo& info);
 std::string ParseRunSummary(const std::string& text, const std::string& name, RunInfo& info);
 
-// contacts.csv's points (mm -> m), normals and planes. "" or "file:line: problem".
-std::string ReadContactsCsv(const std::string& path, std::vector<model::SurfacePoint>& points);
+// contacts.csv's points (mm -> m), normals and planes. "" or "file:line: problem". A last
+// line without its newline is a record cut by a crash: skipped, and counted in
+// `incomplete` when given.
+std::string ReadContactsCsv(const std::string& path, std::vector<model::SurfacePoint>& points,
+                            std::size_t* incomplete = nullptr);
 std::string ParseContactsCsv(std::istream& in, const std::string& name,
-                             std::vector<model::SurfacePoint>& points);
+                             std::vector<model::SurfacePoint>& points,
+                             std::size_t* incomplete = nullptr);
 
 }  // namespace tactus::host

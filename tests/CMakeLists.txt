@@ -98,7 +98,8 @@ else()
   # The simulated rig (hal/sim), host side.
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
                            unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
-                           unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc)
+                           unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc
+                           unit/linux/serial_port_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)
@@ -120,7 +121,7 @@ else()
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
                  unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/config_test.cc
-                 unit/host/calibrate_test.cc unit/host/teleop_test.cc)
+                 unit/host/calibrate_test.cc unit/host/teleop_test.cc unit/host/run_journal_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
@@ -159,7 +160,14 @@ else()
            "-DEXPECT=cannot open 'no-such-run/summary.json'" -P ${expect})
   file(WRITE ${CMAKE_BINARY_DIR}/truncated-run/summary.json "{\"object\": \"bottle\", \"seed\": 1}\n")
   file(WRITE ${CMAKE_BINARY_DIR}/truncated-run/contacts.csv
+       "timestamp_s,x_mm,y_mm,z_mm,nx,ny,nz,normal_force_N,deformation_mm,stiffness_N_per_m,plane,point_sigma_mm,status,surface_error_mm,shaft_touching\n1.0,450,32,12,0,1,0,1.6,0.7,2000,0,2,ok,0.05,0\n1.1,450,32\n")
+  # A last line without its newline is a record cut by a crash: skipped, and said.
+  file(WRITE ${CMAKE_BINARY_DIR}/cut-run/summary.json "{\"object\": \"bottle\", \"seed\": 1, \"partial\": true}\n")
+  file(WRITE ${CMAKE_BINARY_DIR}/cut-run/contacts.csv
        "timestamp_s,x_mm,y_mm,z_mm,nx,ny,nz,normal_force_N,deformation_mm,stiffness_N_per_m,plane,point_sigma_mm,status,surface_error_mm,shaft_touching\n1.0,450,32,12,0,1,0,1.6,0.7,2000,0,2,ok,0.05,0\n1.1,450,32")
+  add_test(NAME cli.replay_cut_record COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;replay;${CMAKE_BINARY_DIR}/cut-run;--out;${CMAKE_BINARY_DIR}/cut-out"
+           -DEXPECT_RC=2 "-DEXPECT=a record cut short.*did not finish.*1 contacts were on disk" -P ${expect})
   add_test(NAME cli.replay_truncated COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;replay;${CMAKE_BINARY_DIR}/truncated-run;--out;${CMAKE_BINARY_DIR}/truncated-out"
            -DEXPECT_RC=2 "-DEXPECT=contacts.csv:3: 3 fields, the header has 15" -P ${expect})
@@ -236,8 +244,32 @@ else()
                "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;2;--fault;${fault}@3;--out;${CMAKE_BINARY_DIR}/loopback-${fault};--quiet"
                -DEXPECT_RC=1 "-DEXPECT=trip ${trip}; peer: .*arm_stopped=0" -P ${expect})
     endforeach()
+    # Crash-safe logs (issue 10): the host killed with SIGKILL mid-run loses at most the
+    # last 100 ms of records, its processes end with it, and replay reads the folder.
+    add_test(NAME loopback.sigkill_replay
+             COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/crash_safe.py
+                     $<TARGET_FILE:tactus> ${CMAKE_BINARY_DIR}/loopback-killed)
     set_tests_properties(loopback.two_planes loopback.lose-mxt_holds loopback.late-mxt_holds
-                         loopback.lose-can_holds PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+                         loopback.lose-can_holds loopback.sigkill_replay
+                         PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+    # The fault matrix (issue 10): every component x failure at every phase through the
+    # drivers and the node, in lock-step; it writes its table into docs/reliability.md.
+    add_executable(fault_matrix faults/fault_matrix.cc)
+    target_include_directories(fault_matrix PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(fault_matrix PRIVATE tactus_fw_node tactus_sim tactus_build_flags)
+    add_test(NAME faults.matrix
+             COMMAND fault_matrix --doc ${PROJECT_SOURCE_DIR}/docs/reliability.md)
+    set_tests_properties(faults.matrix PROPERTIES TIMEOUT 600)
+    # tactus-fw's clear errors for a set-up that cannot work.
+    add_test(NAME cli.fw_unreachable_arm COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus-fw>;--can-udp;127.0.0.1:9;--host;127.0.0.1:9"
+             -DEXPECT_RC=2 "-DEXPECT=cannot be reached from --device-bind 127.0.0.1" -P ${expect})
+    add_test(NAME cli.fw_needs_a_sensor_bus COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus-fw>;--mxt;127.0.0.1:9;--host;127.0.0.1:9"
+             -DEXPECT_RC=2 "-DEXPECT=give the F/T sensor's bus" -P ${expect})
+    add_test(NAME cli.explore_bad_fault COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--fault;melt@1;--out;cli-fault"
+             -DEXPECT_RC=2 "-DEXPECT=--fault wants lose-mxt@S" -P ${expect})
   endif()
 
   if(NOT TACTUS_SANITIZE)

@@ -109,7 +109,12 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
       const Vec3 g = world_from_sensor_.linear().transpose() * config_.gravity_world;
       const contact::ConditionedWrench c = conditioner_.Update(in.ft_raw, g);
       last_ft_ns_ = in.now_ns;
-      sensor_fault_ = c.status == Status::kSaturated || in.ft_device_status != 0;
+      const bool repeated =
+          in.ft_raw.force == last_raw_.force && in.ft_raw.torque == last_raw_.torque;
+      repeated_samples_ = repeated ? repeated_samples_ + 1 : 0;
+      last_raw_ = in.ft_raw;
+      const bool stuck = config_.stuck_samples > 0 && repeated_samples_ >= config_.stuck_samples;
+      sensor_fault_ = c.status == Status::kSaturated || in.ft_device_status != 0 || stuck;
       if (c.status == Status::kOk) {
         wrench_ = c.wrench;
         in_contact_ = detector_.Update(wrench_.force.norm());

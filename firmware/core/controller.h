@@ -47,8 +47,12 @@ struct ControllerConfig {
   double arm_cycle_s = 0.0035;
   double sensor_period_s = 0.001;      // one Step per sample
   std::uint32_t rezero_samples = 100;  // 0.1 s at 1 kHz
-  double force_retract_m = 0.005;      // after a force-limit trip
-  double min_sliding_speed = 0.005;    // m/s along the surface to tell the solver it slides
+  // A sensor whose six channels repeat bit for bit this many samples in a row is stuck (a
+  // sensor fault): a real sensor's noise never does that. 0 turns the check off (synthetic
+  // inputs in tests); the rig's runs and tactus-fw use 10.
+  std::uint32_t stuck_samples = 0;
+  double force_retract_m = 0.005;    // after a force-limit trip
+  double min_sliding_speed = 0.005;  // m/s along the surface to tell the solver it slides
   // The sensor's zero drift (standard deviation after 10 min, F then T; the Mini45's by
   // default): the solver weighs the wrench by its noise plus the drift since the last
   // re-zeroing.
@@ -134,6 +138,8 @@ class Controller {
   bool running_ = false;
   bool have_joints_ = false;
   bool sensor_fault_ = false;
+  Wrench last_raw_;
+  std::uint32_t repeated_samples_ = 0;
   bool inputs_finite_ = true;
   JointVector measured_ = JointVector::Zero();
   JointVector commanded_ = JointVector::Zero();

@@ -4,8 +4,10 @@
 //   the F/T sensor:  the ATI Net CAN OEM driver on SocketCAN (--can IFACE) or on CAN frames
 //                    in UDP datagrams (--can-udp HOST:PORT: a gateway, or `tactus peer`);
 //   the arm:         the MELFA MXT driver over UDP (--mxt HOST:PORT);
+//   (the device ports bind to --device-bind, loopback unless told otherwise)
 //   the host link:   UDP, bound to --link-bind:--link-port (loopback by default), telemetry
-//                    to --host HOST:PORT, commands only from that host.
+//                    to --host HOST:PORT, commands only from that host; or a serial line
+//                    (--link-serial DEVICE[@BAUD], hal/linux/serial_port.h).
 // It prints "tactus-fw: link ADDRESS:PORT" once its sockets are open (the port it bound),
 // runs until SIGINT, SIGTERM, a quit command or --duration, then prints its figures.
 //
@@ -13,8 +15,11 @@
 // probe) with the object expected at --at. Exit: 0 stopped cleanly; 1 a device never came
 // up; 2 bad usage or a socket that would not open.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <string>
 
@@ -24,6 +29,7 @@
 #include "hal/drivers/mxt_arm.h"
 #include "hal/linux/monotonic_clock.h"
 #include "hal/linux/rt_loop.h"
+#include "hal/linux/serial_port.h"
 #include "hal/linux/socketcan_bus.h"
 #include "hal/linux/udp_port.h"
 #include "hal/sim/rig_loop.h"
@@ -50,9 +56,7 @@ bool ParseEndpoint(const std::string& text, std::string& host, std::uint16_t& po
   return true;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   std::string mxt_text = "192.168.0.20:10000", can_iface, can_udp_text, host_text;
   std::string link_bind = "127.0.0.1";
   int link_port = 10100;
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   int priority = 80;
   bool no_rt = false, quiet = false;
+  double silence_ms = 0.0;
   CLI::App app{
       "The control core as a Linux process: the ATI F/T sensor on CAN, the MELFA arm on "
       "MXT, the host link on UDP (docs/hardware.md).",
@@ -70,18 +75,28 @@ int main(int argc, char** argv) {
   app.add_option("--can-udp", can_udp_text,
                  "or: the F/T sensor's CAN frames in UDP datagrams at HOST:PORT");
   app.add_option("--link-bind", link_bind, "the host link's local address")->capture_default_str();
+  std::string device_bind = "127.0.0.1";
+  app.add_option("--device-bind", device_bind,
+                 "the local address of the MXT and CAN-over-UDP ports: this PC's address on the "
+                 "robot's network for real devices")
+      ->capture_default_str();
   app.add_option("--link-port", link_port, "the host link's local port (0: any free one)")
       ->capture_default_str();
+  std::string serial_text;
   app.add_option("--host", host_text,
-                 "the host's HOST:PORT (telemetry goes there; commands are "
-                 "taken from it alone)")
-      ->required();
+                 "the host's HOST:PORT (telemetry goes there; commands are taken from it alone)");
+  app.add_option("--link-serial", serial_text,
+                 "or: the host link on a serial line DEVICE[@BAUD] (default 921600 baud)");
   app.add_option("--at", at_mm, "X,Y,Z: where the object is expected, mm (base frame)")
       ->delimiter(',')
       ->expected(3);
   app.add_option("--duration", duration_s, "stop after this many seconds (0: run until stopped)");
   app.add_option("--rt-priority", priority, "SCHED_FIFO priority, 1..99")->capture_default_str();
   app.add_flag("--no-rt", no_rt, "normal scheduling, no memory locking");
+  app.add_option("--tolerate-silence", silence_ms,
+                 "ms a device may go silent before the supervisor holds (1..100; default: 5 ms "
+                 "for the F/T sensor, 30 ms and 3 missed MXT cycles for the arm); for a host "
+                 "without real-time guarantees, such as a virtual machine");
   app.add_flag("--quiet", quiet, "only warnings and errors");
   try {
     app.parse(argc, argv);
@@ -91,7 +106,22 @@ int main(int argc, char** argv) {
   std::string mxt_host, host_host, can_host;
   std::uint16_t mxt_port = 0, host_port = 0, can_port = 0;
   if (!ParseEndpoint(mxt_text, mxt_host, mxt_port)) return Fail("--mxt wants HOST:PORT");
-  if (!ParseEndpoint(host_text, host_host, host_port)) return Fail("--host wants HOST:PORT");
+  if (host_text.empty() == serial_text.empty())
+    return Fail("give the host link: --host HOST:PORT or --link-serial DEVICE[@BAUD]");
+  if (!host_text.empty() && !ParseEndpoint(host_text, host_host, host_port))
+    return Fail("--host wants HOST:PORT");
+  tactus::hal::SerialConfig serial_config;
+  if (!serial_text.empty()) {
+    const std::size_t at = serial_text.rfind('@');
+    serial_config.device = serial_text.substr(0, at);
+    if (at != std::string::npos) {
+      char* end = nullptr;
+      const unsigned long baud = std::strtoul(serial_text.c_str() + at + 1, &end, 10);
+      if (end == serial_text.c_str() + at + 1 || *end != '\0' || baud > 4'000'000)
+        return Fail("--link-serial wants DEVICE[@BAUD]");
+      serial_config.baud = static_cast<std::uint32_t>(baud);
+    }
+  }
   if (can_iface.empty() == can_udp_text.empty())
     return Fail("give the F/T sensor's bus: --can IFACE or --can-udp HOST:PORT");
   if (!can_udp_text.empty() && !ParseEndpoint(can_udp_text, can_host, can_port))
@@ -99,6 +129,8 @@ int main(int argc, char** argv) {
   if (link_port < 0 || link_port > 65535) return Fail("--link-port wants 0..65535");
   if (priority < 1 || priority > 99) return Fail("--rt-priority wants 1..99");
   if (duration_s < 0.0) return Fail("--duration wants a positive number of seconds");
+  if (silence_ms != 0.0 && !(silence_ms >= 1.0 && silence_ms <= 100.0))
+    return Fail("--tolerate-silence wants 1 to 100 ms");
 
   // The controller: the default run's, the object expected at --at.
   tactus::sim::Scene scene;
@@ -107,6 +139,14 @@ int main(int argc, char** argv) {
   const tactus::sim::RigConfig rig = tactus::sim::DefaultRigConfig(1);
   tactus::ControllerConfig config = tactus::sim::DefaultControllerConfig(rig, scene);
   config.limits.link_timeout_ns = tactus::safety::kMaxWatchdogNs;  // the host must be heard
+  tactus::hal::MxtArmConfig arm_config;
+  if (silence_ms > 0.0) {
+    const auto ns = static_cast<std::uint64_t>(std::llround(silence_ms * 1e6));
+    config.limits.ft_timeout_ns = ns;
+    config.limits.arm_timeout_ns = ns;
+    arm_config.hold_after_missed = static_cast<std::uint32_t>(
+        std::max(3.0, std::floor(silence_ms * 1e-3 / config.arm_cycle_s)));
+  }
   static tactus::Controller controller;  // static: its ~28 KB stay off the stack
   if (controller.Configure(config) != tactus::Status::kOk)
     return Fail("the controller's configuration is invalid");
@@ -114,8 +154,16 @@ int main(int argc, char** argv) {
   // The ports.
   tactus::hal::UdpPort mxt_port_udp, can_port_udp, link;
   tactus::hal::UdpConfig mc;
-  mc.bind_address = "0.0.0.0";
-  if (mxt_host == "127.0.0.1") mc.bind_address = "127.0.0.1";
+  const auto loopback = [](const std::string& a) { return a.rfind("127.", 0) == 0; };
+  if (loopback(device_bind) && !loopback(mxt_host)) {
+    return Fail("the arm at " + mxt_host + " cannot be reached from --device-bind " + device_bind +
+                ": give --device-bind with this PC's address on the robot's network");
+  }
+  if (loopback(device_bind) && !can_host.empty() && !loopback(can_host)) {
+    return Fail("the CAN gateway at " + can_host + " cannot be reached from --device-bind " +
+                device_bind + ": give --device-bind with this PC's address on its network");
+  }
+  mc.bind_address = device_bind;
   mc.peer_address = mxt_host;
   mc.peer_port = mxt_port;
   std::string error = mxt_port_udp.Open(mc);
@@ -132,7 +180,7 @@ int main(int argc, char** argv) {
     bus = socketcan.get();
   } else {
     tactus::hal::UdpConfig cc;
-    cc.bind_address = can_host == "127.0.0.1" ? "127.0.0.1" : "0.0.0.0";
+    cc.bind_address = device_bind;
     cc.peer_address = can_host;
     cc.peer_port = can_port;
     error = can_port_udp.Open(cc);
@@ -140,19 +188,29 @@ int main(int argc, char** argv) {
     tunnel = std::make_unique<tactus::hal::DatagramCanBus>(can_port_udp);
     bus = tunnel.get();
   }
-  tactus::hal::UdpConfig lc;
-  lc.bind_address = link_bind;
-  lc.bind_port = static_cast<std::uint16_t>(link_port);
-  lc.peer_address = host_host;
-  lc.peer_port = host_port;
-  error = link.Open(lc);
-  if (!error.empty()) return Fail("the host link: " + error);
-  std::printf("tactus-fw: link %s:%u\n", link_bind.c_str(), unsigned{link.local_port()});
+  tactus::hal::SerialPort serial;
+  tactus::hal::DatagramPort* host_link = &link;
+  if (serial_text.empty()) {
+    tactus::hal::UdpConfig lc;
+    lc.bind_address = link_bind;
+    lc.bind_port = static_cast<std::uint16_t>(link_port);
+    lc.peer_address = host_host;
+    lc.peer_port = host_port;
+    error = link.Open(lc);
+    if (!error.empty()) return Fail("the host link: " + error);
+    std::printf("tactus-fw: link %s:%u\n", link_bind.c_str(), unsigned{link.local_port()});
+  } else {
+    error = serial.Open(serial_config);
+    if (!error.empty()) return Fail("the host link: " + error);
+    host_link = &serial;
+    std::printf("tactus-fw: link %s at %u baud\n", serial_config.device.c_str(),
+                unsigned{serial_config.baud});
+  }
   std::fflush(stdout);
 
   // The devices and the node.
   tactus::hal::AtiNetCan sensor(*bus, tactus::hal::AtiNetCanConfig{});
-  tactus::hal::MxtArm arm(mxt_port_udp, tactus::hal::MxtArmConfig{});
+  tactus::hal::MxtArm arm(mxt_port_udp, arm_config);
   tactus::hal::RtLoop loop;
   tactus::hal::RtLoopConfig rc;
   rc.priority = priority;
@@ -160,9 +218,9 @@ int main(int argc, char** argv) {
   const std::string warnings = no_rt ? std::string() : loop.Setup(rc);
   if (!warnings.empty()) std::fprintf(stderr, "tactus-fw: %s", warnings.c_str());
   tactus::fw::FwNodeConfig nc;
-  nc.arm_cycle_ns = static_cast<std::uint64_t>(config.arm_cycle_s * 1e9 + 0.5);
+  nc.arm_cycle_ns = static_cast<std::uint64_t>(std::llround(config.arm_cycle_s * 1e9));
   nc.realtime = loop.realtime();
-  tactus::fw::FwNode node(controller, sensor, arm, link, nc);
+  tactus::fw::FwNode node(controller, sensor, arm, *host_link, nc);
   tactus::hal::MonotonicClock clock;
   const std::uint64_t t0 = clock.NowNs();
   if (sensor.Start(0) != tactus::Status::kOk || node.Start(0) != tactus::Status::kOk)
@@ -185,6 +243,7 @@ int main(int argc, char** argv) {
   const tactus::hal::MxtArmCounters& a = arm.counters();
   const tactus::hal::AtiNetCanCounters& s = sensor.counters();
   if (!quiet) {
+    std::printf("tactus-fw: %s\n", timing.c_str());
     std::printf(
         "tactus-fw: %u ticks, %u samples, %u arm cycles (%u replies, %u missed, %u late, "
         "%u refused), %u commands (%u rejected), %u telemetry (%u dropped), "
@@ -194,4 +253,15 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return sensor.ready() && arm.ready() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {  // std::bad_alloc, or a CLI11 failure beyond parsing
+    std::fprintf(stderr, "tactus-fw: %s\n", e.what());
+    return 2;
+  }
 }

@@ -23,6 +23,7 @@ ControllerConfig DefaultControllerConfig(const RigConfig& rig, const Scene& scen
   c.conditioner.gravity.mass = rig.tool_mass_kg;
   c.conditioner.gravity.mass_moment = rig.tool_mass_kg * rig.tool_centre_of_mass;
   c.rezero_samples = static_cast<std::uint32_t>(std::lround(0.1 * rig.sensor.rate_hz));
+  c.stuck_samples = 10;  // the rig's sensor has the Mini45's noise
   // Where the object is expected: the placement's position (the paper places the tip near
   // the object by hand).
   const Vec3 at = scene.world_from_object().translation();

@@ -49,6 +49,7 @@ std::string ReadCsv(const std::string& path, const std::vector<std::string>& nee
   long number = 1;
   while (std::getline(in, line)) {
     ++number;
+    if (in.eof() && !line.empty()) break;  // a record cut by a crash (host/run_journal.h)
     if (line.empty()) continue;
     std::vector<std::string> f = SplitCsvLine(line);
     if (f.size() != t.header.size()) {

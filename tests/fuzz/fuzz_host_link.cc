@@ -1,4 +1,6 @@
-// libFuzzer: the host link's frame decoder and the PIL payload decoders behind it.
+// libFuzzer: the host link's frame decoder, the PIL and tactus-fw payload decoders behind it
+// (common/pil_messages.h, common/fw_messages.h), and CAN frames in datagrams
+// (common/can_datagram.h).
 // Properties: no crash or undefined behaviour on any byte stream; every frame the decoder
 // accepts has a legal length and re-encodes to bytes that decode to the same frame; every
 // payload a message decoder accepts re-encodes to the same bytes.
@@ -7,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "common/can_datagram.h"
+#include "common/fw_messages.h"
 #include "common/host_link.h"
 #include "common/pil_messages.h"
 #include "tests/fuzz/fuzz_check.h"
@@ -52,12 +56,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     RoundTrip<link::PilInputs>(f.payload.data(), f.length);
     RoundTrip<link::PilOutputs>(f.payload.data(), f.length);
     RoundTrip<link::PilSummary>(f.payload.data(), f.length);
+    RoundTrip<link::Telemetry>(f.payload.data(), f.length);
+    RoundTrip<link::LinkCommand>(f.payload.data(), f.length);
   }
   // The payload decoders straight on the input too (most inputs are not frames).
   if (size <= link::kMaxPayload) {
     RoundTrip<link::PilInputs>(data, size);
     RoundTrip<link::PilOutputs>(data, size);
     RoundTrip<link::PilSummary>(data, size);
+    RoundTrip<link::Telemetry>(data, size);
+    RoundTrip<link::LinkCommand>(data, size);
+  }
+  // A CAN datagram: what decodes re-encodes to a datagram that decodes to the same frame.
+  tactus::CanFrame frame;
+  if (tactus::DecodeCanDatagram(data, size, frame) == Status::kOk) {
+    if (frame.len > 8) Fail("a CAN datagram decoded to more than 8 bytes");
+    std::uint8_t bytes[tactus::kCanDatagramBytes];
+    if (!tactus::EncodeCanDatagram(frame, bytes)) Fail("a decoded CAN frame does not encode");
+    tactus::CanFrame back;
+    if (tactus::DecodeCanDatagram(bytes, sizeof bytes, back) != Status::kOk ||
+        back.id != frame.id || back.len != frame.len || back.data != frame.data)
+      Fail("a CAN datagram does not round-trip");
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 // Writes the host-link seed corpus (tests/fuzz/corpus/host_link/): one valid frame of each
-// PIL message, two frames back to back, and a frame with a bad checksum, from the real
+// PIL and tactus-fw message, two frames back to back, a frame with a bad checksum and a CAN
+// datagram, from the real
 // encoders (so the fuzzer starts from inputs that reach deep into the decoders).
 //   write_host_link_seeds DIR
 #include <cstdint>
@@ -7,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/can_datagram.h"
+#include "common/fw_messages.h"
 #include "common/host_link.h"
 #include "common/pil_messages.h"
 
@@ -56,14 +59,33 @@ int main(int argc, char** argv) {
   sum.done = true;
   sum.stiffness = 2000.0F;
   const auto summary = Frame(link::FrameType::kPilSummary, 9, payload, link::Encode(sum, payload));
+  link::Telemetry tel;
+  tel.now_ns = 987654321;
+  tel.health = link::kHealthSensor | link::kHealthArm;
+  tel.outputs = outp;
+  tel.outputs.pose = true;
+  const auto telemetry =
+      Frame(link::FrameType::kTelemetry, 10, payload, link::Encode(tel, payload));
+  link::LinkCommand cmd;
+  cmd.command = 1;
+  cmd.set_force_limit = true;
+  cmd.force_limit_n = 5.0F;
+  const auto command = Frame(link::FrameType::kCommand, 11, payload, link::Encode(cmd, payload));
+  tactus::CanFrame can;
+  can.id = 0x200;
+  can.len = 8;
+  can.data = {1, 2, 3, 4, 5, 6, 7, 8};
+  std::vector<std::uint8_t> can_bytes(tactus::kCanDatagramBytes);
+  tactus::EncodeCanDatagram(can, can_bytes.data());
   std::vector<std::uint8_t> both = inputs;
   both.insert(both.end(), outputs.begin(), outputs.end());
   std::vector<std::uint8_t> bad = summary;
   bad.back() ^= 0x01;
-  const bool ok = Write(dir + "/pil_inputs.bin", inputs) &&
-                  Write(dir + "/pil_outputs.bin", outputs) &&
-                  Write(dir + "/pil_summary.bin", summary) &&
-                  Write(dir + "/two_frames.bin", both) && Write(dir + "/bad_crc.bin", bad);
+  const bool ok =
+      Write(dir + "/pil_inputs.bin", inputs) && Write(dir + "/pil_outputs.bin", outputs) &&
+      Write(dir + "/pil_summary.bin", summary) && Write(dir + "/two_frames.bin", both) &&
+      Write(dir + "/bad_crc.bin", bad) && Write(dir + "/telemetry.bin", telemetry) &&
+      Write(dir + "/command.bin", command) && Write(dir + "/can_datagram.bin", can_bytes);
   if (!ok) {
     std::fprintf(stderr, "write_host_link_seeds: cannot write into %s\n", dir.c_str());
     return 1;

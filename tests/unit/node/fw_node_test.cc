@@ -8,89 +8,13 @@
 #include <cmath>
 #include <optional>
 
-#include "common/can_datagram.h"
-#include "hal/drivers/ati_netcan.h"
-#include "hal/drivers/datagram_can_bus.h"
-#include "hal/sim/datagram_pipe.h"
-#include "hal/sim/objects.h"
-#include "hal/sim/rig_loop.h"
-#include "hal/sim/rig_peer.h"
+#include "tests/support/node_bench.h"
 #include "tests/support/test.h"
 
 namespace tactus::fw {
 namespace {
 
-struct Bench {
-  sim::BuiltinObjects objects;
-  sim::Scene scene;
-  sim::RigConfig rig_config = sim::DefaultRigConfig(3);
-  Controller controller;
-  sim::DatagramPipe mxt_pipe, can_pipe, link_pipe;
-  hal::DatagramCanBus bus{can_pipe.a};
-  hal::AtiNetCan sensor{bus, hal::AtiNetCanConfig{}};
-  hal::MxtArm arm{mxt_pipe.a, hal::MxtArmConfig{}};
-  std::optional<sim::Rig> rig;
-  std::optional<sim::RigPeer> peer;
-  std::optional<FwNode> node;
-  std::uint64_t now_ns = 0;
-  std::uint8_t sequence = 0;
-  link::FrameDecoder decoder;
-  link::Telemetry last;
-  std::uint32_t telemetry = 0, summaries = 0, planes = 0, contacts = 0;
-  link::PilSummary summary;
-
-  bool Configure() {
-    scene.SetObject(objects.Find("cylinder"), Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
-    ControllerConfig c = sim::DefaultControllerConfig(rig_config, scene);
-    c.limits.link_timeout_ns = safety::kMaxWatchdogNs;
-    return controller.Configure(c) == Status::kOk;
-  }
-
-  void SendCommand(const link::LinkCommand& c) {
-    std::uint8_t payload[link::kMaxPayload], frame[link::kMaxFrameBytes];
-    const std::size_t n = link::EncodeFrame(link::FrameType::kCommand, sequence++, payload,
-                                            link::Encode(c, payload), frame);
-    static_cast<void>(link_pipe.b.Send(frame, n));
-  }
-
-  void TakeTelemetry() {
-    std::uint8_t bytes[link::kMaxFrameBytes];
-    std::size_t n = 0;
-    while (link_pipe.b.Receive(bytes, sizeof bytes, n) == Status::kOk) {
-      for (std::size_t i = 0; i < n; ++i) {
-        if (decoder.Push(bytes[i]) != Status::kOk) continue;
-        const link::Frame& f = decoder.frame();
-        if (f.type == link::FrameType::kTelemetry &&
-            link::Decode(f.payload.data(), f.length, last) == Status::kOk) {
-          ++telemetry;
-          if (last.outputs.contact_recorded) ++contacts;
-          if (last.outputs.transitioned &&
-              last.outputs.reason == static_cast<std::uint8_t>(explore::Reason::kPlaneClosed))
-            ++planes;
-        }
-        if (f.type == link::FrameType::kPilSummary &&
-            link::Decode(f.payload.data(), f.length, summary) == Status::kOk)
-          ++summaries;
-      }
-    }
-  }
-
-  // One millisecond: the devices answer, the node ticks, the world steps; every 20 ms the
-  // host's heartbeat (start while idle).
-  void Tick(bool start) {
-    peer->Service();
-    node->Tick(now_ns);
-    peer->Service();
-    peer->Step();
-    TakeTelemetry();
-    if (now_ns % 20'000'000 == 0) {
-      link::LinkCommand c;
-      if (start) c.command = static_cast<std::uint8_t>(Command::kStart);
-      SendCommand(c);
-    }
-    now_ns += 1'000'000;
-  }
-};
+using Bench = NodeBench;
 
 // Runs `body` with a bench whose devices are up and whose exploration has started.
 template <typename Body>
@@ -99,16 +23,8 @@ void WithStartedBench(Body&& body) {
   static std::optional<Bench> bench;
   bench.emplace();
   Bench& b = *bench;
-  ASSERT_TRUE(b.Configure());
-  const Result<JointVector> q0 = sim::StartJoints(b.controller);
-  ASSERT_TRUE(q0.ok());
-  b.rig.emplace(b.rig_config, b.scene, q0.value());
-  b.peer.emplace(*b.rig, b.mxt_pipe.b, b.can_pipe.b);
-  b.node.emplace(b.controller, b.sensor, b.arm, b.link_pipe.a, FwNodeConfig{});
-  ASSERT_EQ(b.sensor.Start(0), Status::kOk);
-  ASSERT_EQ(b.node->Start(0), Status::kOk);
-  for (int i = 0; i < 3000 && b.last.outputs.state == 0; ++i) b.Tick(true);
-  ASSERT_TRUE(b.sensor.ready());
+  ASSERT_TRUE(b.Begin());
+  ASSERT_TRUE(b.ati.ready());
   ASSERT_TRUE(b.arm.ready());
   ASSERT_NE(b.last.outputs.state, 0);  // the exploration started
   EXPECT_EQ(b.last.health & (link::kHealthSensor | link::kHealthArm),
@@ -118,19 +34,19 @@ void WithStartedBench(Body&& body) {
 
 TEST(FwNode, ExploresTheCylinderOverTheLink) {
   WithStartedBench([](Bench& b) {
-    for (int i = 0; i < 20'000 && b.planes < 1 && b.last.outputs.trip == 0; ++i) b.Tick(false);
+    for (int i = 0; i < 20'000 && b.planes < 1 && b.last.outputs.trip == 0; ++i) b.Tick();
     EXPECT_EQ(b.last.outputs.trip, 0);
     EXPECT_GE(b.planes, 1U);
     EXPECT_GT(b.contacts, 20U);
     EXPECT_FALSE(b.peer->truth().arm_stopped);
     EXPECT_EQ(b.peer->truth().arm_refused, 0U);
     EXPECT_LT(b.peer->truth().max_force_n, b.controller.supervisor().limits().force_limit_n);
-    EXPECT_EQ(b.sensor.counters().malformed, 0U);
+    EXPECT_EQ(b.ati.counters().malformed, 0U);
     // The summary on request.
     link::LinkCommand c;
     c.want_summary = true;
     b.SendCommand(c);
-    for (int i = 0; i < 3; ++i) b.Tick(false);
+    for (int i = 0; i < 3; ++i) b.Tick();
     EXPECT_EQ(b.summaries, 1U);
     EXPECT_GE(b.summary.planes_closed, 1);
   });
@@ -144,16 +60,16 @@ TEST(FwNode, LinkCommandsAreBoundsChecked) {
     c.set_force_limit = true;
     c.force_limit_n = static_cast<float>(safety::kMaxForceLimitN + 1.0);  // beyond the maximum
     b.SendCommand(c);
-    b.Tick(false);
+    b.Tick();
     EXPECT_EQ(b.node->counters().rejected, rejected + 1);
     EXPECT_EQ(b.controller.supervisor().limits().force_limit_n, before);
-    for (int i = 0; i < 10; ++i) b.Tick(false);  // the next telemetry with the pose
+    for (int i = 0; i < 10; ++i) b.Tick();  // the next telemetry with the pose
     EXPECT_EQ(b.last.rejected, static_cast<std::uint8_t>(rejected + 1));  // the host is told
     c.force_limit_n = -1.0F;
     b.SendCommand(c);
     c.force_limit_n = NAN;
     b.SendCommand(c);
-    b.Tick(false);
+    b.Tick();
     EXPECT_EQ(b.node->counters().rejected, rejected + 3);
     EXPECT_EQ(b.controller.supervisor().limits().force_limit_n, before);
     // A bad command value, and a frame of the wrong type, are rejected too.
@@ -163,16 +79,16 @@ TEST(FwNode, LinkCommandsAreBoundsChecked) {
     static_cast<void>(b.link_pipe.b.Send(frame, n));
     n = link::EncodeFrame(link::FrameType::kPilInputs, 0, payload, sizeof payload, frame);
     static_cast<void>(b.link_pipe.b.Send(frame, n));
-    b.Tick(false);
+    b.Tick();
     EXPECT_EQ(b.node->counters().rejected, rejected + 5);
     // Lowering, and raising back up to the compiled maximum, are taken.
     c.force_limit_n = 5.0F;
     b.SendCommand(c);
-    b.Tick(false);
+    b.Tick();
     EXPECT_EQ(b.controller.supervisor().limits().force_limit_n, 5.0);
     c.force_limit_n = static_cast<float>(safety::kMaxForceLimitN);
     b.SendCommand(c);
-    b.Tick(false);
+    b.Tick();
     EXPECT_EQ(b.controller.supervisor().limits().force_limit_n, safety::kMaxForceLimitN);
     EXPECT_EQ(b.last.outputs.trip, 0);
   });
@@ -182,14 +98,14 @@ TEST(FwNode, LinkCommandsAreBoundsChecked) {
 // latches an arm timeout within two arm cycles of that, and the arm holds: the simulated
 // controller never sees a jump and the arm comes to rest.
 void ExpectHold(Bench& b, bool& fault) {
-  for (int i = 0; i < 2000; ++i) b.Tick(false);  // moving towards the object
+  for (int i = 0; i < 2000; ++i) b.Tick();  // moving towards the object
   ASSERT_EQ(b.last.outputs.trip, 0);
   fault = true;
   const Vec6 before = b.rig->arm().position();
   const std::uint32_t moves = b.peer->truth().moves;
   int detected_at = -1, tripped_at = -1;
   for (int i = 0; i < 300; ++i) {
-    b.Tick(false);
+    b.Tick();
     if (detected_at < 0 && b.arm.missed_in_row() >= hal::MxtArmConfig{}.hold_after_missed)
       detected_at = i;
     if (tripped_at < 0 && b.last.outputs.trip != 0) tripped_at = i;
@@ -202,7 +118,7 @@ void ExpectHold(Bench& b, bool& fault) {
   EXPECT_LT(b.peer->truth().largest_step_rad, hal::MxtArmConfig{}.max_step_rad);
   EXPECT_GT(b.peer->truth().moves, moves);  // the driver kept sending (the last command)
   const Vec6 after = b.rig->arm().position();
-  for (int i = 0; i < 200; ++i) b.Tick(false);
+  for (int i = 0; i < 200; ++i) b.Tick();
   EXPECT_LT((b.rig->arm().position() - after).cwiseAbs().maxCoeff(), 1e-6);  // at rest
   EXPECT_LT((after - before).cwiseAbs().maxCoeff(), 0.05);
 }
@@ -220,10 +136,10 @@ TEST(FwNode, LateMxtRepliesHoldTheArm) {
 
 TEST(FwNode, LostSensorRepliesTripTheFtWatchdog) {
   WithStartedBench([](Bench& b) {
-    for (int i = 0; i < 2000; ++i) b.Tick(false);
+    for (int i = 0; i < 2000; ++i) b.Tick();
     ASSERT_EQ(b.last.outputs.trip, 0);
     b.peer->faults.lose_can_replies = true;
-    for (int i = 0; i < 10; ++i) b.Tick(false);  // the 5 ms watchdog, and a poll's delay
+    for (int i = 0; i < 10; ++i) b.Tick();  // the 5 ms watchdog, and a poll's delay
     EXPECT_EQ(b.last.outputs.trip, static_cast<std::uint8_t>(safety::Trip::kFtTimeout));
   });
 }
