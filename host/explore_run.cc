@@ -21,6 +21,26 @@ double ExploreResult::SurfaceErrorMax() const {
   return m;
 }
 
+void ApplySummary(const link::PilSummary& s, ExploreResult& result) {
+  result.planes = s.planes_closed;
+  result.planes_given_up = s.planes_given_up;
+  result.top_contacts = s.top_contacts;
+  result.stiffness_n_per_m = static_cast<double>(s.stiffness);
+  result.supervisor_trips = s.supervisor_trips;
+  result.trip = static_cast<safety::Trip>(s.trip);
+  result.finished = s.done;
+}
+
+void SetComplete(const ExploreOptions& options, ExploreResult& result) {
+  if (options.max_planes > 0) {
+    result.complete = result.planes >= options.max_planes && result.planes_given_up == 0 &&
+                      result.supervisor_trips == 0 && result.trip == safety::Trip::kNone;
+  } else {
+    result.complete = result.finished && result.planes_given_up == 0 && result.top_contacts > 0 &&
+                      result.supervisor_trips == 0 && result.planes > 0;
+  }
+}
+
 namespace {
 
 // The Controller in this process.
@@ -137,13 +157,7 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   result.robot_time_s = static_cast<double>(rig.now_ns()) * 1e-9;
   std::string finished = run.Finish(result);
   if (!finished.empty()) return finished;
-  if (options.max_planes > 0) {
-    result.complete = result.planes >= options.max_planes && result.planes_given_up == 0 &&
-                      result.supervisor_trips == 0;
-  } else {
-    result.complete = result.finished && result.planes_given_up == 0 && result.top_contacts > 0 &&
-                      result.supervisor_trips == 0 && result.planes > 0;
-  }
+  SetComplete(options, result);
   return "";
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/pil_messages.h"
 #include "firmware/core/controller.h"
 #include "hal/sim/rig.h"
 #include "hal/sim/rig_loop.h"
@@ -88,6 +89,12 @@ class ControllerBackend {
   // why they could not be had.
   virtual std::string Finish(ExploreResult& result) = 0;
 };
+
+// A link's summary (the core's counters at the end) into the result.
+void ApplySummary(const link::PilSummary& s, ExploreResult& result);
+// Sets result.complete: with options.max_planes, that many planes closed without a trip or
+// a plane given up; else the exploration finished with its top found and no trip.
+void SetComplete(const ExploreOptions& options, ExploreResult& result);
 
 // Runs the exploration of `scene` with the given rig and controller configuration. Returns
 // an empty string, or why it could not start (bad configuration, the start unreachable).

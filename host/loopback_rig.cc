@@ -365,24 +365,12 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
   result.robot_time_s = collector.now_s();
   if (!have_sequence) return "no telemetry from tactus-fw";
   if (have_summary) {
-    result.planes = summary.planes_closed;
-    result.planes_given_up = summary.planes_given_up;
-    result.top_contacts = summary.top_contacts;
-    result.stiffness_n_per_m = static_cast<double>(summary.stiffness);
-    result.supervisor_trips = summary.supervisor_trips;
-    result.trip = static_cast<safety::Trip>(summary.trip);
-    result.finished = summary.done;
+    ApplySummary(summary, result);
   } else {
     result.planes = collector.planes();
     result.trip = collector.trip();
   }
-  if (options.max_planes > 0) {
-    result.complete = result.planes >= options.max_planes && result.planes_given_up == 0 &&
-                      result.supervisor_trips == 0 && result.trip == safety::Trip::kNone;
-  } else {
-    result.complete = result.finished && result.planes_given_up == 0 && result.top_contacts > 0 &&
-                      result.supervisor_trips == 0 && result.planes > 0;
-  }
+  SetComplete(options, result);
   return "";
 }
 

@@ -216,13 +216,7 @@ std::string QemuPilBackend::Finish(ExploreResult& result) {
       link::Decode(frame.payload.data(), frame.length, s) != Status::kOk) {
     return "processor in the loop: no summary from the firmware";
   }
-  result.planes = s.planes_closed;
-  result.planes_given_up = s.planes_given_up;
-  result.top_contacts = s.top_contacts;
-  result.stiffness_n_per_m = static_cast<double>(s.stiffness);
-  result.supervisor_trips = s.supervisor_trips;
-  result.trip = static_cast<safety::Trip>(s.trip);
-  result.finished = s.done;
+  ApplySummary(s, result);
   int status = 0;
   waitpid(pid_, &status, 0);
   pid_ = -1;

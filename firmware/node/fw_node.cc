@@ -149,18 +149,22 @@ void FwNode::SendTelemetry(const ControllerOutputs& out, bool pose) {
   Send(link::FrameType::kTelemetry, payload, link::Encode(t, payload));
 }
 
-void FwNode::SendSummary() {
-  const explore::Explorer& e = controller_.explorer();
+link::PilSummary SummaryOf(const Controller& controller) {
+  const explore::Explorer& e = controller.explorer();
   link::PilSummary s;
   s.planes_closed = static_cast<std::uint8_t>(e.planes_closed());
   s.planes_given_up = static_cast<std::uint8_t>(e.planes_given_up());
   s.top_contacts = static_cast<std::uint8_t>(e.top_contacts());
-  s.supervisor_trips = static_cast<std::uint16_t>(controller_.supervisor().trip_count());
-  s.trip = static_cast<std::uint8_t>(controller_.supervisor().trip());
+  s.supervisor_trips = static_cast<std::uint16_t>(controller.supervisor().trip_count());
+  s.trip = static_cast<std::uint8_t>(controller.supervisor().trip());
   s.stiffness = static_cast<float>(e.stiffness());
   s.done = e.done();
+  return s;
+}
+
+void FwNode::SendSummary() {
   std::uint8_t payload[link::kMaxPayload];
-  Send(link::FrameType::kPilSummary, payload, link::Encode(s, payload));
+  Send(link::FrameType::kPilSummary, payload, link::Encode(SummaryOf(controller_), payload));
 }
 
 void FwNode::Send(link::FrameType type, const std::uint8_t* payload, std::size_t length) {

@@ -34,6 +34,9 @@ namespace tactus::fw {
 // processor-in-the-loop image's answer); `pose` attaches the tip, sensor origin and wrench.
 link::PilOutputs ToWire(const ControllerOutputs& o, bool pose);
 
+// The exploration's counters as the link's summary (kPilSummary).
+link::PilSummary SummaryOf(const Controller& controller);
+
 struct FwNodeConfig {
   std::uint64_t arm_cycle_ns = 3'500'000;  // MXT cycle (CR800); 7'110'000 on a CR750
   std::uint32_t pose_every = 10;           // ticks between telemetry with the pose

@@ -82,15 +82,7 @@ int main(int, char**) {
         tactus::fw::ToWire(out, m.want_pose || out.transitioned || out.contact_recorded), payload);
     Send(link::FrameType::kPilOutputs, payload, n, sequence);
     if (m.want_summary) {
-      const tactus::explore::Explorer& e = g_controller.explorer();
-      link::PilSummary summary;
-      summary.planes_closed = static_cast<std::uint8_t>(e.planes_closed());
-      summary.planes_given_up = static_cast<std::uint8_t>(e.planes_given_up());
-      summary.top_contacts = static_cast<std::uint8_t>(e.top_contacts());
-      summary.supervisor_trips = static_cast<std::uint16_t>(g_controller.supervisor().trip_count());
-      summary.trip = static_cast<std::uint8_t>(g_controller.supervisor().trip());
-      summary.stiffness = static_cast<float>(e.stiffness());
-      summary.done = e.done();
+      const link::PilSummary summary = tactus::fw::SummaryOf(g_controller);
       n = link::Encode(summary, payload);
       Send(link::FrameType::kPilSummary, payload, n, sequence);
       return 0;

@@ -10,8 +10,12 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
 else()
   set(contact_trials 1000)
 endif()
-add_test(NAME bench.contact_figures COMMAND contact_bench --trials ${contact_trials} --check)
-set_tests_properties(bench.contact_figures PROPERTIES TIMEOUT 600)
+# The figures are the same in every build (seeded); the sanitized build, where they take a
+# minute, leaves them to host-release (the unit tests run that code sanitized).
+if(NOT TACTUS_SANITIZE)
+  add_test(NAME bench.contact_figures COMMAND contact_bench --trials ${contact_trials} --check)
+  set_tests_properties(bench.contact_figures PROPERTIES TIMEOUT 600)
+endif()
 
 add_executable(motion_bench motion_bench.cc)
 target_include_directories(motion_bench PRIVATE ${PROJECT_SOURCE_DIR})
@@ -27,8 +31,10 @@ target_link_libraries(motion_gbench PRIVATE tactus_core benchmark::benchmark tac
 add_executable(sim_bench sim_bench.cc)
 target_include_directories(sim_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_bench PRIVATE tactus_sim tactus_host_lib tactus_build_flags)
-add_test(NAME bench.sim_figures COMMAND sim_bench --seconds 2 --check)
-set_tests_properties(bench.sim_figures PROPERTIES TIMEOUT 600)
+if(NOT TACTUS_SANITIZE)
+  add_test(NAME bench.sim_figures COMMAND sim_bench --seconds 2 --check)
+  set_tests_properties(bench.sim_figures PROPERTIES TIMEOUT 600)
+endif()
 
 # Time-optimality of the one-axis profiles against an independent LP relaxation (GLPK).
 find_library(GLPK_LIBRARY glpk REQUIRED)
