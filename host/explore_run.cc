@@ -21,6 +21,30 @@ double ExploreResult::SurfaceErrorMax() const {
   return m;
 }
 
+Vec3 Vec3FromWire(const std::array<float, 3>& a) {
+  return {static_cast<double>(a[0]), static_cast<double>(a[1]), static_cast<double>(a[2])};
+}
+
+Wrench WrenchFromWire(const std::array<float, 6>& w) {
+  Wrench out;
+  for (int i = 0; i < 3; ++i) {
+    out.force(i) = static_cast<double>(w[static_cast<std::size_t>(i)]);
+    out.torque(i) = static_cast<double>(w[static_cast<std::size_t>(i) + 3]);
+  }
+  return out;
+}
+
+explore::ContactPoint ContactFromWire(const link::PilContact& c) {
+  explore::ContactPoint p;
+  p.point = Vec3FromWire(c.point);
+  p.normal = Vec3FromWire(c.normal);
+  p.normal_force = static_cast<double>(c.normal_force);
+  p.deformation = static_cast<double>(c.deformation);
+  p.stiffness = static_cast<double>(c.stiffness);
+  p.plane = c.plane;
+  return p;
+}
+
 void ApplySummary(const link::PilSummary& s, ExploreResult& result) {
   result.planes = s.planes_closed;
   result.planes_given_up = s.planes_given_up;

@@ -90,6 +90,12 @@ class ControllerBackend {
   virtual std::string Finish(ExploreResult& result) = 0;
 };
 
+// The link's outputs (kPilOutputs, common/pil_messages.h) back in the host's types: a vector,
+// the pose's wrench, the recorded contact. Shared by the PIL and loopback rigs.
+Vec3 Vec3FromWire(const std::array<float, 3>& a);
+Wrench WrenchFromWire(const std::array<float, 6>& w);
+explore::ContactPoint ContactFromWire(const link::PilContact& c);
+
 // A link's summary (the core's counters at the end) into the result.
 void ApplySummary(const link::PilSummary& s, ExploreResult& result);
 // Sets result.complete: with options.max_planes, that many planes closed without a trip or

@@ -125,10 +125,6 @@ class Child {
   std::string buffer_;
 };
 
-Vec3 ToVec3(const std::array<float, 3>& a) {
-  return {static_cast<double>(a[0]), static_cast<double>(a[1]), static_cast<double>(a[2])};
-}
-
 // The port at the end of "... HOST:PORT" after `key`.
 bool PortAfter(const std::string& line, const std::string& key, std::uint16_t& port) {
   const std::size_t at = line.find(key);
@@ -165,12 +161,9 @@ class Collector {
     const double time = started_ ? static_cast<double>(t.now_ns - start_ns_) * 1e-9 : 0.0;
     now_s_ = time;
     if (o.pose) {
-      tip_ = ToVec3(o.tip);
-      origin_ = ToVec3(o.sensor_origin);
-      for (int i = 0; i < 3; ++i) {
-        wrench_.force(i) = static_cast<double>(o.wrench[static_cast<std::size_t>(i)]);
-        wrench_.torque(i) = static_cast<double>(o.wrench[static_cast<std::size_t>(i) + 3]);
-      }
+      tip_ = Vec3FromWire(o.tip);
+      origin_ = Vec3FromWire(o.sensor_origin);
+      wrench_ = WrenchFromWire(o.wrench);
       if (started_) result_.log.push_back({time, origin_, wrench_});
     }
     const safety::Trip trip = static_cast<safety::Trip>(o.trip);
@@ -184,12 +177,7 @@ class Collector {
     if (o.contact_recorded) {
       RecordedContact c;
       c.t_s = time;
-      c.contact.point = ToVec3(o.contact.point);
-      c.contact.normal = ToVec3(o.contact.normal);
-      c.contact.normal_force = static_cast<double>(o.contact.normal_force);
-      c.contact.deformation = static_cast<double>(o.contact.deformation);
-      c.contact.stiffness = static_cast<double>(o.contact.stiffness);
-      c.contact.plane = o.contact.plane;
+      c.contact = ContactFromWire(o.contact);
       c.status = static_cast<Status>(o.contact.status);
       c.tip_centre = tip_;
       c.tip_point = tip_ - options_.tip_radius_m * c.contact.normal;

@@ -18,10 +18,6 @@ void ToFloats(std::array<float, N>& out, const V& v) {
   for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(v(static_cast<int>(i)));
 }
 
-Vec3 ToVec3(const std::array<float, 3>& a) {
-  return {static_cast<double>(a[0]), static_cast<double>(a[1]), static_cast<double>(a[2])};
-}
-
 }  // namespace
 
 QemuPilBackend::~QemuPilBackend() {
@@ -170,24 +166,16 @@ ControllerOutputs QemuPilBackend::Step(sim::Rig& rig, bool start, bool want_pose
   out.trip = static_cast<safety::Trip>(o.trip);
   out.contact_recorded = o.contact_recorded;
   if (o.contact_recorded) {
-    out.contact.point = ToVec3(o.contact.point);
-    out.contact.normal = ToVec3(o.contact.normal);
-    out.contact.normal_force = static_cast<double>(o.contact.normal_force);
-    out.contact.deformation = static_cast<double>(o.contact.deformation);
-    out.contact.stiffness = static_cast<double>(o.contact.stiffness);
-    out.contact.plane = o.contact.plane;
+    out.contact = ContactFromWire(o.contact);
     out.estimate.status = static_cast<Status>(o.contact.status);
   }
   out.in_contact = o.in_contact;
   out.done = o.done;
   if (o.pose) {
-    tip_ = ToVec3(o.tip);
+    tip_ = Vec3FromWire(o.tip);
     world_from_sensor_.linear() = tool_orientation_;
-    world_from_sensor_.translation() = ToVec3(o.sensor_origin);
-    for (int i = 0; i < 3; ++i) {
-      wrench_.force(i) = static_cast<double>(o.wrench[static_cast<std::size_t>(i)]);
-      wrench_.torque(i) = static_cast<double>(o.wrench[static_cast<std::size_t>(i) + 3]);
-    }
+    world_from_sensor_.translation() = Vec3FromWire(o.sensor_origin);
+    wrench_ = WrenchFromWire(o.wrench);
   }
   out.tip = tip_;
   out.world_from_sensor = world_from_sensor_;

@@ -209,7 +209,6 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
   const std::uint32_t contacts_before = b.contacts;
   std::uint32_t contacts_at_trip = 0;
   double force = 0.0;
-  Vec6 at_trip = Vec6::Zero();
   const int horizon = 3000;  // 3 s after the onset
   for (int ms = 0; ms < horizon; ++ms) {
     b.Tick();
@@ -219,7 +218,6 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
       o.trip = static_cast<safety::Trip>(b.last.outputs.trip);
       o.trip_ms = ms + 1;
       contacts_at_trip = b.contacts;
-      at_trip = b.rig->arm().position();
     }
     if (b.last.outputs.done) break;
   }
@@ -232,7 +230,6 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
     const Vec6 before = b.rig->arm().position();
     for (int ms = 0; ms < 200; ++ms) b.Tick();
     o.at_rest = (b.rig->arm().position() - before).cwiseAbs().maxCoeff() < 1e-6;
-    static_cast<void>(at_trip);
   }
   const double limit = b.controller.supervisor().limits().force_limit_n;
   auto fail = [&](const std::string& why) {
