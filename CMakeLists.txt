@@ -9,6 +9,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TACTUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TACTUS_FUZZ "Build the libFuzzer harnesses (clang; tests/fuzz) and only their tests" OFF)
+option(TACTUS_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache, shared by every clone on the machine (docs/building.md): paths under the source
+# tree are hashed relative to it and the build directory is not hashed, so a fresh clone
+# elsewhere hits what another clone compiled. A miss only costs the compile.
+if(TACTUS_CCACHE)
+  find_program(TACTUS_CCACHE_PROGRAM ccache)
+  if(TACTUS_CCACHE_PROGRAM)
+    set(tactus_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+                        CCACHE_NOHASHDIR=1 ${TACTUS_CCACHE_PROGRAM})
+    set(CMAKE_C_COMPILER_LAUNCHER ${tactus_launcher})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${tactus_launcher})
+  endif()
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TactusBuild)

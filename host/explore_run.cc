@@ -130,7 +130,11 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
 
     const sim::ContactState& truth = rig.contact();
     const Vec3 total = truth.tip.force + truth.shaft.force + truth.table.force;
-    result.max_force_n = std::fmax(result.max_force_n, total.norm());
+    if (total.norm() > result.max_force_n) {
+      result.max_force_n = total.norm();
+      result.max_force_t_s = t;
+      result.max_force_state = out.state;
+    }
     result.max_penetration_m =
         std::fmax(result.max_penetration_m,
                   std::fmax(truth.tip.penetration,

@@ -58,7 +58,9 @@ struct ExploreResult {
   std::vector<explore::PlaneSummary> plane_summaries;  // closed planes, by z
   double robot_time_s = 0.0;
   double wall_time_s = 0.0;
-  double max_force_n = 0.0;        // largest true contact force on the probe
+  double max_force_n = 0.0;    // largest true contact force on the probe
+  double max_force_t_s = 0.0;  // robot time of it
+  explore::State max_force_state = explore::State::kIdle;  // the explorer's state then
   double max_penetration_m = 0.0;  // deepest true penetration of tip, shaft or table
   std::uint32_t supervisor_trips = 0;
   safety::Trip trip = safety::Trip::kNone;

@@ -222,6 +222,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
                           (f > 0.0 ? Vec3(ei.force / f) : Vec3::UnitZ()) * config_.force_retract_m;
         retract_planned_ = true;
       }
+      generator_.SetSpeedCap(0.0);
       step = generator_.ToPosition(motion_, retract_target_, dt);
     } else {
       step = generator_.Brake(motion_, dt);
@@ -244,6 +245,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
         step = generator_.ToVelocity(motion_, Vec3::Zero(), dt);
         break;
       case explore::MotionMode::kPosition:
+        generator_.SetSpeedCap(eo.speed_cap);
         step = generator_.ToPosition(motion_, eo.target, dt);
         break;
       case explore::MotionMode::kVelocity:

@@ -15,9 +15,8 @@
 // Terminated: the explorer ended, the plane count was reached, or the supervisor latched a
 // safe stop; not terminated: still going at the robot-time limit (900 s).
 // --check fails on a run that did not terminate, a shaft point or a run that could not
-// start; --check-force on a force above the hard limit. The force property does not hold
-// yet (docs/reliability.md: stiff objects, an unexpected contact in a transit), so the
-// ctest entry runs --check only.
+// start; --check-force on a force above the hard limit. The ctest entry runs both
+// (docs/reliability.md).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -75,7 +74,7 @@ bool Parse(int argc, char** argv, Options& o) {
 
 struct Totals {
   long runs = 0, not_terminated = 0, tripped = 0, incomplete = 0, over_limit = 0, failed = 0;
-  long shaft_points = 0;
+  long shaft_points = 0, worst_run = -1;
   double max_force = 0.0, max_penetration = 0.0, worst_error = 0.0, force_limit = 0.0;
   double wall = 0.0, robot = 0.0;
 };
@@ -128,6 +127,7 @@ int Run(const Options& o) {
       ++t.failed;
       continue;
     }
+    if (result.max_force_n > t.max_force) t.worst_run = i;
     t.max_force = std::fmax(t.max_force, result.max_force_n);
     t.max_penetration = std::fmax(t.max_penetration, result.max_penetration_m);
     t.worst_error = std::fmax(t.worst_error, result.SurfaceErrorMax());
@@ -141,13 +141,14 @@ int Run(const Options& o) {
     t.not_terminated += terminated ? 0 : 1;
     t.tripped += result.supervisor_trips > 0 ? 1 : 0;
     t.incomplete += result.complete ? 0 : 1;
-    if (over || !terminated || result.shaft_contacts_recorded > 0) {
+    if (over || !terminated || result.shaft_contacts_recorded > 0 || result.supervisor_trips > 0 ||
+        o.verbose) {
       std::printf(
-          "run %ld: %s x%.2f friction %.2f stiffness %.0f: max force %.2f N, %s, %u shaft "
-          "points\n",
+          "run %ld: %s x%.2f friction %.2f stiffness %.0f: max force %.2f N, %s, trip %s, %u "
+          "shaft points\n",
           i, name, scale, rig.material.kinetic_friction, rig.material.stiffness_n_per_m,
           result.max_force_n, terminated ? "ended" : "DID NOT TERMINATE",
-          result.shaft_contacts_recorded);
+          safety::TripName(result.trip), result.shaft_contacts_recorded);
       // The last transitions before the end: where it went wrong.
       const std::size_t n = result.events.size();
       for (std::size_t k = n > 4 && !o.verbose ? n - 4 : 0; k < n; ++k) {
@@ -158,6 +159,14 @@ int Run(const Options& o) {
       }
     }
     if (o.verbose) {
+      std::printf("    largest force %.2f N at %.3f s in %s\n", result.max_force_n,
+                  result.max_force_t_s, explore::StateName(result.max_force_state));
+      for (const host::LogRow& row : result.log) {
+        if (row.t_s < result.max_force_t_s - 0.3 || row.t_s > result.max_force_t_s + 0.05) continue;
+        std::printf("      t %.3f s sensor origin %.1f %.1f %.1f mm, measured force %.2f N\n",
+                    row.t_s, row.sensor_origin.x() * 1e3, row.sensor_origin.y() * 1e3,
+                    row.sensor_origin.z() * 1e3, row.wrench.force.norm());
+      }
       for (const explore::PlaneSummary& p : result.plane_summaries)
         std::printf(
             "    plane z %.1f mm: radius %.1f mm, %u contacts (stiffness estimate %.0f N/m)\n",
@@ -174,6 +183,9 @@ int Run(const Options& o) {
       static_cast<unsigned long long>(o.seed), t.runs, o.planes, t.robot, t.wall, t.max_force,
       t.force_limit, t.over_limit, t.max_penetration * 1e3, t.not_terminated, t.tripped,
       t.incomplete, t.shaft_points, t.failed, t.worst_error * 1e3);
+  if (t.worst_run >= 0)
+    std::printf("largest force in run %ld (replay: --seed %llu --runs 1 --verbose)\n", t.worst_run,
+                static_cast<unsigned long long>(o.seed + static_cast<std::uint64_t>(t.worst_run)));
   if (o.check && (t.not_terminated > 0 || t.shaft_points > 0 || t.failed > 0)) return 1;
   if (o.check_force && t.over_limit > 0) return 1;
   return 0;

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -129,14 +130,10 @@ struct Known {
   const char* failure;
   PhaseId phase;
 };
-const Known kKnown[] = {
-    // A +3 N offset on Fz while pressing down on the top: the sensor under-reads the
-    // contact, the regulation pushes harder, the force trip comes when the reading passes
-    // 10 N and the arm's stopping distance carries the true force to 15 N. No check that
-    // reads the same sensor can see an offset; it needs a second measure of the force (the
-    // arm's joint currents, or the penetration implied by the measured stiffness).
-    {"bias jump +3 N", PhaseId::kTop},
-};
+// Empty now. The one case it held (a +3 N bias jump during the top probe reached 15 N:
+// the offset read the press as a pull, and the back-off along it drove the tip into the
+// top) passes since back-offs never continue along the motion (Explorer::BackOff).
+const std::vector<Known> kKnown = {};
 
 bool IsKnown(const Failure& f, PhaseId p) {
   for (const Known& k : kKnown) {
@@ -192,6 +189,8 @@ struct Outcome {
   double max_force_n = 0.0;
   std::uint32_t contacts_after_stop = 0;
   std::uint32_t contacts_after_onset = 0;
+  double nominal_error_mm = 0.0;  // the worst recorded contact's distance from the surface
+  double contact_error_mm = 0.0;  // before the onset, and after it
   bool jump = false;
   bool at_rest = true;
   bool ok = true;
@@ -206,6 +205,8 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
   if (!b.Begin() || !RunToPhase(b, phase)) return o;
   o.reached = true;
   f.inject(b);
+  o.nominal_error_mm = b.worst_contact_error_m * 1e3;
+  b.worst_contact_error_m = 0.0;
   const std::uint32_t contacts_before = b.contacts;
   std::uint32_t contacts_at_trip = 0;
   double force = 0.0;
@@ -223,6 +224,7 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
   }
   o.max_force_n = force;
   o.contacts_after_onset = b.contacts - contacts_before;
+  o.contact_error_mm = b.worst_contact_error_m * 1e3;
   o.contacts_after_stop = o.trip == safety::Trip::kNone ? 0 : b.contacts - contacts_at_trip;
   o.jump = b.peer->truth().arm_stopped;
   if (o.trip != safety::Trip::kNone) {
@@ -269,8 +271,10 @@ std::string Cell(const Outcome& o, bool known) {
   s << ", " << std::fixed;
   s.precision(1);
   s << o.max_force_n << " N";
-  if (o.trip == safety::Trip::kNone && o.contacts_after_onset > 0)
-    s << ", " << o.contacts_after_onset << " contacts";
+  if (o.trip == safety::Trip::kNone && o.contacts_after_onset > 0) {
+    s << ", " << o.contacts_after_onset << " contacts (worst " << std::setprecision(2)
+      << o.contact_error_mm << " mm, " << o.nominal_error_mm << " before)";
+  }
   if (!o.ok) s << (known ? " **KNOWN: " : " **FAIL: ") << o.problem << "**";
   return s.str();
 }

@@ -2,7 +2,7 @@
 # target). Each ctest entry fuzzes one harness for TACTUS_FUZZ_SECONDS from the seed corpus
 # in tests/fuzz/corpus/NAME (read only; what the fuzzer finds goes to build/fuzz/corpus/NAME).
 # docs/reliability.md lists the harnesses and the properties each checks.
-set(TACTUS_FUZZ_SECONDS 45 CACHE STRING "Seconds each fuzz test runs (45: nine harnesses in the 30-minute test budget)")
+set(TACTUS_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz test runs (issue 10: 60)")
 # A fixed seed makes a run repeatable (the same inputs in the same order, as far as the time
 # allows); set another to explore further.
 set(TACTUS_FUZZ_SEED 1 CACHE STRING "libFuzzer's -seed for the fuzz tests")

@@ -10,6 +10,7 @@
 //   link:    FwNode <- FaultyPort <- pipe -> the bench as the host (heartbeat every 20 ms)
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "firmware/node/fw_node.h"
@@ -45,6 +46,8 @@ struct NodeBench {
   link::FrameDecoder decoder;
   link::Telemetry last;
   std::uint32_t telemetry = 0, summaries = 0, planes = 0, contacts = 0;
+  // The largest distance of a recorded contact from the true surface since the last reset.
+  double worst_contact_error_m = 0.0;
   link::PilSummary summary;
   bool start = true;  // the heartbeat asks to start until the exploration runs
 
@@ -83,7 +86,13 @@ struct NodeBench {
         if (f.type == link::FrameType::kTelemetry &&
             link::Decode(f.payload.data(), f.length, last) == Status::kOk) {
           ++telemetry;
-          if (last.outputs.contact_recorded) ++contacts;
+          if (last.outputs.contact_recorded) {
+            ++contacts;
+            const link::PilContact& k = last.outputs.contact;
+            const Vec3 p(k.point[0], k.point[1], k.point[2]);
+            worst_contact_error_m =
+                std::fmax(worst_contact_error_m, std::fabs(scene.QueryObject(p).distance));
+          }
           if (last.outputs.transitioned &&
               last.outputs.reason == static_cast<std::uint8_t>(explore::Reason::kPlaneClosed))
             ++planes;

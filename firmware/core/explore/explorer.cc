@@ -100,11 +100,24 @@ const char* ReasonName(Reason r) {
 Status ExplorerConfig::Validate() const {
   const Status planes_ok = planes.Validate();
   if (planes_ok != Status::kOk) return planes_ok;
-  const double positive[] = {
-      search_radius,       tip_radius,       guarded_speed,  press_speed,
-      force_setpoint_n,    force_gain,       tangent_speed,  curvature_radius_ref,
-      force_integral_gain, record_spacing,   clearance,      reacquire_travel,
-      backoff_distance,    max_press_travel, close_distance, default_stiffness};
+  const double positive[] = {search_radius,
+                             tip_radius,
+                             guarded_speed,
+                             press_speed,
+                             near_transit_speed,
+                             force_setpoint_n,
+                             force_gain,
+                             tangent_speed,
+                             curvature_radius_ref,
+                             gain_reference_stiffness,
+                             force_integral_gain,
+                             record_spacing,
+                             clearance,
+                             reacquire_travel,
+                             backoff_distance,
+                             max_press_travel,
+                             close_distance,
+                             default_stiffness};
   for (double v : positive) {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v <= 0.0) return Status::kInvalidArgument;
@@ -112,7 +125,8 @@ Status ExplorerConfig::Validate() const {
   if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z))
     return Status::kNotFinite;
   if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16 ||
-      top_dwell_cycles < 1 || top_dwell_cycles > 1000 || max_losses_per_plane < 1)
+      top_dwell_cycles < 1 || top_dwell_cycles > 1000 || max_losses_per_plane < 1 ||
+      max_transit_replans < 0)
     return Status::kInvalidArgument;
   return Status::kOk;
 }
@@ -135,6 +149,10 @@ void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
 void Explorer::Start(const Vec3& tip) {
   planner_.Reset(config_.planes);
   plane_losses_ = 0;
+  transit_replans_ = 0;
+  wide_rise_ = false;
+  backoff_in_transit_ = false;
+  backoff_at_plane_ = false;
   phase_ = Phase::kSides;
   stiffness_ = config_.default_stiffness;
   presses_ = 0;
@@ -160,7 +178,29 @@ void Explorer::Stop() {
 }
 
 void Explorer::AddWaypoint(const Vec3& p) {
-  if (waypoint_count_ < kMaxWaypoints) waypoints_[waypoint_count_++] = p;
+  if (waypoint_count_ >= kMaxWaypoints) return;
+  // The leg from the previous waypoint (the tip's position for the first).
+  const Vec3& from = waypoint_count_ > 0 ? waypoints_[waypoint_count_ - 1] : commanded_;
+  capped_[waypoint_count_] = Near(p) || (Near(from) && p.z() < config_.safe_z - 1e-3);
+  waypoints_[waypoint_count_++] = p;
+}
+
+Vec3 Explorer::Outward() const {
+  const Eigen::Vector2d centre =
+      planner_.current_contacts() >= 3 ? planner_.CurrentCentroid() : plane_centroid_;
+  const Eigen::Vector2d out = commanded_.head<2>() - centre;
+  return out.norm() > 1e-6 ? Vec3(out.x(), out.y(), 0.0).normalized() : Vec3(Vec3::UnitZ());
+}
+
+bool Explorer::Near(const Vec3& p) const {
+  return p.z() < config_.safe_z - 1e-3 &&
+         (p.head<2>() - plane_centroid_).norm() < config_.search_radius - 1e-3;
+}
+
+void Explorer::TransitTarget(ExplorerOutputs& out) const {
+  out.mode = MotionMode::kPosition;
+  out.target = waypoints_[waypoint_index_];
+  out.speed_cap = capped_[waypoint_index_] ? config_.near_transit_speed : 0.0;
 }
 
 void Explorer::BeginTransit(After after, ExplorerOutputs& out, Reason reason) {
@@ -229,11 +269,43 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
       UpdateFollow(in, out);
       break;
     case State::kBackOff:
+      // Backing off into something (a direction from a faint reading): the force grows
+      // well past where it began; again, along the force that is now clear.
+      if (in.in_contact &&
+          in.force.norm() > std::fmax(2.0 * config_.force_setpoint_n,
+                                      backoff_force_ + config_.force_setpoint_n) &&
+          backoff_renewals_ < 3) {
+        ++backoff_renewals_;
+        const bool in_transit = backoff_in_transit_, at_plane = backoff_at_plane_;
+        BackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kUnexpectedContact);
+        backoff_in_transit_ = in_transit;
+        backoff_at_plane_ = at_plane;
+        break;
+      }
       out.mode = MotionMode::kPosition;
       out.target = waypoints_[0];
+      out.speed_cap = capped_[0] ? config_.near_transit_speed : 0.0;
       if ((in.commanded - waypoints_[0]).norm() < 1e-6 && AtRest(in)) {
         if (phase_ == Phase::kTop) {
           NextTopPoint(out);
+          break;
+        }
+        if (backoff_at_plane_) {
+          // The surface is nearer than the planes below said: search for it from here.
+          out.request_rezero = true;
+          rezero_cycles_ = 0;
+          Enter(State::kRezero, Reason::kBackedOff, out);
+          break;
+        }
+        // Something sticks out where the planes have not been (an overhang over a shaft
+        // contact, a wider object above): the next rise goes up at the search radius.
+        wide_rise_ = true;
+        if (backoff_in_transit_ && transit_replans_ < config_.max_transit_replans) {
+          // Hit on the way to a plane that was never reached: that says nothing about the
+          // plane, so it is planned again (marking it empty put the top too low).
+          ++transit_replans_;
+          PlanNext(out);
+          out.reason = Reason::kBackedOff;
         } else {
           GiveUpPlane(out, Reason::kBackedOff);
         }
@@ -248,7 +320,16 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (!in.in_contact) transit_armed_ = true;
   // A contact where none is expected; or, while still leaving a contact, a force that grows.
   if (in.in_contact && (transit_armed_ || in.force.norm() > 2.0 * config_.force_setpoint_n)) {
-    BackOff(in.force, out, Reason::kUnexpectedContact);
+    const bool to_plane = after_ == After::kRezeroThenSearch && phase_ == Phase::kSides;
+    const bool last_leg = waypoint_index_ == waypoint_count_ - 1;
+    // The last leg of a move to a plane runs in at the plane's z (the first approach's
+    // last leg is its descent).
+    const bool at_plane =
+        to_plane && last_leg && std::abs(waypoints_[waypoint_index_].z() - in.commanded.z()) < 1e-4;
+    // (Not against the motion: leaving a touch, the surface pushes along it.)
+    BackOff(in.force, Vec3::Zero(), -in.commanded_velocity, out, Reason::kUnexpectedContact);
+    backoff_in_transit_ = to_plane && !at_plane;
+    backoff_at_plane_ = at_plane;
     return;
   }
   // A transit starts from rest: following ends at 35 mm/s, and a position plan from rest is
@@ -263,17 +344,17 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     transit_from_rest_ = true;
   }
   const Vec3& target = waypoints_[waypoint_index_];
-  out.mode = MotionMode::kPosition;
-  out.target = target;
+  TransitTarget(out);
   // Arrived at rest (a position plan ends pinned at v = a = 0), so the next waypoint's
   // plan starts from rest too.
   if ((in.commanded - target).norm() > 1e-6 || !AtRest(in)) return;
   if (++waypoint_index_ < waypoint_count_) {
-    out.target = waypoints_[waypoint_index_];
+    TransitTarget(out);
     return;
   }
   switch (after_) {
     case After::kRezeroThenSearch:
+      transit_replans_ = 0;
       out.request_rezero = true;
       rezero_cycles_ = 0;
       Enter(State::kRezero, Reason::kArrived, out);
@@ -330,7 +411,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   out.target = config_.press_speed * direction_;
   if (OffTip(in)) {
-    BackOff(in.force, out, Reason::kShaftContact);
+    BackOff(in.force, direction_, -direction_, out, Reason::kShaftContact);
     return;
   }
   if (!in.in_contact) {
@@ -425,7 +506,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
 void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   if (OffTip(in)) {
-    BackOff(in.force, out, Reason::kShaftContact);
+    BackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kShaftContact);
     return;
   }
   if (!in.in_contact) {
@@ -488,7 +569,9 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   const Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
   const double vz =
       std::fmax(-0.01, std::fmin(0.01, (planner_.current_z() - in.commanded.z()) / 0.05));
-  const double vn = config_.force_gain * error + config_.force_integral_gain * force_integral_;
+  const double schedule = std::fmin(1.0, config_.gain_reference_stiffness / stiffness_);
+  const double vn =
+      schedule * (config_.force_gain * error + config_.force_integral_gain * force_integral_);
   out.target = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
 
   // Recorded once the force has stayed in its band for a while: a settling force tilts the
@@ -565,8 +648,25 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
   if (!top_probe_) planner_.AddContact(out.contact.point, tip_centre);
 }
 
-void Explorer::BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason) {
-  Vec3 dir = away.norm() > 1e-9 ? Vec3(away.normalized()) : Vec3::UnitZ();
+void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
+                       ExplorerOutputs& out, Reason reason) {
+  // Below half a newton the force's direction is mostly noise (a contact being left reads
+  // 0.1 N: backing off along it drove the tip back into a cone at 80 mm/s, 12 N).
+  constexpr double kTrustN = 0.5;
+  Vec3 dir = Vec3::UnitZ();
+  if (away.norm() >= kTrustN) {
+    dir = away.normalized();
+  } else if (fallback.norm() > 1e-9) {
+    dir = fallback.normalized();
+  }
+  if (state_ != State::kBackOff) backoff_renewals_ = 0;
+  backoff_force_ = away.norm();
+  const Vec3& moving = pushing;
+  // A force that points on along the motion is not the surface pushing back: a wrong
+  // reading (a bias jump read a top press as a pull, and backing off along it drove the
+  // tip into the top, 15 N in the fault matrix). Then back the way the tip came, which is
+  // free.
+  if (moving.norm() > 1e-9 && dir.dot(moving) > 0.0) dir = -moving.normalized();
   // Never into the table (z = 0): a shaft contact low on the object can push the probe
   // down, and backing off along it drove the tip into the table (a 28 N trip in the
   // property runs). The tip's lowest point stays a millimetre above the table.
@@ -585,9 +685,13 @@ void Explorer::BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason) {
   // From the tip's commanded position (the generator's state), so the move is continuous.
   waypoints_[0] = commanded_ + config_.backoff_distance * dir;
   waypoint_count_ = 1;
+  backoff_in_transit_ = false;
+  backoff_at_plane_ = false;
+  capped_[0] = Near(waypoints_[0]) || Near(commanded_);
   Enter(State::kBackOff, reason, out);
   out.mode = MotionMode::kPosition;
   out.target = waypoints_[0];
+  out.speed_cap = capped_[0] ? config_.near_transit_speed : 0.0;
 }
 
 void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason) {
@@ -624,7 +728,9 @@ void Explorer::PlanNext(ExplorerOutputs& out) {
   const Eigen::Vector2d from = tip.head<2>() - plane_centroid_;
   const double azimuth =
       from.norm() > 0.005 ? std::atan2(from.y(), from.x()) : config_.start_azimuth;
-  const double r_here = std::fmax(r_out, from.norm());
+  double r_here = std::fmax(r_out, from.norm());
+  if (wide_rise_) r_here = std::fmax(r_here, config_.search_radius);
+  wide_rise_ = false;
   waypoint_count_ = 0;
   AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), tip.z()));
   AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), z));

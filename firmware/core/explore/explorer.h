@@ -75,13 +75,24 @@ struct ExplorerConfig {
   double safe_z = 0.30;                           // m, tip centre height for moves over the object
   double tip_radius = 0.010;                      // m (the controller fills it from the tool)
   double guarded_speed = 0.015;                   // m/s
-  double press_speed = 0.003;                     // m/s
+  // Transits that end near the object (within search_radius of its centre, below safe_z),
+  // or leave it for anywhere below safe_z, go no faster than this: moving into space the
+  // planes have not swept, an unexpected contact must stop within the force limit (at
+  // 8,000 N/m the brake from 25 mm/s adds about 0.4 mm; docs/explore.md).
+  double near_transit_speed = 0.025;  // m/s
+  // Re-plans of a plane after an unexpected contact on the way to it (then it is given up).
+  int max_transit_replans = 2;
+  double press_speed = 0.003;  // m/s
   double force_setpoint_n = 1.5;
-  double force_gain = 0.004;            // m/s per N of force error (admittance)
-  double force_integral_gain = 0.02;    // m/s per N*s
-  double tangent_speed = 0.035;         // m/s on gentle curves
-  double curvature_radius_ref = 0.025;  // m: tighter tip paths slow down in proportion
-  double record_spacing = 0.002;        // m of tip travel between recorded contacts
+  double force_gain = 0.004;          // m/s per N of force error (admittance)
+  double force_integral_gain = 0.02;  // m/s per N*s
+  // The force loop's gain is the admittance times the contact's stiffness: on contacts
+  // stiffer than this (as the presses measure them) both gains scale down by the ratio,
+  // which keeps the loop's gain at most that of this stiffness.
+  double gain_reference_stiffness = 4000.0;  // N/m
+  double tangent_speed = 0.035;              // m/s on gentle curves
+  double curvature_radius_ref = 0.025;       // m: tighter tip paths slow down in proportion
+  double record_spacing = 0.002;             // m of tip travel between recorded contacts
   // Contacts are recorded only while the force is regulated: within this fraction of the
   // setpoint (a transient tilts the tip's normal estimate).
   double record_force_band = 0.3;
@@ -139,6 +150,7 @@ struct ContactPoint {
 struct ExplorerOutputs {
   MotionMode mode = MotionMode::kHold;
   Vec3 target = Vec3::Zero();  // position (kPosition) or velocity (kVelocity), world
+  double speed_cap = 0.0;      // m/s along a kPosition move; 0: the generator's limits
   bool request_rezero = false;
   bool record = false;
   ContactPoint contact;
@@ -174,6 +186,9 @@ class Explorer {
   void Enter(State s, Reason r, ExplorerOutputs& out);
   void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
   void AddWaypoint(const Vec3& p);
+  bool Near(const Vec3& p) const;
+  Vec3 Outward() const;  // horizontal, from the plane's centre to the tip
+  void TransitTarget(ExplorerOutputs& out) const;
   void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
                     ExplorerOutputs& out, Reason reason);
   void BeginPress(const Vec3& direction, ExplorerOutputs& out);
@@ -181,7 +196,11 @@ class Explorer {
   void StartTopProbe(ExplorerOutputs& out);
   void NextTopPoint(ExplorerOutputs& out);
   void GiveUpPlane(ExplorerOutputs& out, Reason reason);
-  void BackOff(const Vec3& away, ExplorerOutputs& out, Reason reason);
+  // Backs off along `away` (the measured force); along `fallback` when the force is too
+  // small to give a direction; and straight back against `pushing` (the direction a press
+  // pushes in; zero for none) when the direction would go on along it.
+  void BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback, ExplorerOutputs& out,
+               Reason reason);
   void Record(const ExplorerInputs& in, ExplorerOutputs& out);
   void RecordAt(const Vec3& contact_point, const Vec3& tip_normal, double normal_force,
                 const Vec3& tip_centre, ExplorerOutputs& out);
@@ -200,6 +219,7 @@ class Explorer {
   Phase phase_ = Phase::kSides;
   After after_ = After::kPlan;
   Vec3 waypoints_[kMaxWaypoints];
+  bool capped_[kMaxWaypoints] = {};  // the leg to waypoint i runs at near_transit_speed
   int waypoint_count_ = 0;
   int waypoint_index_ = 0;
   bool transit_armed_ = false;      // contact-free seen since the transit began
@@ -217,6 +237,14 @@ class Explorer {
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   int lost_cycles_ = 0;
   int plane_losses_ = 0;  // contact losses while following the current plane
+  // The back-off began on the way to a plane (before its last leg), or on that last leg
+  // (at the plane's z, moving in to the search's start: the surface is nearer than planned).
+  bool backoff_in_transit_ = false;
+  bool backoff_at_plane_ = false;
+  int backoff_renewals_ = 0;    // back-offs that ran into something and were turned
+  double backoff_force_ = 0.0;  // N, |force| as the back-off began
+  int transit_replans_ = 0;     // of the current plane, after unexpected contacts
+  bool wide_rise_ = false;      // the next transit rises at search_radius (an overhang)
 
   // Following.
   bool plane_started_ = false;

@@ -81,6 +81,16 @@ class TrajectoryGenerator {
   }
   const std::array<Limits, kAxes>& limits() const { return limits_; }
 
+  // A speed cap on position plans, along their line (or per axis when the plan is not a
+  // line), below the limits; 0 or less removes it. A change drops the plan being followed;
+  // set it while at rest (a plan from rest at the cap is the closed form).
+  void SetSpeedCap(double cap) {
+    const double c = cap > 0.0 && std::isfinite(cap) ? cap : 1e300;
+    if (c != speed_cap_) kept_.valid = false;
+    speed_cap_ = c;
+  }
+  double speed_cap() const { return speed_cap_ < 1e300 ? speed_cap_ : 0.0; }
+
   Step ToPosition(const State& current, const Vec& target, double dt) {
     if (!current.AllFinite() || !target.allFinite() || !std::isfinite(dt))
       return BrakeStep(current, dt, true);
@@ -93,7 +103,8 @@ class TrajectoryGenerator {
     const Vec delta = target - current.position;
     Vec direction;
     if (LineThrough(current, delta, direction)) {
-      const Limits line = LineLimits(direction);
+      Limits line = LineLimits(direction);
+      line.velocity = std::fmin(line.velocity, speed_cap_);
       const State along = Project(current, direction);
       if (Profile::PlanPosition(StateOf(along, 0), delta.dot(direction), line, hint_line_,
                                 fastest_[0]) == Status::kOk) {
@@ -105,7 +116,7 @@ class TrajectoryGenerator {
     // Each cycle's roots start next to the previous cycle's (warm start).
     double slowest = 0.0;
     for (int i = 0; i < N; ++i) {
-      static_cast<void>(Profile::PlanPosition(StateOf(current, i), target(i), limits_[Idx(i)],
+      static_cast<void>(Profile::PlanPosition(StateOf(current, i), target(i), Capped(i),
                                               Extrapolated(i), fastest_[Idx(i)]));
       prev_vp_[Idx(i)] = hint_vp_[Idx(i)];
       hint_vp_[Idx(i)] = fastest_[Idx(i)].peak_velocity_target();
@@ -119,7 +130,7 @@ class TrajectoryGenerator {
       // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
       // synchronised already.
       if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
-      if (Profile::PlanPositionIn(StateOf(current, i), target(i), limits_[Idx(i)], slowest, fastest,
+      if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
                                   hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
         profiles[Idx(i)] = &slowed_[Idx(i)];
         hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
@@ -159,6 +170,11 @@ class TrajectoryGenerator {
 
  private:
   static std::size_t Idx(int i) { return static_cast<std::size_t>(i); }
+  Limits Capped(int i) const {
+    Limits l = limits_[Idx(i)];
+    l.velocity = std::fmin(l.velocity, speed_cap_);
+    return l;
+  }
   // The last two cycles' roots continued one cycle (the root of an axis that is not on its
   // own fastest profile drifts smoothly), or the last one alone.
   double Extrapolated(int i) const {
@@ -318,6 +334,7 @@ class TrajectoryGenerator {
   }
 
   std::array<Limits, kAxes> limits_;
+  double speed_cap_ = 1e300;  // position plans' speed cap (1e300: none)
   State last_;
   // The previous cycles' roots, per axis: warm starts for the re-plan (never decisive).
   // hint_vp_, prev_vp_: the fastest profile's cruise velocity one and two cycles ago;

@@ -22,6 +22,11 @@ struct World {
   bool rezeroing = false;
   bool top_face = false;  // the cylinder has a flat top (touched from above)
   double jitter = 0.0;    // m, added to the reported point's x, alternating in sign
+  // A lip: from lip_z up, the cylinder is lip_radius wide, with a flat underside.
+  double lip_z = 1.0;
+  double lip_radius = 0.0;
+  // Position targets reached at the speed cap (or 80 mm/s) instead of at once.
+  bool ramp = false;
   mutable int senses = 0;
 
   ExplorerInputs Sense() const {
@@ -34,7 +39,7 @@ struct World {
     const Vec3 axis(0.45, 0.0, commanded.z());
     Vec3 out = commanded - axis;
     const double rho = out.norm();
-    const double depth = radius + 0.010 - rho;
+    const double depth = (commanded.z() >= lip_z ? lip_radius : radius) + 0.010 - rho;
     if (object && commanded.z() < height && depth > 0.0 && rho > 1e-9) {
       out /= rho;
       const double f = stiffness * depth;
@@ -44,6 +49,16 @@ struct World {
       if (off_tip && pushed_down) in.force = f * (0.3 * out - 0.95 * Vec3::UnitZ()).normalized();
       in.tip_normal = -out;
       in.contact_point = commanded - 0.010 * out;
+      in.normal_force = f;
+    }
+    const double under = commanded.z() + 0.010 - lip_z;
+    if (object && commanded.z() < lip_z && under > 0.0 && rho < lip_radius) {
+      const double f = stiffness * under;
+      in.in_contact = f > 0.15;
+      in.force = -f * Vec3::UnitZ();
+      in.contact_status = Status::kOk;
+      in.tip_normal = Vec3::UnitZ();
+      in.contact_point = commanded + 0.010 * Vec3::UnitZ();
       in.normal_force = f;
     }
     const double top_depth = height + 0.010 - commanded.z();
@@ -64,10 +79,18 @@ struct World {
       case MotionMode::kHold:
         velocity.setZero();
         break;
-      case MotionMode::kPosition:
-        commanded = o.target;
-        velocity.setZero();
+      case MotionMode::kPosition: {
+        const Vec3 to = o.target - commanded;
+        const double step = (o.speed_cap > 0.0 ? o.speed_cap : 0.08) * 0.0035;
+        if (!ramp || to.norm() <= step) {
+          commanded = o.target;
+          velocity.setZero();
+        } else {
+          velocity = to.normalized() * (step / 0.0035);
+          commanded += to.normalized() * step;
+        }
         break;
+      }
       case MotionMode::kVelocity:
         velocity = o.target;
         commanded += 0.0035 * o.target;
@@ -248,6 +271,33 @@ TEST(Explorer, ABackOffNeverGoesIntoTheTable) {
             std::hypot(before.x() - 0.45, before.y()) + 0.005);
 }
 
+// A press whose reading points on along the press (a bias jump read a top press as a
+// pull: the fault matrix's 15 N case) backs off the way the tip came, not along it.
+TEST(Explorer, APressReadingAPullBacksOffTheWayItCame) {
+  Explorer e;
+  ExplorerConfig c = Config();
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  w.height = 0.03;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kTopFound), 0);
+  ASSERT_GE(RunUntil(e, w, Reason::kRezeroed), 0);  // the first top touch moves down
+  ASSERT_TRUE(e.state() == State::kGuardedMove);
+  const double z = w.commanded.z();
+  for (int i = 0; i < 10 && e.state() != State::kBackOff; ++i) {
+    ExplorerInputs in = w.Sense();
+    in.in_contact = true;
+    in.force = -2.0 * Vec3::UnitZ();  // "pulled down"
+    in.contact_status = Status::kOffTip;
+    w.Apply(e.Update(in));
+  }
+  ASSERT_TRUE(e.state() == State::kBackOff);
+  for (int i = 0; i < 100 && e.state() == State::kBackOff; ++i) w.Apply(e.Update(w.Sense()));
+  EXPECT_FALSE(e.state() == State::kBackOff);
+  EXPECT_GT(w.commanded.z(), z + 0.005);  // up, where it came from
+}
+
 TEST(Explorer, UnexpectedContactInTransitBacksOff) {
   Explorer e;
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
@@ -259,6 +309,62 @@ TEST(Explorer, UnexpectedContactInTransitBacksOff) {
   e.Start(w.commanded);
   ASSERT_GE(RunUntil(e, w, Reason::kUnexpectedContact, 200000), 0);
   EXPECT_TRUE(e.state() == State::kBackOff);
+}
+
+// Transits into space the planes have not swept run at the near-transit speed; those at
+// safe_z or out at the search radius do not.
+TEST(Explorer, TransitsNearTheObjectAreSpeedCapped) {
+  Explorer e;
+  const ExplorerConfig c = Config();
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  int capped = 0, free = 0;
+  for (int i = 0; i < 400000 && !e.done(); ++i) {
+    const ExplorerOutputs o = e.Update(w.Sense());
+    w.Apply(o);
+    // (A cycle that enters a transit still carries the state before's output.)
+    if (e.state() != State::kTransit || o.transitioned || o.mode != MotionMode::kPosition) continue;
+    const bool near = o.target.z() < c.safe_z - 1e-3 &&
+                      std::hypot(o.target.x() - 0.45, o.target.y()) < c.search_radius - 1e-3;
+    if (near) {
+      EXPECT_EQ(o.speed_cap, c.near_transit_speed)
+          << "target " << o.target.transpose() << " from " << w.commanded.transpose();
+    }
+    (o.speed_cap > 0.0 ? capped : free) += 1;
+  }
+  EXPECT_TRUE(e.done());
+  EXPECT_GT(capped, 0);
+  EXPECT_GT(free, 0);  // the approach and the last rise to safe_z
+}
+
+// An object wider above than below (a lip): the rise to the next plane hits its underside.
+// The plane is planned again, rising at the search radius; its last leg in then meets the
+// lip's side, and the search starts from there. The plane is found, not marked empty.
+TEST(Explorer, AnOverhangMetOnTheWayToAPlaneIsSearchedFromOutside) {
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  w.lip_z = 0.040;
+  w.lip_radius = 0.060;
+  w.ramp = true;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kPlaneClosed), 0);  // the first plane, 12 mm
+  ASSERT_GE(RunUntil(e, w, Reason::kUnexpectedContact), 0);
+  EXPECT_LT(w.commanded.z(), w.lip_z);  // under the lip, rising
+  ASSERT_GE(RunUntil(e, w, Reason::kBackedOff), 0);
+  EXPECT_TRUE(e.state() == State::kTransit);  // planned again
+  ASSERT_GE(RunUntil(e, w, Reason::kUnexpectedContact), 0);
+  EXPECT_NEAR(w.commanded.z(), 0.062, 1e-6);  // at the plane, moving in
+  ASSERT_GE(RunUntil(e, w, Reason::kBackedOff), 0);
+  EXPECT_TRUE(e.state() == State::kRezero);  // then searches from there
+  ASSERT_GE(RunUntil(e, w, Reason::kPlaneClosed), 0);
+  ASSERT_GE(e.planner().count(), 2u);
+  EXPECT_NEAR(e.planner().plane(1).z, 0.062, 1e-6);
+  EXPECT_NEAR(e.planner().plane(1).radius, 0.060, 0.002);
+  EXPECT_EQ(e.planes_given_up(), 0u);
 }
 
 TEST(Explorer, EmptyPlaneLeadsToTheTopProbeAndDone) {

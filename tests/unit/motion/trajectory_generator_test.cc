@@ -111,6 +111,51 @@ TEST(TrajectoryGenerator, TimeSynchronisedFromAMovingState) {
   }
 }
 
+// The explorer's transits near the object run under a speed cap (docs/explore.md): the
+// line's speed stays at the cap, on a line or axis by axis, and arrival is unchanged.
+TEST(TrajectoryGenerator, ASpeedCapHoldsAPositionPlanBelowIt) {
+  Random random(43);
+  for (int trial = 0; trial < 20; ++trial) {
+    Gen3 gen;
+    ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+    gen.SetSpeedCap(0.02);
+    EXPECT_EQ(gen.speed_cap(), 0.02);
+    Gen3::State state;
+    // Half the trials from rest (a line), half moving slowly across it (axis by axis).
+    if (trial % 2 == 1) state.velocity = Vec(0.0, random.Uniform(-0.01, 0.01), 0.0);
+    const bool fast = trial % 4 == 3;  // moving faster than the cap: it slows to it first
+    if (fast) state.velocity = Vec(0.0, 0.035, 0.0);
+    const Vec target(random.Uniform(0.03, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    double fastest = 0.0;
+    const FollowResult run = [&] {
+      FollowResult r;
+      const int cycles = 20000;
+      for (int cycle = 0; cycle < cycles; ++cycle) {
+        const Gen3::Step step = gen.ToPosition(state, target, kDt);
+        const double speed =
+            trial % 2 == 0 ? step.next.velocity.norm() : step.next.velocity.cwiseAbs().maxCoeff();
+        if (!fast || cycle > 200) fastest = std::fmax(fastest, speed);
+        state = step.next;
+      }
+      r.at_end = state;
+      return r;
+    }();
+    EXPECT_LE(fastest, 0.02 + 1e-9);
+    EXPECT_GT(fastest, 0.019);  // the cap, not something slower
+    EXPECT_NEAR((run.at_end.position - target).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(run.at_end.velocity.norm(), 0.0, 1e-9);
+  }
+  // Removed, the same plan goes faster than the cap.
+  Gen3 gen;
+  ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+  gen.SetSpeedCap(0.02);
+  gen.SetSpeedCap(0.0);
+  EXPECT_EQ(gen.speed_cap(), 0.0);
+  const Gen3::State rest;
+  const FollowResult run = Follow(gen, rest, Vec(0.1, 0.0, 0.0));
+  EXPECT_GT(run.worst_limit_ratio, 0.99);
+}
+
 TEST(TrajectoryGenerator, AFollowedPlanIsKeptAndEqualsAFreshPlan) {
   // Fed its own output with the same target, the generator samples the plan it made; a
   // second generator, planning afresh from the same states (one that never saw them), must
