@@ -184,8 +184,9 @@ int Run(const Options& o) {
       t.force_limit, t.over_limit, t.max_penetration * 1e3, t.not_terminated, t.tripped,
       t.incomplete, t.shaft_points, t.failed, t.worst_error * 1e3);
   if (t.worst_run >= 0)
-    std::printf("largest force in run %ld (replay: --seed %llu --runs 1 --verbose)\n", t.worst_run,
-                static_cast<unsigned long long>(o.seed + static_cast<std::uint64_t>(t.worst_run)));
+    std::printf(
+        "largest force in run %ld (replay: --seed %llu --runs 1 --verbose)\n", t.worst_run,
+        static_cast<unsigned long long>(o.seed) + static_cast<unsigned long long>(t.worst_run));
   if (o.check && (t.not_terminated > 0 || t.shaft_points > 0 || t.failed > 0)) return 1;
   if (o.check_force && t.over_limit > 0) return 1;
   return 0;

@@ -89,7 +89,8 @@ struct NodeBench {
           if (last.outputs.contact_recorded) {
             ++contacts;
             const link::PilContact& k = last.outputs.contact;
-            const Vec3 p(k.point[0], k.point[1], k.point[2]);
+            const Vec3 p(static_cast<double>(k.point[0]), static_cast<double>(k.point[1]),
+                         static_cast<double>(k.point[2]));
             worst_contact_error_m =
                 std::fmax(worst_contact_error_m, std::fabs(scene.QueryObject(p).distance));
           }
