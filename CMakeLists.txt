@@ -13,8 +13,10 @@ option(TACTUS_CCACHE "Compile through ccache when it is installed" ON)
 
 # ccache, shared by every clone on the machine (docs/building.md): paths under the source
 # tree are hashed relative to it and the build directory is not hashed, so a fresh clone
-# elsewhere hits what another clone compiled. A miss only costs the compile.
-if(TACTUS_CCACHE)
+# elsewhere hits what another clone compiled. A miss only costs the compile. Not for the M7:
+# its compiles write GCC's call graphs (-fcallgraph-info) for m7.stack_bound, which ccache
+# does not keep, so a hit would leave them out.
+if(TACTUS_CCACHE AND NOT TACTUS_TARGET_M7)
   find_program(TACTUS_CCACHE_PROGRAM ccache)
   if(TACTUS_CCACHE_PROGRAM)
     set(tactus_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
