@@ -197,10 +197,10 @@ bool Explorer::Near(const Vec3& p) const {
          (p.head<2>() - plane_centroid_).norm() < config_.search_radius - 1e-3;
 }
 
-void Explorer::TransitTarget(ExplorerOutputs& out) const {
+void Explorer::PositionTarget(int i, ExplorerOutputs& out) const {
   out.mode = MotionMode::kPosition;
-  out.target = waypoints_[waypoint_index_];
-  out.speed_cap = capped_[waypoint_index_] ? config_.near_transit_speed : 0.0;
+  out.target = waypoints_[i];
+  out.speed_cap = capped_[i] ? config_.near_transit_speed : 0.0;
 }
 
 void Explorer::BeginTransit(After after, ExplorerOutputs& out, Reason reason) {
@@ -276,15 +276,10 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
                                       backoff_force_ + config_.force_setpoint_n) &&
           backoff_renewals_ < 3) {
         ++backoff_renewals_;
-        const bool in_transit = backoff_in_transit_, at_plane = backoff_at_plane_;
         BackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kUnexpectedContact);
-        backoff_in_transit_ = in_transit;
-        backoff_at_plane_ = at_plane;
         break;
       }
-      out.mode = MotionMode::kPosition;
-      out.target = waypoints_[0];
-      out.speed_cap = capped_[0] ? config_.near_transit_speed : 0.0;
+      PositionTarget(0, out);
       if ((in.commanded - waypoints_[0]).norm() < 1e-6 && AtRest(in)) {
         if (phase_ == Phase::kTop) {
           NextTopPoint(out);
@@ -344,12 +339,12 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     transit_from_rest_ = true;
   }
   const Vec3& target = waypoints_[waypoint_index_];
-  TransitTarget(out);
+  PositionTarget(waypoint_index_, out);
   // Arrived at rest (a position plan ends pinned at v = a = 0), so the next waypoint's
   // plan starts from rest too.
   if ((in.commanded - target).norm() > 1e-6 || !AtRest(in)) return;
   if (++waypoint_index_ < waypoint_count_) {
-    TransitTarget(out);
+    PositionTarget(waypoint_index_, out);
     return;
   }
   switch (after_) {
@@ -659,14 +654,19 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
   } else if (fallback.norm() > 1e-9) {
     dir = fallback.normalized();
   }
-  if (state_ != State::kBackOff) backoff_renewals_ = 0;
+  // A fresh back-off starts clean; a renewal (already backing off) keeps what the first
+  // one knew about the transit it came from.
+  if (state_ != State::kBackOff) {
+    backoff_renewals_ = 0;
+    backoff_in_transit_ = false;
+    backoff_at_plane_ = false;
+  }
   backoff_force_ = away.norm();
-  const Vec3& moving = pushing;
   // A force that points on along the motion is not the surface pushing back: a wrong
   // reading (a bias jump read a top press as a pull, and backing off along it drove the
   // tip into the top, 15 N in the fault matrix). Then back the way the tip came, which is
   // free.
-  if (moving.norm() > 1e-9 && dir.dot(moving) > 0.0) dir = -moving.normalized();
+  if (pushing.norm() > 1e-9 && dir.dot(pushing) > 0.0) dir = -pushing.normalized();
   // Never into the table (z = 0): a shaft contact low on the object can push the probe
   // down, and backing off along it drove the tip into the table (a 28 N trip in the
   // property runs). The tip's lowest point stays a millimetre above the table.
@@ -685,13 +685,9 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
   // From the tip's commanded position (the generator's state), so the move is continuous.
   waypoints_[0] = commanded_ + config_.backoff_distance * dir;
   waypoint_count_ = 1;
-  backoff_in_transit_ = false;
-  backoff_at_plane_ = false;
   capped_[0] = Near(waypoints_[0]) || Near(commanded_);
   Enter(State::kBackOff, reason, out);
-  out.mode = MotionMode::kPosition;
-  out.target = waypoints_[0];
-  out.speed_cap = capped_[0] ? config_.near_transit_speed : 0.0;
+  PositionTarget(0, out);
 }
 
 void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason) {

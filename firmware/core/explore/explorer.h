@@ -188,7 +188,7 @@ class Explorer {
   void AddWaypoint(const Vec3& p);
   bool Near(const Vec3& p) const;
   Vec3 Outward() const;  // horizontal, from the plane's centre to the tip
-  void TransitTarget(ExplorerOutputs& out) const;
+  void PositionTarget(int i, ExplorerOutputs& out) const;  // waypoint i, capped or not
   void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
                     ExplorerOutputs& out, Reason reason);
   void BeginPress(const Vec3& direction, ExplorerOutputs& out);
