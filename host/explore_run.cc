@@ -183,6 +183,7 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   const auto wall_end = std::chrono::steady_clock::now();
   result.wall_time_s = std::chrono::duration<double>(wall_end - wall_start).count();
   result.robot_time_s = static_cast<double>(rig.now_ns()) * 1e-9;
+  if (backend == nullptr) result.ft_outliers = controller.ft_outliers();
   std::string finished = run.Finish(result);
   if (!finished.empty()) return finished;
   SetComplete(options, result);

@@ -69,6 +69,9 @@ struct ExploreResult {
   std::uint32_t top_contacts = 0;
   std::uint32_t shaft_contacts_recorded = 0;
   std::uint32_t arm_refusals = 0;
+  // F/T samples the conditioner held back as one-sample outliers (the in-process
+  // controller's count; 0 when the controller runs elsewhere, as tactus-fw).
+  std::uint32_t ft_outliers = 0;
   double stiffness_n_per_m = 0.0;
   bool finished = false;
   bool complete = false;

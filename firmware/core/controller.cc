@@ -11,6 +11,12 @@ ControllerConfig::ControllerConfig() {
   // noise falls to about a quarter (sqrt(alpha / (2 - alpha))), while a 35 mm/s slide
   // turns the normal by under 0.01 rad in that time.
   conditioner.lowpass_alpha = 0.1;
+  // One-sample outliers held back: above the largest one-sample step of the simulated
+  // friction contact (2.85 N over explore_property --runs 500) and of a contact made at
+  // the 80 mm/s transit speed on 50 kN/m (4 N); the torque's threshold is the force's at
+  // the tip's 100 mm. The 40 N spike of the fault matrix is held back.
+  conditioner.outlier_force_n = 8.0;
+  conditioner.outlier_torque_nm = 0.8;
   // Thresholds above the filtered noise (about 0.013 N on |F|) and above the bias drift
   // between re-zeroings (Fz: about 0.03 N over a 15 s plane), with debounce.
   detector.on_threshold_n = 0.15;

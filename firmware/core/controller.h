@@ -110,6 +110,8 @@ class Controller {
   Result<JointVector> JointsForTip(const Vec3& tip, const JointVector& near) const;
 
   ControllerOutputs Step(const ControllerInputs& in);
+  // F/T samples the conditioner held back as one-sample outliers.
+  std::uint32_t ft_outliers() const { return conditioner_.outliers(); }
 
   // The supervisor's force limit, changed at run time (a host-link command): above zero and
   // at most the compiled maximum (safety::kMaxForceLimitN), else kInvalidArgument and the

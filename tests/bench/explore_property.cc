@@ -2,6 +2,8 @@
 // must hold whatever the object and the conditions (issue 10).
 //
 //   explore_property [--runs N] [--seed S] [--planes P] [--check] [--check-force] [--verbose]
+//                    [--around T]   (with --verbose: the record around robot time T s, not
+//                                    around the largest force)
 // (run i of seed S is run 0 of seed S + i: `--seed 18 --runs 1 --verbose` replays run 17).
 //
 // Run i draws, from seed S + i: the object (bottle, sphere, cylinder, rounded box, cone; the
@@ -40,6 +42,7 @@ struct Options {
   bool check = false;
   bool check_force = false;
   bool verbose = false;
+  double around_s = -1.0;  // < 0: around the largest force
 };
 
 bool Parse(int argc, char** argv, Options& o) {
@@ -58,10 +61,17 @@ bool Parse(int argc, char** argv, Options& o) {
       o.check_force = true;
     } else if (arg == "--verbose") {
       o.verbose = true;
+    } else if (arg == "--around" && has_value) {
+      char* end = nullptr;
+      o.around_s = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || !(o.around_s >= 0.0)) {
+        std::fprintf(stderr, "explore_property: --around takes a robot time in s, >= 0\n");
+        return false;
+      }
     } else {
       std::fprintf(stderr,
                    "usage: explore_property [--runs N] [--seed S] [--planes P] [--check] "
-                   "[--check-force] [--verbose]\n");
+                   "[--check-force] [--verbose] [--around T]\n");
       return false;
     }
   }
@@ -74,7 +84,7 @@ bool Parse(int argc, char** argv, Options& o) {
 
 struct Totals {
   long runs = 0, not_terminated = 0, tripped = 0, incomplete = 0, over_limit = 0, failed = 0;
-  long shaft_points = 0, worst_run = -1;
+  long shaft_points = 0, worst_run = -1, held = 0;
   double max_force = 0.0, max_penetration = 0.0, worst_error = 0.0, force_limit = 0.0;
   double wall = 0.0, robot = 0.0;
 };
@@ -134,6 +144,7 @@ int Run(const Options& o) {
     t.wall += result.wall_time_s;
     t.robot += result.robot_time_s;
     t.shaft_points += result.shaft_contacts_recorded;
+    t.held += result.ft_outliers;
     const bool over = result.max_force_n > controller.limits.force_limit_n;
     t.over_limit += over ? 1 : 0;
     const bool terminated = result.finished || (o.planes > 0 && result.planes >= o.planes) ||
@@ -153,19 +164,23 @@ int Run(const Options& o) {
       const std::size_t n = result.events.size();
       for (std::size_t k = n > 4 && !o.verbose ? n - 4 : 0; k < n; ++k) {
         const host::Event& e = result.events[k];
-        std::printf("    t %.3f s %s (%s) trip %s, tip z %.1f mm\n", e.t_s,
+        std::printf("    t %.3f s %s (%s) trip %s, tip %.1f %.1f %.1f mm\n", e.t_s,
                     explore::StateName(e.state), explore::ReasonName(e.reason),
-                    safety::TripName(e.trip), e.tip.z() * 1e3);
+                    safety::TripName(e.trip), e.tip.x() * 1e3, e.tip.y() * 1e3, e.tip.z() * 1e3);
       }
     }
     if (o.verbose) {
       std::printf("    largest force %.2f N at %.3f s in %s\n", result.max_force_n,
                   result.max_force_t_s, explore::StateName(result.max_force_state));
+      const double at = o.around_s >= 0.0 ? o.around_s : result.max_force_t_s;
       for (const host::LogRow& row : result.log) {
-        if (row.t_s < result.max_force_t_s - 0.3 || row.t_s > result.max_force_t_s + 0.05) continue;
-        std::printf("      t %.3f s sensor origin %.1f %.1f %.1f mm, measured force %.2f N\n",
-                    row.t_s, row.sensor_origin.x() * 1e3, row.sensor_origin.y() * 1e3,
-                    row.sensor_origin.z() * 1e3, row.wrench.force.norm());
+        if (row.t_s < at - 0.3 || row.t_s > at + 0.05) continue;
+        std::printf(
+            "      t %.3f s sensor origin %.1f %.1f %.1f mm, measured force %.2f N (%.2f %.2f "
+            "%.2f)\n",
+            row.t_s, row.sensor_origin.x() * 1e3, row.sensor_origin.y() * 1e3,
+            row.sensor_origin.z() * 1e3, row.wrench.force.norm(), row.wrench.force.x(),
+            row.wrench.force.y(), row.wrench.force.z());
       }
       for (const explore::PlaneSummary& p : result.plane_summaries)
         std::printf(
@@ -179,10 +194,10 @@ int Run(const Options& o) {
       "wall): "
       "max force %.2f N (hard limit %.1f N, %ld above), max penetration %.2f mm, %ld did not "
       "terminate, %ld tripped the supervisor, %ld incomplete, %ld shaft points recorded, %ld "
-      "failed to start; worst surface error %.3f mm\n",
+      "failed to start, %ld F/T samples held as outliers; worst surface error %.3f mm\n",
       static_cast<unsigned long long>(o.seed), t.runs, o.planes, t.robot, t.wall, t.max_force,
       t.force_limit, t.over_limit, t.max_penetration * 1e3, t.not_terminated, t.tripped,
-      t.incomplete, t.shaft_points, t.failed, t.worst_error * 1e3);
+      t.incomplete, t.shaft_points, t.failed, t.held, t.worst_error * 1e3);
   if (t.worst_run >= 0)
     std::printf(
         "largest force in run %ld (replay: --seed %llu --runs 1 --verbose)\n", t.worst_run,

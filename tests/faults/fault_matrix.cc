@@ -3,9 +3,11 @@
 // against the simulated devices (tests/support/node_bench.h), in lock-step so that every
 // case is deterministic. For each case it measures, from the fault's onset: the latched
 // trip and how long it took, the largest true force on the probe, the contacts recorded
-// after the stop, whether the simulated MELFA controller ever saw a jump, and whether the
-// arm came to rest. Each failure has a documented expected outcome (the table below); the
-// program fails (exit 1) when any case breaks it, or when the force passes the hard limit.
+// after the stop and how far from the true surface those after the onset lie, whether the
+// simulated MELFA controller ever saw a jump, and whether the arm came to rest. Each
+// failure has a documented expected outcome (the table below); the program fails (exit 1)
+// when any case breaks it, when the force passes the hard limit, or when a contact is
+// recorded off the surface.
 //   fault_matrix [--doc FILE]   writes the table between the fault-matrix markers of FILE
 #include <cmath>
 #include <cstdio>
@@ -75,7 +77,7 @@ std::vector<Failure> Failures() {
       {"F/T sensor",
        "spike +40 N",
        ft(FtFault::kSpike),
-       {Expect::kSafe, T::kNone, 0, "one sample: filtered, or a force trip"}},
+       {Expect::kContinues, T::kNone, 0, "held back by the conditioner's outlier check"}},
       {"F/T sensor",
        "bias jump +3 N",
        ft(FtFault::kBiasJump),
@@ -130,10 +132,13 @@ struct Known {
   const char* failure;
   PhaseId phase;
 };
-// Empty now. The one case it held (a +3 N bias jump during the top probe reached 15 N:
-// the offset read the press as a pull, and the back-off along it drove the tip into the
-// top) passes since back-offs never continue along the motion (Explorer::BackOff).
-const std::vector<Known> kKnown = {};
+// A 1.5x scale error during the follow: the sensor reads high, the follow holds the reading
+// at its setpoint (the true force 1/1.5 of it), and the deformation taken off each contact
+// (force over the stiffness the last press measured, before the onset) is 1.5 times the
+// true one. A uniform scale reads exactly as an object 1.5 times stiffer, so no check on
+// this sensor and the arm's positions can see it; the next press measures the scaled
+// stiffness and the error goes (the z step's cell). docs/reliability.md discusses it.
+const std::vector<Known> kKnown = {{"scale x1.5", PhaseId::kFollow}};
 
 bool IsKnown(const Failure& f, PhaseId p) {
   for (const Known& k : kKnown) {
@@ -182,6 +187,11 @@ bool RunToPhase(NodeBench& b, PhaseId phase) {
   return false;
 }
 
+// No contact recorded from bad data: every contact recorded after the onset lies within
+// this of the true surface (half issue 6's 1 mm bound on any contact; the nominal run's
+// worst is 0.22 mm).
+constexpr double kContactErrorBoundMm = 0.5;
+
 struct Outcome {
   bool reached = false;
   safety::Trip trip = safety::Trip::kNone;
@@ -189,6 +199,7 @@ struct Outcome {
   double max_force_n = 0.0;
   std::uint32_t contacts_after_stop = 0;
   std::uint32_t contacts_after_onset = 0;
+  std::uint32_t held = 0;         // F/T samples held back as outliers after the onset
   double nominal_error_mm = 0.0;  // the worst recorded contact's distance from the surface
   double contact_error_mm = 0.0;  // before the onset, and after it
   bool jump = false;
@@ -208,6 +219,7 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
   o.nominal_error_mm = b.worst_contact_error_m * 1e3;
   b.worst_contact_error_m = 0.0;
   const std::uint32_t contacts_before = b.contacts;
+  const std::uint32_t held_before = b.controller.ft_outliers();
   std::uint32_t contacts_at_trip = 0;
   double force = 0.0;
   const int horizon = 3000;  // 3 s after the onset
@@ -223,6 +235,7 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
     if (b.last.outputs.done) break;
   }
   o.max_force_n = force;
+  o.held = b.controller.ft_outliers() - held_before;
   o.contacts_after_onset = b.contacts - contacts_before;
   o.contact_error_mm = b.worst_contact_error_m * 1e3;
   o.contacts_after_stop = o.trip == safety::Trip::kNone ? 0 : b.contacts - contacts_at_trip;
@@ -243,6 +256,7 @@ Outcome RunCase(const Failure& f, PhaseId phase) {
   if (o.jump) fail("the controller saw a jump");
   if (!o.at_rest) fail("the arm did not come to rest after the stop");
   if (o.contacts_after_stop > 0) fail("contacts recorded after the stop");
+  if (o.contact_error_mm > kContactErrorBoundMm) fail("a contact recorded off the surface");
   switch (f.expect.kind) {
     case Expect::kTrip:
       if (o.trip != f.expect.trip)
@@ -271,6 +285,7 @@ std::string Cell(const Outcome& o, bool known) {
   s << ", " << std::fixed;
   s.precision(1);
   s << o.max_force_n << " N";
+  if (o.held > 0) s << ", " << o.held << " held";
   if (o.trip == safety::Trip::kNone && o.contacts_after_onset > 0) {
     s << ", " << o.contacts_after_onset << " contacts (worst " << std::setprecision(2)
       << o.contact_error_mm << " mm, " << o.nominal_error_mm << " before)";

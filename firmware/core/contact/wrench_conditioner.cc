@@ -5,11 +5,13 @@ namespace tactus::contact {
 Status ConditionerConfig::Validate() const {
   if (!std::isfinite(gravity.mass) || !gravity.mass_moment.allFinite() ||
       !gravity.force_offset.allFinite() || !gravity.torque_offset.allFinite() ||
-      !range.allFinite() || !std::isfinite(saturation_fraction) || !std::isfinite(lowpass_alpha)) {
+      !range.allFinite() || !std::isfinite(saturation_fraction) || !std::isfinite(lowpass_alpha) ||
+      !std::isfinite(outlier_force_n) || !std::isfinite(outlier_torque_nm)) {
     return Status::kNotFinite;
   }
   if (gravity.mass < 0.0 || range.minCoeff() <= 0.0 || saturation_fraction <= 0.0 ||
-      saturation_fraction > 1.0 || lowpass_alpha <= 0.0 || lowpass_alpha > 1.0) {
+      saturation_fraction > 1.0 || lowpass_alpha <= 0.0 || lowpass_alpha > 1.0 ||
+      outlier_force_n < 0.0 || outlier_torque_nm < 0.0) {
     return Status::kInvalidArgument;
   }
   return Status::kOk;
@@ -26,6 +28,25 @@ Status WrenchConditioner::StartRezero(std::uint32_t samples) {
   return Status::kOk;
 }
 
+bool WrenchConditioner::IsOutlier(const Wrench& unloaded) {
+  // Never two in a row: the sample after a held one is taken, so a real step is late by
+  // one sample and the check cannot hold the output for longer.
+  bool outlier = false;
+  if (have_accepted_ && !held_last_) {
+    const Wrench step = unloaded - last_accepted_;
+    outlier = (config_.outlier_force_n > 0.0 && step.force.norm() > config_.outlier_force_n) ||
+              (config_.outlier_torque_nm > 0.0 && step.torque.norm() > config_.outlier_torque_nm);
+  }
+  held_last_ = outlier;
+  if (outlier) {
+    ++outliers_;
+  } else {
+    last_accepted_ = unloaded;
+    have_accepted_ = true;
+  }
+  return outlier;
+}
+
 ConditionedWrench WrenchConditioner::Update(const Wrench& raw, const Vec3& gravity_in_sensor) {
   ConditionedWrench out;
   if (!AllFinite(raw) || !gravity_in_sensor.allFinite()) {
@@ -36,6 +57,16 @@ ConditionedWrench WrenchConditioner::Update(const Wrench& raw, const Vec3& gravi
   const bool saturated =
       (raw_vector.cwiseAbs() - config_.saturation_fraction * config_.range).maxCoeff() >= 0.0;
   const Wrench unloaded = raw - config_.gravity.Weight(gravity_in_sensor);
+  if (IsOutlier(unloaded)) {
+    // Held back: the bias window does not count it, the filter does not see it. Without
+    // a primed filter there is no output to repeat, and the sample reads as busy.
+    out.held = true;
+    out.wrench = filtered_;
+    out.status = saturated                                  ? Status::kSaturated
+                 : rezero_remaining_ > 0 || !filter_primed_ ? Status::kBusy
+                                                            : Status::kOk;
+    return out;
+  }
 
   if (rezero_remaining_ > 0) {
     if (saturated) {  // a saturated window cannot give a bias: start the window again

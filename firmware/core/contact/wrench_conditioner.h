@@ -2,6 +2,8 @@
 // current orientation and the sensor's bias, low-pass filters, and flags saturation.
 // Bias drifts (a Mini45's Fz zero moved 0.17 N in 10 min), so it is re-zeroed on
 // command: the mean of (raw - weight) over a window with the tip free of contact.
+// One-sample outliers (a spike, a corrupted frame that still decodes) are held back
+// before anything else sees them.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +20,12 @@ struct ConditionerConfig {
   double saturation_fraction = 0.98;  // |raw| >= fraction * range reads as saturated
   // First-order low-pass y += alpha (x - y); 1 passes samples through unfiltered.
   double lowpass_alpha = 1.0;
+  // A sample whose force (or torque) differs from the last accepted sample by more than
+  // this is held back for one sample: the output repeats, and the next sample is taken
+  // whatever it is. A one-sample spike never reaches the filter, the bias window, the
+  // detector or the explorer; a real step arrives one sample late. 0 turns a check off.
+  double outlier_force_n = 0.0;
+  double outlier_torque_nm = 0.0;
 
   Status Validate() const;
 };
@@ -25,6 +33,7 @@ struct ConditionerConfig {
 struct ConditionedWrench {
   Wrench wrench;                // contact wrench in the sensor frame
   Status status = Status::kOk;  // kSaturated, kNotFinite, or kBusy while re-zeroing
+  bool held = false;            // an outlier held back: wrench repeats the last output
 };
 
 class WrenchConditioner {
@@ -39,12 +48,19 @@ class WrenchConditioner {
   Status StartRezero(std::uint32_t samples);
   bool rezeroing() const { return rezero_remaining_ > 0; }
   const Wrench& bias() const { return bias_; }
+  // Samples held back as outliers since construction.
+  std::uint32_t outliers() const { return outliers_; }
 
  private:
   ConditionerConfig config_;
   Wrench bias_;
   Wrench filtered_;
   bool filter_primed_ = false;
+  bool IsOutlier(const Wrench& unloaded);
+  Wrench last_accepted_;
+  bool have_accepted_ = false;
+  bool held_last_ = false;
+  std::uint32_t outliers_ = 0;
   Vec6 rezero_sum_ = Vec6::Zero();
   std::uint32_t rezero_total_ = 0;
   std::uint32_t rezero_remaining_ = 0;

@@ -88,6 +88,76 @@ TEST(WrenchConditioner, LowPassConvergesToASteadyInput) {
   EXPECT_EQ(config.Validate(), Status::kInvalidArgument);
 }
 
+ConditionerConfig WithOutlierCheck() {
+  ConditionerConfig config;
+  config.outlier_force_n = 8.0;
+  config.outlier_torque_nm = 0.8;
+  return config;
+}
+
+TEST(WrenchConditioner, HoldsBackAOneSampleSpike) {
+  WrenchConditioner conditioner(WithOutlierCheck());
+  const Vec3 g(0.0, 0.0, -kStandardGravity);
+  const Wrench contact{Vec3(1.5, 0.0, 0.2), Vec3(0.0, 0.15, 0.0)};
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(conditioner.Update(contact, g).held);
+  const ConditionedWrench spike =
+      conditioner.Update(contact + Wrench{Vec3(0.0, 0.0, 40.0), Vec3::Zero()}, g);
+  EXPECT_TRUE(spike.held);
+  EXPECT_EQ(spike.status, Status::kOk);
+  EXPECT_LT((spike.wrench.AsVector() - contact.AsVector()).norm(), 1e-12);
+  const ConditionedWrench after = conditioner.Update(contact, g);
+  EXPECT_FALSE(after.held);
+  EXPECT_LT((after.wrench.AsVector() - contact.AsVector()).norm(), 1e-12);
+  // A torque spike alone is held back too.
+  EXPECT_TRUE(conditioner.Update(contact + Wrench{Vec3::Zero(), Vec3(1.0, 0.0, 0.0)}, g).held);
+  EXPECT_EQ(conditioner.outliers(), 2u);
+}
+
+TEST(WrenchConditioner, TakesARealStepOneSampleLate) {
+  WrenchConditioner conditioner(WithOutlierCheck());
+  const Vec3 g(0.0, 0.0, -kStandardGravity);
+  static_cast<void>(conditioner.Update(Wrench{}, g));
+  const Wrench step{Vec3(0.0, 0.0, 12.0), Vec3::Zero()};
+  const ConditionedWrench first = conditioner.Update(step, g);
+  EXPECT_TRUE(first.held);
+  EXPECT_EQ(first.wrench.force.z(), 0.0);
+  const ConditionedWrench second = conditioner.Update(step, g);
+  EXPECT_FALSE(second.held);
+  EXPECT_EQ(second.wrench.force.z(), 12.0);
+  // Steps at or under the threshold are never held.
+  EXPECT_FALSE(conditioner.Update(step + Wrench{Vec3(8.0, 0.0, 0.0), Vec3::Zero()}, g).held);
+  EXPECT_EQ(conditioner.outliers(), 1u);
+}
+
+TEST(WrenchConditioner, ASpikeInTheRezeroWindowIsNotCountedInTheBias) {
+  ConditionerConfig config = WithOutlierCheck();
+  config.gravity = ExampleTool();
+  WrenchConditioner conditioner(config);
+  const Vec3 g = GravityInSensor(0.1, 0.2);
+  const Wrench free = Reading(config.gravity, g);
+  static_cast<void>(conditioner.Update(free, g));
+  ASSERT_EQ(conditioner.StartRezero(3), Status::kOk);
+  EXPECT_EQ(conditioner.Update(free, g).status, Status::kBusy);
+  const ConditionedWrench spike =
+      conditioner.Update(free + Wrench{Vec3(0.0, 0.0, 40.0), Vec3::Zero()}, g);
+  EXPECT_TRUE(spike.held);
+  EXPECT_EQ(spike.status, Status::kBusy);
+  EXPECT_TRUE(conditioner.rezeroing());  // the held sample did not count towards the window
+  EXPECT_EQ(conditioner.Update(free, g).status, Status::kBusy);
+  EXPECT_EQ(conditioner.Update(free, g).status, Status::kBusy);
+  EXPECT_FALSE(conditioner.rezeroing());
+  EXPECT_LT(conditioner.Update(free, g).wrench.AsVector().norm(), 1e-12);
+}
+
+TEST(WrenchConditioner, RefusesANegativeOrNonFiniteOutlierThreshold) {
+  ConditionerConfig config;
+  config.outlier_force_n = -1.0;
+  EXPECT_EQ(config.Validate(), Status::kInvalidArgument);
+  config.outlier_force_n = 8.0;
+  config.outlier_torque_nm = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(config.Validate(), Status::kNotFinite);
+}
+
 TEST(GravityCalibration, RecoversTheToolFromTwelveNoisyPoses) {
   const ToolGravity truth = ExampleTool();
   // Each pose: the mean of 100 one-sample Mini45 readings.
