@@ -117,7 +117,10 @@ Status ExplorerConfig::Validate() const {
                              backoff_distance,
                              max_press_travel,
                              close_distance,
-                             default_stiffness};
+                             default_stiffness,
+                             weak_contact_n,
+                             weak_contact_s,
+                             max_plane_s};
   for (double v : positive) {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v <= 0.0) return Status::kInvalidArgument;
@@ -149,6 +152,7 @@ void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
 void Explorer::Start(const Vec3& tip) {
   planner_.Reset(config_.planes);
   plane_losses_ = 0;
+  plane_s_ = 0.0;
   transit_replans_ = 0;
   wide_rise_ = false;
   backoff_in_transit_ = false;
@@ -237,6 +241,18 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   ExplorerOutputs out;
   commanded_ = in.commanded;
+  const bool on_plane = state_ == State::kGuardedMove || state_ == State::kReacquire ||
+                        state_ == State::kSearch || state_ == State::kPress ||
+                        state_ == State::kFollow;
+  if (phase_ == Phase::kSides && on_plane) {
+    // A plane that goes on for longer than this is not closing (a follow round a sphere's
+    // underside whose normal never turned went on for 340 s in the property runs).
+    plane_s_ += in.dt;
+    if (plane_s_ > config_.max_plane_s) {
+      GiveUpPlane(out, Reason::kPlaneGivenUp);
+      return out;
+    }
+  }
   switch (state_) {
     case State::kIdle:
     case State::kDone:
@@ -476,6 +492,8 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       return;
     }
     Enter(State::kFollow, Reason::kForceReached, out);
+    weak_s_ = 0.0;
+    firm_point_ = in.contact_point;
     const Vec3 u = Horizontal(-in.tip_normal);
     if (!plane_started_) {
       plane_started_ = true;
@@ -505,20 +523,30 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   if (!in.in_contact) {
-    if (++lost_cycles_ >= 2) {
-      if (++plane_losses_ > config_.max_losses_per_plane) {
-        GiveUpPlane(out, Reason::kPlaneGivenUp);
-        return;
-      }
-      BeginGuarded(State::kReacquire, -last_normal_, config_.reacquire_travel, in.tip, out,
-                   Reason::kContactLost);
-    }
     out.target = Vec3::Zero();
+    if (++lost_cycles_ >= 2) LoseSurface(in, out);
     return;
   }
   lost_cycles_ = 0;
   const bool solved = in.contact_status == Status::kOk;
   const double fn = solved ? in.normal_force : in.force.norm();
+  weak_s_ = fn < config_.weak_contact_n ? weak_s_ + in.dt : 0.0;
+  if (solved && fn >= config_.weak_contact_n) firm_point_ = in.contact_point;
+  if (weak_s_ >= config_.weak_contact_s) {
+    // The detector still reads a contact, so a re-acquire would take the drift for the
+    // surface again: back off, re-zero, and search for the surface from there. Away from
+    // where the surface last pushed firmly: the follow's normal came from the drift
+    // (backing off along it drove the tip into a sphere, 9.6 N), and the plane's centre
+    // can be far off early in the first plane.
+    if (++plane_losses_ > config_.max_losses_per_plane) {
+      GiveUpPlane(out, Reason::kPlaneGivenUp);
+      return;
+    }
+    BackOff(Vec3::Zero(), Vec3::Zero(), Horizontal(commanded_ - firm_point_), out,
+            Reason::kContactLost);
+    backoff_at_plane_ = true;
+    return;
+  }
   // Sliding onto a face that looks up: this plane runs over the object's top here.
   top_face_cycles_ =
       solved && std::abs(in.tip_normal.z()) > config_.top_face_normal_z ? top_face_cycles_ + 1 : 0;
@@ -589,6 +617,15 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     out.reason = Reason::kPlaneClosed;
     PlanNext(out);  // kTopFound when that was the last plane
   }
+}
+
+void Explorer::LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out) {
+  if (++plane_losses_ > config_.max_losses_per_plane) {
+    GiveUpPlane(out, Reason::kPlaneGivenUp);
+    return;
+  }
+  BeginGuarded(State::kReacquire, -last_normal_, config_.reacquire_travel, in.tip, out,
+               Reason::kContactLost);
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {
@@ -707,6 +744,7 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason) {
 
 void Explorer::PlanNext(ExplorerOutputs& out) {
   plane_losses_ = 0;
+  plane_s_ = 0.0;
   double z = 0.0;
   const NextPlane next = planner_.NextZ(z);
   if (next != NextPlane::kPlane) {

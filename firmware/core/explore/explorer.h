@@ -106,6 +106,16 @@ struct ExplorerConfig {
   // A plane whose follow loses the surface more often than this is given up (a rounded
   // corner on a slippery object kept one plane going for 880 s in the property runs).
   int max_losses_per_plane = 200;
+  // A plane still being searched or followed after this long is given up (s of robot
+  // time on the plane; the bottle's 22 planes take 207 s, transits included).
+  double max_plane_s = 120.0;
+  // A follow whose force stays under weak_contact_n for weak_contact_s has lost the
+  // surface, whatever the detector says: the bias drifts past the detector's off threshold
+  // on a long plane, and following that drift ran the tip off the object at the follow's
+  // slowest speed until the workspace limit tripped (2 of 200 property runs). It backs
+  // off, re-zeroes and searches again from there.
+  double weak_contact_n = 0.3;
+  double weak_contact_s = 2.0;
   // Time constant of the wrench filter ahead of the explorer (the controller sets it from
   // the conditioner's low-pass), s.
   double force_filter_time_constant_s = 0.0;
@@ -206,6 +216,8 @@ class Explorer {
                 const Vec3& tip_centre, ExplorerOutputs& out);
   void Dwell(const ExplorerInputs& in, ExplorerOutputs& out);
   bool OffTip(const ExplorerInputs& in);
+  // The follow lost the surface: re-acquire it, or give the plane up after too many losses.
+  void LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out);
 
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -236,7 +248,10 @@ class Explorer {
   int settled_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   int lost_cycles_ = 0;
-  int plane_losses_ = 0;  // contact losses while following the current plane
+  double weak_s_ = 0.0;             // s the follow's force has been under weak_contact_n
+  Vec3 firm_point_ = Vec3::Zero();  // the last contact point with a force above it
+  double plane_s_ = 0.0;            // s on the current plane (searching, pressing, following)
+  int plane_losses_ = 0;            // contact losses while following the current plane
   // The back-off began on the way to a plane (before its last leg), or on that last leg
   // (at the plane's z, moving in to the search's start: the surface is nearer than planned).
   bool backoff_in_transit_ = false;

@@ -27,6 +27,8 @@ struct World {
   double lip_radius = 0.0;
   // Position targets reached at the speed cap (or 80 mm/s) instead of at once.
   bool ramp = false;
+  // N: a drifted bias read as a faint contact, pointing at the axis, wherever the tip is.
+  double phantom = 0.0;
   mutable int senses = 0;
 
   ExplorerInputs Sense() const {
@@ -70,6 +72,15 @@ struct World {
       in.tip_normal = -Vec3::UnitZ();
       in.contact_point = commanded - 0.010 * Vec3::UnitZ();
       in.normal_force = f;
+    }
+    if (phantom > 0.0 && !in.in_contact && rho > 1e-9) {
+      const Vec3 inward = -out / rho;
+      in.in_contact = true;
+      in.force = phantom * inward;
+      in.contact_status = Status::kOk;
+      in.tip_normal = -inward;
+      in.contact_point = commanded + 0.010 * in.tip_normal;
+      in.normal_force = phantom;
     }
     in.contact_point.x() += (++senses % 2 == 0 ? jitter : -jitter);
     return in;
@@ -220,6 +231,62 @@ TEST(Explorer, APlaneThatKeepsLosingTheSurfaceIsGivenUp) {
   w.object = false;  // the fourth: the plane is given up, the next one planned
   ASSERT_GE(RunUntil(e, w, Reason::kPlaneGivenUp, 100), 0);
   EXPECT_EQ(e.planes_given_up(), 1u);
+}
+
+TEST(Explorer, AFaintContactThatLastsIsLeftOutwardsAndReZeroed) {
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
+  for (int i = 0; i < 300; ++i) w.Apply(e.Update(w.Sense()));  // following
+  auto rho = [&w] { return std::hypot(w.commanded.x() - 0.45, w.commanded.y()); };
+  w.object = false;
+  w.phantom = 0.1;  // the detector goes on reading a contact
+  int cycles = 0;
+  double at_loss = 0.0;
+  ExplorerOutputs o;
+  for (; cycles < 1000 && !(o.transitioned && o.reason == Reason::kContactLost); ++cycles) {
+    at_loss = rho();
+    o = e.Update(w.Sense());
+    w.Apply(o);
+  }
+  ASSERT_LT(cycles, 1000);
+  EXPECT_TRUE(e.state() == State::kBackOff);
+  EXPECT_GE(cycles * 0.0035, Config().weak_contact_s - 1e-9);
+  // Outwards, away from where the surface last pushed, not along the faint reading (which
+  // points in); then a re-zero before searching again.
+  EXPECT_GT(rho(), at_loss + 0.009);
+  ASSERT_GE(RunUntil(e, w, Reason::kBackedOff, 2000), 0);
+  EXPECT_TRUE(e.state() == State::kRezero);
+  EXPECT_EQ(e.planes_given_up(), 0u);
+}
+
+TEST(Explorer, APlaneThatGoesOnTooLongIsGivenUp) {
+  Explorer e;
+  ExplorerConfig c = Config();
+  c.max_plane_s = 5.0;  // the approach's guarded move takes 3 s, a full circle 8 s more
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  int cycles = 0;
+  bool following = false;
+  ExplorerOutputs o;
+  for (; cycles < 10000 && !(o.transitioned && o.reason == Reason::kPlaneGivenUp); ++cycles) {
+    following = following || e.state() == State::kFollow;
+    o = e.Update(w.Sense());
+    w.Apply(o);
+  }
+  ASSERT_LT(cycles, 10000);
+  EXPECT_TRUE(following);
+  EXPECT_EQ(e.planes_given_up(), 1u);
+  EXPECT_TRUE(e.state() == State::kTransit);  // to the next plane
+  // Not before the plane's time was up (the transit and re-zero before it do not count).
+  EXPECT_GT(cycles * 0.0035, c.max_plane_s);
+  c.max_plane_s = 0.0;
+  EXPECT_EQ(c.Validate(), Status::kInvalidArgument);
 }
 
 TEST(Explorer, OffTipContactBacksOffAndGivesUpThePlane) {
