@@ -128,6 +128,15 @@ int RunUntil(Explorer& e, World& w, Reason reason, int max_cycles = 200000) {
   return -1;
 }
 
+// Starts from (0.36, 0, 0.30), over the cylinder's side, and runs until the first press
+// reaches the force setpoint; then follows for `cycles` arm cycles.
+void StartFollowing(Explorer& e, World& w, int cycles) {
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
+  for (int i = 0; i < cycles; ++i) w.Apply(e.Update(w.Sense()));
+}
+
 TEST(Explorer, ApproachRezeroGuardedPressFollow) {
   Explorer e;
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
@@ -176,10 +185,7 @@ TEST(Explorer, ContactLostThenReacquireThenSearchThenGiveUp) {
   Explorer e;
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
   World w;
-  w.commanded = Vec3(0.36, 0.0, 0.30);
-  e.Start(w.commanded);
-  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
-  for (int i = 0; i < 300; ++i) w.Apply(e.Update(w.Sense()));  // following
+  StartFollowing(e, w, 300);
   w.object = false;
   ASSERT_GE(RunUntil(e, w, Reason::kContactLost, 100), 0);
   EXPECT_TRUE(e.state() == State::kReacquire);
@@ -199,10 +205,7 @@ TEST(Explorer, ContactLostThenReacquired) {
   Explorer e;
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
   World w;
-  w.commanded = Vec3(0.36, 0.0, 0.30);
-  e.Start(w.commanded);
-  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
-  for (int i = 0; i < 300; ++i) w.Apply(e.Update(w.Sense()));
+  StartFollowing(e, w, 300);
   w.object = false;
   ASSERT_GE(RunUntil(e, w, Reason::kContactLost, 100), 0);
   w.object = true;
@@ -218,9 +221,7 @@ TEST(Explorer, APlaneThatKeepsLosingTheSurfaceIsGivenUp) {
   c.max_losses_per_plane = 3;
   ASSERT_EQ(e.Configure(c), Status::kOk);
   World w;
-  w.commanded = Vec3(0.36, 0.0, 0.30);
-  e.Start(w.commanded);
-  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
+  StartFollowing(e, w, 0);
   for (int loss = 1; loss <= 3; ++loss) {  // three losses, each reacquired: still following
     w.object = false;
     ASSERT_GE(RunUntil(e, w, Reason::kContactLost, 100), 0) << loss;
@@ -237,10 +238,7 @@ TEST(Explorer, AFaintContactThatLastsIsLeftOutwardsAndReZeroed) {
   Explorer e;
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
   World w;
-  w.commanded = Vec3(0.36, 0.0, 0.30);
-  e.Start(w.commanded);
-  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
-  for (int i = 0; i < 300; ++i) w.Apply(e.Update(w.Sense()));  // following
+  StartFollowing(e, w, 300);
   auto rho = [&w] { return std::hypot(w.commanded.x() - 0.45, w.commanded.y()); };
   w.object = false;
   w.phantom = 0.1;  // the detector goes on reading a contact
@@ -293,10 +291,7 @@ TEST(Explorer, OffTipContactBacksOffAndGivesUpThePlane) {
   Explorer e;
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
   World w;
-  w.commanded = Vec3(0.36, 0.0, 0.30);
-  e.Start(w.commanded);
-  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);
-  for (int i = 0; i < 100; ++i) w.Apply(e.Update(w.Sense()));
+  StartFollowing(e, w, 100);
   w.off_tip = true;
   const Vec3 before = w.commanded;
   int recorded_after = 0;
@@ -320,10 +315,7 @@ TEST(Explorer, ABackOffNeverGoesIntoTheTable) {
   const ExplorerConfig c = Config();
   ASSERT_EQ(e.Configure(c), Status::kOk);
   World w;
-  w.commanded = Vec3(0.36, 0.0, 0.30);
-  e.Start(w.commanded);
-  ASSERT_GE(RunUntil(e, w, Reason::kForceReached), 0);  // following the first plane, 12 mm
-  for (int i = 0; i < 100; ++i) w.Apply(e.Update(w.Sense()));
+  StartFollowing(e, w, 100);  // following the first plane, 12 mm
   w.off_tip = true;
   w.pushed_down = true;  // backing off along this force would go 9.5 mm down
   const Vec3 before = w.commanded;
