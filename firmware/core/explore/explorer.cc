@@ -241,10 +241,9 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   ExplorerOutputs out;
   commanded_ = in.commanded;
-  const bool on_plane = state_ == State::kGuardedMove || state_ == State::kReacquire ||
-                        state_ == State::kSearch || state_ == State::kPress ||
-                        state_ == State::kFollow;
-  if (phase_ == Phase::kSides && on_plane) {
+  if (phase_ == Phase::kSides &&
+      (state_ == State::kGuardedMove || state_ == State::kReacquire || state_ == State::kSearch ||
+       state_ == State::kPress || state_ == State::kFollow)) {
     // A plane that goes on for longer than this is not closing (a follow round a sphere's
     // underside whose normal never turned went on for 340 s in the property runs).
     plane_s_ += in.dt;

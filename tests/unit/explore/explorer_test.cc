@@ -269,11 +269,15 @@ TEST(Explorer, APlaneThatGoesOnTooLongIsGivenUp) {
   World w;
   w.commanded = Vec3(0.36, 0.0, 0.30);
   e.Start(w.commanded);
-  int cycles = 0;
+  int cycles = 0, on_plane = 0;
   bool following = false;
   ExplorerOutputs o;
   for (; cycles < 10000 && !(o.transitioned && o.reason == Reason::kPlaneGivenUp); ++cycles) {
     following = following || e.state() == State::kFollow;
+    on_plane += e.state() == State::kGuardedMove || e.state() == State::kPress ||
+                        e.state() == State::kFollow
+                    ? 1
+                    : 0;
     o = e.Update(w.Sense());
     w.Apply(o);
   }
@@ -281,8 +285,9 @@ TEST(Explorer, APlaneThatGoesOnTooLongIsGivenUp) {
   EXPECT_TRUE(following);
   EXPECT_EQ(e.planes_given_up(), 1u);
   EXPECT_TRUE(e.state() == State::kTransit);  // to the next plane
-  // Not before the plane's time was up (the transit and re-zero before it do not count).
-  EXPECT_GT(cycles * 0.0035, c.max_plane_s);
+  // Given up when the time on the plane (the transit and re-zero before it do not count)
+  // passed the limit, to the cycle.
+  EXPECT_NEAR(on_plane * 0.0035, c.max_plane_s, 0.0035 + 1e-9);
   c.max_plane_s = 0.0;
   EXPECT_EQ(c.Validate(), Status::kInvalidArgument);
 }
