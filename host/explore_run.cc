@@ -183,7 +183,12 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   const auto wall_end = std::chrono::steady_clock::now();
   result.wall_time_s = std::chrono::duration<double>(wall_end - wall_start).count();
   result.robot_time_s = static_cast<double>(rig.now_ns()) * 1e-9;
-  if (backend == nullptr) result.ft_outliers = controller.ft_outliers();
+  if (backend == nullptr) {
+    result.ft_outliers = controller.ft_outliers();
+    result.largest_ft_step_n = controller.largest_ft_step_n();
+    result.reading_jumps = controller.explorer().reading_jumps();
+    result.largest_step_fraction = controller.explorer().largest_step_fraction();
+  }
   std::string finished = run.Finish(result);
   if (!finished.empty()) return finished;
   SetComplete(options, result);

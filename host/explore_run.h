@@ -72,6 +72,12 @@ struct ExploreResult {
   // F/T samples the conditioner held back as one-sample outliers (the in-process
   // controller's count; 0 when the controller runs elsewhere, as tactus-fw).
   std::uint32_t ft_outliers = 0;
+  // Also the in-process controller's only: the largest one-sample change of the force
+  // reading it took (N), the follows it left on a jump of the reading, and the largest
+  // one-sample step a follow saw as a fraction of that rule's threshold.
+  double largest_ft_step_n = 0.0;
+  std::uint32_t reading_jumps = 0;
+  double largest_step_fraction = 0.0;
   double stiffness_n_per_m = 0.0;
   bool finished = false;
   bool complete = false;

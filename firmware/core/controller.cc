@@ -1,5 +1,7 @@
 #include "firmware/core/controller.h"
 
+#include <algorithm>
+
 #include "firmware/core/contact/fusion_solver.h"
 #include "firmware/core/kinematics/forward.h"
 #include "firmware/core/kinematics/inverse.h"
@@ -12,7 +14,7 @@ ControllerConfig::ControllerConfig() {
   // turns the normal by under 0.01 rad in that time.
   conditioner.lowpass_alpha = 0.1;
   // One-sample outliers held back: above the largest one-sample step of the simulated
-  // friction contact (2.85 N over explore_property --runs 500) and of a contact made at
+  // contacts (explore_property prints it: 2.85 N over --runs 200) and of a contact made at
   // the 80 mm/s transit speed on 50 kN/m (4 N); the torque's threshold is the force's at
   // the tip's 100 mm. The 40 N spike of the fault matrix is held back.
   conditioner.outlier_force_n = 8.0;
@@ -115,6 +117,14 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
       const Vec3 g = world_from_sensor_.linear().transpose() * config_.gravity_world;
       const contact::ConditionedWrench c = conditioner_.Update(in.ft_raw, g);
       last_ft_ns_ = in.now_ns;
+      if (!c.held && c.status != Status::kNotFinite) {
+        // Along the contact's normal: friction's part can change faster than the tip moves
+        // (a stuck contact's tangential stiffness), the normal force cannot.
+        ft_step_n_ = std::fmax(ft_step_n_, std::abs(c.force_step.dot(last_normal_)));
+        if (taken_ft_) ft_step_gap_ns_ = std::max(ft_step_gap_ns_, in.now_ns - last_taken_ft_ns_);
+        last_taken_ft_ns_ = in.now_ns;
+        taken_ft_ = true;
+      }
       const bool repeated =
           in.ft_raw.force == last_raw_.force && in.ft_raw.torque == last_raw_.torque;
       repeated_samples_ = repeated ? repeated_samples_ + 1 : 0;
@@ -147,6 +157,8 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
         explorer_.Start(tip_);
         last_ft_ns_ = last_arm_ns_ = last_link_ns_ = in.now_ns;
         retract_planned_ = false;
+        ft_step_n_ = 0.0;
+        ft_step_gap_ns_ = 0;
         running_ = true;
       }
       break;
@@ -186,6 +198,10 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   ei.in_contact = in_contact_;
   ei.rezeroing = conditioner_.rezeroing();
   ei.force = rotation * wrench_.force;
+  ei.force_step_n = ft_step_n_;
+  ei.force_step_s = std::fmax(static_cast<double>(ft_step_gap_ns_) * 1e-9, config_.sensor_period_s);
+  ft_step_n_ = 0.0;
+  ft_step_gap_ns_ = 0;
   if (conditioner_.rezeroing()) {
     friction_.Rezeroed();
   } else {

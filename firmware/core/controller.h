@@ -112,6 +112,8 @@ class Controller {
   ControllerOutputs Step(const ControllerInputs& in);
   // F/T samples the conditioner held back as one-sample outliers.
   std::uint32_t ft_outliers() const { return conditioner_.outliers(); }
+  // The largest one-sample change of the force reading the conditioner took, N.
+  double largest_ft_step_n() const { return conditioner_.largest_force_step_n(); }
 
   // The supervisor's force limit, changed at run time (a host-link command): above zero and
   // at most the compiled maximum (safety::kMaxForceLimitN), else kInvalidArgument and the
@@ -150,6 +152,12 @@ class Controller {
   Wrench wrench_;
   bool in_contact_ = false;
   std::uint64_t last_ft_ns_ = 0;
+  // Since the last arm cycle, for the explorer: the largest one-sample step of the force
+  // taken, along the last contact normal, and the longest time between the samples taken.
+  double ft_step_n_ = 0.0;
+  std::uint64_t ft_step_gap_ns_ = 0;
+  std::uint64_t last_taken_ft_ns_ = 0;
+  bool taken_ft_ = false;
   std::uint64_t last_arm_ns_ = 0;
   std::uint64_t last_link_ns_ = 0;
   bool retract_planned_ = false;

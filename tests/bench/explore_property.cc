@@ -4,6 +4,8 @@
 //   explore_property [--runs N] [--seed S] [--planes P] [--check] [--check-force] [--verbose]
 //                    [--around T]   (with --verbose: the record around robot time T s, not
 //                                    around the largest force)
+//                    [--jump-settle S]  (the follow's jump rule waits S s, not 0.1 s:
+//                                        ExplorerConfig::jump_settle_s)
 // (run i of seed S is run 0 of seed S + i: `--seed 18 --runs 1 --verbose` replays run 17).
 //
 // Run i draws, from seed S + i: the object (bottle, sphere, cylinder, rounded box, cone; the
@@ -42,7 +44,8 @@ struct Options {
   bool check = false;
   bool check_force = false;
   bool verbose = false;
-  double around_s = -1.0;  // < 0: around the largest force
+  double around_s = -1.0;       // < 0: around the largest force
+  double jump_settle_s = -1.0;  // < 0: the explorer's default
 };
 
 bool Parse(int argc, char** argv, Options& o) {
@@ -68,10 +71,17 @@ bool Parse(int argc, char** argv, Options& o) {
         std::fprintf(stderr, "explore_property: --around takes a robot time in s, >= 0\n");
         return false;
       }
+    } else if (arg == "--jump-settle" && has_value) {
+      char* end = nullptr;
+      o.jump_settle_s = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || !(o.jump_settle_s >= 0.0)) {
+        std::fprintf(stderr, "explore_property: --jump-settle takes a time in s, >= 0\n");
+        return false;
+      }
     } else {
       std::fprintf(stderr,
                    "usage: explore_property [--runs N] [--seed S] [--planes P] [--check] "
-                   "[--check-force] [--verbose] [--around T]\n");
+                   "[--check-force] [--verbose] [--around T] [--jump-settle S]\n");
       return false;
     }
   }
@@ -84,8 +94,9 @@ bool Parse(int argc, char** argv, Options& o) {
 
 struct Totals {
   long runs = 0, not_terminated = 0, tripped = 0, incomplete = 0, over_limit = 0, failed = 0;
-  long shaft_points = 0, worst_run = -1, held = 0;
+  long shaft_points = 0, worst_run = -1, held = 0, jumps = 0, jump_runs = 0;
   double max_force = 0.0, max_penetration = 0.0, worst_error = 0.0, force_limit = 0.0;
+  double largest_step = 0.0, largest_fraction = 0.0;
   double wall = 0.0, robot = 0.0;
 };
 
@@ -126,7 +137,8 @@ int Run(const Options& o) {
     rig.material.kinetic_friction = r.Uniform(0.0, 0.5);
     rig.material.static_friction = rig.material.kinetic_friction + 0.05;
     rig.material.stiffness_n_per_m = r.Uniform(1000.0, 8000.0);
-    const ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
+    ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
+    if (o.jump_settle_s >= 0.0) controller.explorer.jump_settle_s = o.jump_settle_s;
     t.force_limit = controller.limits.force_limit_n;
     host::ExploreResult result;
     const std::string problem =
@@ -145,6 +157,10 @@ int Run(const Options& o) {
     t.robot += result.robot_time_s;
     t.shaft_points += result.shaft_contacts_recorded;
     t.held += result.ft_outliers;
+    t.jumps += result.reading_jumps;
+    t.jump_runs += result.reading_jumps > 0 ? 1 : 0;
+    t.largest_step = std::fmax(t.largest_step, result.largest_ft_step_n);
+    t.largest_fraction = std::fmax(t.largest_fraction, result.largest_step_fraction);
     const bool over = result.max_force_n > controller.limits.force_limit_n;
     t.over_limit += over ? 1 : 0;
     const bool terminated = result.finished || (o.planes > 0 && result.planes >= o.planes) ||
@@ -153,13 +169,13 @@ int Run(const Options& o) {
     t.tripped += result.supervisor_trips > 0 ? 1 : 0;
     t.incomplete += result.complete ? 0 : 1;
     if (over || !terminated || result.shaft_contacts_recorded > 0 || result.supervisor_trips > 0 ||
-        o.verbose) {
+        result.reading_jumps > 0 || o.verbose) {
       std::printf(
           "run %ld: %s x%.2f friction %.2f stiffness %.0f: max force %.2f N, %s, trip %s, %u "
-          "shaft points\n",
+          "shaft points, %u reading jumps\n",
           i, name, scale, rig.material.kinetic_friction, rig.material.stiffness_n_per_m,
           result.max_force_n, terminated ? "ended" : "DID NOT TERMINATE",
-          safety::TripName(result.trip), result.shaft_contacts_recorded);
+          safety::TripName(result.trip), result.shaft_contacts_recorded, result.reading_jumps);
       // The last transitions before the end: where it went wrong.
       const std::size_t n = result.events.size();
       for (std::size_t k = n > 4 && !o.verbose ? n - 4 : 0; k < n; ++k) {
@@ -198,6 +214,10 @@ int Run(const Options& o) {
       static_cast<unsigned long long>(o.seed), t.runs, o.planes, t.robot, t.wall, t.max_force,
       t.force_limit, t.over_limit, t.max_penetration * 1e3, t.not_terminated, t.tripped,
       t.incomplete, t.shaft_points, t.failed, t.held, t.worst_error * 1e3);
+  std::printf(
+      "force reading: largest one-sample step taken %.2f N; in a follow, largest step %.2f of "
+      "the jump threshold, %ld follows left on a jump in %ld runs\n",
+      t.largest_step, t.largest_fraction, t.jumps, t.jump_runs);
   if (t.worst_run >= 0)
     std::printf(
         "largest force in run %ld (replay: --seed %llu --runs 1 --verbose)\n", t.worst_run,

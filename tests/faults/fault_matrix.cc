@@ -85,7 +85,9 @@ std::vector<Failure> Failures() {
       {"F/T sensor",
        "scale x1.5",
        ft(FtFault::kScaleError),
-       {Expect::kSafe, T::kNone, 0, "not detectable: reads high, pushes less"}},
+       {Expect::kSafe, T::kNone, 0,
+        "off contact it reads nothing; a follow sees the reading jump, re-zeroes and presses "
+        "anew"}},
       {"F/T sensor",
        "intermittent (3 in 4 lost)",
        ft(FtFault::kIntermittent),
@@ -132,13 +134,11 @@ struct Known {
   const char* failure;
   PhaseId phase;
 };
-// A 1.5x scale error during the follow: the sensor reads high, the follow holds the reading
-// at its setpoint (the true force 1/1.5 of it), and the deformation taken off each contact
-// (force over the stiffness the last press measured, before the onset) is 1.5 times the
-// true one. A uniform scale reads exactly as an object 1.5 times stiffer, so no check on
-// this sensor and the arm's positions can see it; the next press measures the scaled
-// stiffness and the error goes (the z step's cell). docs/reliability.md discusses it.
-const std::vector<Known> kKnown = {{"scale x1.5", PhaseId::kFollow}};
+// None today. The 1.5x scale error during the follow was one until the follow's jump rule
+// (ExplorerConfig::jump_floor_n): the deformation taken off each contact used the
+// stiffness the last press measured before the onset, 1.5 times the true deformation
+// (0.74 mm off the surface). docs/reliability.md discusses it.
+const std::vector<Known> kKnown = {};
 
 bool IsKnown(const Failure& f, PhaseId p) {
   for (const Known& k : kKnown) {

@@ -28,21 +28,29 @@ Status WrenchConditioner::StartRezero(std::uint32_t samples) {
   return Status::kOk;
 }
 
-bool WrenchConditioner::IsOutlier(const Wrench& unloaded) {
+bool WrenchConditioner::IsOutlier(const Wrench& unloaded, Vec3& step) {
   // Never two in a row: the sample after a held one is taken, so a real step is late by
   // one sample and the check cannot hold the output for longer.
   bool outlier = false;
-  if (have_accepted_ && !held_last_) {
-    const Wrench step = unloaded - last_accepted_;
-    outlier = (config_.outlier_force_n > 0.0 && step.force.norm() > config_.outlier_force_n) ||
-              (config_.outlier_torque_nm > 0.0 && step.torque.norm() > config_.outlier_torque_nm);
+  double step_n = 0.0;
+  step.setZero();
+  if (have_accepted_) {
+    const Wrench change = unloaded - last_accepted_;
+    step = change.force;
+    step_n = step.norm();
+    outlier =
+        !held_last_ &&
+        ((config_.outlier_force_n > 0.0 && step_n > config_.outlier_force_n) ||
+         (config_.outlier_torque_nm > 0.0 && change.torque.norm() > config_.outlier_torque_nm));
   }
   held_last_ = outlier;
   if (outlier) {
     ++outliers_;
+    step.setZero();
   } else {
     last_accepted_ = unloaded;
     have_accepted_ = true;
+    largest_force_step_n_ = std::fmax(largest_force_step_n_, step_n);
   }
   return outlier;
 }
@@ -57,7 +65,7 @@ ConditionedWrench WrenchConditioner::Update(const Wrench& raw, const Vec3& gravi
   const bool saturated =
       (raw_vector.cwiseAbs() - config_.saturation_fraction * config_.range).maxCoeff() >= 0.0;
   const Wrench unloaded = raw - config_.gravity.Weight(gravity_in_sensor);
-  if (IsOutlier(unloaded)) {
+  if (IsOutlier(unloaded, out.force_step)) {
     // Held back: the bias window does not count it, the filter does not see it. Without
     // a primed filter there is no output to repeat, and the sample reads as busy.
     out.held = true;

@@ -34,6 +34,9 @@ struct ConditionedWrench {
   Wrench wrench;                // contact wrench in the sensor frame
   Status status = Status::kOk;  // kSaturated, kNotFinite, or kBusy while re-zeroing
   bool held = false;            // an outlier held back: wrench repeats the last output
+  // This sample's force minus the last accepted sample's (gravity removed, before the bias
+  // and the filter), sensor frame, N; zero when held back or the first sample.
+  Vec3 force_step = Vec3::Zero();
 };
 
 class WrenchConditioner {
@@ -50,14 +53,20 @@ class WrenchConditioner {
   const Wrench& bias() const { return bias_; }
   // Samples held back as outliers since construction.
   std::uint32_t outliers() const { return outliers_; }
+  // The largest |force_step| of an accepted sample since construction, N: what the
+  // outlier threshold must stay above.
+  double largest_force_step_n() const { return largest_force_step_n_; }
 
  private:
+  // Holds back `unloaded` (true) or takes it, setting `step` to its force step.
+  bool IsOutlier(const Wrench& unloaded, Vec3& step);
+
   ConditionerConfig config_;
   Wrench bias_;
   Wrench filtered_;
   bool filter_primed_ = false;
-  bool IsOutlier(const Wrench& unloaded);
   Wrench last_accepted_;
+  double largest_force_step_n_ = 0.0;
   bool have_accepted_ = false;
   bool held_last_ = false;
   std::uint32_t outliers_ = 0;

@@ -93,6 +93,8 @@ const char* ReasonName(Reason r) {
       return "stopped";
     case Reason::kFinished:
       return "finished";
+    case Reason::kReadingJumped:
+      return "reading_jumped";
   }
   return "unknown";
 }
@@ -125,9 +127,12 @@ Status ExplorerConfig::Validate() const {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v <= 0.0) return Status::kInvalidArgument;
   }
-  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z))
+  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z) ||
+      !std::isfinite(jump_floor_n) || !std::isfinite(jump_stiffness_margin) ||
+      !std::isfinite(jump_settle_s))
     return Status::kNotFinite;
-  if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16 ||
+  if (safe_z <= planes.first_z || jump_floor_n < 0.0 || jump_stiffness_margin < 0.0 ||
+      jump_settle_s < 0.0 || top_probe_points < 1 || top_probe_points > 16 ||
       top_dwell_cycles < 1 || top_dwell_cycles > 1000 || max_losses_per_plane < 1 ||
       max_transit_replans < 0)
     return Status::kInvalidArgument;
@@ -144,6 +149,7 @@ Status Explorer::Configure(const ExplorerConfig& config) {
 }
 
 void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
+  if (s == State::kFollow) follow_s_ = 0.0;
   state_ = s;
   out.transitioned = true;
   out.reason = r;
@@ -152,6 +158,8 @@ void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
 void Explorer::Start(const Vec3& tip) {
   planner_.Reset(config_.planes);
   plane_losses_ = 0;
+  reading_jumps_ = 0;
+  largest_step_fraction_ = 0.0;
   plane_s_ = 0.0;
   transit_replans_ = 0;
   wide_rise_ = false;
@@ -527,23 +535,23 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   lost_cycles_ = 0;
+  follow_s_ += in.dt;
+  if (follow_s_ > config_.jump_settle_s && ReadingJumped(in)) {
+    // Before anything is recorded from the new reading. The presses' pooled stiffness
+    // describes the old reading: the next press starts the pool again.
+    ++reading_jumps_;
+    presses_ = 0;
+    LeaveAndRezero(out, Reason::kReadingJumped);
+    return;
+  }
   const bool solved = in.contact_status == Status::kOk;
   const double fn = solved ? in.normal_force : in.force.norm();
   weak_s_ = fn < config_.weak_contact_n ? weak_s_ + in.dt : 0.0;
   if (solved && fn >= config_.weak_contact_n) firm_point_ = in.contact_point;
   if (weak_s_ >= config_.weak_contact_s) {
     // The detector still reads a contact, so a re-acquire would take the drift for the
-    // surface again: back off, re-zero, and search for the surface from there. Away from
-    // where the surface last pushed firmly: the follow's normal came from the drift
-    // (backing off along it drove the tip into a sphere, 9.6 N), and the plane's centre
-    // can be far off early in the first plane.
-    if (++plane_losses_ > config_.max_losses_per_plane) {
-      GiveUpPlane(out, Reason::kPlaneGivenUp);
-      return;
-    }
-    BackOff(Vec3::Zero(), Vec3::Zero(), Horizontal(commanded_ - firm_point_), out,
-            Reason::kContactLost);
-    backoff_at_plane_ = true;
+    // surface again: back off, re-zero, and search for the surface from there.
+    LeaveAndRezero(out, Reason::kContactLost);
     return;
   }
   // Sliding onto a face that looks up: this plane runs over the object's top here.
@@ -618,13 +626,35 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   }
 }
 
+bool Explorer::CountLoss(ExplorerOutputs& out) {
+  if (++plane_losses_ <= config_.max_losses_per_plane) return false;
+  GiveUpPlane(out, Reason::kPlaneGivenUp);
+  return true;
+}
+
 void Explorer::LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out) {
-  if (++plane_losses_ > config_.max_losses_per_plane) {
-    GiveUpPlane(out, Reason::kPlaneGivenUp);
-    return;
-  }
+  if (CountLoss(out)) return;
   BeginGuarded(State::kReacquire, -last_normal_, config_.reacquire_travel, in.tip, out,
                Reason::kContactLost);
+}
+
+void Explorer::LeaveAndRezero(ExplorerOutputs& out, Reason reason) {
+  if (CountLoss(out)) return;
+  // Away from where the surface last pushed firmly: the follow's normal may come from the
+  // drift (backing off along it drove the tip into a sphere, 9.6 N), and the plane's centre
+  // can be far off early in the first plane.
+  BackOff(Vec3::Zero(), Vec3::Zero(), Horizontal(commanded_ - firm_point_), out, reason);
+  backoff_at_plane_ = true;
+}
+
+bool Explorer::ReadingJumped(const ExplorerInputs& in) {
+  if (!(config_.jump_floor_n > 0.0)) return false;
+  const double threshold = config_.jump_floor_n + config_.jump_stiffness_margin * stiffness_ *
+                                                      in.commanded_velocity.norm() *
+                                                      in.force_step_s;
+  const double fraction = in.force_step_n / threshold;
+  largest_step_fraction_ = std::fmax(largest_step_fraction_, fraction);
+  return fraction > 1.0;
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {

@@ -60,6 +60,7 @@ enum class Reason : std::uint8_t {
   kBackedOff,
   kStopped,
   kFinished,
+  kReadingJumped,  // the force reading changed faster than the contact can (a sensor fault)
 };
 
 const char* StateName(State s);
@@ -116,6 +117,23 @@ struct ExplorerConfig {
   // off, re-zeroes and searches again from there.
   double weak_contact_n = 0.3;
   double weak_contact_s = 2.0;
+  // A follow whose force reading along the contact normal changes in one sample by more
+  // than
+  //   jump_floor_n + jump_stiffness_margin * stiffness * |commanded velocity| * gap
+  // (gap: the time between the samples) changes faster than the contact can: a static
+  // object's normal force moves with the tip, at most the stiffness times the tip's travel
+  // (friction's part does not: a stuck contact's tangential stiffness is far higher). The
+  // sensor has changed (a scale or bias step), and the stiffness the last press measured no
+  // longer fits the reading, so the contacts' deformation would be wrong: it backs off,
+  // re-zeroes and searches again, and the next press measures the stiffness anew. The floor
+  // is 7 sigma of the Mini45's one-sample Fz difference (0.05 N each; a side contact's
+  // normal lies along Fx and Fy, at 0.02 N). 0 turns it off.
+  double jump_floor_n = 0.5;
+  double jump_stiffness_margin = 2.0;
+  // Not in a follow's first jump_settle_s: as the slide begins, friction builds up from the
+  // press's zero within a few samples, and on stiff (over 4,900 N/m), rough (over 0.3)
+  // bottles in the property runs that read as jumps 28-59 ms into the follow.
+  double jump_settle_s = 0.1;
   // Time constant of the wrench filter ahead of the explorer (the controller sets it from
   // the conditioner's low-pass), s.
   double force_filter_time_constant_s = 0.0;
@@ -144,6 +162,10 @@ struct ExplorerInputs {
   Vec3 contact_point = Vec3::Zero();  // on the tip sphere
   Vec3 tip_normal = Vec3::Zero();     // the tip's outward normal at the contact
   double normal_force = 0.0;          // N
+  // The largest one-sample change of the force reading along the contact normal since
+  // the last update, N, and the longest time between those samples, s.
+  double force_step_n = 0.0;
+  double force_step_s = 0.001;
 };
 
 enum class MotionMode : std::uint8_t { kHold, kPosition, kVelocity };
@@ -188,6 +210,10 @@ class Explorer {
   std::uint16_t top_contacts() const { return top_contacts_; }
   double stiffness() const { return stiffness_; }
   std::uint32_t last_fit_samples() const { return fit_samples_; }
+  // Since Start: follows left on a jump of the force reading (jump_floor_n), and the
+  // largest one-sample step a follow saw as a fraction of its threshold (above 1 leaves).
+  std::uint32_t reading_jumps() const { return reading_jumps_; }
+  double largest_step_fraction() const { return largest_step_fraction_; }
 
  private:
   enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish };
@@ -218,6 +244,13 @@ class Explorer {
   bool OffTip(const ExplorerInputs& in);
   // The follow lost the surface: re-acquire it, or give the plane up after too many losses.
   void LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out);
+  // The follow cannot trust its reading of the surface (a faint or a jumping force): back
+  // off away from where the surface last pushed firmly, then re-zero and search; or give
+  // the plane up after too many losses.
+  void LeaveAndRezero(ExplorerOutputs& out, Reason reason);
+  // Counts a loss of the surface; true (and the plane given up) past max_losses_per_plane.
+  bool CountLoss(ExplorerOutputs& out);
+  bool ReadingJumped(const ExplorerInputs& in);
 
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -249,9 +282,12 @@ class Explorer {
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   int lost_cycles_ = 0;
   double weak_s_ = 0.0;             // s the follow's force has been under weak_contact_n
+  double follow_s_ = 0.0;           // s since the follow began
   Vec3 firm_point_ = Vec3::Zero();  // the last contact point with a force above it
   double plane_s_ = 0.0;            // s on the current plane (searching, pressing, following)
   int plane_losses_ = 0;            // contact losses while following the current plane
+  std::uint32_t reading_jumps_ = 0;
+  double largest_step_fraction_ = 0.0;
   // The back-off began on the way to a plane (before its last leg), or on that last leg
   // (at the plane's z, moving in to the search's start: the surface is nearer than planned).
   bool backoff_in_transit_ = false;

@@ -129,6 +129,25 @@ TEST(WrenchConditioner, TakesARealStepOneSampleLate) {
   EXPECT_EQ(conditioner.outliers(), 1u);
 }
 
+TEST(WrenchConditioner, ReportsEachTakenSamplesForceStep) {
+  WrenchConditioner conditioner(WithOutlierCheck());
+  const Vec3 g(0.0, 0.0, -kStandardGravity);
+  const Wrench base{Vec3(1.0, 0.0, 0.0), Vec3::Zero()};
+  EXPECT_EQ(conditioner.Update(base, g).force_step, Vec3::Zero());  // nothing before it
+  // Against the last sample taken, before the bias and the filter.
+  const Wrench moved = base + Wrench{Vec3(0.0, 0.3, 0.4), Vec3(0.01, 0.0, 0.0)};
+  EXPECT_LT((conditioner.Update(moved, g).force_step - Vec3(0.0, 0.3, 0.4)).norm(), 1e-12);
+  // A held sample reports no step; the one after it is measured against the last taken.
+  const ConditionedWrench spike =
+      conditioner.Update(moved + Wrench{Vec3(0.0, 0.0, 40.0), Vec3::Zero()}, g);
+  EXPECT_TRUE(spike.held);
+  EXPECT_EQ(spike.force_step, Vec3::Zero());
+  const Vec3 after =
+      conditioner.Update(moved + Wrench{Vec3(0.0, 0.0, 2.0), Vec3::Zero()}, g).force_step;
+  EXPECT_LT((after - Vec3(0.0, 0.0, 2.0)).norm(), 1e-12);
+  EXPECT_NEAR(conditioner.largest_force_step_n(), 2.0, 1e-12);
+}
+
 TEST(WrenchConditioner, ASpikeInTheRezeroWindowIsNotCountedInTheBias) {
   ConditionerConfig config = WithOutlierCheck();
   config.gravity = ExampleTool();

@@ -29,6 +29,11 @@ struct World {
   bool ramp = false;
   // N: a drifted bias read as a faint contact, pointing at the axis, wherever the tip is.
   double phantom = 0.0;
+  // The force reading's scale (a sensor's gain), and the one-sample step of the reading
+  // and the time between the samples the controller reports with this update.
+  double scale = 1.0;
+  double step_n = 0.0;
+  double step_s = 0.001;
   mutable int senses = 0;
 
   ExplorerInputs Sense() const {
@@ -83,6 +88,10 @@ struct World {
       in.normal_force = phantom;
     }
     in.contact_point.x() += (++senses % 2 == 0 ? jitter : -jitter);
+    in.force *= scale;
+    in.normal_force *= scale;
+    in.force_step_n = step_n;
+    in.force_step_s = step_s;
     return in;
   }
   void Apply(const ExplorerOutputs& o) {
@@ -259,6 +268,84 @@ TEST(Explorer, AFaintContactThatLastsIsLeftOutwardsAndReZeroed) {
   ASSERT_GE(RunUntil(e, w, Reason::kBackedOff, 2000), 0);
   EXPECT_TRUE(e.state() == State::kRezero);
   EXPECT_EQ(e.planes_given_up(), 0u);
+}
+
+// One update, `cycles` arm cycles into a follow, whose reading has just stepped by `step` N
+// in one sample (`gap` s after the sample before); true if the follow left on it.
+bool JumpLeaves(double step, double gap, int cycles = 300, int* recorded = nullptr) {
+  Explorer e;
+  EXPECT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  StartFollowing(e, w, cycles);
+  w.step_n = step;
+  w.step_s = gap;
+  const ExplorerOutputs o = e.Update(w.Sense());
+  if (recorded != nullptr) *recorded = o.record ? 1 : 0;
+  const bool left = o.transitioned && o.reason == Reason::kReadingJumped;
+  EXPECT_EQ(left, e.state() == State::kBackOff);
+  EXPECT_EQ(e.reading_jumps(), left ? 1u : 0u);
+  return left;
+}
+
+TEST(Explorer, AReadingThatJumpsInAFollowIsLeftAndTheStiffnessMeasuredAnew) {
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  StartFollowing(e, w, 300);
+  const double k = e.stiffness();
+  EXPECT_NEAR(k, w.stiffness, 0.05 * w.stiffness);
+  // The sensor's gain steps to 1.5: the 1.5 N reading jumps by 0.75 N in one sample.
+  w.scale = 1.5;
+  w.step_n = 0.75;
+  ExplorerOutputs o = e.Update(w.Sense());
+  EXPECT_TRUE(o.transitioned && o.reason == Reason::kReadingJumped);
+  EXPECT_FALSE(o.record);  // nothing from the new reading
+  EXPECT_TRUE(e.state() == State::kBackOff);
+  EXPECT_EQ(e.reading_jumps(), 1u);
+  EXPECT_GT(e.largest_step_fraction(), 1.0);
+  w.Apply(o);
+  w.step_n = 0.0;
+  // Backed off, re-zeroed, searched and pressed again: the press measures the stiffness
+  // the reading now shows, so the deformation taken off the contacts is the true one.
+  ASSERT_GE(RunUntil(e, w, Reason::kBackedOff, 2000), 0);
+  EXPECT_TRUE(e.state() == State::kRezero);
+  ASSERT_GE(RunUntil(e, w, Reason::kForceReached, 20000), 0);
+  EXPECT_NEAR(e.stiffness(), 1.5 * k, 0.05 * k);
+  EXPECT_EQ(e.planes_given_up(), 0u);
+}
+
+TEST(Explorer, AJumpThresholdGrowsWithTheStiffnessTimesTheTipsTravel) {
+  // At the follow's 35 mm/s on the 2,000 N/m cylinder, one 1 ms sample may move the force
+  // by 0.07 N: the threshold is 0.5 N + 2 x that. A step above it leaves, one under it
+  // (or the same step over a 4 ms gap, as with lost samples) does not.
+  int recorded = 0;
+  EXPECT_TRUE(JumpLeaves(0.75, 0.001, 300, &recorded));
+  EXPECT_EQ(recorded, 0);
+  EXPECT_FALSE(JumpLeaves(0.55, 0.001));
+  EXPECT_FALSE(JumpLeaves(0.75, 0.004));
+  // Not in the follow's first 0.1 s (28 cycles), while friction builds up as the slide
+  // begins; from then on.
+  EXPECT_FALSE(JumpLeaves(0.75, 0.001, 20));
+  EXPECT_TRUE(JumpLeaves(0.75, 0.001, 40));
+  ExplorerConfig c = Config();
+  c.jump_floor_n = -0.1;
+  EXPECT_EQ(c.Validate(), Status::kInvalidArgument);
+  c.jump_floor_n = 0.5;
+  c.jump_stiffness_margin = std::nan("");
+  EXPECT_EQ(c.Validate(), Status::kNotFinite);
+  c.jump_stiffness_margin = 2.0;
+  c.jump_settle_s = -1.0;
+  EXPECT_EQ(c.Validate(), Status::kInvalidArgument);
+  // 0 turns the rule off.
+  Explorer e;
+  c = Config();
+  c.jump_floor_n = 0.0;
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  StartFollowing(e, w, 300);
+  w.step_n = 5.0;
+  e.Update(w.Sense());
+  EXPECT_TRUE(e.state() == State::kFollow);
 }
 
 TEST(Explorer, APlaneThatGoesOnTooLongIsGivenUp) {
