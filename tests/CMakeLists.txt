@@ -231,10 +231,13 @@ else()
     # controller on MXT, the ATI board on CAN over UDP) and tactus as separate processes in
     # real time. Two planes of the cylinder complete; lost or late MXT replies mid-run end in
     # a hold (arm timeout), never a jump (the simulated controller stops on one); a lost
-    # sensor trips the F/T watchdog. Serial: they run against the wall clock.
+    # sensor trips the F/T watchdog. Serial: they run against the wall clock, and up to
+    # three times (cmake/ExpectCommand.cmake's ATTEMPTS): on a busy machine a stall can trip
+    # a watchdog before the fault (1 run in 12 of late-mxt here, and once in CI).
     add_test(NAME loopback.two_planes COMMAND ${CMAKE_COMMAND}
              "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;2;--out;${CMAKE_BINARY_DIR}/loopback-run;--quiet"
-             -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*complete, 2 planes" -P ${expect})
+             -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*complete, 2 planes"
+             -DATTEMPTS=3 -P ${expect})
     foreach(fault lose-mxt late-mxt lose-can)
       set(trip arm_timeout)
       if(fault STREQUAL "lose-can")
@@ -242,7 +245,8 @@ else()
       endif()
       add_test(NAME loopback.${fault}_holds COMMAND ${CMAKE_COMMAND}
                "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;2;--fault;${fault}@3;--out;${CMAKE_BINARY_DIR}/loopback-${fault};--quiet"
-               -DEXPECT_RC=1 "-DEXPECT=trip ${trip}; peer: .*arm_stopped=0" -P ${expect})
+               -DEXPECT_RC=1 "-DEXPECT=trip ${trip}; peer: .*arm_stopped=0" -DATTEMPTS=3
+               -P ${expect})
     endforeach()
     # Crash-safe logs (issue 10): the host killed with SIGKILL mid-run loses at most the
     # last 100 ms of records, its processes end with it, and replay reads the folder.
