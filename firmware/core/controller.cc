@@ -14,9 +14,9 @@ ControllerConfig::ControllerConfig() {
   // turns the normal by under 0.01 rad in that time.
   conditioner.lowpass_alpha = 0.1;
   // One-sample outliers held back: above the largest one-sample step of the simulated
-  // contacts (explore_property prints it: 2.85 N over --runs 200) and of a contact made at
-  // the 80 mm/s transit speed on 50 kN/m (4 N); the torque's threshold is the force's at
-  // the tip's 100 mm. The 40 N spike of the fault matrix is held back.
+  // contacts (explore_property prints it: 2.89 N over --seed 1 --runs 5000) and of a contact made
+  // at the 80 mm/s transit speed on 50 kN/m (4 N); the torque's threshold is the force's at the
+  // tip's 100 mm. The 40 N spike of the fault matrix is held back.
   conditioner.outlier_force_n = 8.0;
   conditioner.outlier_torque_nm = 0.8;
   // Thresholds above the filtered noise (about 0.013 N on |F|) and above the bias drift

@@ -500,7 +500,6 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     }
     Enter(State::kFollow, Reason::kForceReached, out);
     weak_s_ = 0.0;
-    firm_point_ = in.contact_point;
     const Vec3 u = Horizontal(-in.tip_normal);
     if (!plane_started_) {
       plane_started_ = true;
@@ -547,7 +546,6 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   const bool solved = in.contact_status == Status::kOk;
   const double fn = solved ? in.normal_force : in.force.norm();
   weak_s_ = fn < config_.weak_contact_n ? weak_s_ + in.dt : 0.0;
-  if (solved && fn >= config_.weak_contact_n) firm_point_ = in.contact_point;
   if (weak_s_ >= config_.weak_contact_s) {
     // The detector still reads a contact, so a re-acquire would take the drift for the
     // surface again: back off, re-zero, and search for the surface from there.
@@ -563,7 +561,10 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     out.reason = Reason::kNoObject;
     return;
   }
-  if (solved) {
+  // The normal from a faint force is its noise's direction: the follow keeps the last firm
+  // one (explore_property --seed 1200, a stiff rounded box: 9.82 N when the follow turned
+  // to the noise after a near loss of contact, 3.81 N with this).
+  if (solved && fn >= config_.weak_contact_n) {
     const Vec3 u = Horizontal(-in.tip_normal);
     if (u.norm() > 1e-3) {
       const Vec3 un = u.normalized();
@@ -640,10 +641,10 @@ void Explorer::LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out) {
 
 void Explorer::LeaveAndRezero(ExplorerOutputs& out, Reason reason) {
   if (CountLoss(out)) return;
-  // Away from where the surface last pushed firmly: the follow's normal may come from the
-  // drift (backing off along it drove the tip into a sphere, 9.6 N), and the plane's centre
-  // can be far off early in the first plane.
-  BackOff(Vec3::Zero(), Vec3::Zero(), Horizontal(commanded_ - firm_point_), out, reason);
+  // Out along the last firm contact's normal (the follow keeps it under a faint force), not
+  // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
+  // and the plane's centre can be far off early in the first plane.
+  BackOff(Vec3::Zero(), Vec3::Zero(), last_normal_, out, reason);
   backoff_at_plane_ = true;
 }
 

@@ -245,8 +245,8 @@ class Explorer {
   // The follow lost the surface: re-acquire it, or give the plane up after too many losses.
   void LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out);
   // The follow cannot trust its reading of the surface (a faint or a jumping force): back
-  // off away from where the surface last pushed firmly, then re-zero and search; or give
-  // the plane up after too many losses.
+  // off along the last firm contact's normal, then re-zero and search; or give the plane up
+  // after too many losses.
   void LeaveAndRezero(ExplorerOutputs& out, Reason reason);
   // Counts a loss of the surface; true (and the plane given up) past max_losses_per_plane.
   bool CountLoss(ExplorerOutputs& out);
@@ -281,11 +281,10 @@ class Explorer {
   int settled_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   int lost_cycles_ = 0;
-  double weak_s_ = 0.0;             // s the follow's force has been under weak_contact_n
-  double follow_s_ = 0.0;           // s since the follow began
-  Vec3 firm_point_ = Vec3::Zero();  // the last contact point with a force above it
-  double plane_s_ = 0.0;            // s on the current plane (searching, pressing, following)
-  int plane_losses_ = 0;            // contact losses while following the current plane
+  double weak_s_ = 0.0;    // s the follow's force has been under weak_contact_n
+  double follow_s_ = 0.0;  // s since the follow began
+  double plane_s_ = 0.0;   // s on the current plane (searching, pressing, following)
+  int plane_losses_ = 0;   // contact losses while following the current plane
   std::uint32_t reading_jumps_ = 0;
   double largest_step_fraction_ = 0.0;
   // The back-off began on the way to a plane (before its last leg), or on that last leg

@@ -27,8 +27,10 @@ struct World {
   double lip_radius = 0.0;
   // Position targets reached at the speed cap (or 80 mm/s) instead of at once.
   bool ramp = false;
-  // N: a drifted bias read as a faint contact, pointing at the axis, wherever the tip is.
+  // N: a drifted bias read as a faint contact, pointing at the axis, wherever the tip is
+  // (or along phantom_direction, when set).
   double phantom = 0.0;
+  Vec3 phantom_direction = Vec3::Zero();
   // The force reading's scale (a sensor's gain), and the one-sample step of the reading
   // and the time between the samples the controller reports with this update.
   double scale = 1.0;
@@ -79,7 +81,7 @@ struct World {
       in.normal_force = f;
     }
     if (phantom > 0.0 && !in.in_contact && rho > 1e-9) {
-      const Vec3 inward = -out / rho;
+      const Vec3 inward = phantom_direction.norm() > 0.0 ? phantom_direction : Vec3(-out / rho);
       in.in_contact = true;
       in.force = phantom * inward;
       in.contact_status = Status::kOk;
@@ -248,23 +250,27 @@ TEST(Explorer, AFaintContactThatLastsIsLeftOutwardsAndReZeroed) {
   ASSERT_EQ(e.Configure(Config()), Status::kOk);
   World w;
   StartFollowing(e, w, 300);
-  auto rho = [&w] { return std::hypot(w.commanded.x() - 0.45, w.commanded.y()); };
+  // The last firm contact's outward normal.
+  const Vec3 n0 = (w.commanded - Vec3(0.45, 0.0, w.commanded.z())).normalized();
   w.object = false;
   w.phantom = 0.1;  // the detector goes on reading a contact
   int cycles = 0;
-  double at_loss = 0.0;
+  Vec3 at_loss = Vec3::Zero();
   ExplorerOutputs o;
   for (; cycles < 1000 && !(o.transitioned && o.reason == Reason::kContactLost); ++cycles) {
-    at_loss = rho();
+    at_loss = w.commanded;
     o = e.Update(w.Sense());
     w.Apply(o);
   }
   ASSERT_LT(cycles, 1000);
   EXPECT_TRUE(e.state() == State::kBackOff);
   EXPECT_GE(cycles * 0.0035, Config().weak_contact_s - 1e-9);
-  // Outwards, away from where the surface last pushed, not along the faint reading (which
-  // points in); then a re-zero before searching again.
-  EXPECT_GT(rho(), at_loss + 0.009);
+  // Out along the last firm contact's normal, not along the faint reading (which points in
+  // at the axis); then a re-zero before searching again.
+  const Vec3 moved = w.commanded - at_loss;
+  EXPECT_GT(moved.dot(n0), 0.009);
+  const Vec3 reading = Vec3(0.45, 0.0, at_loss.z()) - at_loss;
+  EXPECT_LT(moved.dot(reading.normalized()), 0.0);
   ASSERT_GE(RunUntil(e, w, Reason::kBackedOff, 2000), 0);
   EXPECT_TRUE(e.state() == State::kRezero);
   EXPECT_EQ(e.planes_given_up(), 0u);
@@ -346,6 +352,27 @@ TEST(Explorer, AJumpThresholdGrowsWithTheStiffnessTimesTheTipsTravel) {
   w.step_n = 5.0;
   e.Update(w.Sense());
   EXPECT_TRUE(e.state() == State::kFollow);
+}
+
+TEST(Explorer, AFaintReadingDoesNotTurnTheFollow) {
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  StartFollowing(e, w, 300);
+  const Vec3 n0 = (w.commanded - Vec3(0.45, 0.0, w.commanded.z())).normalized();  // outward
+  const Vec3 t0 = Vec3::UnitZ().cross(n0);  // the follow's tangent
+  // The surface goes and a faint reading stays, pointing along the tangent: its direction
+  // is noise, and taking it for the normal would turn the tangent into the surface.
+  w.object = false;
+  w.phantom = 0.1;
+  w.phantom_direction = t0;
+  for (int i = 0; i < 100; ++i) {  // 0.35 s, short of the faint-contact rule's 2 s
+    w.Apply(e.Update(w.Sense()));
+    ASSERT_TRUE(e.state() == State::kFollow) << i;
+  }
+  // Still along the last firm contact's tangent (and pressing in along its normal).
+  EXPECT_GT(w.velocity.dot(t0), 0.005);
+  EXPECT_LT(w.velocity.dot(n0), 0.0);
 }
 
 TEST(Explorer, APlaneThatGoesOnTooLongIsGivenUp) {
