@@ -64,20 +64,14 @@ bool Parse(int argc, char** argv, Options& o) {
       o.check_force = true;
     } else if (arg == "--verbose") {
       o.verbose = true;
-    } else if (arg == "--around" && has_value) {
+    } else if ((arg == "--around" || arg == "--jump-settle") && has_value) {
       char* end = nullptr;
-      o.around_s = std::strtod(argv[++i], &end);
-      if (end == argv[i] || *end != '\0' || !(o.around_s >= 0.0)) {
-        std::fprintf(stderr, "explore_property: --around takes a robot time in s, >= 0\n");
+      const double s = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || !(s >= 0.0)) {
+        std::fprintf(stderr, "explore_property: %s takes a time in s, >= 0\n", arg.c_str());
         return false;
       }
-    } else if (arg == "--jump-settle" && has_value) {
-      char* end = nullptr;
-      o.jump_settle_s = std::strtod(argv[++i], &end);
-      if (end == argv[i] || *end != '\0' || !(o.jump_settle_s >= 0.0)) {
-        std::fprintf(stderr, "explore_property: --jump-settle takes a time in s, >= 0\n");
-        return false;
-      }
+      (arg == "--around" ? o.around_s : o.jump_settle_s) = s;
     } else {
       std::fprintf(stderr,
                    "usage: explore_property [--runs N] [--seed S] [--planes P] [--check] "
