@@ -127,12 +127,13 @@ Status ExplorerConfig::Validate() const {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v <= 0.0) return Status::kInvalidArgument;
   }
-  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z) ||
-      !std::isfinite(jump_floor_n) || !std::isfinite(jump_stiffness_margin) ||
-      !std::isfinite(jump_settle_s))
+  for (double v : {jump_floor_n, jump_stiffness_margin, jump_settle_s}) {  // 0 allowed
+    if (!std::isfinite(v)) return Status::kNotFinite;
+    if (v < 0.0) return Status::kInvalidArgument;
+  }
+  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z))
     return Status::kNotFinite;
-  if (safe_z <= planes.first_z || jump_floor_n < 0.0 || jump_stiffness_margin < 0.0 ||
-      jump_settle_s < 0.0 || top_probe_points < 1 || top_probe_points > 16 ||
+  if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16 ||
       top_dwell_cycles < 1 || top_dwell_cycles > 1000 || max_losses_per_plane < 1 ||
       max_transit_replans < 0)
     return Status::kInvalidArgument;
@@ -149,7 +150,6 @@ Status Explorer::Configure(const ExplorerConfig& config) {
 }
 
 void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
-  if (s == State::kFollow) follow_s_ = 0.0;
   state_ = s;
   out.transitioned = true;
   out.reason = r;
@@ -500,6 +500,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     }
     Enter(State::kFollow, Reason::kForceReached, out);
     weak_s_ = 0.0;
+    follow_s_ = 0.0;
     const Vec3 u = Horizontal(-in.tip_normal);
     if (!plane_started_) {
       plane_started_ = true;
@@ -649,7 +650,7 @@ void Explorer::LeaveAndRezero(ExplorerOutputs& out, Reason reason) {
 }
 
 bool Explorer::ReadingJumped(const ExplorerInputs& in) {
-  if (!(config_.jump_floor_n > 0.0)) return false;
+  if (config_.jump_floor_n <= 0.0) return false;  // off
   const double threshold = config_.jump_floor_n + config_.jump_stiffness_margin * stiffness_ *
                                                       in.commanded_velocity.norm() *
                                                       in.force_step_s;
