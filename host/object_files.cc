@@ -137,9 +137,53 @@ std::string WriteBinaryStl(const std::string& path,
   return out ? "" : "cannot write '" + path + "'";
 }
 
+bool ParseGeneratedName(const std::string& name, std::uint64_t& seed, bool& has_family,
+                        sim::ShapeFamily& family, std::string& problem) {
+  static const std::string kPrefix = "generated:";
+  if (name.compare(0, kPrefix.size(), kPrefix) != 0) return false;
+  std::string rest = name.substr(kPrefix.size());
+  has_family = false;
+  problem.clear();
+  const std::size_t colon = rest.find(':');
+  if (colon != std::string::npos) {
+    const std::string fam = rest.substr(0, colon);
+    if (sim::FamilyFromName(fam.c_str(), family) != Status::kOk) {
+      std::string names;
+      for (int i = 0; i < static_cast<int>(sim::ShapeFamily::kCount); ++i)
+        names += std::string(i ? ", " : "") + sim::FamilyName(static_cast<sim::ShapeFamily>(i));
+      problem = "unknown shape family '" + fam + "' (" + names + ")";
+      return true;
+    }
+    has_family = true;
+    rest = rest.substr(colon + 1);
+  }
+  const bool digits = !rest.empty() && rest.size() <= 19 &&
+                      rest.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) {
+    problem = "'" + name +
+              "': a generated object is generated:SEED or generated:FAMILY:SEED, "
+              "SEED a whole number";
+    return true;
+  }
+  seed = std::stoull(rest);
+  return true;
+}
+
 std::string ResolveObject(const std::string& name, ObjectStore& store, const sim::Shape*& shape) {
   shape = store.builtins.Find(name.c_str());
   if (shape != nullptr) return "";
+  std::uint64_t seed = 0;
+  bool has_family = false;
+  sim::ShapeFamily family = sim::ShapeFamily::kBlob;
+  std::string problem;
+  if (ParseGeneratedName(name, seed, has_family, family, problem)) {
+    if (!problem.empty()) return problem;
+    problem = sim::MakeGeneratedObject(seed, has_family ? &family : nullptr, sim::GeneratorLimits{},
+                                       store.generated);
+    if (!problem.empty()) return problem;
+    shape = &store.generated.truth;
+    return "";
+  }
   const bool looks_like_file =
       name.find('/') != std::string::npos || name.find('.') != std::string::npos;
   if (!looks_like_file) {
@@ -148,17 +192,18 @@ std::string ResolveObject(const std::string& name, ObjectStore& store, const sim
       names += i ? ", " : "";
       names += sim::BuiltinObjects::Name(i);
     }
-    return "unknown object '" + name + "' (built in: " + names + "; or a profile CSV or STL file)";
+    return "unknown object '" + name + "' (built in: " + names +
+           "; generated:[FAMILY:]SEED; or a profile CSV or STL file)";
   }
   const bool stl = name.size() > 4 && (name.compare(name.size() - 4, 4, ".stl") == 0 ||
                                        name.compare(name.size() - 4, 4, ".STL") == 0);
   if (stl) {
-    std::string problem = store.mesh.LoadStl(name);
+    problem = store.mesh.LoadStl(name);
     if (!problem.empty()) return problem;
     shape = &store.mesh;
     return "";
   }
-  std::string problem = LoadProfileCsv(name, store.profile);
+  problem = LoadProfileCsv(name, store.profile);
   if (!problem.empty()) return problem;
   shape = &store.profile;
   return "";

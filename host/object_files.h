@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/sim/generated_object.h"
 #include "hal/sim/mesh_shape.h"
 #include "hal/sim/objects.h"
 #include "hal/sim/profile_shape.h"
@@ -31,9 +32,17 @@ struct ObjectStore {
   sim::BuiltinObjects builtins;
   sim::ProfileShape profile;
   sim::MeshShape mesh;
+  sim::GeneratedObject generated;
 };
 
-// `name`: a built-in object, a profile CSV or an STL file (by its extension). Sets `shape`
+// "generated:SEED" or "generated:FAMILY:SEED" (hal/sim/shape_generator.h): true and the parts
+// when `name` starts with "generated:"; `problem` says what is wrong with the rest (empty when
+// it is right).
+bool ParseGeneratedName(const std::string& name, std::uint64_t& seed, bool& has_family,
+                        sim::ShapeFamily& family, std::string& problem);
+
+// `name`: a built-in object, a generated one ("generated:[FAMILY:]SEED"), a profile CSV or an
+// STL file (by its extension). Sets `shape`
 // (into `store`); "" or one message (an unknown name lists the built-in ones).
 std::string ResolveObject(const std::string& name, ObjectStore& store, const sim::Shape*& shape);
 

@@ -97,12 +97,18 @@ else()
 
   # The simulated rig (hal/sim), host side.
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
+                           unit/sim/shape_generator_test.cc
                            unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
                            unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc
                            unit/linux/serial_port_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)
+
+  # The property runs' table and its merge (tests/bench/property).
+  add_executable(property_tests unit/property/table_test.cc)
+  target_link_libraries(property_tests PRIVATE tactus_property GTest::gtest_main tactus_build_flags)
+  gtest_discover_tests(property_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
   # The main job end to end on the simulated rig.
   add_executable(explore_tests integration/explore_test.cc)
@@ -134,6 +140,17 @@ else()
   add_test(NAME cli.explore_unknown_object COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--object;teapot;--out;cli-unknown" -DEXPECT_RC=2
            "-DEXPECT=unknown object 'teapot'" -P ${expect})
+  # A generated object: written from its seed (and read back by the STL loader when explored),
+  # refused with one line for a bad name.
+  add_test(NAME cli.object_generated COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;object;generated:mug:3;--stl;${CMAKE_BINARY_DIR}/generated-mug.stl"
+           -DEXPECT_RC=0 "-DEXPECT=generated mug .seed 3., [0-9]+ triangles" -P ${expect})
+  add_test(NAME cli.object_generated_bad_family COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;object;generated:teapot:3;--stl;x.stl" -DEXPECT_RC=2
+           "-DEXPECT=unknown shape family .teapot. .mug, bowl" -P ${expect})
+  add_test(NAME cli.object_generated_bad_seed COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--object;generated:mug:x;--out;cli-gen" -DEXPECT_RC=2
+           "-DEXPECT=generated:SEED or generated:FAMILY:SEED" -P ${expect})
   add_test(NAME cli.explore_bad_profile COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--object;${PROJECT_SOURCE_DIR}/tests/data/bad_profile.csv;--out;cli-bad"
            -DEXPECT_RC=2 "-DEXPECT=bad_profile.csv:4: z must increase" -P ${expect})

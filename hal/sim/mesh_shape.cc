@@ -4,9 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <map>
 #include <sstream>
-#include <tuple>
+#include <unordered_map>
 
 namespace tactus::sim {
 namespace {
@@ -99,6 +98,26 @@ std::string ParseAscii(const std::string& text, const std::string& path,
   return "";
 }
 
+struct VertexKey {
+  double x, y, z;
+  bool operator==(const VertexKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct VertexKeyHash {
+  std::size_t operator()(const VertexKey& k) const {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (double c : {k.x, k.y, k.z}) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &c, sizeof bits);
+      h = (h ^ bits) * 0xBF58476D1CE4E5B9ull;
+      h ^= h >> 31;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) {
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
 }  // namespace
 
 std::string MeshShape::LoadStl(const std::string& path) {
@@ -146,8 +165,11 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
                                     const std::string& name) {
   std::vector<Vec3> vertices;
   std::vector<Face> faces;
-  std::map<std::tuple<double, double, double>, std::uint32_t> index;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> directed;  // -> face
+  // Hashed, not ordered: every id below is assigned in the triangles' order, so the result
+  // does not depend on the containers (and the welding took most of a 400k-triangle load
+  // with ordered maps).
+  std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> index;
+  std::unordered_map<std::uint64_t, std::uint32_t> directed;  // edge (a << 32 | b) -> face
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     Face f{};
     for (std::size_t k = 0; k < 3; ++k) {
@@ -155,7 +177,8 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
       // Beyond 100 m is a corrupted file (and overflows the volume; found by fuzzing).
       if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 100.0)
         return name + ": triangle " + std::to_string(t) + ": a vertex beyond 100 m";
-      const auto key = std::make_tuple(p.x(), p.y(), p.z());
+      // + 0.0 turns -0 into +0, which compare equal (and welded in the ordered map).
+      const VertexKey key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
       const auto it = index.find(key);
       if (it != index.end()) {
         f.v[k] = it->second;
@@ -169,8 +192,8 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
     if (!(n.norm() > 1e-18)) return name + ": triangle " + std::to_string(t) + " is degenerate";
     f.normal = n.normalized();
     for (std::size_t k = 0; k < 3; ++k) {
-      const auto edge = std::make_pair(f.v[k], f.v[(k + 1) % 3]);
-      if (!directed.emplace(edge, static_cast<std::uint32_t>(t)).second) {
+      if (!directed.emplace(EdgeKey(f.v[k], f.v[(k + 1) % 3]), static_cast<std::uint32_t>(t))
+               .second) {
         return name + ": triangle " + std::to_string(t) +
                ": non-manifold (an edge used twice in the same direction: more than two "
                "triangles on it, or inconsistent orientation)";
@@ -179,11 +202,12 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
     faces.push_back(f);
   }
   // Closed: every directed edge has its reverse. Edge ids from the lower-indexed direction.
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> edge_id;
+  std::unordered_map<std::uint64_t, std::uint32_t> edge_id;
   std::vector<Vec3> edge_normals;
   std::size_t boundary = 0;
   for (const auto& [edge, face] : directed) {
-    if (directed.find({edge.second, edge.first}) == directed.end()) ++boundary;
+    const auto a = static_cast<std::uint32_t>(edge >> 32), b = static_cast<std::uint32_t>(edge);
+    if (directed.find(EdgeKey(b, a)) == directed.end()) ++boundary;
   }
   if (boundary > 0) {
     return name + ": not closed (" + std::to_string(boundary) +
@@ -192,7 +216,7 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
   for (std::size_t t = 0; t < faces.size(); ++t) {
     for (std::size_t k = 0; k < 3; ++k) {
       const std::uint32_t a = faces[t].v[k], b = faces[t].v[(k + 1) % 3];
-      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      const std::uint64_t key = EdgeKey(std::min(a, b), std::max(a, b));
       auto it = edge_id.find(key);
       if (it == edge_id.end()) {
         it = edge_id.emplace(key, static_cast<std::uint32_t>(edge_normals.size())).first;

@@ -47,10 +47,17 @@ set_tests_properties(bench.motion_minimality PROPERTIES TIMEOUT 600)
 
 # Property runs: randomised explorations (issue 10). Release only: a debug exploration is
 # ~100 times slower.
+add_library(tactus_property STATIC property/scenario.cc property/table.cc)
+target_include_directories(tactus_property PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tactus_property PUBLIC tactus_host_lib tactus_host_files PRIVATE tactus_build_flags)
 add_executable(explore_property explore_property.cc)
-target_include_directories(explore_property PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(explore_property PRIVATE tactus_host_lib tactus_build_flags)
+target_link_libraries(explore_property PRIVATE tactus_property tactus_build_flags)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  add_test(NAME bench.explore_property COMMAND explore_property --runs 200 --check --check-force)
+  add_test(NAME bench.explore_property COMMAND explore_property --runs 200 --objects builtin --check --check-force)
   set_tests_properties(bench.explore_property PROPERTIES TIMEOUT 900)
+  add_test(NAME bench.explore_property_shards
+           COMMAND ${CMAKE_COMMAND} -DPROPERTY=$<TARGET_FILE:explore_property>
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/property-shards
+                   -P ${PROJECT_SOURCE_DIR}/cmake/PropertyShards.cmake)
+  set_tests_properties(bench.explore_property_shards PROPERTIES TIMEOUT 300)
 endif()

@@ -1,231 +1,228 @@
 // Property runs: randomised explorations on the simulated rig, each checked against what
-// must hold whatever the object and the conditions (issue 10).
+// must hold whatever the object and the conditions (issues 10 and 22; property/scenario.h says
+// what a run draws).
 //
-//   explore_property [--runs N] [--seed S] [--planes P] [--check] [--check-force] [--verbose]
-//                    [--around T]   (with --verbose: the record around robot time T s, not
-//                                    around the largest force)
-//                    [--jump-settle S]  (the follow's jump rule waits S s, not 0.1 s:
-//                                        ExplorerConfig::jump_settle_s)
-// (run i of seed S is run 0 of seed S + i: `--seed 18 --runs 1 --verbose` replays run 17).
+//   explore_property [--runs N] [--seed S] [--objects builtin|generated|all] [--planes P]
+//                    [--shard K/N] [--table FILE] [--families]
+//                    [--check] [--check-force] [--check-peak NEWTONS]
+//                    [--verbose] [--around T] [--jump-settle S]
+//   explore_property --merge TABLE... [--families] [--check] [--check-force] [--check-peak N]
 //
-// Run i draws, from seed S + i: the object (bottle, sphere, cylinder, rounded box, cone; the
-// profile objects scaled by 0.8-1.25), its place on the table (x 420-480 mm, y +-40 mm, any
-// yaw), the friction (kinetic 0-0.5, static 0.05 above it), the contact stiffness
-// (1,000-8,000 N/m) and the sensor's noise seed. It explores the whole object (or up to P
-// planes; 0, the default: all). Reported, over all runs: the largest
-// true contact force against the supervisor's hard limit, the deepest penetration, the runs
-// that did not terminate (no end before the robot-time limit), the runs that tripped the
-// supervisor, and the points recorded while the shaft touched (a contact from bad data).
-// Terminated: the explorer ended, the plane count was reached, or the supervisor latched a
-// safe stop; not terminated: still going at the robot-time limit (900 s).
+// Run i of seed S is run 0 of seed S + i: `--seed 18 --runs 1 --verbose` replays run 17
+// (with the same --objects). Reported over all runs: the largest true contact force and its
+// distribution (max, p99.9, p99, median), the deepest penetration, the runs that did not
+// terminate (no end before the robot-time limit, 900 s), that tripped the supervisor, the
+// points recorded while the shaft touched (a contact from bad data).
+//
+// --shard K/N runs only the K-th of N contiguous slices of the runs (K from 1), for one task
+// of a job array; --table FILE writes one CSV row per run (property/table.h); --merge reads
+// the shards' tables, checks that together they hold every run of one seed range exactly
+// once, and reports on them as one run would (docs/reliability.md has the Slurm and
+// Kubernetes command lines). --families adds a markdown table per object family.
+//
 // --check fails on a run that did not terminate, a shaft point or a run that could not
-// start; --check-force on a force above the hard limit. The ctest entry runs both
-// (docs/reliability.md).
-#include <algorithm>
-#include <array>
-#include <cmath>
+// start; --check-force on a force above the hard limit; --check-peak on a peak force above
+// the given bound. The ctest entries run them (docs/reliability.md).
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
-#include "common/random.h"
-#include "hal/sim/objects.h"
-#include "hal/sim/rig_loop.h"
-#include "host/explore_run.h"
+#include "tests/bench/property/scenario.h"
+#include "tests/bench/property/table.h"
 
-namespace tactus {
+namespace tactus::property {
 namespace {
 
 struct Options {
   long runs = 200;
   std::uint64_t seed = 1;
-  std::uint32_t planes = 0;
-  bool check = false;
-  bool check_force = false;
-  bool verbose = false;
-  double around_s = -1.0;       // < 0: around the largest force
-  double jump_settle_s = -1.0;  // < 0: the explorer's default
+  ObjectSet objects = ObjectSet::kAll;
+  RunOptions run;
+  long shard = 1, shards = 1;
+  std::string table;
+  std::vector<std::string> merge;
+  bool families = false;
+  bool check = false, check_force = false;
+  double check_peak = -1.0;
 };
+
+const char* const kUsage =
+    "usage: explore_property [--runs N] [--seed S] [--objects builtin|generated|all] "
+    "[--planes P] [--shard K/N] [--table FILE] [--families] [--check] [--check-force] "
+    "[--check-peak N] [--verbose] [--around T] [--jump-settle S]\n"
+    "       explore_property --merge TABLE... [--families] [--check] [--check-force] "
+    "[--check-peak N]\n";
+
+bool ParseNumber(const char* text, double& v) {
+  char* end = nullptr;
+  v = std::strtod(text, &end);
+  return end != text && *end == '\0' && v >= 0.0;
+}
+
+bool ParseWhole(const char* text, unsigned long long& v) {
+  const std::string s = text;
+  if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  v = std::stoull(s);
+  return true;
+}
+
+bool Bad(const std::string& message) {
+  std::fprintf(stderr, "explore_property: %s\n%s", message.c_str(), kUsage);
+  return false;
+}
 
 bool Parse(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
-    if (arg == "--runs" && has_value) {
-      o.runs = std::strtol(argv[++i], nullptr, 10);
-    } else if (arg == "--seed" && has_value) {
-      o.seed = std::strtoull(argv[++i], nullptr, 10);
-    } else if (arg == "--planes" && has_value) {
-      o.planes = static_cast<std::uint32_t>(std::strtoul(argv[++i], nullptr, 10));
+    unsigned long long whole = 0;
+    double number = 0.0;
+    if ((arg == "--runs" || arg == "--seed" || arg == "--planes") && has_value) {
+      if (!ParseWhole(argv[++i], whole)) return Bad(arg + " takes a whole number");
+      if (arg == "--runs") o.runs = static_cast<long>(whole);
+      if (arg == "--seed") o.seed = whole;
+      if (arg == "--planes") o.run.planes = static_cast<std::uint32_t>(whole);
+    } else if (arg == "--objects" && has_value) {
+      if (!ObjectSetFromName(argv[++i], o.objects))
+        return Bad("--objects is builtin, generated or all");
+    } else if (arg == "--shard" && has_value) {
+      const std::string v = argv[++i];
+      const std::size_t slash = v.find('/');
+      unsigned long long k = 0, n = 0;
+      if (slash == std::string::npos || !ParseWhole(v.substr(0, slash).c_str(), k) ||
+          !ParseWhole(v.substr(slash + 1).c_str(), n) || k < 1 || k > n || n > 100000)
+        return Bad("--shard is K/N with 1 <= K <= N");
+      o.shard = static_cast<long>(k);
+      o.shards = static_cast<long>(n);
+    } else if (arg == "--table" && has_value) {
+      o.table = argv[++i];
+    } else if (arg == "--merge") {
+      while (i + 1 < argc && argv[i + 1][0] != '-') o.merge.push_back(argv[++i]);
+      if (o.merge.empty()) return Bad("--merge takes one or more tables");
+    } else if (arg == "--families") {
+      o.families = true;
     } else if (arg == "--check") {
       o.check = true;
     } else if (arg == "--check-force") {
       o.check_force = true;
+    } else if (arg == "--check-peak" && has_value) {
+      if (!ParseNumber(argv[++i], o.check_peak)) return Bad("--check-peak takes newtons, >= 0");
     } else if (arg == "--verbose") {
-      o.verbose = true;
+      o.run.verbose = true;
     } else if ((arg == "--around" || arg == "--jump-settle") && has_value) {
-      char* end = nullptr;
-      const double s = std::strtod(argv[++i], &end);
-      if (end == argv[i] || *end != '\0' || !(s >= 0.0)) {
-        std::fprintf(stderr, "explore_property: %s takes a time in s, >= 0\n", arg.c_str());
-        return false;
-      }
-      (arg == "--around" ? o.around_s : o.jump_settle_s) = s;
+      if (!ParseNumber(argv[++i], number)) return Bad(arg + " takes a time in s, >= 0");
+      (arg == "--around" ? o.run.around_s : o.run.jump_settle_s) = number;
     } else {
-      std::fprintf(stderr,
-                   "usage: explore_property [--runs N] [--seed S] [--planes P] [--check] "
-                   "[--check-force] [--verbose] [--around T] [--jump-settle S]\n");
-      return false;
+      return Bad("unknown or incomplete option '" + arg + "'");
     }
   }
-  if (o.runs < 1) {
-    std::fprintf(stderr, "explore_property: --runs must be at least 1\n");
-    return false;
-  }
+  if (o.runs < 1) return Bad("--runs must be at least 1");
   return true;
 }
 
-struct Totals {
-  long runs = 0, not_terminated = 0, tripped = 0, incomplete = 0, over_limit = 0, failed = 0;
-  long shaft_points = 0, worst_run = -1, held = 0, jumps = 0, jump_runs = 0;
-  double max_force = 0.0, max_penetration = 0.0, worst_error = 0.0, force_limit = 0.0;
-  double largest_step = 0.0, largest_fraction = 0.0;
-  double wall = 0.0, robot = 0.0;
-};
-
-int Run(const Options& o) {
-  sim::BuiltinObjects builtins;
-  constexpr std::array<const char*, 5> kObjects = {"bottle", "sphere", "cylinder", "rounded_box",
-                                                   "cone"};
-  Totals t;
-  for (long i = 0; i < o.runs; ++i) {
-    Random r(o.seed + static_cast<std::uint64_t>(i));
-    const char* name = kObjects[static_cast<std::size_t>(r.Uniform(0.0, 5.0)) % kObjects.size()];
-    // The profile objects come in sizes; the sphere and the rounded box as built.
-    sim::ProfileShape scaled;
-    const sim::Shape* shape = builtins.Find(name);
-    const sim::ProfileShape* profile = builtins.FindProfile(name);
-    double scale = 1.0;
-    if (profile != nullptr) {
-      scale = r.Uniform(0.8, 1.25);
-      std::vector<sim::ProfilePoint> points;
-      for (std::size_t k = 0; k < profile->size(); ++k)
-        points.push_back({profile->point(k).z * scale, profile->point(k).r * scale});
-      if (scaled.Set(points.data(), points.size()) != Status::kOk) {
-        std::printf("run %ld: cannot scale %s\n", i, name);
-        ++t.failed;
-        continue;
-      }
-      shape = &scaled;
-    }
-    host::ExploreOptions options;
-    options.seed = r.Next();
-    options.max_planes = o.planes;
-    options.world_from_object =
-        Eigen::Translation3d(r.Uniform(0.42, 0.48), r.Uniform(-0.04, 0.04), 0.0) *
-        Eigen::AngleAxisd(r.Uniform(0.0, 6.283185307179586), Vec3::UnitZ());
-    sim::Scene scene;
-    scene.SetObject(shape, options.world_from_object);
-    sim::RigConfig rig = sim::DefaultRigConfig(options.seed);
-    rig.material.kinetic_friction = r.Uniform(0.0, 0.5);
-    rig.material.static_friction = rig.material.kinetic_friction + 0.05;
-    rig.material.stiffness_n_per_m = r.Uniform(1000.0, 8000.0);
-    ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
-    if (o.jump_settle_s >= 0.0) controller.explorer.jump_settle_s = o.jump_settle_s;
-    t.force_limit = controller.limits.force_limit_n;
-    host::ExploreResult result;
-    const std::string problem =
-        host::RunExplore(rig, controller, scene, options, nullptr, result, nullptr);
-    ++t.runs;
-    if (!problem.empty()) {
-      std::printf("run %ld (%s): did not start: %s\n", i, name, problem.c_str());
-      ++t.failed;
-      continue;
-    }
-    if (result.max_force_n > t.max_force) t.worst_run = i;
-    t.max_force = std::fmax(t.max_force, result.max_force_n);
-    t.max_penetration = std::fmax(t.max_penetration, result.max_penetration_m);
-    t.worst_error = std::fmax(t.worst_error, result.SurfaceErrorMax());
-    t.wall += result.wall_time_s;
-    t.robot += result.robot_time_s;
-    t.shaft_points += result.shaft_contacts_recorded;
-    t.held += result.ft_outliers;
-    t.jumps += result.reading_jumps;
-    t.jump_runs += result.reading_jumps > 0 ? 1 : 0;
-    t.largest_step = std::fmax(t.largest_step, result.largest_ft_step_n);
-    t.largest_fraction = std::fmax(t.largest_fraction, result.largest_step_fraction);
-    const bool over = result.max_force_n > controller.limits.force_limit_n;
-    t.over_limit += over ? 1 : 0;
-    const bool terminated = result.finished || (o.planes > 0 && result.planes >= o.planes) ||
-                            result.trip != safety::Trip::kNone;
-    t.not_terminated += terminated ? 0 : 1;
-    t.tripped += result.supervisor_trips > 0 ? 1 : 0;
-    t.incomplete += result.complete ? 0 : 1;
-    if (over || !terminated || result.shaft_contacts_recorded > 0 || result.supervisor_trips > 0 ||
-        result.reading_jumps > 0 || o.verbose) {
-      std::printf(
-          "run %ld: %s x%.2f friction %.2f stiffness %.0f: max force %.2f N, %s, trip %s, %u "
-          "shaft points, %u reading jumps\n",
-          i, name, scale, rig.material.kinetic_friction, rig.material.stiffness_n_per_m,
-          result.max_force_n, terminated ? "ended" : "DID NOT TERMINATE",
-          safety::TripName(result.trip), result.shaft_contacts_recorded, result.reading_jumps);
-      // The last transitions before the end: where it went wrong.
-      const std::size_t n = result.events.size();
-      for (std::size_t k = n > 4 && !o.verbose ? n - 4 : 0; k < n; ++k) {
-        const host::Event& e = result.events[k];
-        std::printf("    t %.3f s %s (%s) trip %s, tip %.1f %.1f %.1f mm\n", e.t_s,
-                    explore::StateName(e.state), explore::ReasonName(e.reason),
-                    safety::TripName(e.trip), e.tip.x() * 1e3, e.tip.y() * 1e3, e.tip.z() * 1e3);
-      }
-    }
-    if (o.verbose) {
-      std::printf("    largest force %.2f N at %.3f s in %s\n", result.max_force_n,
-                  result.max_force_t_s, explore::StateName(result.max_force_state));
-      const double at = o.around_s >= 0.0 ? o.around_s : result.max_force_t_s;
-      for (const host::LogRow& row : result.log) {
-        if (row.t_s < at - 0.3 || row.t_s > at + 0.05) continue;
-        std::printf(
-            "      t %.3f s sensor origin %.1f %.1f %.1f mm, measured force %.2f N (%.2f %.2f "
-            "%.2f)\n",
-            row.t_s, row.sensor_origin.x() * 1e3, row.sensor_origin.y() * 1e3,
-            row.sensor_origin.z() * 1e3, row.wrench.force.norm(), row.wrench.force.x(),
-            row.wrench.force.y(), row.wrench.force.z());
-      }
-      for (const explore::PlaneSummary& p : result.plane_summaries)
-        std::printf(
-            "    plane z %.1f mm: radius %.1f mm, %u contacts (stiffness estimate %.0f N/m)\n",
-            p.z * 1e3, p.radius * 1e3, p.contacts, result.stiffness_n_per_m);
-    }
-    if ((i + 1) % 50 == 0) std::fprintf(stderr, "explore_property: %ld/%ld runs\n", i + 1, o.runs);
+void PrintRun(const Scenario& s, const RunRow& r) {
+  if (!r.started) {
+    std::printf("run seed %llu (%s): did not start: %s\n",
+                static_cast<unsigned long long>(r.run_seed), r.object.c_str(), r.problem.c_str());
+    return;
   }
   std::printf(
-      "explore_property: seed %llu, %ld runs (planes each: %u, 0 = all; %.0f s robot, %.1f s "
-      "wall): "
-      "max force %.2f N (hard limit %.1f N, %ld above), max penetration %.2f mm, %ld did not "
-      "terminate, %ld tripped the supervisor, %ld incomplete, %ld shaft points recorded, %ld "
-      "failed to start, %ld F/T samples held as outliers; worst surface error %.3f mm\n",
-      static_cast<unsigned long long>(o.seed), t.runs, o.planes, t.robot, t.wall, t.max_force,
-      t.force_limit, t.over_limit, t.max_penetration * 1e3, t.not_terminated, t.tripped,
-      t.incomplete, t.shaft_points, t.failed, t.held, t.worst_error * 1e3);
-  std::printf(
-      "force reading: largest one-sample step taken %.2f N; in a follow, largest step %.2f of "
-      "the jump threshold, %ld follows left on a jump in %ld runs\n",
-      t.largest_step, t.largest_fraction, t.jumps, t.jump_runs);
-  if (t.worst_run >= 0)
-    std::printf(
-        "largest force in run %ld (replay: --seed %llu --runs 1 --verbose)\n", t.worst_run,
-        static_cast<unsigned long long>(o.seed) + static_cast<unsigned long long>(t.worst_run));
-  if (o.check && (t.not_terminated > 0 || t.shaft_points > 0 || t.failed > 0)) return 1;
-  if (o.check_force && t.over_limit > 0) return 1;
-  return 0;
+      "run seed %llu: %s x%.2f at %.1f %.1f mm yaw %.2f friction %.2f stiffness %.0f: max force "
+      "%.2f N in %s, %s, trip %s, %u planes (%u given up), %u shaft points, %u reading jumps\n",
+      static_cast<unsigned long long>(r.run_seed), r.object.c_str(), s.scale, s.x * 1e3, s.y * 1e3,
+      s.yaw, r.friction, r.stiffness, r.max_force_n, r.max_force_state.c_str(),
+      r.terminated ? "ended" : "DID NOT TERMINATE", r.trip.c_str(), r.planes, r.planes_given_up,
+      r.shaft_points, r.jumps);
+}
+
+int Verdict(const Options& o, const Summary& s) {
+  int rc = 0;
+  if (o.check && (s.not_terminated > 0 || s.shaft_points > 0 || s.not_started > 0)) rc = 1;
+  if (o.check_force && s.over_limit > 0) rc = 1;
+  if (o.check_peak >= 0.0 && s.max_force > o.check_peak) {
+    std::printf("explore_property: the peak force %.2f N is above --check-peak %.2f N\n",
+                s.max_force, o.check_peak);
+    rc = 1;
+  }
+  return rc;
+}
+
+int Merge(const Options& o) {
+  std::vector<RunRow> rows;
+  for (const std::string& path : o.merge) {
+    const std::string problem = ReadTable(path, rows);
+    if (!problem.empty()) {
+      std::fprintf(stderr, "explore_property: %s\n", problem.c_str());
+      return 2;
+    }
+  }
+  std::uint64_t base = 0;
+  long count = 0;
+  const std::string problem = CheckCoverage(rows, base, count);
+  if (!problem.empty()) {
+    std::fprintf(stderr, "explore_property: the tables do not make one set of runs: %s\n",
+                 problem.c_str());
+    return 2;
+  }
+  const Summary s = Summarize(rows);
+  std::printf("%s",
+              FormatSummary(s, "explore_property: merged " + std::to_string(o.merge.size()) +
+                                   " tables, seeds " + std::to_string(base) + " to " +
+                                   std::to_string(base + static_cast<std::uint64_t>(count) - 1))
+                  .c_str());
+  if (o.families) std::printf("%s", FormatFamilyTable(rows).c_str());
+  return Verdict(o, s);
+}
+
+int RunAll(const Options& o) {
+  const long begin = (o.shard - 1) * o.runs / o.shards, end = o.shard * o.runs / o.shards;
+  std::ofstream table;
+  if (!o.table.empty()) {
+    table.open(o.table);
+    if (!table) {
+      std::fprintf(stderr, "explore_property: cannot write '%s'\n", o.table.c_str());
+      return 2;
+    }
+    table << kTableHeader << "\n";
+  }
+  std::vector<RunRow> rows;
+  for (long i = begin; i < end; ++i) {
+    const auto started = std::chrono::steady_clock::now();
+    const Scenario s = Draw(o.seed + static_cast<std::uint64_t>(i), o.objects);
+    RunRow r = Run(s, o.run);
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const bool notable = !r.started || !r.terminated || r.shaft_points > 0 || r.trip != "none" ||
+                         r.max_force_n > r.force_limit_n || r.jumps > 0 ||
+                         (o.check_peak >= 0.0 && r.max_force_n > o.check_peak);
+    if (notable || o.run.verbose) PrintRun(s, r);
+    if (table) table << FormatRow(r) << "\n" << std::flush;
+    rows.push_back(r);
+    const long done = i - begin + 1;
+    if (done % 50 == 0) std::fprintf(stderr, "explore_property: %ld/%ld runs\n", done, end - begin);
+  }
+  const Summary s = Summarize(rows);
+  std::string title = "explore_property: seed " + std::to_string(o.seed) + ", objects " +
+                      (o.objects == ObjectSet::kAll       ? "all"
+                       : o.objects == ObjectSet::kBuiltin ? "builtin"
+                                                          : "generated") +
+                      ", planes each " + std::to_string(o.run.planes) + " (0 = all)";
+  if (o.shards > 1)
+    title += ", shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + " (runs " +
+             std::to_string(begin) + " to " + std::to_string(end - 1) + ")";
+  std::printf("%s", FormatSummary(s, title).c_str());
+  if (o.families) std::printf("%s", FormatFamilyTable(rows).c_str());
+  return Verdict(o, s);
 }
 
 }  // namespace
-}  // namespace tactus
+}  // namespace tactus::property
 
 int main(int argc, char** argv) {
-  tactus::Options o;
-  if (!tactus::Parse(argc, argv, o)) return 2;
-  return tactus::Run(o);
+  tactus::property::Options o;
+  if (!tactus::property::Parse(argc, argv, o)) return 2;
+  return o.merge.empty() ? tactus::property::RunAll(o) : tactus::property::Merge(o);
 }
