@@ -153,8 +153,12 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
       c.wrench = out.wrench;
       c.status = out.estimate.status;
       c.point_sigma_m = out.estimate.point_sigma;
+      c.residual_chi2 = out.estimate.residual_chi2;
+      c.friction_ratio = out.estimate.friction_ratio;
       c.surface_error_m = std::abs(scene.QueryObject(out.contact.point).distance);
       c.shaft_touching = truth.shaft.active;
+      c.shaft_force_n = truth.shaft.force.norm();
+      c.shaft_point = truth.shaft.point;
       if (c.shaft_touching) ++result.shaft_contacts_recorded;
       result.contacts.push_back(c);
     }
@@ -188,6 +192,8 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
     result.largest_ft_step_n = controller.largest_ft_step_n();
     result.reading_jumps = controller.explorer().reading_jumps();
     result.largest_step_fraction = controller.explorer().largest_step_fraction();
+    result.stiffest_n_per_m = controller.explorer().stiffest();
+    result.guard_limited_cycles = controller.guard_limited_cycles();
   }
   std::string finished = run.Finish(result);
   if (!finished.empty()) return finished;

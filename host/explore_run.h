@@ -33,8 +33,12 @@ struct RecordedContact {
   Wrench wrench;  // conditioned, sensor frame
   Status status = Status::kOk;
   double point_sigma_m = 0.0;
-  double surface_error_m = 0.0;  // |distance to the true surface| (ground truth)
-  bool shaft_touching = false;   // the rig's shaft was in contact then (ground truth)
+  double residual_chi2 = 0.0;       // the solver's
+  double friction_ratio = 0.0;      // the solver's
+  double surface_error_m = 0.0;     // |distance to the true surface| (ground truth)
+  bool shaft_touching = false;      // the rig's shaft was in contact then (ground truth)
+  double shaft_force_n = 0.0;       // its force then, N (ground truth)
+  Vec3 shaft_point = Vec3::Zero();  // where it touched, world (ground truth)
 };
 
 struct LogRow {  // the paper's record
@@ -79,6 +83,8 @@ struct ExploreResult {
   std::uint32_t reading_jumps = 0;
   double largest_step_fraction = 0.0;
   double stiffness_n_per_m = 0.0;
+  double stiffest_n_per_m = 0.0;           // the in-process controller's: its stiffest press
+  std::uint32_t guard_limited_cycles = 0;  // arm cycles the force guard slowed (in-process)
   bool finished = false;
   bool complete = false;
   double SurfaceErrorRms() const;

@@ -121,6 +121,8 @@ std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
     << "  \"arm_refusals\": " << r.arm_refusals << ",\n"
     << "  \"shaft_contacts_recorded\": " << r.shaft_contacts_recorded << ",\n"
     << "  \"stiffness_n_per_m\": " << r.stiffness_n_per_m << ",\n"
+    << "  \"stiffest_press_n_per_m\": " << r.stiffest_n_per_m << ",\n"
+    << "  \"guard_limited_cycles\": " << r.guard_limited_cycles << ",\n"
     << "  \"surface_error_rms_mm\": " << r.SurfaceErrorRms() * 1e3 << ",\n"
     << "  \"surface_error_max_mm\": " << r.SurfaceErrorMax() * 1e3 << ",\n"
     << "  \"complete\": " << (r.complete ? "true" : "false") << "\n"

@@ -21,6 +21,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/node/fw_node_test.cc
   unit/motion/jerk_profile_test.cc
   unit/motion/trajectory_generator_test.cc
+  unit/safety/force_guard_test.cc
   unit/safety/supervisor_test.cc)
 
 if(TACTUS_TARGET_M7)

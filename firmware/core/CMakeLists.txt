@@ -18,6 +18,7 @@ add_library(tactus_core STATIC
   kinematics/forward.cc
   kinematics/inverse.cc
   motion/jerk_profile.cc
+  safety/force_guard.cc
   safety/supervisor.cc)
 target_link_libraries(tactus_core PUBLIC tactus_common PRIVATE tactus_build_flags)
 tactus_core_rules(tactus_core)

@@ -7,6 +7,13 @@
 #include "firmware/core/kinematics/inverse.h"
 
 namespace tactus {
+namespace {
+constexpr double kEnvelopeMargin = 0.002;  // m between the object's envelope and the tip's paths
+// Friction can swing across the slide by up to its size at stick and slip (the property runs'
+// rough bottles: 0.69 N at a 0.43 ratio): a step of the reading across the slide counts only
+// above that ratio times the force setpoint.
+constexpr double kCrossSlideFrictionRatio = 0.5;
+}  // namespace
 
 ControllerConfig::ControllerConfig() {
   // First-order low-pass with a 10 ms time constant at 1 kHz: the Mini45's one-sample
@@ -29,13 +36,14 @@ ControllerConfig::ControllerConfig() {
 
 Status ControllerConfig::Validate() const {
   for (Status s : {arm.Validate(), solver.Validate(), conditioner.Validate(), detector.Validate(),
-                   explorer.Validate(), limits.Validate()}) {
+                   explorer.Validate(), limits.Validate(), guard.Validate()}) {
     if (s != Status::kOk) return s;
   }
   if (!cartesian.Valid() || !friction.Valid() || !drift_10min.allFinite() ||
       drift_10min.minCoeff() < 0.0 || !std::isfinite(arm_cycle_s) || arm_cycle_s <= 0.0 ||
       rezero_samples == 0 || !(sensor_period_s > 0.0) || !(force_retract_m >= 0.0) ||
-      !gravity_world.allFinite() || !tool_orientation.allFinite() ||
+      !std::isfinite(arm_latency_s) || arm_latency_s < 0.0 || !gravity_world.allFinite() ||
+      !tool_orientation.allFinite() ||
       !(tool_orientation * tool_orientation.transpose()).isIdentity(1e-9) ||
       tool_orientation.determinant() < 0.0 || !arm.HasMelfaLayout()) {
     return Status::kInvalidArgument;
@@ -57,6 +65,21 @@ Status Controller::Configure(const ControllerConfig& config) {
   friction_ = contact::FrictionLearner(config.friction);
   static_cast<void>(explorer_.Configure(config_.explorer));
   static_cast<void>(supervisor_.SetLimits(config.limits));
+  // The guard's latency and brake follow from the rest of the configuration.
+  config_.guard.latency_s = config.sensor_period_s + config.arm_cycle_s + config.arm_latency_s;
+  config_.guard.deceleration = config.cartesian.acceleration;
+  config_.guard.jerk = config.cartesian.jerk;
+  // The object stands within the explorer's search radius and below its safe height: the
+  // tip's descent at the search radius and its moves over the top are outside it.
+  config_.guard.tip_radius = config.solver.tool.tip_radius;
+  config_.guard.envelope_centre = config.explorer.centre_guess;
+  config_.guard.envelope_radius = std::fmax(
+      0.0, config.explorer.search_radius - config.solver.tool.tip_radius - kEnvelopeMargin);
+  config_.guard.envelope_top =
+      config.explorer.safe_z - config.solver.tool.tip_radius - kEnvelopeMargin;
+  static_cast<void>(guard_.Configure(config_.guard));
+  guard_limited_ = 0;
+  cross_slide_allowance_n_ = kCrossSlideFrictionRatio * config.explorer.force_setpoint_n;
   std::array<motion::Limits, 3> limits;
   limits.fill(config.cartesian);
   static_cast<void>(generator_.SetLimits(limits));
@@ -120,7 +143,10 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
       if (!c.held && c.status != Status::kNotFinite) {
         // Along the contact's normal: friction's part can change faster than the tip moves
         // (a stuck contact's tangential stiffness), the normal force cannot.
-        ft_step_n_ = std::fmax(ft_step_n_, std::abs(c.force_step.dot(last_normal_)));
+        // Across the slide, less what friction's swing at stick and slip can make there.
+        const double across = std::abs(c.force_step.dot(last_binormal_)) - cross_slide_allowance_n_;
+        ft_step_n_ =
+            std::fmax(ft_step_n_, std::fmax(std::abs(c.force_step.dot(last_normal_)), across));
         if (taken_ft_) ft_step_gap_ns_ = std::max(ft_step_gap_ns_, in.now_ns - last_taken_ft_ns_);
         last_taken_ft_ns_ = in.now_ns;
         taken_ft_ = true;
@@ -133,10 +159,12 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
       sensor_fault_ = c.status == Status::kSaturated || in.ft_device_status != 0 || stuck;
       if (c.status == Status::kOk) {
         wrench_ = c.wrench;
+        fast_force_ = c.unfiltered_force;
         in_contact_ = detector_.Update(wrench_.force.norm());
       } else if (c.status == Status::kBusy) {
         detector_.Reset();
         in_contact_ = false;
+        fast_force_ = Vec3::Zero();
       }
     }
   }
@@ -232,6 +260,14 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     ei.tip_normal = rotation * out.estimate.normal;
     ei.normal_force = out.estimate.normal_force;
     if (out.estimate.ok()) last_normal_ = out.estimate.normal;
+    // Across the slide: neither the normal force nor friction (which opposes the slide) acts
+    // there, so a step of the reading along it is the sensor's, not the contact's (a bias
+    // jump on the tool axis while following a side; the fault matrix's bias jump).
+    const Vec3 across = last_normal_.cross(velocity);
+    last_binormal_ =
+        sliding && across.norm() > 1e-9 ? Vec3(across.normalized()) : Vec3(Vec3::Zero());
+  } else {
+    last_binormal_ = Vec3::Zero();
   }
 
   motion::MotionStep<3> step;
@@ -244,8 +280,11 @@ void Controller::ArmCycle(ControllerOutputs& out) {
                           (f > 0.0 ? Vec3(ei.force / f) : Vec3::UnitZ()) * config_.force_retract_m;
         retract_planned_ = true;
       }
-      generator_.SetSpeedCap(0.0);
-      step = generator_.ToPosition(motion_, retract_target_, dt);
+      // Out along the force, as the guard allows (it may be backing into something else).
+      explore::ExplorerOutputs retract;
+      retract.mode = explore::MotionMode::kPosition;
+      retract.target = retract_target_;
+      step = GuardedStep(retract, rotation * fast_force_, dt);
     } else {
       step = generator_.Brake(motion_, dt);
     }
@@ -262,18 +301,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
       detector_.Reset();
       in_contact_ = false;
     }
-    switch (eo.mode) {
-      case explore::MotionMode::kHold:
-        step = generator_.ToVelocity(motion_, Vec3::Zero(), dt);
-        break;
-      case explore::MotionMode::kPosition:
-        generator_.SetSpeedCap(eo.speed_cap);
-        step = generator_.ToPosition(motion_, eo.target, dt);
-        break;
-      case explore::MotionMode::kVelocity:
-        step = generator_.ToVelocity(motion_, eo.target, dt);
-        break;
-    }
+    step = GuardedStep(eo, rotation * fast_force_, dt);
     const safety::MotionCheck check{step.next.position, step.next.velocity, step.next.acceleration};
     if (supervisor_.CheckMotion(check) != safety::Trip::kNone) {
       explorer_.Stop();
@@ -289,6 +317,45 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   }
   out.arm_command_valid = true;
   out.arm_command = commanded_;
+}
+
+motion::MotionStep<3> Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force,
+                                              double dt) {
+  const double k = guard_.PlanningStiffness(explorer_.stiffness_measured());
+  const Vec3& tip = motion_.position;
+  motion::MotionStep<3> step;
+  bool limited = false;
+  switch (eo.mode) {
+    case explore::MotionMode::kHold:
+      step = generator_.ToVelocity(motion_, Vec3::Zero(), dt);
+      break;
+    case explore::MotionMode::kPosition: {
+      const Vec3 target = guard_.ClampTarget(eo.target);
+      double cap = guard_.LineSpeedCap(target - tip, force, tip, k);
+      // Quantised down (0.5 mm/s), so that a cap moving with the force's noise does not make
+      // the generator plan afresh every cycle.
+      cap = std::floor(cap / 0.0005) * 0.0005;
+      const double wanted = eo.speed_cap > 0.0 ? eo.speed_cap : config_.limits.speed_limit;
+      limited = cap < wanted || target != eo.target;
+      generator_.SetSpeedCap(std::fmax(std::fmin(wanted, cap), 1e-6));
+      step = generator_.ToPosition(motion_, target, dt);
+      break;
+    }
+    case explore::MotionMode::kVelocity: {
+      const Vec3 v = guard_.LimitVelocity(eo.target, force, tip, k);
+      limited = (v - eo.target).norm() > 1e-12;
+      step = generator_.ToVelocity(motion_, v, dt);
+      break;
+    }
+  }
+  // Still not stoppable (the force rose under a move already under way): brake.
+  if (!guard_.Stoppable(step.next.velocity, force, step.next.position, k) &&
+      step.next.velocity.norm() > motion_.velocity.norm() * 0.999) {
+    step = generator_.Brake(motion_, dt);
+    limited = true;
+  }
+  if (limited) ++guard_limited_;
+  return step;
 }
 
 }  // namespace tactus

@@ -25,6 +25,7 @@
 #include "firmware/core/explore/explorer.h"
 #include "firmware/core/kinematics/arm_model.h"
 #include "firmware/core/motion/trajectory_generator.h"
+#include "firmware/core/safety/force_guard.h"
 #include "firmware/core/safety/supervisor.h"
 
 namespace tactus {
@@ -39,6 +40,13 @@ struct ControllerConfig {
   contact::FrictionLearnerConfig friction;
   explore::ExplorerConfig explorer;
   safety::SupervisorLimits limits;
+  // The force guard (safety/force_guard.h). Its latency and brake are derived on Configure:
+  // latency = sensor_period_s + arm_cycle_s + arm_latency_s, the brake from `cartesian`.
+  safety::ForceGuardConfig guard;
+  // From a command reaching the arm to the tip moving on it: the MXT controller's delay and
+  // its servo's lag (the simulated CR800: 2 cycles of 3.5 ms and a 4 ms servo; check a real
+  // arm's filter setting, Mxt 1,1,<filter ms>, and add it).
+  double arm_latency_s = 0.011;
   // Per Cartesian axis; the line's speed stays within the supervisor's 0.15 m/s.
   motion::Limits cartesian{0.08, 0.8, 100.0};
   // The sensor frame's orientation in the world while exploring: the tool pointing down.
@@ -114,6 +122,9 @@ class Controller {
   std::uint32_t ft_outliers() const { return conditioner_.outliers(); }
   // The largest one-sample change of the force reading the conditioner took, N.
   double largest_ft_step_n() const { return conditioner_.largest_force_step_n(); }
+  // Arm cycles whose motion the force guard slowed (a limited target, a lower cap or a brake).
+  std::uint32_t guard_limited_cycles() const { return guard_limited_; }
+  const safety::ForceGuard& guard() const { return guard_; }
 
   // The supervisor's force limit, changed at run time (a host-link command): above zero and
   // at most the compiled maximum (safety::kMaxForceLimitN), else kInvalidArgument and the
@@ -126,7 +137,9 @@ class Controller {
 
  private:
   void ArmCycle(ControllerOutputs& out);
-  void Move(const explore::ExplorerOutputs& command);
+  // The explorer's motion through the force guard into the generator's next step.
+  motion::MotionStep<3> GuardedStep(const explore::ExplorerOutputs& command, const Vec3& force,
+                                    double dt);
   safety::SupervisorInputs SupervisorView(std::uint64_t now) const;
 
   ControllerConfig config_;
@@ -135,6 +148,8 @@ class Controller {
   contact::FrictionLearner friction_;
   explore::Explorer explorer_;
   safety::Supervisor supervisor_;
+  safety::ForceGuard guard_;
+  std::uint32_t guard_limited_ = 0;
   motion::TrajectoryGenerator<3> generator_;
   motion::MotionState<3> motion_;
 
@@ -150,10 +165,12 @@ class Controller {
   Iso3 world_from_sensor_ = Iso3::Identity();
   Vec3 tip_ = Vec3::Zero();
   Wrench wrench_;
+  Vec3 fast_force_ = Vec3::Zero();  // the last sample's unfiltered contact force, sensor frame
   bool in_contact_ = false;
   std::uint64_t last_ft_ns_ = 0;
   // Since the last arm cycle, for the explorer: the largest one-sample step of the force
-  // taken, along the last contact normal, and the longest time between the samples taken.
+  // taken, along the last contact normal or across the slide, and the longest time between
+  // the samples taken.
   double ft_step_n_ = 0.0;
   std::uint64_t ft_step_gap_ns_ = 0;
   std::uint64_t last_taken_ft_ns_ = 0;
@@ -161,7 +178,9 @@ class Controller {
   std::uint64_t last_arm_ns_ = 0;
   std::uint64_t last_link_ns_ = 0;
   bool retract_planned_ = false;
-  Vec3 last_normal_ = Vec3::UnitX();  // the tip's, sensor frame, from the last good estimate
+  Vec3 last_normal_ = Vec3::UnitX();   // the tip's, sensor frame, from the last good estimate
+  Vec3 last_binormal_ = Vec3::Zero();  // across the slide (sensor frame); zero when not sliding
+  double cross_slide_allowance_n_ = 0.0;
   Vec3 retract_target_ = Vec3::Zero();
 };
 

@@ -31,6 +31,10 @@ ControllerConfig DefaultControllerConfig(const RigConfig& rig, const Scene& scen
   c.explorer.planes.first_z = at.z() + 0.012;
   c.limits.workspace_lower = Vec3(at.x() - 0.25, at.y() - 0.25, at.z() + 0.008);
   c.limits.workspace_upper = Vec3(at.x() + 0.25, at.y() + 0.25, at.z() + 0.60);
+  // The arm's latency as the simulated one has it, and the table the tip must stay off (its
+  // lowest point a millimetre above).
+  c.arm_latency_s = rig.arm.delay_cycles * rig.arm.cycle_s + rig.arm.servo_time_constant_s;
+  c.guard.floor_z = at.z() + rig.tool.tip_radius + 0.001;
   return c;
 }
 

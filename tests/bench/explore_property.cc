@@ -113,6 +113,8 @@ bool Parse(int argc, char** argv, Options& o) {
       if (!ParseNumber(argv[++i], o.check_peak)) return Bad("--check-peak takes newtons, >= 0");
     } else if (arg == "--verbose") {
       o.run.verbose = true;
+    } else if (arg == "--all-points") {
+      o.run.all_points = true;
     } else if ((arg == "--around" || arg == "--jump-settle") && has_value) {
       if (!ParseNumber(argv[++i], number)) return Bad(arg + " takes a time in s, >= 0");
       (arg == "--around" ? o.run.around_s : o.run.jump_settle_s) = number;

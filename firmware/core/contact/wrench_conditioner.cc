@@ -70,6 +70,7 @@ ConditionedWrench WrenchConditioner::Update(const Wrench& raw, const Vec3& gravi
     // a primed filter there is no output to repeat, and the sample reads as busy.
     out.held = true;
     out.wrench = filtered_;
+    out.unfiltered_force = unfiltered_force_;
     out.status = saturated                                  ? Status::kSaturated
                  : rezero_remaining_ > 0 || !filter_primed_ ? Status::kBusy
                                                             : Status::kOk;
@@ -92,6 +93,8 @@ ConditionedWrench WrenchConditioner::Update(const Wrench& raw, const Vec3& gravi
   }
 
   const Wrench contact = unloaded - bias_;
+  unfiltered_force_ = contact.force;
+  out.unfiltered_force = unfiltered_force_;
   if (!filter_primed_) {
     filtered_ = contact;
     filter_primed_ = true;

@@ -37,6 +37,9 @@ struct ConditionedWrench {
   // This sample's force minus the last accepted sample's (gravity removed, before the bias
   // and the filter), sensor frame, N; zero when held back or the first sample.
   Vec3 force_step = Vec3::Zero();
+  // The contact force before the low-pass (weight and bias removed), sensor frame: for the
+  // force guard, which must not wait for the filter's lag. Repeats while held back.
+  Vec3 unfiltered_force = Vec3::Zero();
 };
 
 class WrenchConditioner {
@@ -64,6 +67,7 @@ class WrenchConditioner {
   ConditionerConfig config_;
   Wrench bias_;
   Wrench filtered_;
+  Vec3 unfiltered_force_ = Vec3::Zero();
   bool filter_primed_ = false;
   Wrench last_accepted_;
   double largest_force_step_n_ = 0.0;

@@ -167,6 +167,7 @@ void Explorer::Start(const Vec3& tip) {
   backoff_at_plane_ = false;
   phase_ = Phase::kSides;
   stiffness_ = config_.default_stiffness;
+  stiffest_ = 0.0;
   presses_ = 0;
   planes_given_up_ = 0;
   top_contacts_ = 0;
@@ -488,6 +489,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     if (slope > 0.0 && along_sum_ > 0.0) {
       const double k = slope / (along_sum_ / fit_.count());
       stiffness_ = presses_ == 0 ? k : stiffness_ + (k - stiffness_) / (presses_ + 1.0);
+      stiffest_ = std::fmax(stiffest_, k);
       if (presses_ < 15) ++presses_;
     }
     if (top_probe_) {

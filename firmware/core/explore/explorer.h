@@ -209,6 +209,11 @@ class Explorer {
   std::uint16_t planes_given_up() const { return planes_given_up_; }
   std::uint16_t top_contacts() const { return top_contacts_; }
   double stiffness() const { return stiffness_; }
+  // The stiffest single press since Start (N/m; 0 before the first).
+  double stiffest() const { return stiffest_; }
+  // The presses' pooled stiffness, or 0 before the first press (or after a reading jump
+  // restarted the pool): the force guard plans its stops with it.
+  double stiffness_measured() const { return presses_ > 0 ? stiffness_ : 0.0; }
   std::uint32_t last_fit_samples() const { return fit_samples_; }
   // Since Start: follows left on a jump of the force reading (jump_floor_n), and the
   // largest one-sample step a follow saw as a fraction of its threshold (above 1 leaves).
@@ -274,6 +279,7 @@ class Explorer {
   Vec3 move_start_ = Vec3::Zero();
   double max_travel_ = 0.0;
   double stiffness_ = 2000.0;
+  double stiffest_ = 0.0;
   bool top_probe_ = false;  // the press is a top probe
   int off_tip_cycles_ = 0;
   int rezero_cycles_ = 0;

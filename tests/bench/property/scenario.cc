@@ -37,6 +37,30 @@ void PrintVerbose(const host::ExploreResult& result, const RunOptions& o) {
         row.sensor_origin.z() * 1e3, row.wrench.force.norm(), row.wrench.force.x(),
         row.wrench.force.y(), row.wrench.force.z());
   }
+  for (const host::RecordedContact& c : result.contacts) {
+    if (!c.shaft_touching && !o.all_points) continue;
+    const Vec3 n = c.contact.normal;
+    // The force's part along the surface's vertical tangent (world; the tool points down).
+    const Vec3 f = Vec3(c.wrench.force.x(), -c.wrench.force.y(), -c.wrench.force.z());
+    Vec3 tv = Vec3::UnitZ() - Vec3::UnitZ().dot(n) * n;
+    const double vertical = tv.norm() > 1e-6 ? f.dot(tv.normalized()) / f.norm() : 0.0;
+    // The moment about the tip centre along the horizontal tangent, over R |F|: a tip contact
+    // sliding horizontally cannot make it (friction's moment is about the vertical tangent).
+    const Vec3 m_sensor = c.wrench.torque - Vec3(0.0, 0.0, 0.1).cross(c.wrench.force);
+    const Vec3 m = Vec3(m_sensor.x(), -m_sensor.y(), -m_sensor.z());
+    const Vec3 th = Vec3::UnitZ().cross(n);
+    const double out_of_plane = th.norm() > 1e-6 ? m.dot(th.normalized()) / (0.01 * f.norm()) : 0.0;
+    std::printf("    point: shaft %d vertical share %.3f chi2 %.1f mu %.2f moment share %.3f\n",
+                c.shaft_touching ? 1 : 0, vertical, c.residual_chi2, c.friction_ratio,
+                out_of_plane);
+    std::printf(
+        "    shaft point: t %.3f s, status %s, tip centre %.1f %.1f %.1f mm, normal %.2f %.2f "
+        "%.2f, force %.2f N, shaft force %.2f N at %.1f mm above the tip centre, surface error "
+        "%.2f mm\n",
+        c.t_s, StatusName(c.status), c.tip_centre.x() * 1e3, c.tip_centre.y() * 1e3,
+        c.tip_centre.z() * 1e3, n.x(), n.y(), n.z(), c.wrench.force.norm(), c.shaft_force_n,
+        (c.shaft_point.z() - c.tip_centre.z()) * 1e3, c.surface_error_m * 1e3);
+  }
   for (const explore::PlaneSummary& p : result.plane_summaries)
     std::printf("    plane z %.1f mm: radius %.1f mm, %u contacts (stiffness estimate %.0f N/m)\n",
                 p.z * 1e3, p.radius * 1e3, p.contacts, result.stiffness_n_per_m);

@@ -40,7 +40,8 @@ struct RunOptions {
   std::uint32_t planes = 0;     // stop after this many planes (0: the whole object)
   double jump_settle_s = -1.0;  // < 0: the explorer's default
   bool verbose = false;
-  double around_s = -1.0;  // with verbose: the record round this robot time (< 0: the peak)
+  double around_s = -1.0;   // with verbose: the record round this robot time (< 0: the peak)
+  bool all_points = false;  // with verbose: every recorded point, not only shaft points
 };
 
 // The figures of one run: one row of the run table (property/table.h).

@@ -1,0 +1,98 @@
+// The force guard: every motion the controller commands stays slow enough to stop before a
+// contact pushes back harder than `stop_force_n`, whatever the object (issue 22).
+//
+// A contact of stiffness k that begins now, while the tip moves at speed v, goes on for the
+// latency L (the force reaches the sensor, the next arm cycle, the arm's own delay and servo
+// lag) and then for the jerk-limited brake's distance; its force rises by k times that
+// travel. So the guard keeps, every arm cycle,
+//
+//     k (L v + v^2 / (2 A) + v A / (2 J)) <= budget,
+//
+// A and J the brake's deceleration and jerk, budget the force the contact may still add:
+// for motion that does not leave the present contact, the force a new contact may add to
+// it without the sum passing stop_force_n (stop_force_n - |F| straight in, more along the
+// surface: force_guard.cc derives it); for the whole motion, stop_force_n, because what a
+// motion backing out along the force may meet is a new contact, the present one falling as
+// it goes. k is the stiffest contact the
+// presses have measured times a margin, or the configuration's max_stiffness until one has.
+// The table is a known surface: the tip's centre never goes below `floor_z`, and it slows
+// down towards it so that a stop ends there.
+//
+// Below the design force the guard only shapes motion; the supervisor's hard limit still
+// trips above its own threshold. The stop distance is an upper bound (the jerk-limited brake
+// from zero acceleration; docs/reliability.md derives it), so a guarded stop ends short of it.
+#pragma once
+
+#include "common/math.h"
+#include "common/status.h"
+
+namespace tactus::safety {
+
+struct ForceGuardConfig {
+  // Every stop ends with the contact force below this: the nominal peak (issue 22: 4 N).
+  double stop_force_n = 4.0;
+  // The stiffest contact the configuration allows: assumed until a press measures one.
+  double max_stiffness_n_per_m = 10000.0;
+  double stiffness_margin = 1.1;  // on the stiffest press measured (its fit's noise)
+  // From a force at the sensor to the arm moving on the command made of it: the controller
+  // adds the sensor period, the arm cycle (twice: the wait for the next and the step it
+  // commands ahead) and the arm's own latency.
+  double latency_s = 0.019;
+  double deceleration = 0.8;  // m/s^2, the brake's (per axis: the generator's limit)
+  double jerk = 100.0;        // m/s^3
+  // Below this force its direction is noise: all motion counts as moving into the contact.
+  double direction_force_n = 0.3;
+  double floor_z = -1e9;  // m, world: the lowest the tip centre may go (the table)
+  // Where the object may be: a vertical cylinder on the table (world). A motion that can stop
+  // with its tip still outside it meets nothing and is not slowed (0 radius: no envelope,
+  // everything is guarded). The rig refuses an object that reaches out of it.
+  Eigen::Vector2d envelope_centre = Eigen::Vector2d::Zero();
+  double envelope_radius = 0.0;  // m
+  double envelope_top = 0.0;     // m, world z
+  double tip_radius = 0.010;     // m: the tip sphere's clearance from the envelope counts
+  Status Validate() const;
+};
+
+class ForceGuard {
+ public:
+  Status Configure(const ForceGuardConfig& config);
+  const ForceGuardConfig& config() const { return config_; }
+
+  // The largest speed from which a stop (after the latency) travels at most `distance`.
+  double StopSpeed(double distance) const;
+  // The distance a stop from `speed` travels (latency included).
+  double StopDistance(double speed) const;
+  // The stiffness the guard plans with, from the stiffest press so far (0: none yet).
+  double PlanningStiffness(double stiffest_measured) const;
+
+  // A velocity target limited so that the motion stays stoppable: `force` is the contact
+  // force on the tip (world, pushing the tip away from what it touches), `tip` the tip
+  // centre (world), `stiffness` from PlanningStiffness.
+  Vec3 LimitVelocity(const Vec3& target, const Vec3& force, const Vec3& tip,
+                     double stiffness) const;
+  // The speed cap for a straight move along `direction` from `tip` (0 when it may not move
+  // that way at all).
+  double LineSpeedCap(const Vec3& direction, const Vec3& force, const Vec3& tip,
+                      double stiffness) const;
+  // True when a velocity is stoppable as above (the controller brakes when it is not).
+  bool Stoppable(const Vec3& velocity, const Vec3& force, const Vec3& tip, double stiffness) const;
+  // The position target held above the floor.
+  Vec3 ClampTarget(const Vec3& target) const;
+
+ private:
+  double Delay() const;
+  double Budget(const Vec3& rest, const Vec3& force) const;
+  Vec3 Rest(const Vec3& v, const Vec3& force) const;
+  double RestSpeed(const Vec3& rest, const Vec3& force, double stiffness) const;
+  double AwaySpeed(double stiffness) const;
+  double DownSpeed(double z) const;
+  // How far the tip sphere at p is outside the envelope (<= 0: inside or none).
+  double Clearance(const Vec3& p) const;
+  // The speed a motion from p along `direction` may keep whatever it meets: it stops before
+  // the envelope.
+  double FreeSpeed(const Vec3& p, const Vec3& direction) const;
+
+  ForceGuardConfig config_;
+};
+
+}  // namespace tactus::safety

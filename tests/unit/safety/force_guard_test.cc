@@ -1,0 +1,186 @@
+// The force guard: its stop distance and speed are each other's inverse, a motion is slowed
+// by the force and the stiffness it may meet, backing out of a contact is not, the table is
+// never reached, and space outside the object's envelope is free.
+#include "firmware/core/safety/force_guard.h"
+
+#include <cmath>
+
+#include "tests/support/test.h"
+
+namespace tactus::safety {
+namespace {
+
+ForceGuardConfig Config() {
+  ForceGuardConfig c;
+  c.stop_force_n = 4.0;
+  c.max_stiffness_n_per_m = 10000.0;
+  c.latency_s = 0.0155;
+  c.deceleration = 0.8;
+  c.jerk = 100.0;
+  c.floor_z = 0.011;
+  return c;
+}
+
+ForceGuard Guard(const ForceGuardConfig& c = Config()) {
+  ForceGuard g;
+  EXPECT_EQ(g.Configure(c), Status::kOk);
+  return g;
+}
+
+TEST(ForceGuard, StopSpeedAndStopDistanceAreInverse) {
+  const ForceGuard g = Guard();
+  for (double d : {1e-5, 1e-4, 4e-4, 1e-3, 5e-3, 0.05}) {
+    EXPECT_NEAR(g.StopDistance(g.StopSpeed(d)), d, 1e-12);
+  }
+  EXPECT_EQ(g.StopSpeed(0.0), 0.0);
+  EXPECT_EQ(g.StopSpeed(-1.0), 0.0);
+  // At 35 mm/s: 15.5 ms of latency, then v^2 / 2A + v A / 2J.
+  const double v = 0.035;
+  EXPECT_NEAR(g.StopDistance(v), 0.0155 * v + v * v / 1.6 + v * 0.004, 1e-15);
+}
+
+TEST(ForceGuard, AccelerationThatOutlastsTheLatencyAddsToIt) {
+  ForceGuardConfig c = Config();
+  c.latency_s = 0.002;  // A / J = 8 ms: 6 ms more before the brake bites
+  const ForceGuard g = Guard(c);
+  EXPECT_NEAR(g.StopDistance(0.01), 0.008 * 0.01 + 1e-4 / 1.6 + 0.01 * 0.004, 1e-15);
+}
+
+TEST(ForceGuard, PlansWithTheStiffestContactUntilOneIsMeasured) {
+  const ForceGuard g = Guard();
+  EXPECT_EQ(g.PlanningStiffness(0.0), 10000.0);
+  EXPECT_NEAR(g.PlanningStiffness(2000.0), 2200.0, 1e-9);
+  EXPECT_EQ(g.PlanningStiffness(50000.0), 10000.0);
+}
+
+// A contact of stiffness k met head on at the allowed speed adds at most the budget.
+TEST(ForceGuard, AMotionIntoTheUnknownStopsBelowTheStopForce) {
+  const ForceGuard g = Guard();
+  const Vec3 tip(0.45, 0.0, 0.05);
+  for (double k : {1000.0, 2200.0, 10000.0}) {
+    const Vec3 v = g.LimitVelocity(Vec3(0.08, 0.0, 0.0), Vec3::Zero(), tip, k);
+    EXPECT_NEAR(k * g.StopDistance(v.norm()), 4.0, 1e-9);
+    EXPECT_NEAR(v.y(), 0.0, 1e-15);  // the direction is kept
+  }
+  // A slow target is left as it is.
+  const Vec3 slow(0.003, 0.0, 0.0);
+  EXPECT_TRUE((g.LimitVelocity(slow, Vec3::Zero(), tip, 2200.0) - slow).norm() < 1e-15);
+}
+
+TEST(ForceGuard, PressingInLeavesOnlyTheForceStillToAdd) {
+  const ForceGuard g = Guard();
+  const Vec3 tip(0.45, 0.0, 0.05);
+  const Vec3 force(1.5, 0.0, 0.0);  // the surface pushes the tip along +x
+  const double k = 2200.0;
+  // Straight in (-x): the budget is 4 - 1.5 N.
+  const Vec3 in = g.LimitVelocity(Vec3(-0.05, 0.0, 0.0), force, tip, k);
+  EXPECT_NEAR(k * g.StopDistance(in.norm()), 2.5, 1e-9);
+  // Along the surface (y): R / F_s = (16 - 2.25) / 4 N, whatever the new surface's tilt.
+  const Vec3 along = g.LimitVelocity(Vec3(0.0, 0.08, 0.0), force, tip, k);
+  EXPECT_NEAR(k * g.StopDistance(along.norm()), (16.0 - 2.25) / 4.0, 1e-9);
+  // At and above the stop force nothing but backing out moves.
+  EXPECT_EQ(g.LimitVelocity(Vec3(0.0, 0.02, 0.0), Vec3(4.5, 0.0, 0.0), tip, k).norm(), 0.0);
+  const Vec3 out = g.LimitVelocity(Vec3(0.01, 0.0, 0.0), Vec3(4.5, 0.0, 0.0), tip, k);
+  EXPECT_NEAR(out.x(), 0.01, 1e-15);
+}
+
+// The worst sum over every orientation of the surface met, searched by brute force, is the
+// stop force: the budget is neither too small nor too large.
+TEST(ForceGuard, TheBudgetIsTheWorstCaseOverTheSurfaceMet) {
+  const ForceGuard g = Guard();
+  const Vec3 tip(0.45, 0.0, 0.05);
+  const double k = 3000.0, fc = 1.5;
+  const Vec3 force(fc, 0.0, 0.0);
+  for (double alpha : {0.0, 0.4, 0.9, 1.3, 1.5707963267948966}) {
+    const Vec3 dir(-std::cos(alpha), std::sin(alpha), 0.0);  // alpha from straight in
+    const double speed = g.LimitVelocity(0.2 * dir, force, tip, k).norm();
+    double worst = 0.0;
+    for (int i = 0; i <= 360; ++i) {
+      for (int j = -90; j <= 90; j += 2) {
+        const double az = i * 3.14159265358979323846 / 180.0,
+                     el = j * 3.14159265358979323846 / 180.0;
+        const Vec3 m(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        const double approach = -dir.dot(m) * speed;  // m is the new surface's push
+        if (approach <= 0.0) continue;
+        worst = std::fmax(worst, (force + k * g.StopDistance(approach) * m).norm());
+      }
+    }
+    EXPECT_LE(worst, 4.0 + 1e-9);
+    EXPECT_GT(worst, 3.9);
+  }
+}
+
+TEST(ForceGuard, NeverGoesBelowTheFloorAndSlowsDownTowardsIt) {
+  const ForceGuard g = Guard();
+  const Vec3 low(0.45, 0.0, 0.012);  // a millimetre above the floor
+  const Vec3 v = g.LimitVelocity(Vec3(0.0, 0.0, -0.05), Vec3::Zero(), low, 2200.0);
+  EXPECT_NEAR(g.StopDistance(-v.z()), 0.001, 1e-12);
+  EXPECT_EQ(
+      g.LimitVelocity(Vec3(0.0, 0.0, -0.05), Vec3::Zero(), Vec3(0.45, 0.0, 0.011), 2200.0).z(),
+      0.0);
+  EXPECT_NEAR(g.ClampTarget(Vec3(0.4, 0.1, 0.0)).z(), 0.011, 1e-15);
+  EXPECT_NEAR(g.ClampTarget(Vec3(0.4, 0.1, 0.2)).z(), 0.2, 1e-15);
+  // Upwards is never slowed by it.
+  const Vec3 up = g.LimitVelocity(Vec3(0.0, 0.0, 0.01), Vec3::Zero(), low, 2200.0);
+  EXPECT_NEAR(up.z(), 0.01, 1e-15);
+}
+
+TEST(ForceGuard, OutsideTheEnvelopeAMotionThatCanStopFirstIsFree) {
+  ForceGuardConfig c = Config();
+  c.envelope_centre = Eigen::Vector2d(0.45, 0.0);
+  c.envelope_radius = 0.078;
+  c.envelope_top = 0.288;
+  c.tip_radius = 0.010;
+  const ForceGuard g = Guard(c);
+  const double k = 10000.0;
+  // Straight down at the search radius (90 mm): parallel to the envelope, never nearer.
+  const Vec3 descent(0.36, 0.0, 0.2);
+  EXPECT_NEAR(g.LimitVelocity(Vec3(0.0, 0.0, -0.08), Vec3::Zero(), descent, k).z(), -0.08, 1e-15);
+  // Only the table slows it.
+  EXPECT_NEAR(g.LineSpeedCap(Vec3(0.0, 0.0, -1.0), Vec3::Zero(), descent, k),
+              g.StopSpeed(0.2 - 0.011), 1e-12);
+  // Towards the object from 50 mm out: fast until the stop would reach the envelope.
+  const Vec3 far(0.45 - 0.078 - 0.010 - 0.050, 0.0, 0.05);
+  EXPECT_NEAR(g.LimitVelocity(Vec3(0.08, 0.0, 0.0), Vec3::Zero(), far, k).x(), 0.08, 1e-15);
+  const Vec3 v = g.LimitVelocity(Vec3(1.0, 0.0, 0.0), Vec3::Zero(), far, k);
+  EXPECT_NEAR(g.StopDistance(v.norm()), 0.050, 1e-9);
+  // Inside it: the contact rule.
+  const Vec3 near(0.40, 0.0, 0.05);
+  const Vec3 w = g.LimitVelocity(Vec3(0.08, 0.0, 0.0), Vec3::Zero(), near, k);
+  EXPECT_NEAR(k * g.StopDistance(w.norm()), 4.0, 1e-9);
+  // Over the top.
+  const Vec3 over(0.45, 0.0, 0.30 + 0.02);
+  EXPECT_NEAR(g.LimitVelocity(Vec3(0.08, 0.0, 0.0), Vec3::Zero(), over, k).x(), 0.08, 1e-15);
+}
+
+TEST(ForceGuard, AStraightMoveIsCappedByItsWorstPart) {
+  const ForceGuard g = Guard();
+  const Vec3 tip(0.45, 0.0, 0.05);
+  const double k = 2200.0;
+  const Vec3 force(1.5, 0.0, 0.0);
+  const Vec3 dir = Vec3(-1.0, 1.0, 0.0).normalized();
+  const double cap = g.LineSpeedCap(dir, force, tip, k);
+  EXPECT_NEAR(cap, g.LimitVelocity(cap * 10.0 * dir, force, tip, k).norm(), 1e-12);
+  EXPECT_TRUE(g.Stoppable(0.999 * cap * dir, force, tip, k));
+  EXPECT_FALSE(g.Stoppable(1.01 * cap * dir, force, tip, k));
+  EXPECT_EQ(g.LineSpeedCap(Vec3::Zero(), force, tip, k), 0.0);
+}
+
+TEST(ForceGuard, RefusesABadConfiguration) {
+  ForceGuard g;
+  ForceGuardConfig c = Config();
+  c.stop_force_n = 0.0;
+  EXPECT_EQ(g.Configure(c), Status::kInvalidArgument);
+  c = Config();
+  c.stiffness_margin = 0.9;
+  EXPECT_EQ(g.Configure(c), Status::kInvalidArgument);
+  c = Config();
+  c.latency_s = std::nan("");
+  EXPECT_EQ(g.Configure(c), Status::kNotFinite);
+  c = Config();
+  c.envelope_radius = -0.01;
+  EXPECT_EQ(g.Configure(c), Status::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace tactus::safety
