@@ -1,7 +1,7 @@
 # The host app: the `tactus` command line. It uses the core only through its public API.
 # The rig side of the host (runs, logs, objects): also what the tests and fuzzers link.
 add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
-            run_folder.cc)
+            run_folder.cc shadow_filter.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim tactus_hal_linux PRIVATE tactus_build_flags)
 

@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 
 #include "host/run_journal.h"
+#include "host/shadow_filter.h"
 
 namespace tactus::host {
 
@@ -57,12 +59,16 @@ void ApplySummary(const link::PilSummary& s, ExploreResult& result) {
 
 void SetComplete(const ExploreOptions& options, ExploreResult& result) {
   if (options.max_planes > 0) {
-    result.complete = result.planes >= options.max_planes && result.planes_given_up == 0 &&
-                      result.supervisor_trips == 0 && result.trip == safety::Trip::kNone;
+    result.complete_within_reach = result.planes >= options.max_planes &&
+                                   result.planes_given_up == 0 && result.supervisor_trips == 0 &&
+                                   result.trip == safety::Trip::kNone;
   } else {
-    result.complete = result.finished && result.planes_given_up == 0 && result.top_contacts > 0 &&
-                      result.supervisor_trips == 0 && result.planes > 0;
+    result.complete_within_reach = result.finished && result.planes_given_up == 0 &&
+                                   result.top_contacts > 0 && result.supervisor_trips == 0 &&
+                                   result.planes > 0;
   }
+  // Complete: all of it, nothing left out of reach.
+  result.complete = result.complete_within_reach && result.unreachable == 0;
 }
 
 namespace {
@@ -122,6 +128,15 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
       static_cast<std::uint64_t>(options.max_robot_time_s / rig.period_s());
   Status arm_status = Status::kOk;
   safety::Trip last_trip = safety::Trip::kNone;
+  struct ShaftTruth {
+    std::uint64_t t_ns;
+    bool active;
+    double force_n;
+    Vec3 point;
+  };
+  constexpr std::size_t kShaftHistory = 20000;  // 20 s of 1 kHz steps
+  std::deque<ShaftTruth> shafts;
+  int after_last = 0;  // steps since the last plane wanted closed
   for (std::uint64_t step = 0; step < max_steps; ++step) {
     const bool log_row = step % log_every == 0;
     const ControllerOutputs out = run.Step(rig, step == 0, log_row, arm_status);
@@ -144,21 +159,36 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
       result.events.push_back({t, out.state, out.reason, out.trip, out.tip});
       last_trip = out.trip;
     }
+    // The shaft's ground truth of the last seconds: a recorded contact goes out a few points
+    // after it was measured (explore/pending_contacts.h) and is judged at its measurement.
+    shafts.push_back(
+        {rig.now_ns(), truth.shaft.active, truth.shaft.force.norm(), truth.shaft.point});
+    if (shafts.size() > kShaftHistory) shafts.pop_front();
     if (out.contact_recorded) {
       RecordedContact c;
       c.t_s = t;
       c.contact = out.contact;
-      c.tip_centre = out.tip;
-      c.tip_point = out.world_from_sensor * out.estimate.point;
+      const bool carried = out.contact.measured_ns > 0;  // the link's contacts carry no time
+      // On the tip sphere before the deformation was taken off, and the sphere's centre.
+      c.tip_point = out.contact.point - out.contact.deformation * out.contact.normal;
+      c.tip_centre =
+          carried ? Vec3(c.tip_point + rig_config.tool.tip_radius * out.contact.normal) : out.tip;
       c.wrench = out.wrench;
-      c.status = out.estimate.status;
-      c.point_sigma_m = out.estimate.point_sigma;
+      c.status = carried ? Status::kOk : out.estimate.status;
+      c.point_sigma_m = carried ? out.contact.point_sigma : out.estimate.point_sigma;
       c.residual_chi2 = out.estimate.residual_chi2;
       c.friction_ratio = out.estimate.friction_ratio;
       c.surface_error_m = std::abs(scene.QueryObject(out.contact.point).distance);
-      c.shaft_touching = truth.shaft.active;
-      c.shaft_force_n = truth.shaft.force.norm();
-      c.shaft_point = truth.shaft.point;
+      const ShaftTruth* at = &shafts.back();
+      if (carried) {
+        for (auto it = shafts.rbegin(); it != shafts.rend(); ++it) {
+          at = &*it;
+          if (it->t_ns <= out.contact.measured_ns) break;
+        }
+      }
+      c.shaft_touching = at->active;
+      c.shaft_force_n = at->force_n;
+      c.shaft_point = at->point;
       if (c.shaft_touching) ++result.shaft_contacts_recorded;
       result.contacts.push_back(c);
     }
@@ -178,7 +208,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
       }
     }
     if (out.done || out.trip != safety::Trip::kNone) break;
-    if (options.max_planes > 0 && planes_closed >= options.max_planes) break;
+    // The last plane closes on the arm cycle after its event: a few steps more (the arm
+    // cycle is at most 7.11 ms), then the counters have it.
+    if (options.max_planes > 0 && planes_closed >= options.max_planes && ++after_last > 8) break;
   }
   if (options.journal != nullptr) {
     options.journal->Update(result);
@@ -194,9 +226,23 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
     result.largest_step_fraction = controller.explorer().largest_step_fraction();
     result.stiffest_n_per_m = controller.explorer().stiffest();
     result.guard_limited_cycles = controller.guard_limited_cycles();
+    result.unreachable = controller.explorer().unreachable();
+    result.contacts_dropped = controller.explorer().contacts_dropped();
+    result.escapes = controller.explorer().escapes();
   }
   std::string finished = run.Finish(result);
   if (!finished.empty()) return finished;
+  // Points the shaft may have brushed an overhang for, now that the overhang is known.
+  ShadowOptions shadow;
+  shadow.shaft_radius = rig_config.tool.shaft_radius;
+  shadow.shaft_top = rig_config.tool.tip_centre.norm();
+  shadow.shaft_bottom =
+      std::sqrt(std::fmax(0.0, rig_config.tool.tip_radius * rig_config.tool.tip_radius -
+                                   rig_config.tool.shaft_radius * rig_config.tool.shaft_radius));
+  WithdrawShadowed(result.contacts, result.withdrawn, shadow);
+  result.shaft_contacts_recorded = 0;
+  for (const RecordedContact& c : result.contacts)
+    result.shaft_contacts_recorded += c.shaft_touching;
   SetComplete(options, result);
   return "";
 }

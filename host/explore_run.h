@@ -57,6 +57,9 @@ struct Event {
 
 struct ExploreResult {
   std::vector<RecordedContact> contacts;
+  // Recorded, then withdrawn: under an overhang found later, where the shaft may have brushed
+  // it (host/shadow_filter.h). Not in the model; in withdrawn.csv.
+  std::vector<RecordedContact> withdrawn;
   std::vector<LogRow> log;
   std::vector<Event> events;
   std::vector<explore::PlaneSummary> plane_summaries;  // closed planes, by z
@@ -85,7 +88,14 @@ struct ExploreResult {
   double stiffness_n_per_m = 0.0;
   double stiffest_n_per_m = 0.0;           // the in-process controller's: its stiffest press
   std::uint32_t guard_limited_cycles = 0;  // arm cycles the force guard slowed (in-process)
+  // In-process too: planes left as unreachable from here (shaft contacts, undercuts), recorded
+  // contacts dropped as possibly the shaft's, escapes along the free path.
+  std::uint32_t unreachable = 0;
+  std::uint32_t contacts_dropped = 0;
+  std::uint32_t escapes = 0;
   bool finished = false;
+  // Everything the tool could reach explored (planes out of its reach aside), and everything.
+  bool complete_within_reach = false;
   bool complete = false;
   double SurfaceErrorRms() const;
   double SurfaceErrorMax() const;
@@ -115,8 +125,9 @@ explore::ContactPoint ContactFromWire(const link::PilContact& c);
 
 // A link's summary (the core's counters at the end) into the result.
 void ApplySummary(const link::PilSummary& s, ExploreResult& result);
-// Sets result.complete: with options.max_planes, that many planes closed without a trip or
-// a plane given up; else the exploration finished with its top found and no trip.
+// Sets result.complete_within_reach: with options.max_planes, that many planes closed without a
+// trip or a plane given up; else the exploration finished with its top found and no trip. And
+// result.complete: that, with no plane left out of reach (unreachable).
 void SetComplete(const ExploreOptions& options, ExploreResult& result);
 
 // Runs the exploration of `scene` with the given rig and controller configuration. Returns

@@ -15,6 +15,13 @@ std::string Contacts(const ExploreResult& r) {
   return o;
 }
 
+// The contacts withdrawn as possibly the shaft's (host/shadow_filter.h), as contacts.csv.
+std::string Withdrawn(const ExploreResult& r) {
+  std::string o = kContactsHeader;
+  for (const RecordedContact& c : r.withdrawn) o += ContactLine(c);
+  return o;
+}
+
 std::string Ply(const ExploreResult& r) {
   std::ostringstream o;
   o.precision(9);
@@ -99,6 +106,25 @@ std::string EventLine(const Event& e) {
   return o.str();
 }
 
+// Where the exploration met a surface it could not take points on from here, and why: each
+// back-off that began for a shaft contact or an undercut (events.csv has the same rows).
+std::string UnreachableJson(const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "[";
+  bool first = true;
+  for (const Event& e : r.events) {
+    if (e.reason != explore::Reason::kShaftContact && e.reason != explore::Reason::kUndercut)
+      continue;
+    o << (first ? "" : ",") << "\n    {\"t_s\": " << e.t_s << ", \"why\": \""
+      << explore::ReasonName(e.reason) << "\", \"tip_mm\": [" << e.tip.x() * 1e3 << ", "
+      << e.tip.y() * 1e3 << ", " << e.tip.z() * 1e3 << "]}";
+    first = false;
+  }
+  o << (first ? "]" : "\n  ]");
+  return o.str();
+}
+
 std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
   std::ostringstream o;
   o.precision(6);
@@ -120,11 +146,17 @@ std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
     << "  \"trip\": \"" << safety::TripName(r.trip) << "\",\n"
     << "  \"arm_refusals\": " << r.arm_refusals << ",\n"
     << "  \"shaft_contacts_recorded\": " << r.shaft_contacts_recorded << ",\n"
+    << "  \"contacts_withdrawn\": " << r.withdrawn.size() << ",\n"
+    << "  \"contacts_dropped\": " << r.contacts_dropped << ",\n"
+    << "  \"escapes\": " << r.escapes << ",\n"
+    << "  \"unreachable_planes\": " << r.unreachable << ",\n"
+    << "  \"unreachable\": " << UnreachableJson(r) << ",\n"
     << "  \"stiffness_n_per_m\": " << r.stiffness_n_per_m << ",\n"
     << "  \"stiffest_press_n_per_m\": " << r.stiffest_n_per_m << ",\n"
     << "  \"guard_limited_cycles\": " << r.guard_limited_cycles << ",\n"
     << "  \"surface_error_rms_mm\": " << r.SurfaceErrorRms() * 1e3 << ",\n"
     << "  \"surface_error_max_mm\": " << r.SurfaceErrorMax() * 1e3 << ",\n"
+    << "  \"complete_within_reach\": " << (r.complete_within_reach ? "true" : "false") << ",\n"
     << "  \"complete\": " << (r.complete ? "true" : "false") << "\n"
     << "}\n";
   return o.str();
@@ -137,10 +169,13 @@ Iso3 WorldFromObject(const RunInfo& info) {
 
 std::string WriteRunFolder(const std::string& dir, const RunInfo& info, const ExploreResult& r,
                            const std::vector<std::pair<std::string, std::string>>& extra) {
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"contacts.csv", Contacts(r)}, {"contacts.ply", Ply(r)},
-      {"log.csv", Log(r)},           {"events.csv", Events(r)},
-      {"planes.csv", Planes(r)},     {"summary.json", SummaryJson(info, r)}};
+  std::vector<std::pair<std::string, std::string>> files = {{"contacts.csv", Contacts(r)},
+                                                            {"contacts.ply", Ply(r)},
+                                                            {"log.csv", Log(r)},
+                                                            {"events.csv", Events(r)},
+                                                            {"planes.csv", Planes(r)},
+                                                            {"summary.json", SummaryJson(info, r)},
+                                                            {"withdrawn.csv", Withdrawn(r)}};
   files.insert(files.end(), extra.begin(), extra.end());
   return WriteFilesAtomically(dir, files);
 }

@@ -56,6 +56,8 @@ Status Controller::Configure(const ControllerConfig& config) {
   if (s != Status::kOk) return s;
   config_ = config;
   config_.explorer.tip_radius = config.solver.tool.tip_radius;
+  // The explorer's floor is the guard's: one table.
+  config_.explorer.floor_z = config.guard.floor_z;
   // y += alpha (x - y) each sample is a first-order lag of time constant -T / ln(1 - alpha).
   const double alpha = config.conditioner.lowpass_alpha;
   config_.explorer.force_filter_time_constant_s =
@@ -121,6 +123,7 @@ Status Controller::SetForceLimit(double newtons) {
 ControllerOutputs Controller::Step(const ControllerInputs& in) {
   ControllerOutputs out;
   if (!configured_) return out;
+  now_ns_ = in.now_ns;
   if (in.joints_new) {
     if (in.joints.allFinite()) {
       measured_ = in.joints;
@@ -220,6 +223,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   const Mat3 rotation = world_from_sensor_.linear();
   explore::ExplorerInputs ei;
   ei.dt = dt;
+  ei.now_ns = now_ns_;
   ei.tip = tip_;
   ei.commanded = motion_.position;
   ei.commanded_velocity = motion_.velocity;
@@ -235,7 +239,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   } else {
     friction_.Advance(dt);
   }
-  if (in_contact_) {
+  if (in_contact_ && explorer_.WantsContact()) {
     contact::FusionOptions options;
     // Told the sliding direction only while the tip clearly slides: the commanded velocity's
     // part along the surface (at the last normal) above min_sliding_speed. Pressing or
@@ -259,6 +263,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     ei.contact_point = world_from_sensor_ * out.estimate.point;
     ei.tip_normal = rotation * out.estimate.normal;
     ei.normal_force = out.estimate.normal_force;
+    ei.point_sigma = out.estimate.point_sigma;
     if (out.estimate.ok()) last_normal_ = out.estimate.normal;
     // Across the slide: neither the normal force nor friction (which opposes the slide) acts
     // there, so a step of the reading along it is the sensor's, not the contact's (a bias
@@ -290,6 +295,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     }
   } else {
     const explore::ExplorerOutputs eo = explorer_.Update(ei);
+    if (explorer_.trapped()) supervisor_.Latch(safety::Trip::kTrapped);
     out.transitioned = eo.transitioned;
     out.reason = eo.reason;
     if (eo.record) {
@@ -347,12 +353,6 @@ motion::MotionStep<3> Controller::GuardedStep(const explore::ExplorerOutputs& eo
       step = generator_.ToVelocity(motion_, v, dt);
       break;
     }
-  }
-  // Still not stoppable (the force rose under a move already under way): brake.
-  if (!guard_.Stoppable(step.next.velocity, force, step.next.position, k) &&
-      step.next.velocity.norm() > motion_.velocity.norm() * 0.999) {
-    step = generator_.Brake(motion_, dt);
-    limited = true;
   }
   if (limited) ++guard_limited_;
   return step;

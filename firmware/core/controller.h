@@ -176,6 +176,7 @@ class Controller {
   std::uint64_t last_taken_ft_ns_ = 0;
   bool taken_ft_ = false;
   std::uint64_t last_arm_ns_ = 0;
+  std::uint64_t now_ns_ = 0;  // this step's
   std::uint64_t last_link_ns_ = 0;
   bool retract_planned_ = false;
   Vec3 last_normal_ = Vec3::UnitX();   // the tip's, sensor frame, from the last good estimate

@@ -15,13 +15,30 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
 Vec3 Horizontal(const Vec3& v) { return {v.x(), v.y(), 0.0}; }
-double Wrap(double a) {
-  while (a > kPi) a -= kTwoPi;
-  while (a < -kPi) a += kTwoPi;
-  return a;
+// The signed angle from horizontal unit a to b. A follow's normal turns by hundredths of a
+// radian a cycle: there the series of asin on the cross product (error below 1e-13 rad at
+// 0.05 rad) spares the M7's software atan2 every cycle.
+double TurnBetween(const Vec3& a, const Vec3& b) {
+  const double s = a.x() * b.y() - a.y() * b.x();
+  const double c = a.x() * b.x() + a.y() * b.y();
+  if (c > 0.0 && std::abs(s) < 0.05) {
+    const double s2 = s * s;
+    return s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0))));
+  }
+  return std::atan2(s, c);
 }
+
 Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
+
+// An escape merges path points that lie this close to one straight leg: round a convex corner
+// a chord cuts in by no more than this (0.2 mm at 8,000 N/m: 1.6 N).
+constexpr double kEscapeStraightness = 0.0002;  // m
+// An escape leg the guard holds back this long (pressed where the path was free) has failed.
+constexpr double kEscapeLegTimeoutS = 3.0;
+// Planes left as out of reach before the sides are given up for the top probe (a bowl's
+// undercut side, from its foot to its rim, 15 mm apart).
+constexpr int kMaxUnreachablePlanes = 40;
 
 }  // namespace
 
@@ -45,6 +62,8 @@ const char* StateName(State s) {
       return "search";
     case State::kBackOff:
       return "back_off";
+    case State::kEscape:
+      return "escape";
     case State::kDone:
       return "done";
   }
@@ -95,6 +114,12 @@ const char* ReasonName(Reason r) {
       return "finished";
     case Reason::kReadingJumped:
       return "reading_jumped";
+    case Reason::kUndercut:
+      return "undercut";
+    case Reason::kEscaped:
+      return "escaped";
+    case Reason::kTrapped:
+      return "trapped";
   }
   return "unknown";
 }
@@ -122,7 +147,10 @@ Status ExplorerConfig::Validate() const {
                              default_stiffness,
                              weak_contact_n,
                              weak_contact_s,
-                             max_plane_s};
+                             max_plane_s,
+                             undercut_normal_z,
+                             escape_distance,
+                             path_spacing};
   for (double v : positive) {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v <= 0.0) return Status::kInvalidArgument;
@@ -131,11 +159,13 @@ Status ExplorerConfig::Validate() const {
     if (!std::isfinite(v)) return Status::kNotFinite;
     if (v < 0.0) return Status::kInvalidArgument;
   }
-  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z))
+  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z) ||
+      !std::isfinite(floor_z))
     return Status::kNotFinite;
   if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16 ||
       top_dwell_cycles < 1 || top_dwell_cycles > 1000 || max_losses_per_plane < 1 ||
-      max_transit_replans < 0)
+      max_transit_replans < 0 || undercut_cycles < 1 || pending_points < 0 ||
+      pending_points > PendingContacts::kCapacity || max_escapes < 1 || floor_z >= safe_z)
     return Status::kInvalidArgument;
   return Status::kOk;
 }
@@ -146,6 +176,8 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   config_ = config;
   stiffness_ = config.default_stiffness;
   state_ = State::kIdle;
+  pending_.SetDelay(config.pending_points);
+  path_.SetSpacing(config.path_spacing);
   return Status::kOk;
 }
 
@@ -170,6 +202,14 @@ void Explorer::Start(const Vec3& tip) {
   stiffest_ = 0.0;
   presses_ = 0;
   planes_given_up_ = 0;
+  path_.Reset();
+  pending_.Clear();
+  undercut_cycles_ = 0;
+  escapes_ = 0;
+  escapes_total_ = 0;
+  trapped_ = false;
+  unreachable_ = 0;
+  contacts_dropped_ = 0;
   top_contacts_ = 0;
   plane_started_ = false;
   plane_centroid_ = config_.centre_guess;
@@ -242,6 +282,7 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
   dwelling_ = false;
   along_sum_ = 0.0;
   press_start_ = commanded_;
+  press_s_ = 0.0;
   lost_cycles_ = 0;
   off_tip_cycles_ = 0;
   Enter(State::kPress, Reason::kContact, out);
@@ -250,6 +291,24 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   ExplorerOutputs out;
   commanded_ = in.commanded;
+  now_ns_ = in.now_ns;
+  point_sigma_ = in.point_sigma;
+  // Where the tip went (an escape retraces it, so not while it does: its points are indexed
+  // from the newest).
+  if (state_ != State::kIdle && state_ != State::kDone && state_ != State::kEscape)
+    path_.Add(in.commanded);
+  UpdateState(in, out);
+  // A held contact goes out when this update recorded none.
+  ContactPoint released;
+  if (!out.record && pending_.Release(released)) {
+    out.record = true;
+    out.contact = released;
+  }
+  out.state = state_;
+  return out;
+}
+
+void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (phase_ == Phase::kSides &&
       (state_ == State::kGuardedMove || state_ == State::kReacquire || state_ == State::kSearch ||
        state_ == State::kPress || state_ == State::kFollow)) {
@@ -258,7 +317,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
     plane_s_ += in.dt;
     if (plane_s_ > config_.max_plane_s) {
       GiveUpPlane(out, Reason::kPlaneGivenUp);
-      return out;
+      return;
     }
   }
   switch (state_) {
@@ -292,15 +351,15 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
     case State::kFollow:
       UpdateFollow(in, out);
       break;
+    case State::kEscape:
+      UpdateEscape(in, out);
+      break;
     case State::kBackOff:
-      // Backing off into something (a direction from a faint reading): the force grows
-      // well past where it began; again, along the force that is now clear.
-      if (in.in_contact &&
-          in.force.norm() > std::fmax(2.0 * config_.force_setpoint_n,
-                                      backoff_force_ + config_.force_setpoint_n) &&
-          backoff_renewals_ < 3) {
-        ++backoff_renewals_;
-        BackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kUnexpectedContact);
+      // Backing off into something (between a mug's handle and its wall, or a direction from
+      // a faint reading): the force grows well past where it began. Out the way it came.
+      if (in.in_contact && in.force.norm() > std::fmax(2.0 * config_.force_setpoint_n,
+                                                       backoff_force_ + config_.force_setpoint_n)) {
+        BeginEscape(in, out, Reason::kUnexpectedContact);
         break;
       }
       PositionTarget(0, out);
@@ -325,17 +384,26 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
           ++transit_replans_;
           PlanNext(out);
           out.reason = Reason::kBackedOff;
+        } else if (backoff_reason_ == Reason::kShaftContact ||
+                   backoff_reason_ == Reason::kUndercut) {
+          // The object is there, out of this tool's reach: not an empty plane (marking it so
+          // put the top below a bowl's rim), and the run goes on above it.
+          ++unreachable_;
+          planner_.MarkUnreachable();
+          GiveUpPlane(out, Reason::kBackedOff, false);
         } else {
           GiveUpPlane(out, Reason::kBackedOff);
         }
       }
       break;
   }
-  out.state = state_;
-  return out;
 }
 
 void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
+  if (after_ == After::kClosePlane) {
+    ClosePlane(out);
+    return;
+  }
   if (!in.in_contact) transit_armed_ = true;
   // A contact where none is expected; or, while still leaving a contact, a force that grows.
   if (in.in_contact && (transit_armed_ || in.force.norm() > 2.0 * config_.force_setpoint_n)) {
@@ -392,6 +460,8 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     case After::kFinish:
       Enter(State::kDone, Reason::kFinished, out);
       break;
+    case After::kClosePlane:  // handled as the transit begins
+      break;
   }
 }
 
@@ -430,9 +500,11 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   out.target = config_.press_speed * direction_;
   if (OffTip(in)) {
+    DropPending();
     BackOff(in.force, direction_, -direction_, out, Reason::kShaftContact);
     return;
   }
+  if (Undercut(in, out)) return;
   if (!in.in_contact) {
     if (++lost_cycles_ < 3) return;
     if (top_probe_) {
@@ -445,6 +517,19 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   lost_cycles_ = 0;
+  // A press that cannot reach the setpoint in twice the time its travel takes is held (the
+  // table under a top probe in a ring's hole, the force guard between two walls): left as a
+  // touch that missed.
+  press_s_ += in.dt;
+  if (!dwelling_ && press_s_ > 2.0 * config_.max_press_travel / config_.press_speed) {
+    if (top_probe_) {
+      NextTopPoint(out);
+      out.reason = Reason::kTopMissed;
+    } else {
+      BackOff(in.force, direction_, -direction_, out, Reason::kContactLost);
+    }
+    return;
+  }
   if (dwelling_) {
     Dwell(in, out);
     return;
@@ -515,7 +600,6 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       bend_travel_ = 0.0;
     }
     if (u.norm() > 1e-6) last_normal_ = u.normalized();
-    last_angle_ = std::atan2(last_normal_.y(), last_normal_.x());
     last_tip_ = in.tip;
     return;
   }
@@ -528,9 +612,11 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
 void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   if (OffTip(in)) {
+    DropPending();
     BackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kShaftContact);
     return;
   }
+  if (Undercut(in, out)) return;
   if (!in.in_contact) {
     out.target = Vec3::Zero();
     if (++lost_cycles_ >= 2) LoseSurface(in, out);
@@ -571,10 +657,8 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     const Vec3 u = Horizontal(-in.tip_normal);
     if (u.norm() > 1e-3) {
       const Vec3 un = u.normalized();
-      const double angle = std::atan2(un.y(), un.x());
-      const double turn = Wrap(angle - last_angle_);
+      const double turn = TurnBetween(last_normal_, un);
       turned_ += turn;
-      last_angle_ = angle;
       last_normal_ = un;
       // Curvature over at least 2 mm of travel, so that the normal's noise averages out.
       bend_turn_ += turn;
@@ -610,8 +694,9 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
 
   // Recorded once the force has stayed in its band for a while: a settling force tilts the
   // normal estimate (friction changing between stick and slip).
-  const bool in_band =
-      solved && std::abs(error) < config_.record_force_band * config_.force_setpoint_n;
+  const bool in_band = solved &&
+                       std::abs(error) < config_.record_force_band * config_.force_setpoint_n &&
+                       in.tip_normal.z() <= config_.undercut_normal_z;
   settled_cycles_ = in_band ? settled_cycles_ + 1 : 0;
   if (in_band && settled_cycles_ >= config_.record_settle_cycles &&
       travel_since_record_ >= config_.record_spacing) {
@@ -620,13 +705,30 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   }
   const double home = Horizontal(in.tip - first_follow_).norm();
   if ((turned_ >= kTwoPi - 0.1 && home < config_.close_distance) || turned_ >= kTwoPi + 0.6) {
-    const Status closed = planner_.Close();
-    if (closed != Status::kOk) {
-      GiveUpPlane(out, Reason::kPlaneGivenUp);
-      return;
-    }
-    out.reason = Reason::kPlaneClosed;
-    PlanNext(out);  // kTopFound when that was the last plane
+    // Round: brake, and close the plane and plan the next on the transit's first cycle, so
+    // that the follow's work and the plane's are not one control step (the costliest on the
+    // M7: docs/target.md).
+    out.mode = MotionMode::kHold;
+    out.target = Vec3::Zero();
+    BeginTransit(After::kClosePlane, out, Reason::kPlaneClosed);
+    waypoint_count_ = 0;
+  }
+}
+
+void Explorer::ClosePlane(ExplorerOutputs& out) {
+  out.mode = MotionMode::kHold;
+  out.target = Vec3::Zero();
+  if (planner_.Close() != Status::kOk) {
+    GiveUpPlane(out, Reason::kPlaneGivenUp);
+    return;
+  }
+  pending_.Flush();
+  out.reason = Reason::kPlaneClosed;
+  PlanNext(out);  // kTopFound when that was the last plane
+  // Still the transit the plane closed into: only a new reason (the top found) is news.
+  if (out.reason == Reason::kPlaneClosed) {
+    out.transitioned = false;
+    out.reason = Reason::kNone;
   }
 }
 
@@ -703,14 +805,19 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
                         const Vec3& tip_centre, ExplorerOutputs& out) {
   const double fn = std::fmax(0.0, normal_force);
   const double deformation = std::fmin(0.003, fn / stiffness_);
-  out.record = true;
-  out.contact.point = contact_point - deformation * tip_normal;
-  out.contact.normal = -tip_normal;
-  out.contact.deformation = deformation;
-  out.contact.stiffness = stiffness_;
-  out.contact.normal_force = fn;
-  out.contact.plane = top_probe_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
-  if (!top_probe_) planner_.AddContact(out.contact.point, tip_centre);
+  ContactPoint c;
+  c.point = contact_point - deformation * tip_normal;
+  c.normal = -tip_normal;
+  c.deformation = deformation;
+  c.stiffness = stiffness_;
+  c.normal_force = fn;
+  c.plane = top_probe_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
+  c.measured_ns = now_ns_;
+  c.point_sigma = point_sigma_;
+  if (!top_probe_) planner_.AddContact(c.point, tip_centre);
+  // Held back a few points (a top touch goes out at once: nothing of the shaft to wait for).
+  if (pending_.Push(c, out.contact)) out.record = true;
+  if (top_probe_) pending_.Flush();
 }
 
 void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
@@ -724,10 +831,9 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
   } else if (fallback.norm() > 1e-9) {
     dir = fallback.normalized();
   }
-  // A fresh back-off starts clean; a renewal (already backing off) keeps what the first
-  // one knew about the transit it came from.
-  if (state_ != State::kBackOff) {
-    backoff_renewals_ = 0;
+  // A fresh back-off starts clean; one after an escape without a free path keeps what the
+  // first one knew about the transit it came from.
+  if (state_ != State::kBackOff && state_ != State::kEscape) {
     backoff_in_transit_ = false;
     backoff_at_plane_ = false;
   }
@@ -740,7 +846,7 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
   // Never into the table (z = 0): a shaft contact low on the object can push the probe
   // down, and backing off along it drove the tip into the table (a 28 N trip in the
   // property runs). The tip's lowest point stays a millimetre above the table.
-  const double lowest = config_.tip_radius + 0.001;
+  const double lowest = config_.floor_z;
   if (commanded_.z() + config_.backoff_distance * dir.z() < lowest) {
     dir.z() = std::fmin(1.0, (lowest - commanded_.z()) / config_.backoff_distance);
     const double horizontal = std::sqrt(std::fmax(0.0, 1.0 - dir.z() * dir.z()));
@@ -752,6 +858,7 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
       dir = Vec3::UnitZ();
     }
   }
+  backoff_reason_ = reason;
   // From the tip's commanded position (the generator's state), so the move is continuous.
   waypoints_[0] = commanded_ + config_.backoff_distance * dir;
   waypoint_count_ = 1;
@@ -760,14 +867,127 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
   PositionTarget(0, out);
 }
 
-void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason) {
-  ++planes_given_up_;
+void Explorer::DropPending() { contacts_dropped_ += static_cast<std::uint32_t>(pending_.Drop()); }
+
+bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
+  // Judged on a firm force only: as a press begins, friction and the filter tilt the faint
+  // reading (a bottle's side read as an undercut at the first cycles of a press).
+  const bool down = phase_ == Phase::kSides && !top_probe_ && in.in_contact &&
+                    in.contact_status == Status::kOk &&
+                    in.normal_force >= 0.5 * config_.force_setpoint_n &&
+                    in.tip_normal.z() > config_.undercut_normal_z;
+  undercut_cycles_ = down ? undercut_cycles_ + 1 : 0;
+  if (undercut_cycles_ < config_.undercut_cycles) return false;
+  undercut_cycles_ = 0;
+  DropPending();
+  // Out, away from the surface (the reading's direction is the surface's), never up into
+  // what leans over the tip.
+  const Vec3 away = Horizontal(-in.tip_normal);
+  BackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : Outward(), out,
+          Reason::kUndercut);
+  return true;
+}
+
+void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
+  if (path_.size() == 0) {  // no free path known yet (the first approach): along the force
+    if (++escapes_ > config_.max_escapes) {
+      trapped_ = true;
+      Enter(State::kDone, Reason::kTrapped, out);
+      out.mode = MotionMode::kHold;
+      return;
+    }
+    BackOff(in.force, Vec3::Zero(), Outward(), out, reason);
+    return;
+  }
+  if (state_ == State::kEscape && ++escapes_ >= config_.max_escapes) {
+    // Every way out it knows ran into something: stop and hold, never push harder.
+    trapped_ = true;
+    Enter(State::kDone, Reason::kTrapped, out);
+    out.mode = MotionMode::kHold;
+    return;
+  }
+  if (state_ != State::kEscape) {
+    ++escapes_total_;
+    escape_point_ = NextEscapePoint(-1);
+    escape_travel_ = 0.0;
+  }
+  escape_leg_s_ = 0.0;
+  escape_force_ = in.force.norm();
+  escape_last_ = commanded_;
+  Enter(State::kEscape, reason, out);
+  out.mode = MotionMode::kPosition;
+  out.target = path_.Newest(escape_point_);
+  out.speed_cap = config_.near_transit_speed;
+}
+
+int Explorer::NextEscapePoint(int from) const {
+  const int n = path_.size();
+  if (from + 1 >= n) return n - 1;
+  const Vec3 start = from < 0 ? commanded_ : path_.Newest(from);
+  int best = from + 1;
+  for (int j = from + 2; j < n; ++j) {
+    const Vec3 end = path_.Newest(j);
+    const Vec3 d = end - start;
+    const double len = d.norm();
+    bool straight = true;
+    for (int k = from + 1; k < j && straight; ++k) {
+      const Vec3 p = path_.Newest(k) - start;
+      const double along = len > 0.0 ? p.dot(d) / len : 0.0;
+      straight = (p - (len > 0.0 ? along / len : 0.0) * d).norm() <= kEscapeStraightness;
+    }
+    if (!straight) break;
+    best = j;
+  }
+  return best;
+}
+
+void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
+  escape_travel_ += (commanded_ - escape_last_).norm();
+  escape_last_ = commanded_;
+  // Into something again, on a path that was free: another escape, further back.
+  if (in.in_contact && in.force.norm() > std::fmax(2.0 * config_.force_setpoint_n,
+                                                   escape_force_ + config_.force_setpoint_n)) {
+    BeginEscape(in, out, Reason::kUnexpectedContact);
+    return;
+  }
+  const Vec3 target = path_.Newest(escape_point_);
+  out.mode = MotionMode::kPosition;
+  out.target = target;
+  out.speed_cap = config_.near_transit_speed;
+  escape_leg_s_ += in.dt;
+  if (escape_leg_s_ > kEscapeLegTimeoutS) {  // held back on a path that should be free
+    BeginEscape(in, out, Reason::kUnexpectedContact);
+    return;
+  }
+  if ((in.commanded - target).norm() > 1e-6 || !AtRest(in)) return;
+  const bool last = escape_point_ >= path_.size() - 1;
+  if ((escape_travel_ < config_.escape_distance || in.in_contact) && !last) {
+    escape_point_ = NextEscapePoint(escape_point_);
+    escape_leg_s_ = 0.0;
+    out.target = path_.Newest(escape_point_);
+    return;
+  }
+  // Out. The place it got stuck in is left, as after any back-off there.
+  escapes_ = 0;
+  if (phase_ == Phase::kTop) {
+    NextTopPoint(out);
+    out.reason = Reason::kEscaped;
+    return;
+  }
+  wide_rise_ = true;
+  GiveUpPlane(out, Reason::kEscaped);
+}
+
+void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
+  if (counts) ++planes_given_up_;
+  pending_.Flush();
   if (planner_.current_contacts() >= 3) {
     static_cast<void>(planner_.Close());
-  } else {
+  } else if (counts) {
     planner_.MarkEmpty();
   }
-  if (planes_given_up_ > 8) {
+  planner_.MarkTried();
+  if (planes_given_up_ > 8 || unreachable_ > kMaxUnreachablePlanes) {
     StartTopProbe(out);
   } else {
     PlanNext(out);
@@ -778,6 +998,8 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason) {
 void Explorer::PlanNext(ExplorerOutputs& out) {
   plane_losses_ = 0;
   plane_s_ = 0.0;
+  escapes_ = 0;
+  pending_.Flush();
   double z = 0.0;
   const NextPlane next = planner_.NextZ(z);
   if (next != NextPlane::kPlane) {
@@ -793,21 +1015,25 @@ void Explorer::PlanNext(ExplorerOutputs& out) {
   const double r_out =
       have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
   const Eigen::Vector2d from = tip.head<2>() - plane_centroid_;
-  const double azimuth =
-      from.norm() > 0.005 ? std::atan2(from.y(), from.x()) : config_.start_azimuth;
+  // Out from the centroid towards the tip: its direction as a unit vector, not as an azimuth
+  // through atan2, cos and sin (about 2,000 instructions of the M7's software libm on the step
+  // that closes a plane, the costliest of a run: docs/target.md).
+  const Eigen::Vector2d out_dir =
+      from.norm() > 0.005 ? Eigen::Vector2d(from / from.norm()) : Dir(config_.start_azimuth);
   double r_here = std::fmax(r_out, from.norm());
   if (wide_rise_) r_here = std::fmax(r_here, config_.search_radius);
   wide_rise_ = false;
   waypoint_count_ = 0;
-  AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), tip.z()));
-  AddWaypoint(At(plane_centroid_ + r_here * Dir(azimuth), z));
-  AddWaypoint(At(plane_centroid_ + r_out * Dir(azimuth), z));
+  AddWaypoint(At(plane_centroid_ + r_here * out_dir, tip.z()));
+  AddWaypoint(At(plane_centroid_ + r_here * out_dir, z));
+  AddWaypoint(At(plane_centroid_ + r_out * out_dir, z));
   BeginTransit(After::kRezeroThenSearch, out,
                out.reason == Reason::kNone ? Reason::kPlaneClosed : out.reason);
 }
 
 void Explorer::StartTopProbe(ExplorerOutputs& out) {
   phase_ = Phase::kTop;
+  pending_.Flush();
   const Vec3 tip = commanded_;
   if (planner_.count() == 0) {
     waypoint_count_ = 0;
@@ -821,7 +1047,8 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
   // Over the top: the tip's underside clear of the highest plane that touched or rode onto
   // the object (a plane that slid onto a face looking up did not sweep the centre clear).
   top_z_ = std::fmax(tip.z(), std::fmax(top.z, planner_.empty_z()) + config_.tip_radius) + 0.005;
-  top_floor_z_ = top.z - config_.tip_radius;
+  // Not below the table: in a ring's hole the probe would go down to it.
+  top_floor_z_ = std::fmax(top.z - config_.tip_radius, config_.floor_z);
   top_index_ = -1;
   NextTopPoint(out);
   out.reason = Reason::kTopFound;

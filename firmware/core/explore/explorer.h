@@ -21,6 +21,9 @@
 
 #include "common/math.h"
 #include "common/status.h"
+#include "firmware/core/explore/contact_point.h"
+#include "firmware/core/explore/path_memory.h"
+#include "firmware/core/explore/pending_contacts.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/stiffness_fit.h"
 
@@ -36,6 +39,7 @@ enum class State : std::uint8_t {
   kReacquire,    // contact lost: back along the last normal
   kSearch,       // another search direction: towards the plane's centroid
   kBackOff,      // away from an off-tip or unexpected contact
+  kEscape,       // a back-off ran into something: back along the free path it came by
   kDone,
 };
 
@@ -61,6 +65,9 @@ enum class Reason : std::uint8_t {
   kStopped,
   kFinished,
   kReadingJumped,  // the force reading changed faster than the contact can (a sensor fault)
+  kUndercut,       // the surface faces down here: the shaft may touch what is above it
+  kEscaped,        // back out along the free path; the place is left
+  kTrapped,        // every escape ran into something: stopped, never pushing harder
 };
 
 const char* StateName(State s);
@@ -146,11 +153,32 @@ struct ExplorerConfig {
   // position rests on the force's noise times the 110 mm lever (about 0.35 mm per filtered
   // sample at 1.5 N).
   int top_dwell_cycles = 60;
+  // The lowest the tip centre goes (the table plus the tip radius and a millimetre; the
+  // controller sets it to the force guard's floor).
+  double floor_z = 0.011;
+  // A side contact whose tip normal points up more than this (the surface faces down by
+  // more than about 6 degrees) for undercut_cycles arm cycles is an undercut: a vertical
+  // shaft above the tip meets a surface that leans over it (a wall leaning out by theta
+  // reaches the 4 mm shaft (R - r cos theta) / sin theta above the tip centre: 60 mm at 6
+  // degrees; the property runs' cups, eggs, vases and rings touched it at normals 9-37 degrees
+  // down). Not recorded; the plane is left as out of reach from here.
+  double undercut_normal_z = 0.10;
+  int undercut_cycles = 10;
+  // Recorded contacts go out this many points later (explore/pending_contacts.h); those
+  // still held when the plane is left for a shaft contact or an undercut are dropped.
+  int pending_points = 5;
+  // A back-off that runs into something retraces the free path (explore/path_memory.h)
+  // this far; an escape that runs into something again starts another, and after
+  // max_escapes the explorer stops (Reason::kTrapped) rather than push.
+  double escape_distance = 0.020;  // m
+  int max_escapes = 3;
+  double path_spacing = 0.002;  // m between the free path's points
   Status Validate() const;
 };
 
 struct ExplorerInputs {
   double dt = 0.0035;                      // s since the last update (the arm cycle)
+  std::uint64_t now_ns = 0;                // the controller's clock (recorded contacts carry it)
   Vec3 tip = Vec3::Zero();                 // measured tip centre, world
   Vec3 commanded = Vec3::Zero();           // the generator's position, world
   Vec3 commanded_velocity = Vec3::Zero();  // world
@@ -162,6 +190,7 @@ struct ExplorerInputs {
   Vec3 contact_point = Vec3::Zero();  // on the tip sphere
   Vec3 tip_normal = Vec3::Zero();     // the tip's outward normal at the contact
   double normal_force = 0.0;          // N
+  double point_sigma = 0.0;           // m, the solver's
   // The largest one-sample change of the force reading along the contact normal since
   // the last update, N, and the longest time between those samples, s.
   double force_step_n = 0.0;
@@ -169,15 +198,6 @@ struct ExplorerInputs {
 };
 
 enum class MotionMode : std::uint8_t { kHold, kPosition, kVelocity };
-
-struct ContactPoint {
-  Vec3 point = Vec3::Zero();   // world, corrected to the undeformed surface
-  Vec3 normal = Vec3::Zero();  // world, the object's outward normal
-  double deformation = 0.0;    // m, removed along the normal
-  double stiffness = 0.0;      // N/m used for it
-  double normal_force = 0.0;   // N
-  std::uint16_t plane = 0;     // index of the plane (0, 1, ...) or 0xFFFF for the top
-};
 
 struct ExplorerOutputs {
   MotionMode mode = MotionMode::kHold;
@@ -203,7 +223,18 @@ class Explorer {
 
   State state() const { return state_; }
   Phase phase() const { return phase_; }
-  bool done() const { return state_ == State::kDone; }
+  // Whether this state reads the contact solver's point and normal (the controller solves
+  // only then: a transit, a back-off or a search uses the force alone).
+  bool WantsContact() const { return state_ == State::kPress || state_ == State::kFollow; }
+  // Finished, and every recorded contact out.
+  bool done() const { return state_ == State::kDone && pending_.size() == 0; }
+  // Stopped because every escape ran into something (the controller latches a safe stop).
+  bool trapped() const { return trapped_; }
+  // Since Start: planes left as unreachable from here (shaft contacts, undercuts), recorded
+  // contacts dropped as possibly the shaft's, escapes along the free path.
+  std::uint16_t unreachable() const { return unreachable_; }
+  std::uint32_t contacts_dropped() const { return contacts_dropped_; }
+  std::uint32_t escapes() const { return escapes_total_; }
   const PlanePlanner& planner() const { return planner_; }
   std::uint16_t planes_closed() const { return static_cast<std::uint16_t>(planner_.count()); }
   std::uint16_t planes_given_up() const { return planes_given_up_; }
@@ -221,7 +252,7 @@ class Explorer {
   double largest_step_fraction() const { return largest_step_fraction_; }
 
  private:
-  enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish };
+  enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish, kClosePlane };
   static constexpr int kMaxWaypoints = 4;
 
   void Enter(State s, Reason r, ExplorerOutputs& out);
@@ -234,9 +265,12 @@ class Explorer {
                     ExplorerOutputs& out, Reason reason);
   void BeginPress(const Vec3& direction, ExplorerOutputs& out);
   void PlanNext(ExplorerOutputs& out);
+  // The follow went round: the plane closes and the next is planned (a transit's first cycle).
+  void ClosePlane(ExplorerOutputs& out);
   void StartTopProbe(ExplorerOutputs& out);
   void NextTopPoint(ExplorerOutputs& out);
-  void GiveUpPlane(ExplorerOutputs& out, Reason reason);
+  // `counts`: towards the give-up limit, and an empty plane (not one out of reach).
+  void GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts = true);
   // Backs off along `away` (the measured force); along `fallback` when the force is too
   // small to give a direction; and straight back against `pushing` (the direction a press
   // pushes in; zero for none) when the direction would go on along it.
@@ -256,7 +290,18 @@ class Explorer {
   // Counts a loss of the surface; true (and the plane given up) past max_losses_per_plane.
   bool CountLoss(ExplorerOutputs& out);
   bool ReadingJumped(const ExplorerInputs& in);
+  // A side contact on an undercut (the surface faces down): true, and the plane is being left.
+  bool Undercut(const ExplorerInputs& in, ExplorerOutputs& out);
+  // The held contacts were possibly the shaft's: dropped.
+  void DropPending();
+  // Leaves along the free path, newest point first (or, without one, along the force).
+  void BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason);
+  void UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out);
+  // The next point of the free path to head for: the oldest that the straight line from
+  // the current one passes within half a spacing of every point between.
+  int NextEscapePoint(int from) const;
 
+  void UpdateState(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -297,16 +342,15 @@ class Explorer {
   // (at the plane's z, moving in to the search's start: the surface is nearer than planned).
   bool backoff_in_transit_ = false;
   bool backoff_at_plane_ = false;
-  int backoff_renewals_ = 0;    // back-offs that ran into something and were turned
   double backoff_force_ = 0.0;  // N, |force| as the back-off began
-  int transit_replans_ = 0;     // of the current plane, after unexpected contacts
-  bool wide_rise_ = false;      // the next transit rises at search_radius (an overhang)
+  Reason backoff_reason_ = Reason::kNone;
+  int transit_replans_ = 0;  // of the current plane, after unexpected contacts
+  bool wide_rise_ = false;   // the next transit rises at search_radius (an overhang)
 
   // Following.
   bool plane_started_ = false;
   Vec3 first_follow_ = Vec3::Zero();
   double turned_ = 0.0;
-  double last_angle_ = 0.0;
   Vec3 last_normal_ = Vec3::UnitX();  // object outward, horizontal
   Vec3 last_record_ = Vec3::Zero();
   double travel_since_record_ = 0.0;
@@ -325,9 +369,27 @@ class Explorer {
   double dwell_force_ = 0.0;
   double along_sum_ = 0.0;
   Vec3 press_start_ = Vec3::Zero();
+  double press_s_ = 0.0;  // s since the press began
   int presses_ = 0;
   Vec3 last_tip_ = Vec3::Zero();
   Eigen::Vector2d plane_centroid_ = Eigen::Vector2d::Zero();  // search target
+
+  // The free path, the contacts held back, the escape.
+  PathMemory path_;
+  PendingContacts pending_;
+  int undercut_cycles_ = 0;
+  int escape_point_ = 0;       // the free path's point the escape heads for (0: the newest)
+  int escapes_ = 0;            // failed escapes since the last that got out
+  double escape_force_ = 0.0;  // N, |force| as the escape began
+  double escape_travel_ = 0.0;
+  double escape_leg_s_ = 0.0;  // s on the current leg
+  Vec3 escape_last_ = Vec3::Zero();
+  bool trapped_ = false;
+  std::uint16_t unreachable_ = 0;
+  std::uint32_t contacts_dropped_ = 0;
+  std::uint32_t escapes_total_ = 0;
+  std::uint64_t now_ns_ = 0;  // this update's, for the contacts it records
+  double point_sigma_ = 0.0;
 
   // Top probe.
   Eigen::Vector2d top_centre_ = Eigen::Vector2d::Zero();

@@ -21,7 +21,16 @@ void PlanePlanner::Reset(const PlannerConfig& config) {
   config_ = config;
   count_ = 0;
   have_empty_ = false;
+  have_blocked_ = false;
+  tried_count_ = 0;
+  tried_next_ = 0;
   Begin(config.first_z);
+}
+
+bool PlanePlanner::Tried(double z) const {
+  for (std::size_t i = 0; i < tried_count_; ++i)
+    if (std::abs(tried_[i] - z) < 0.5 * config_.min_step) return true;
+  return false;
 }
 
 void PlanePlanner::Begin(double z) {
@@ -49,11 +58,12 @@ Status PlanePlanner::Close() {
   if (count_ >= kMaxPlanes) return Status::kBusy;
   PlaneSummary s = current_;
   s.centroid = CurrentCentroid();
-  double sum = 0.0;
+  double sum = 0.0, tip_max2 = 0.0;  // the largest squared distance: one root, not one a point
   for (std::size_t i = 0; i < s.contacts; ++i) {
     sum += (points_[i] - s.centroid).norm();
-    s.tip_radius_max = std::fmax(s.tip_radius_max, (tips_[i] - s.centroid).norm());
+    tip_max2 = std::fmax(tip_max2, (tips_[i] - s.centroid).squaredNorm());
   }
+  s.tip_radius_max = std::sqrt(tip_max2);
   s.radius = sum / s.contacts;
   // Insert sorted by z.
   std::size_t i = count_;
@@ -68,15 +78,18 @@ Status PlanePlanner::Close() {
 
 NextPlane PlanePlanner::NextZ(double& z) const {
   if (count_ == 0) {
-    z = config_.first_z;
-    return NextPlane::kPlane;
+    // Nothing closed yet: the first plane, or the first above those out of reach; a plane
+    // there that found no object (a top face) is the top.
+    z = have_blocked_ ? blocked_above_ + config_.max_step : config_.first_z;
+    if (have_empty_ && empty_above_ >= z - 0.5 * config_.min_step) return NextPlane::kTopFound;
+    return z > config_.max_z ? NextPlane::kTopFound : NextPlane::kPlane;
   }
   if (count_ >= kMaxPlanes) return NextPlane::kFull;
   for (std::size_t i = 0; i + 1 < count_; ++i) {
     const PlaneSummary& a = planes_[i];
     const PlaneSummary& b = planes_[i + 1];
     if (std::abs(b.radius - a.radius) > config_.max_radius_change &&
-        b.z - a.z >= 2.0 * config_.min_step - 1e-9) {
+        b.z - a.z >= 2.0 * config_.min_step - 1e-9 && !Tried(0.5 * (a.z + b.z))) {
       z = 0.5 * (a.z + b.z);
       return NextPlane::kPlane;
     }
@@ -95,7 +108,9 @@ NextPlane PlanePlanner::NextZ(double& z) const {
     if (slope > 0.0) step = config_.max_radius_change / slope;
   }
   step = std::fmin(config_.max_step, std::fmax(config_.min_step, step));
-  z = top.z + step;
+  z = (have_blocked_ && blocked_above_ > top.z ? blocked_above_ : top.z) + step;
+  // Never a plane already tried and left (out of reach, given up): the next one up.
+  for (int k = 0; k < 8 && Tried(z); ++k) z += step;
   if (z > config_.max_z) return NextPlane::kTopFound;
   return NextPlane::kPlane;
 }

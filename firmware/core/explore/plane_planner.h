@@ -62,6 +62,22 @@ class PlanePlanner {
   void MarkEmpty() {
     empty_above_ = current_z_;
     have_empty_ = true;
+    MarkTried();
+  }
+  // The current plane was tried and gave nothing to close (empty, or given up): the halving
+  // rule does not choose it again (a top face found half way between two planes chose the
+  // same plane 3,000 times in the property runs).
+  // The current plane's surface is there but out of the tool's reach (its shaft, an
+  // undercut): tried, and the next plane above the closed ones starts above it.
+  void MarkUnreachable() {
+    MarkTried();
+    if (!have_blocked_ || current_z_ > blocked_above_) blocked_above_ = current_z_;
+    have_blocked_ = true;
+  }
+  void MarkTried() {
+    tried_[tried_next_] = current_z_;
+    tried_next_ = (tried_next_ + 1) % kMaxTried;
+    if (tried_count_ < kMaxTried) ++tried_count_;
   }
 
   // The next plane's z.
@@ -93,6 +109,13 @@ class PlanePlanner {
   std::array<Eigen::Vector2d, kMaxPlaneContacts> tips_{};
   double empty_above_ = 0.0;
   bool have_empty_ = false;
+  double blocked_above_ = 0.0;
+  bool have_blocked_ = false;
+  static constexpr std::size_t kMaxTried = 32;
+  std::array<double, kMaxTried> tried_{};
+  std::size_t tried_next_ = 0;
+  std::size_t tried_count_ = 0;
+  bool Tried(double z) const;
 };
 
 }  // namespace tactus::explore

@@ -80,12 +80,19 @@ double ForceGuard::Budget(const Vec3& rest, const Vec3& force) const {
   return (-b + std::sqrt(b * b + 4.0 * a * r * r)) / (2.0 * a);
 }
 
-// The part of v that does not back out of the present contact (along its force).
+// The part of v that does not back out of the present contact (along its force). A motion
+// within 45 degrees of the force backs out faster than it can press into anything new (the
+// present force falls at k times its away part, a new one rises at most at k times the rest),
+// so all of it counts as backing out: a back-off that does not leave exactly along the force
+// still leaves a contact held above the stop force (a shaft and a tip on a bottle at 4.4 N
+// held a back-off still in the property runs).
 Vec3 ForceGuard::Rest(const Vec3& v, const Vec3& force) const {
   const double fc = force.norm();
   if (fc < config_.direction_force_n) return v;
   const Vec3 u = force / fc;
-  return v - std::fmax(0.0, v.dot(u)) * u;
+  const double away = std::fmax(0.0, v.dot(u));
+  const Vec3 rest = v - away * u;
+  return away >= rest.norm() && away > 0.0 ? Vec3(Vec3::Zero()) : rest;
 }
 
 double ForceGuard::RestSpeed(const Vec3& rest, const Vec3& force, double stiffness) const {
@@ -126,6 +133,13 @@ double ForceGuard::FreeSpeed(const Vec3& p, const Vec3& direction) const {
 
 Vec3 ForceGuard::LimitVelocity(const Vec3& target, const Vec3& force, const Vec3& tip,
                                double stiffness) const {
+  Vec3 v = LimitForForce(target, force, tip, stiffness);
+  v.z() = std::fmax(v.z(), -DownSpeed(tip.z()));
+  return v;
+}
+
+Vec3 ForceGuard::LimitForForce(const Vec3& target, const Vec3& force, const Vec3& tip,
+                               double stiffness) const {
   const double free = FreeSpeed(tip, target);
   Vec3 rest = Rest(target, force);
   const Vec3 away = target - rest;
@@ -134,7 +148,6 @@ Vec3 ForceGuard::LimitVelocity(const Vec3& target, const Vec3& force, const Vec3
   Vec3 v = rest + away;
   const double total = std::fmax(free, AwaySpeed(stiffness));
   if (v.norm() > total) v *= total / v.norm();
-  v.z() = std::fmax(v.z(), -DownSpeed(tip.z()));
   return v;
 }
 
@@ -148,13 +161,12 @@ double ForceGuard::LineSpeedCap(const Vec3& direction, const Vec3& force, const 
   double cap = std::fmax(free, AwaySpeed(stiffness));
   if (rest.norm() > 1e-9)
     cap = std::fmin(cap, std::fmax(free, RestSpeed(rest, force, stiffness)) / rest.norm());
-  if (d.z() < -1e-9) cap = std::fmin(cap, DownSpeed(tip.z()) / -d.z());
   return std::fmin(cap, kUnlimited);
 }
 
 bool ForceGuard::Stoppable(const Vec3& velocity, const Vec3& force, const Vec3& tip,
                            double stiffness) const {
-  const Vec3 limited = LimitVelocity(velocity, force, tip, stiffness);
+  const Vec3 limited = LimitForForce(velocity, force, tip, stiffness);
   return (limited - velocity).norm() <= 1e-9 + 1e-6 * velocity.norm();
 }
 

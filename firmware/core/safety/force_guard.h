@@ -42,7 +42,8 @@ struct ForceGuardConfig {
   double jerk = 100.0;        // m/s^3
   // Below this force its direction is noise: all motion counts as moving into the contact.
   double direction_force_n = 0.3;
-  double floor_z = -1e9;  // m, world: the lowest the tip centre may go (the table)
+  // m, world: the lowest the tip centre may go (the table at z = 0, the tip's 10 mm, one more).
+  double floor_z = 0.011;
   // Where the object may be: a vertical cylinder on the table (world). A motion that can stop
   // with its tip still outside it meets nothing and is not slowed (0 radius: no envelope,
   // everything is guarded). The rig refuses an object that reaches out of it.
@@ -71,16 +72,20 @@ class ForceGuard {
   Vec3 LimitVelocity(const Vec3& target, const Vec3& force, const Vec3& tip,
                      double stiffness) const;
   // The speed cap for a straight move along `direction` from `tip` (0 when it may not move
-  // that way at all).
+  // that way at all). The floor is not in it: a straight move to a target held above the
+  // floor (ClampTarget) ends there, at rest, without overshoot.
   double LineSpeedCap(const Vec3& direction, const Vec3& force, const Vec3& tip,
                       double stiffness) const;
-  // True when a velocity is stoppable as above (the controller brakes when it is not).
+  // True when a velocity is stoppable as above, the floor aside (the controller brakes when
+  // it is not; the floor is kept by the targets).
   bool Stoppable(const Vec3& velocity, const Vec3& force, const Vec3& tip, double stiffness) const;
   // The position target held above the floor.
   Vec3 ClampTarget(const Vec3& target) const;
 
  private:
   double Delay() const;
+  Vec3 LimitForForce(const Vec3& target, const Vec3& force, const Vec3& tip,
+                     double stiffness) const;
   double Budget(const Vec3& rest, const Vec3& force) const;
   Vec3 Rest(const Vec3& v, const Vec3& force) const;
   double RestSpeed(const Vec3& rest, const Vec3& force, double stiffness) const;

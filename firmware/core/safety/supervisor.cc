@@ -32,6 +32,8 @@ const char* TripName(Trip t) {
       return "unreachable";
     case Trip::kCommanded:
       return "commanded";
+    case Trip::kTrapped:
+      return "trapped";
   }
   return "unknown";
 }

@@ -30,6 +30,7 @@ enum class Trip : std::uint8_t {
   kArmRefused,   // the arm refused a command (joint limit, speed)
   kUnreachable,  // no inverse kinematics for the commanded tip
   kCommanded,    // an explicit stop request
+  kTrapped,      // the explorer's every escape ran into something: held, never pushing
 };
 
 const char* TripName(Trip t);

@@ -167,6 +167,7 @@ TEST(Explorer, ApproachRezeroGuardedPressFollow) {
   // The press measured the cylinder's stiffness.
   EXPECT_NEAR(e.stiffness(), 2000.0, 20.0);
   ASSERT_GE(RunUntil(e, w, Reason::kPlaneClosed), 0);
+  w.Apply(e.Update(w.Sense()));  // the plane closes on the transit's first cycle
   EXPECT_EQ(e.planes_closed(), 1u);
   EXPECT_NEAR(e.planner().plane(0).radius, 0.035, 2e-4);
 }
@@ -426,7 +427,9 @@ TEST(Explorer, OffTipContactBacksOffAndGivesUpThePlane) {
   // It moved away from the object, along the force.
   EXPECT_GT(std::hypot(w.commanded.x() - 0.45, w.commanded.y()),
             std::hypot(before.x() - 0.45, before.y()) + 0.005);
-  EXPECT_EQ(e.planes_given_up(), 1u);
+  // Out of reach from here, not empty, and not a plane given up: the run goes on above it.
+  EXPECT_EQ(e.planes_given_up(), 0u);
+  EXPECT_EQ(e.unreachable(), 1u);
 }
 
 TEST(Explorer, ABackOffNeverGoesIntoTheTable) {
@@ -539,6 +542,7 @@ TEST(Explorer, AnOverhangMetOnTheWayToAPlaneIsSearchedFromOutside) {
   ASSERT_GE(RunUntil(e, w, Reason::kBackedOff), 0);
   EXPECT_TRUE(e.state() == State::kRezero);  // then searches from there
   ASSERT_GE(RunUntil(e, w, Reason::kPlaneClosed), 0);
+  w.Apply(e.Update(w.Sense()));  // the plane closes on the transit's first cycle
   ASSERT_GE(e.planner().count(), 2u);
   EXPECT_NEAR(e.planner().plane(1).z, 0.062, 1e-6);
   EXPECT_NEAR(e.planner().plane(1).radius, 0.060, 0.002);
@@ -598,9 +602,9 @@ TEST(Explorer, ATopTouchDwellsAndRecordsTheMean) {
     const ExplorerOutputs o = e.Update(w.Sense());
     w.Apply(o);
     if (e.state() == State::kPress && o.mode == MotionMode::kHold) ++holds;
-    if (o.record) {
+    // The last plane's held contacts go out as the top probe begins; then the top touch.
+    if (o.record && o.contact.plane == Explorer::kTopPlane) {
       recorded = true;
-      EXPECT_EQ(o.contact.plane, Explorer::kTopPlane);
       EXPECT_NEAR(o.contact.point.z(), 0.03, 1e-4);  // on the undeformed top
       EXPECT_LT(std::fabs(o.contact.point.x() - (w.commanded.x())), 0.05e-3);
       EXPECT_NEAR(o.contact.normal.z(), 1.0, 1e-9);

@@ -35,6 +35,7 @@ void WithStartedBench(Body&& body) {
 TEST(FwNode, ExploresTheCylinderOverTheLink) {
   WithStartedBench([](Bench& b) {
     for (int i = 0; i < 20'000 && b.planes < 1 && b.last.outputs.trip == 0; ++i) b.Tick();
+    for (int i = 0; i < 10; ++i) b.Tick();  // the plane closes on the next arm cycle
     EXPECT_EQ(b.last.outputs.trip, 0);
     EXPECT_GE(b.planes, 1U);
     EXPECT_GT(b.contacts, 20U);

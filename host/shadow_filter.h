@@ -1,0 +1,27 @@
+// Points recorded under an overhang that the exploration found later. A vertical tool's
+// shaft rises above the tip: under an overhang it can brush the overhang while the tip takes
+// a point, with a force too faint for the wrench to show (0.01-0.36 N at 20-45 mm above the
+// tip in the property runs, against the sensor's 0.02 N noise). Once a plane above is known,
+// every point whose tool axis passed within the shaft's radius (and a margin) of that plane's
+// section, at a height the shaft reached, is withdrawn from the model: it may be the shaft's.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "host/explore_run.h"
+
+namespace tactus::host {
+
+struct ShadowOptions {
+  double shaft_radius = 0.004;  // m
+  double margin = 0.001;        // m, beyond the shaft's radius
+  double shaft_top = 0.100;     // m above the tip centre: the shaft's length (to the sensor)
+  double shaft_bottom = 0.009;  // m above the tip centre: where the shaft leaves the tip sphere
+};
+
+// Moves the withdrawn contacts from `contacts` to `withdrawn` (in order); returns how many.
+std::size_t WithdrawShadowed(std::vector<RecordedContact>& contacts,
+                             std::vector<RecordedContact>& withdrawn, const ShadowOptions& options);
+
+}  // namespace tactus::host
