@@ -106,7 +106,7 @@ struct VertexKeyHash {
   std::size_t operator()(const VertexKey& k) const {
     std::uint64_t h = 0x9E3779B97F4A7C15ull;
     for (double c : {k.x, k.y, k.z}) {
-      std::uint64_t bits;
+      std::uint64_t bits = 0;
       std::memcpy(&bits, &c, sizeof bits);
       h = (h ^ bits) * 0xBF58476D1CE4E5B9ull;
       h ^= h >> 31;

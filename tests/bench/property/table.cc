@@ -86,8 +86,7 @@ std::string ReadTable(const std::string& path, std::vector<RunRow>& rows) {
     double d[11] = {};
     bool ok = ToUnsigned(f[0], seed) && ToUnsigned(f[5], flags[0]) && ToUnsigned(f[9], flags[1]) &&
               ToUnsigned(f[11], flags[2]);
-    for (int k = 0; k < 5 && ok; ++k)
-      ok = ToUnsigned(f[static_cast<std::size_t>(12 + k)], counts[k]);
+    for (std::size_t k = 0; k < 5 && ok; ++k) ok = ToUnsigned(f[12 + k], counts[k]);
     const int doubles[] = {3, 4, 6, 8, 17, 18, 19, 20, 21, 22};
     for (int k = 0; k < 10 && ok; ++k) ok = ToDouble(f[static_cast<std::size_t>(doubles[k])], d[k]);
     if (!ok || flags[0] > 1 || flags[1] > 1 || flags[2] > 1) return at + "a field is not a number";

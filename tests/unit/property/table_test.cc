@@ -26,7 +26,7 @@ RunRow Row(std::uint64_t seed, double force) {
 }
 
 std::string Write(const std::string& name, const std::vector<std::string>& lines) {
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   std::ofstream out(path);
   for (const std::string& l : lines) out << l << "\n";
   return path;

@@ -67,7 +67,7 @@ TEST(ShapeGenerator, NamesRoundTrip) {
     ASSERT_EQ(FamilyFromName(FamilyName(static_cast<ShapeFamily>(fam)), back), Status::kOk);
     EXPECT_EQ(static_cast<int>(back), fam);
   }
-  ShapeFamily f;
+  ShapeFamily f = ShapeFamily::kCount;
   EXPECT_EQ(FamilyFromName("teapot", f), Status::kInvalidArgument);
 }
 
