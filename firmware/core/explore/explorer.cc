@@ -39,6 +39,10 @@ constexpr double kEscapeLegTimeoutS = 3.0;
 // Planes left as out of reach before the sides are given up for the top probe (a bowl's
 // undercut side, from its foot to its rim, 15 mm apart).
 constexpr int kMaxUnreachablePlanes = 40;
+// A guarded move down ends this far above the floor: the force guard slows a motion towards
+// the floor in proportion to what is left of it, so the floor itself is reached only after
+// ever more time (a ring's hole took the top probe 400 s to the table).
+constexpr double kFloorArrival = 0.0005;  // m
 
 }  // namespace
 
@@ -269,6 +273,8 @@ void Explorer::BeginGuarded(State s, const Vec3& direction, double travel, const
   direction_ = direction.normalized();
   move_start_ = from;
   max_travel_ = travel;
+  if (direction_.z() < 0.0)
+    max_travel_ = std::fmin(travel, (from.z() - config_.floor_z - kFloorArrival) / -direction_.z());
   lost_cycles_ = 0;
   Enter(s, reason, out);
 }

@@ -36,6 +36,10 @@ struct World {
   double scale = 1.0;
   double step_n = 0.0;
   double step_s = 0.001;
+  // The force guard's slow-down towards the floor (z = 0.011): a velocity down at most the
+  // height left over 30 ms, as the controller's guard brakes it.
+  bool floor_guard = false;
+  double lowest = 1.0;
   mutable int senses = 0;
 
   ExplorerInputs Sense() const {
@@ -115,7 +119,9 @@ struct World {
       }
       case MotionMode::kVelocity:
         velocity = o.target;
-        commanded += 0.0035 * o.target;
+        if (floor_guard) velocity.z() = std::fmax(velocity.z(), -(commanded.z() - 0.011) / 0.03);
+        commanded += 0.0035 * velocity;
+        lowest = std::fmin(lowest, commanded.z());
         break;
     }
   }
@@ -564,6 +570,23 @@ TEST(Explorer, EmptyPlaneLeadsToTheTopProbeAndDone) {
   // The scripted world has no top face: every touch misses, then it finishes.
   ASSERT_GE(RunUntil(e, w, Reason::kFinished), 0);
   EXPECT_TRUE(e.done());
+}
+
+TEST(Explorer, ATopProbeDownToTheTableEndsAboveIt) {
+  // A probe into a ring's hole meets the table, not the object: the guard slows it in
+  // proportion to the height left, so a move that waited for the floor itself would never end.
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  w.height = 0.015;  // one plane, a top below the tip's radius over the floor
+  w.floor_guard = true;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kTopFound), 0);
+  w.object = false;  // where the top probe goes down: a hole to the table
+  ASSERT_GE(RunUntil(e, w, Reason::kTopMissed, 20000), 0);  // 70 s of arm cycles
+  ASSERT_GE(RunUntil(e, w, Reason::kFinished), 0);
+  EXPECT_GE(w.lowest, 0.011);
 }
 
 TEST(Explorer, ATransitStartsFromRest) {
