@@ -27,5 +27,6 @@ add_library(tactus_sim STATIC sim/ft_sensor_sim.cc sim/shape.cc sim/profile_shap
 target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_drivers tactus_core PRIVATE tactus_build_flags)
 if(NOT TACTUS_TARGET_M7)
   # Mesh objects allocate: host builds only.
-  target_sources(tactus_sim PRIVATE sim/mesh_shape.cc sim/sdf_mesher.cc sim/generated_object.cc)
+  target_sources(tactus_sim PRIVATE sim/mesh_shape.cc sim/sdf_mesher.cc sim/generated_object.cc
+                 sim/scene_check.cc)
 endif()

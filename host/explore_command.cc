@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/sim/scene_check.h"
 #include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
@@ -135,6 +136,12 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
         c.tool_mass_kg * Vec3(c.tool_com_mm[0], c.tool_com_mm[1], c.tool_com_mm[2]) * 1e-3;
     g.force_offset = Vec3(c.force_offset_n[0], c.force_offset_n[1], c.force_offset_n[2]);
     g.torque_offset = Vec3(c.torque_offset_nm[0], c.torque_offset_nm[1], c.torque_offset_nm[2]);
+  }
+  {  // before anything is written or started
+    std::string refused;
+    const sim::SceneLimits limits = sim::ExplorationLimits(rig, controller, scene, refused);
+    if (refused.empty()) refused = sim::CheckScene(scene, limits);
+    if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
   }
   ExploreResult result;
   const ProgressFn progress = [quiet](const std::string& line) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <deque>
 
+#include "hal/sim/scene_check.h"
 #include "host/run_journal.h"
 #include "host/shadow_filter.h"
 
@@ -114,6 +115,13 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   if (!q0.ok()) {
     return std::string("the start position is out of the arm's reach (") + StatusName(q0.status()) +
            ")";
+  }
+  {
+    std::string problem;
+    const sim::SceneLimits limits =
+        sim::ExplorationLimits(rig_config, controller_config, scene, problem);
+    if (problem.empty()) problem = sim::CheckScene(scene, limits);
+    if (!problem.empty()) return "the rig refuses the scene: " + problem;
   }
   sim::Rig rig(rig_config, scene, q0.value());
   LocalBackend local(controller);

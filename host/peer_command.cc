@@ -23,6 +23,7 @@
 #include "hal/linux/udp_port.h"
 #include "hal/sim/rig_loop.h"
 #include "hal/sim/rig_peer.h"
+#include "hal/sim/scene_check.h"
 #include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/object_files.h"
@@ -102,6 +103,13 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
     return Fail("the controller configuration is invalid");
   const Result<JointVector> q0 = sim::StartJoints(planner);
   if (!q0.ok()) return Fail("the start position is out of the arm's reach");
+  {
+    std::string refused;
+    const sim::SceneLimits limits = sim::ExplorationLimits(
+        rig_config, sim::DefaultControllerConfig(rig_config, scene), scene, refused);
+    if (refused.empty()) refused = sim::CheckScene(scene, limits);
+    if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
+  }
   const auto rig = std::make_unique<sim::Rig>(rig_config, scene, q0.value());
 
   hal::UdpPort mxt, can;

@@ -98,7 +98,7 @@ else()
 
   # The simulated rig (hal/sim), host side.
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
-                           unit/sim/shape_generator_test.cc
+                           unit/sim/shape_generator_test.cc unit/sim/scene_check_test.cc
                            unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
                            unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc
                            unit/linux/serial_port_test.cc)
