@@ -49,7 +49,7 @@ struct HostConfig {
     double max_feedback_n = 3.3;
     double stale_ms = 50.0;
     double max_tip_speed_mm_s = 50.0;
-    double max_contact_force_n = 6.0;
+    double max_contact_force_n = 3.5;
     std::string out = "tactus-teleop";
   } teleop;
   struct Calibrate {

@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
-#include "firmware/core/contact/contact_detector.h"
 #include "firmware/core/contact/fusion_solver.h"
-#include "firmware/core/contact/wrench_conditioner.h"
 #include "firmware/core/controller.h"
 #include "hal/sim/omni_sim.h"
 #include "hal/sim/rig.h"
 #include "hal/sim/rig_loop.h"
+#include "hal/sim/scene_check.h"
 #include "host/object_files.h"
 
 namespace tactus::host {
@@ -68,7 +68,7 @@ std::vector<hal::StylusSample> DemoStylusScript(const TeleopOptions& o) {
     move([&](double s) { return Vec3(from + s * (standoff - from)); }, 1.5);
     move([&](double s) { return TipAt(o, kStandoff + s * (kPressed - kStandoff), a0, h); }, 1.0);
     // Round the bottle, with a 0.3 s gap in the stream half way on the second touch.
-    const int n = 2500;
+    const int n = 5000;  // 60 degrees in 5 s: 8.7 mm/s, within what the guard lets slide
     for (int i = 1; i <= n; ++i) {
       const Vec3 next = TipAt(o, kPressed, a0 + (a1 - a0) * i / n, h);
       stylus += to_device * (next - tip) / o.scale;
@@ -94,9 +94,11 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   if (stylus.empty()) return "no stylus samples";
   if (!(o.scale > 0.0 && o.scale <= 100.0 && o.force_scale >= 0.0 && o.force_scale <= 100.0 &&
         o.max_feedback_n >= 0.0 && o.max_feedback_n <= 3.3 && o.stale_s > 0.0 &&
-        o.max_tip_speed > 0.0 && o.max_tip_speed <= 0.5 && o.max_contact_force_n > 0.0))
+        o.max_tip_speed > 0.0 && o.max_tip_speed <= 0.5 && o.max_contact_force_n > 0.0 &&
+        o.force_limit_n > 0.0 && o.force_limit_n <= safety::kMaxForceLimitN))
     return "bad teleop options (scale 0-100, feedback 0-3.3 N, positive staleness, speed "
-           "and force limits)";
+           "and force limits, the hard limit at most " +
+           std::to_string(static_cast<int>(safety::kMaxForceLimitN)) + " N)";
   static ObjectStore objects;
   const sim::Shape* shape = nullptr;
   std::string problem = ResolveObject(o.object, objects, shape);
@@ -104,81 +106,71 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   sim::Scene scene;
   scene.SetObject(shape, Iso3(Eigen::Translation3d(o.object_at)));
   const sim::RigConfig rig_config = sim::DefaultRigConfig(o.seed);
-  const ControllerConfig cc = sim::DefaultControllerConfig(rig_config, scene);
-  Controller ik;
-  if (ik.Configure(cc) != Status::kOk) return "the controller configuration is invalid";
-  Vec3 target = TipAt(o, kStandoff, kPi, kHeights[0]);
+  // The core's Controller runs the operator's mission: the force guard (its stop force the
+  // option's), the supervisor's hard limit and watchdogs, the latched stop.
+  ControllerConfig cc = sim::DefaultControllerConfig(rig_config, scene);
+  cc.teleop.stale_s = o.stale_s;
+  cc.teleop.max_speed = o.max_tip_speed;
+  cc.guard.stop_force_n = o.max_contact_force_n;
+  cc.limits.force_limit_n = o.force_limit_n;
+  static std::optional<Controller> holder;  // static: the core's state is large for a stack
+  Controller& controller = holder.emplace();
+  const Status configured = controller.Configure(cc);
+  if (configured != Status::kOk)
+    return std::string("the controller configuration is invalid (") + StatusName(configured) + ")";
+  const Vec3 start = TipAt(o, kStandoff, kPi, kHeights[0]);
   kinematics::JointVector q;
   q << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
-  const auto q0 = ik.JointsForTip(target, q);
+  const auto q0 = controller.JointsForTip(start, q);
   if (!q0.ok()) return "the start of the tip's path is out of the arm's reach";
-  q = q0.value();
-  sim::Rig rig(rig_config, scene, q);
+  sim::Rig rig(rig_config, scene, q0.value());
+  {  // the scene as an exploration would need it, but no envelope: the operator goes anywhere
+    sim::SceneLimits limits;
+    limits.world_from_sensor = rig.WorldFromSensor();
+    limits.tool = rig_config.tool;
+    const std::string refused = sim::CheckScene(scene, limits);
+    if (!refused.empty()) return "the rig refuses the scene: " + refused;
+  }
   sim::OmniSim omni;
   if (omni.SetReplay(stylus.data(), stylus.size()) != Status::kOk) return "bad stylus samples";
-  contact::WrenchConditioner conditioner(cc.conditioner);
-  conditioner.StartRezero(100);
   const Mat3 to_world = DeviceToWorld();
-  const double dt = rig.period_s();
   const std::uint64_t end_ns = stylus.back().timestamp_ns + 500'000'000ull;
-  std::uint64_t last_sample_ns = 0;
-  bool have_sample = false, clutch = false, finished = false;
-  Vec3 desired = target, anchor_stylus = Vec3::Zero(), anchor_tip = target;
-  Vec3 force_world = Vec3::Zero();
+  bool clutch = false, finished = false, first = true;
+  Vec3 target = start, anchor_stylus = Vec3::Zero(), anchor_tip = start;
+  Status arm_status = Status::kOk;
   double last_record = -1.0, next_feedback_row = 0.0;
+  ControllerOutputs out;
   while (rig.now_ns() < end_ns) {
-    const std::uint64_t now = rig.now_ns();
+    ControllerInputs in = sim::StepRig(rig, first, arm_status);
+    if (first) in.command = Command::kStartTeleop;
+    first = false;
     hal::StylusSample s;
-    const Status read = finished ? Status::kNotEnoughData : omni.Read(now, s);
+    const Status read = finished ? Status::kNotEnoughData : omni.Read(in.now_ns, s);
     if (read == Status::kNotEnoughData) finished = true;
     if (read == Status::kOk) {
-      have_sample = true;
-      last_sample_ns = now;
       if (s.grey && !clutch) {  // the clutch closes: the stylus and the tip line up here
         anchor_stylus = s.position;
         anchor_tip = target;
       }
       clutch = s.grey;
-      if (clutch) desired = anchor_tip + o.scale * (to_world * (s.position - anchor_stylus));
+      if (clutch) target = anchor_tip + o.scale * (to_world * (s.position - anchor_stylus));
+      // Released, the last target stays: the tip holds while the stylus is repositioned.
+      in.teleop_new = true;
+      in.teleop_target = target;
     }
-    const bool stale = !have_sample || static_cast<double>(now - last_sample_ns) * 1e-9 > o.stale_s;
-    if (stale) {
-      desired = target;  // hold
-      ++result.stale_steps;
-    }
-    // Towards `desired` at the speed limit. Going further in (against the measured force)
-    // slows from half the force limit and stops at it: the arm lags its target by a few
-    // cycles, so a limit that only acted once exceeded would overshoot.
-    Vec3 step = desired - target;
-    const double max_step = o.max_tip_speed * dt;
-    if (step.norm() > max_step) step *= max_step / step.norm();
-    const double force = force_world.norm();
-    if (force > 0.5 * o.max_contact_force_n) {
-      const Vec3 out = force_world / force;  // the object pushes the tip outwards
-      const double in = -step.dot(out);
-      const double allowed =
-          std::max(0.0, max_step * (o.max_contact_force_n - force) / (0.5 * o.max_contact_force_n));
-      if (in > allowed) {
-        step += (in - allowed) * out;
-        ++result.held_steps;
-      }
-    }
-    target += step;
-    if (rig.ArmCycleDue()) {
-      const auto joints = ik.JointsForTip(target, q);
-      if (joints.ok() && rig.CommandJoints(joints.value()) == Status::kOk) q = joints.value();
-    }
-    rig.Step();
+    out = controller.Step(in);
+    arm_status = out.arm_command_valid ? rig.CommandJoints(out.arm_command) : Status::kOk;
+    if (out.teleop_stale) ++result.stale_steps;
     const double t = static_cast<double>(rig.now_ns()) * 1e-9;
-    const Iso3 world_from_sensor = rig.WorldFromSensor();
-    const contact::ConditionedWrench w =
-        conditioner.Update(rig.sample().raw, rig.GravityInSensor());
-    force_world =
-        w.status == Status::kOk ? Vec3(world_from_sensor.linear() * w.wrench.force) : Vec3::Zero();
-    result.max_contact_force = std::max(result.max_contact_force, rig.contact().tip.force.norm());
-    // Feedback: what the tip feels, in the device's frame, scaled and clipped; none when stale.
+    const Vec3 force_world = out.world_from_sensor.linear() * out.wrench.force;
+    const sim::ContactState& truth = rig.contact();
+    result.max_contact_force = std::max(
+        result.max_contact_force, (truth.tip.force + truth.shaft.force + truth.table.force).norm());
+    // Feedback: what the tip feels, in the device's frame, scaled and clipped; none while the
+    // core holds the tip for a stale stream, or once it has stopped.
+    const bool feel = out.teleop && !out.teleop_stale && out.trip == safety::Trip::kNone;
     Vec3 feedback = Vec3::Zero();
-    if (!stale) {
+    if (feel) {
       feedback = o.force_scale * (to_world.transpose() * force_world);
       const double n = feedback.norm();
       if (n > o.max_feedback_n) feedback *= o.max_feedback_n / n;
@@ -186,20 +178,20 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
     omni.SetForce(rig.now_ns(), feedback);
     const double rendered = omni.rendered().force.norm();
     result.max_feedback = std::max(result.max_feedback, rendered);
-    if (stale) result.stale_max_rendered = std::max(result.stale_max_rendered, rendered);
+    if (out.teleop_stale) result.stale_max_rendered = std::max(result.stale_max_rendered, rendered);
     if (t >= next_feedback_row) {
-      result.feedback.push_back({t, feedback, omni.rendered().force, stale, clutch});
+      result.feedback.push_back({t, feedback, omni.rendered().force, out.teleop_stale, clutch});
       next_feedback_row += 0.01;
     }
-    // Contacts, as in exploration.
-    if (w.status == Status::kOk && force_world.norm() > o.contact_threshold_n &&
+    // Contacts, as in exploration: the fusion solver on the core's conditioned wrench.
+    if (out.in_contact && force_world.norm() > o.contact_threshold_n &&
         t - last_record >= o.record_period_s) {
-      const contact::ContactEstimate e = contact::SolveFusion(cc.solver, w.wrench);
+      const contact::ContactEstimate e = contact::SolveFusion(cc.solver, out.wrench);
       if (e.ok()) {
         TeleopContact c;
         c.t_s = t;
-        c.point = world_from_sensor * e.point;
-        c.normal = -(world_from_sensor.linear() * e.normal);
+        c.point = out.world_from_sensor * e.point;
+        c.normal = -(out.world_from_sensor.linear() * e.normal);
         c.normal_force = e.normal_force;
         c.surface_error = std::abs(scene.QueryObject(c.point).distance);
         result.contacts.push_back(c);
@@ -207,6 +199,8 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
       }
     }
   }
+  result.held_steps = controller.guard_limited_cycles();
+  result.trip = out.trip;
   result.robot_time_s = static_cast<double>(rig.now_ns()) * 1e-9;
   return "";
 }

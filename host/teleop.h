@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/math.h"
+#include "firmware/core/safety/supervisor.h"
 #include "hal/haptic_device.h"
 
 namespace tactus::host {
@@ -25,9 +26,13 @@ struct TeleopOptions {
   double max_feedback_n = 3.3;            // the Omni's peak force
   double stale_s = 0.05;                  // no stylus sample for this long: feedback off, tip holds
   double max_tip_speed = 0.05;            // m/s
-  double max_contact_force_n = 6.0;       // the tip does not go further in above this
-  double record_period_s = 0.01;          // at most one contact this often
-  double contact_threshold_n = 0.5;       // |F| above: a contact to record
+  // The core's force guard's stop force (safety/force_guard.h): the tip slowed so that it
+  // stops below this on whatever it meets, pressing in only by what is left of it.
+  double max_contact_force_n = 3.5;
+  // The supervisor's hard limit: above it the core trips, retracts and stays stopped.
+  double force_limit_n = 10.0;
+  double record_period_s = 0.01;     // at most one contact this often
+  double contact_threshold_n = 0.5;  // |F| above: a contact to record
 };
 
 struct TeleopContact {
@@ -50,11 +55,12 @@ struct TeleopResult {
   std::vector<TeleopContact> contacts;
   std::vector<FeedbackRow> feedback;  // at 100 Hz
   double robot_time_s = 0.0;
-  double max_contact_force = 0.0;   // true, N
-  double max_feedback = 0.0;        // rendered, N
-  std::uint64_t stale_steps = 0;    // 1 kHz steps with the stream stale
-  double stale_max_rendered = 0.0;  // the largest force rendered while stale (must be 0)
-  std::uint64_t held_steps = 0;     // steps the force limit held the tip back
+  double max_contact_force = 0.0;           // true, N
+  double max_feedback = 0.0;                // rendered, N
+  std::uint64_t stale_steps = 0;            // 1 kHz steps with the stream stale
+  double stale_max_rendered = 0.0;          // the largest force rendered while stale (must be 0)
+  std::uint64_t held_steps = 0;             // arm cycles the core's force guard slowed the tip
+  safety::Trip trip = safety::Trip::kNone;  // the supervisor's latched stop, if any
 };
 
 // The stylus's script for the default demonstration: three touches on the default bottle's

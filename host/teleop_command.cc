@@ -147,7 +147,8 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
           << ",\n  \"max_feedback_n\": " << r.max_feedback
           << ",\n  \"stale_steps\": " << r.stale_steps
           << ",\n  \"stale_max_rendered_n\": " << r.stale_max_rendered
-          << ",\n  \"force_limit_held_steps\": " << r.held_steps
+          << ",\n  \"guard_limited_cycles\": " << r.held_steps << ",\n  \"trip\": \""
+          << safety::TripName(r.trip) << "\""
           << ",\n  \"surface_error_rms_mm\": " << rms * 1e3
           << ",\n  \"surface_error_max_mm\": " << worst * 1e3 << "\n}\n";
   const std::string written = WriteFilesAtomically(out_dir, {{"contacts.csv", contacts.str()},
@@ -157,8 +158,9 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   std::cerr << "tactus teleop: " << r.contacts.size() << " contacts, max contact force "
             << r.max_contact_force << " N, max feedback " << r.max_feedback << " N, "
             << r.stale_steps << " stale steps (feedback then at most " << r.stale_max_rendered
-            << " N), surface error RMS " << rms * 1e3 << " mm; written to " << out_dir << "/\n";
-  return 0;
+            << " N), trip " << safety::TripName(r.trip) << ", surface error RMS " << rms * 1e3
+            << " mm; written to " << out_dir << "/\n";
+  return r.trip == safety::Trip::kNone ? 0 : 1;
 }
 
 }  // namespace tactus::host

@@ -22,7 +22,8 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/motion/jerk_profile_test.cc
   unit/motion/trajectory_generator_test.cc
   unit/safety/force_guard_test.cc
-  unit/safety/supervisor_test.cc)
+  unit/safety/supervisor_test.cc
+  unit/teleop/teleop_skill_test.cc)
 
 if(TACTUS_TARGET_M7)
   add_library(tactus_minitest STATIC support/minitest.cc support/minitest_main.cc)

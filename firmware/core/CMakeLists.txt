@@ -19,6 +19,7 @@ add_library(tactus_core STATIC
   kinematics/inverse.cc
   motion/jerk_profile.cc
   safety/force_guard.cc
-  safety/supervisor.cc)
+  safety/supervisor.cc
+  teleop/teleop_skill.cc)
 target_link_libraries(tactus_core PUBLIC tactus_common PRIVATE tactus_build_flags)
 tactus_core_rules(tactus_core)

@@ -36,7 +36,7 @@ ControllerConfig::ControllerConfig() {
 
 Status ControllerConfig::Validate() const {
   for (Status s : {arm.Validate(), solver.Validate(), conditioner.Validate(), detector.Validate(),
-                   explorer.Validate(), limits.Validate(), guard.Validate()}) {
+                   explorer.Validate(), teleop.Validate(), limits.Validate(), guard.Validate()}) {
     if (s != Status::kOk) return s;
   }
   if (!cartesian.Valid() || !friction.Valid() || !drift_10min.allFinite() ||
@@ -66,6 +66,9 @@ Status Controller::Configure(const ControllerConfig& config) {
   detector_ = contact::ContactDetector(config.detector);
   friction_ = contact::FrictionLearner(config.friction);
   static_cast<void>(explorer_.Configure(config_.explorer));
+  if (teleop_.Configure(config_.teleop, config_.limits.workspace_lower,
+                        config_.limits.workspace_upper) != Status::kOk)
+    return Status::kInvalidArgument;
   static_cast<void>(supervisor_.SetLimits(config.limits));
   // The guard's latency and brake follow from the rest of the configuration.
   config_.guard.latency_s = config.sensor_period_s + config.arm_cycle_s + config.arm_latency_s;
@@ -172,6 +175,7 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     }
   }
   if (in.link_alive) last_link_ns_ = in.now_ns;
+  if (in.teleop_new && running_ && teleop_mission_) teleop_.Offer(in.teleop_target, in.now_ns);
   // The arm's link reported lost (the MXT driver after its missed replies): an arm timeout;
   // anything else not ok is a refusal.
   if (running_ && in.arm_status != Status::kOk) {
@@ -181,11 +185,22 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
 
   switch (in.command) {
     case Command::kStart:
+    case Command::kStartTeleop:
       if (have_joints_ && !running_ && !supervisor_.tripped()) {
         motion_ = {};
         motion_.position = tip_;
         commanded_ = measured_;
-        explorer_.Start(tip_);
+        teleop_mission_ = in.command == Command::kStartTeleop;
+        if (teleop_mission_) {
+          // The operator's mission re-zeroes once, the tip held still and free, before it
+          // moves (the explorer re-zeroes before each plane).
+          teleop_.Start(tip_, in.now_ns);
+          static_cast<void>(conditioner_.StartRezero(config_.rezero_samples));
+          detector_.Reset();
+          in_contact_ = false;
+        } else {
+          explorer_.Start(tip_);
+        }
         last_ft_ns_ = last_arm_ns_ = last_link_ns_ = in.now_ns;
         retract_planned_ = false;
         ft_step_n_ = 0.0;
@@ -199,7 +214,7 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     case Command::kReset:
       if (supervisor_.Reset(SupervisorView(in.now_ns)) == Status::kOk) {
         retract_planned_ = false;
-        if (explorer_.state() == explore::State::kIdle) running_ = false;
+        if (teleop_mission_ || explorer_.state() == explore::State::kIdle) running_ = false;
       }
       break;
     case Command::kNone:
@@ -215,6 +230,8 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
   out.wrench = wrench_;
   out.in_contact = in_contact_;
   out.done = explorer_.done();
+  out.teleop = running_ && teleop_mission_;
+  out.teleop_stale = out.teleop && teleop_.stale();
   return out;
 }
 
@@ -293,6 +310,12 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     } else {
       step = generator_.Brake(motion_, dt);
     }
+  } else if (teleop_mission_) {
+    // The operator's target, through the same guard and motion checks as the explorer's.
+    step = GuardedStep(teleop_.Update(now_ns_, conditioner_.rezeroing(), motion_.position),
+                       rotation * fast_force_, dt);
+    const safety::MotionCheck check{step.next.position, step.next.velocity, step.next.acceleration};
+    if (supervisor_.CheckMotion(check) != safety::Trip::kNone) step = generator_.Brake(motion_, dt);
   } else {
     const explore::ExplorerOutputs eo = explorer_.Update(ei);
     if (explorer_.trapped()) supervisor_.Latch(safety::Trip::kTrapped);

@@ -27,6 +27,7 @@
 #include "firmware/core/motion/trajectory_generator.h"
 #include "firmware/core/safety/force_guard.h"
 #include "firmware/core/safety/supervisor.h"
+#include "firmware/core/teleop/teleop_skill.h"
 
 namespace tactus {
 
@@ -39,6 +40,7 @@ struct ControllerConfig {
   contact::ContactDetectorConfig detector;
   contact::FrictionLearnerConfig friction;
   explore::ExplorerConfig explorer;
+  teleop::TeleopConfig teleop;  // the operator's mission (Command::kStartTeleop)
   safety::SupervisorLimits limits;
   // The force guard (safety/force_guard.h). Its latency and brake are derived on Configure:
   // latency = sensor_period_s + arm_cycle_s + arm_latency_s, the brake from `cartesian`.
@@ -70,7 +72,9 @@ struct ControllerConfig {
   Status Validate() const;
 };
 
-enum class Command : std::uint8_t { kNone, kStart, kStop, kReset };
+// kStart begins the exploration; kStartTeleop the operator's mission (the tip goes to
+// ControllerInputs::teleop_target through the same guard, supervisor and stop).
+enum class Command : std::uint8_t { kNone, kStart, kStop, kReset, kStartTeleop };
 
 struct ControllerInputs {
   std::uint64_t now_ns = 0;
@@ -87,6 +91,10 @@ struct ControllerInputs {
   Status arm_status = Status::kOk;
   bool link_alive = false;  // a host-link message arrived this step
   Command command = Command::kNone;
+  // Teleoperation: the operator's tip target (world, tip centre), teleop_new when a fresh one
+  // came this step (a stylus sample); without one for TeleopConfig::stale_s the tip holds.
+  bool teleop_new = false;
+  Vec3 teleop_target = Vec3::Zero();
 };
 
 struct ControllerOutputs {
@@ -107,6 +115,8 @@ struct ControllerOutputs {
   Wrench wrench;  // conditioned, sensor frame
   bool in_contact = false;
   bool done = false;
+  bool teleop = false;        // the operator's mission is running
+  bool teleop_stale = false;  // and its target went stale: the tip holds
 };
 
 class Controller {
@@ -132,6 +142,7 @@ class Controller {
   Status SetForceLimit(double newtons);
 
   const explore::Explorer& explorer() const { return explorer_; }
+  const teleop::TeleopSkill& teleop() const { return teleop_; }
   const safety::Supervisor& supervisor() const { return supervisor_; }
   bool running() const { return running_; }
 
@@ -147,6 +158,8 @@ class Controller {
   contact::ContactDetector detector_{contact::ContactDetectorConfig{}};
   contact::FrictionLearner friction_;
   explore::Explorer explorer_;
+  teleop::TeleopSkill teleop_;
+  bool teleop_mission_ = false;
   safety::Supervisor supervisor_;
   safety::ForceGuard guard_;
   std::uint32_t guard_limited_ = 0;

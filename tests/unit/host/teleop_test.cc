@@ -19,7 +19,8 @@ TEST(Teleop, TheDemonstrationTouchesThreeHeightsWithFeedbackThatStopsWhenStale) 
     for (int k = 0; k < 3; ++k) {
       if (std::abs(c.point.z() - (0.040 + 0.030 * k)) < 0.003) ++at[k];
     }
-    EXPECT_LT(c.surface_error, 1.5e-3);  // on the bottle, give of 0.8 mm included
+    EXPECT_LT(c.surface_error, 1.5e-3)  // on the bottle, give of 0.8 mm included
+        << "at " << c.t_s << " s, " << c.normal_force << " N";
   }
   for (int n : at) EXPECT_GT(n, 80);
   // The feedback is the contact force (scale 1), under the Omni's limit, and nothing while
@@ -47,19 +48,49 @@ TEST(Teleop, FeedbackIsClippedToTheOmnisMaximum) {
   EXPECT_GT(r.max_feedback, 3.2);
 }
 
-TEST(Teleop, TheForceLimitHoldsTheTipBack) {
+TEST(Teleop, TheCoresForceGuardHoldsTheTipBack) {
   TeleopOptions o;
   o.max_contact_force_n = 1.0;  // below the demonstration's 1.6 N press
   TeleopResult r;
   ASSERT_EQ(RunTeleop(o, DemoStylusScript(o), r), "");
   EXPECT_GT(r.held_steps, 0u);
-  // A soft guard on the host (it acts on the measured force, a few arm cycles behind the
-  // tip): within 1.45 N of a 1 N limit, where the unguarded demonstration reaches 1.75 N.
-  EXPECT_LT(r.max_contact_force, 1.45);
-  TeleopOptions free;
-  TeleopResult unguarded;
-  ASSERT_EQ(RunTeleop(free, DemoStylusScript(free), unguarded), "");
-  EXPECT_GT(unguarded.max_contact_force, 1.6);
+  EXPECT_EQ(r.trip, safety::Trip::kNone);
+  // The core's guard slows the tip so that it stops below the stop force (where the host's
+  // old soft guard, a few arm cycles behind, let 1.45 N through).
+  EXPECT_LT(r.max_contact_force, 1.15);
+  TeleopOptions nominal;
+  TeleopResult pressed;
+  ASSERT_EQ(RunTeleop(nominal, DemoStylusScript(nominal), pressed), "");
+  EXPECT_GT(pressed.max_contact_force, 1.5);
+  EXPECT_LT(pressed.max_contact_force, nominal.max_contact_force_n);
+}
+
+TEST(Teleop, TheSupervisorTripsAndTheTipStaysStopped) {
+  // The hard limit under the demonstration's press: the core trips, backs off along the force
+  // and ignores the stylus from then on (a latched stop, as in exploration).
+  TeleopOptions o;
+  o.force_limit_n = 1.0;
+  TeleopResult r;
+  ASSERT_EQ(RunTeleop(o, DemoStylusScript(o), r), "");
+  EXPECT_EQ(r.trip, safety::Trip::kForceLimit);
+  EXPECT_LT(r.max_contact_force, 1.6);
+  // The first touch only: after the trip no contact is made again.
+  ASSERT_FALSE(r.contacts.empty());
+  for (const TeleopContact& c : r.contacts) EXPECT_NEAR(c.point.z(), 0.040, 0.004) << c.t_s;
+  // No feedback once stopped.
+  const double tripped_at = r.contacts.back().t_s;
+  for (const FeedbackRow& f : r.feedback) {
+    if (f.t_s > tripped_at + 0.05) {
+      EXPECT_EQ(f.rendered.norm(), 0.0) << f.t_s;
+    }
+  }
+}
+
+TEST(Teleop, RefusesAHardLimitAboveTheCompiledMaximum) {
+  TeleopOptions o;
+  o.force_limit_n = 25.0;
+  TeleopResult r;
+  EXPECT_NE(RunTeleop(o, DemoStylusScript(o), r), "");
 }
 
 }  // namespace
