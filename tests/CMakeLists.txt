@@ -112,6 +112,13 @@ else()
   target_link_libraries(property_tests PRIVATE tactus_property GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(property_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
+  # The generator's shapes where the explorer broke before (issue 22), end to end.
+  add_executable(generated_shapes_tests integration/generated_shapes_test.cc)
+  target_link_libraries(generated_shapes_tests PRIVATE tactus_property GTest::gtest_main
+                        tactus_build_flags)
+  gtest_discover_tests(generated_shapes_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 900)
+
   # The main job end to end on the simulated rig.
   add_executable(explore_tests integration/explore_test.cc)
   target_include_directories(explore_tests PRIVATE ${PROJECT_SOURCE_DIR})

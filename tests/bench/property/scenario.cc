@@ -175,6 +175,9 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
   row.shaft_points = result.shaft_contacts_recorded;
   row.held = result.ft_outliers;
   row.jumps = result.reading_jumps;
+  row.escapes = result.escapes;
+  row.unreachable = result.unreachable;
+  row.withdrawn = static_cast<std::uint32_t>(result.withdrawn.size());
   row.largest_step_n = result.largest_ft_step_n;
   row.largest_step_fraction = result.largest_step_fraction;
   row.worst_error_mm = result.SurfaceErrorMax() * 1e3;

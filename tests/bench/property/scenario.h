@@ -59,6 +59,9 @@ struct RunRow {
   bool complete = false;
   std::uint32_t planes = 0, planes_given_up = 0, shaft_points = 0;
   std::uint32_t held = 0, jumps = 0;
+  // Not in the table: escapes along the free path, planes left out of reach, points withdrawn
+  // under an overhang found later (host/explore_run.h).
+  std::uint32_t escapes = 0, unreachable = 0, withdrawn = 0;
   double largest_step_n = 0.0, largest_step_fraction = 0.0;
   double worst_error_mm = 0.0;
   double robot_s = 0.0, wall_s = 0.0;
