@@ -36,6 +36,9 @@ Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimut
 constexpr double kEscapeStraightness = 0.0002;  // m
 // An escape leg the guard holds back this long (pressed where the path was free) has failed.
 constexpr double kEscapeLegTimeoutS = 3.0;
+// A back-off the guard holds (the tip wedged: a mug's shaft on its rim and the tip on its
+// side, each pushing another way) escapes after this: a property run sat 830 s in one.
+constexpr double kBackOffTimeoutS = 5.0;
 // Planes left as out of reach before the sides are given up for the top probe (a bowl's
 // undercut side, from its foot to its rim, 15 mm apart).
 constexpr int kMaxUnreachablePlanes = 40;
@@ -365,6 +368,11 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       // a faint reading): the force grows well past where it began. Out the way it came.
       if (in.in_contact && in.force.norm() > std::fmax(2.0 * config_.force_setpoint_n,
                                                        backoff_force_ + config_.force_setpoint_n)) {
+        BeginEscape(in, out, Reason::kUnexpectedContact);
+        break;
+      }
+      backoff_s_ += in.dt;
+      if (backoff_s_ > kBackOffTimeoutS) {
         BeginEscape(in, out, Reason::kUnexpectedContact);
         break;
       }
@@ -865,6 +873,7 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
     }
   }
   backoff_reason_ = reason;
+  backoff_s_ = 0.0;
   // From the tip's commanded position (the generator's state), so the move is continuous.
   waypoints_[0] = commanded_ + config_.backoff_distance * dir;
   waypoint_count_ = 1;

@@ -383,6 +383,7 @@ class Explorer {
   double escape_force_ = 0.0;  // N, |force| as the escape began
   double escape_travel_ = 0.0;
   double escape_leg_s_ = 0.0;  // s on the current leg
+  double backoff_s_ = 0.0;     // s in the current back-off
   Vec3 escape_last_ = Vec3::Zero();
   bool trapped_ = false;
   std::uint16_t unreachable_ = 0;

@@ -39,6 +39,7 @@ struct World {
   // The force guard's slow-down towards the floor (z = 0.011): a velocity down at most the
   // height left over 30 ms, as the controller's guard brakes it.
   bool floor_guard = false;
+  bool frozen = false;  // the guard holds every motion: the tip does not move
   double lowest = 1.0;
   mutable int senses = 0;
 
@@ -101,6 +102,10 @@ struct World {
     return in;
   }
   void Apply(const ExplorerOutputs& o) {
+    if (frozen) {
+      velocity.setZero();
+      return;
+    }
     switch (o.mode) {
       case MotionMode::kHold:
         velocity.setZero();
@@ -436,6 +441,28 @@ TEST(Explorer, OffTipContactBacksOffAndGivesUpThePlane) {
   // Out of reach from here, not empty, and not a plane given up: the run goes on above it.
   EXPECT_EQ(e.planes_given_up(), 0u);
   EXPECT_EQ(e.unreachable(), 1u);
+}
+
+TEST(Explorer, ABackOffTheGuardHoldsEscapes) {
+  // Wedged (a shaft on a rim, the tip on a side): the guard lets the back-off go nowhere. It
+  // leaves along the path it came by after 5 s, and stops trapped when that is held too.
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  StartFollowing(e, w, 100);
+  w.off_tip = true;
+  w.frozen = true;
+  for (int i = 0; i < 5 && e.state() != State::kBackOff; ++i) w.Apply(e.Update(w.Sense()));
+  ASSERT_TRUE(e.state() == State::kBackOff);
+  int cycles = 0;
+  while (e.state() == State::kBackOff && cycles < 5000) {
+    w.Apply(e.Update(w.Sense()));
+    ++cycles;
+  }
+  EXPECT_TRUE(e.state() == State::kEscape) << StateName(e.state());
+  EXPECT_NEAR(cycles * 0.0035, 5.0, 0.01);
+  ASSERT_GE(RunUntil(e, w, Reason::kTrapped, 20000), 0);
+  EXPECT_TRUE(e.trapped());
 }
 
 TEST(Explorer, ABackOffNeverGoesIntoTheTable) {
