@@ -247,6 +247,10 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   shadow.shaft_bottom =
       std::sqrt(std::fmax(0.0, rig_config.tool.tip_radius * rig_config.tool.tip_radius -
                                    rig_config.tool.shaft_radius * rig_config.tool.shaft_radius));
+  shadow.tip_radius = rig_config.tool.tip_radius;
+  for (const Event& e : result.events)
+    if (e.state == explore::State::kBackOff && e.reason == explore::Reason::kUndercut)
+      shadow.undercut_tips.push_back(e.tip);
   WithdrawShadowed(result.contacts, result.withdrawn, shadow);
   result.shaft_contacts_recorded = 0;
   for (const RecordedContact& c : result.contacts)

@@ -77,6 +77,12 @@ std::size_t WithdrawShadowed(std::vector<RecordedContact>& contacts,
           break;
         }
       }
+      // The undercut's surface lies within the tip's radius of its tip centre, above it.
+      for (const Vec3& u : o.undercut_tips) {
+        if (shadowed) break;
+        shadowed = u.z() + o.tip_radius >= low && u.z() <= high &&
+                   (u.head<2>() - axis).norm() < reach + o.tip_radius;
+      }
     }
     (shadowed ? withdrawn : kept).push_back(c);
   }

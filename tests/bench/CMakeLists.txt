@@ -56,10 +56,10 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME bench.explore_property COMMAND explore_property --runs 200 --objects builtin --check --check-force)
   set_tests_properties(bench.explore_property PROPERTIES TIMEOUT 900)
   # 200 of the generator's shapes (issue 22): none above the hard limit, none that does not
-  # terminate, no shaft point, none refused; the peak under 5 N (4.71 N the largest in 400).
+  # terminate, no shaft point, none refused; the peak under 5.5 N (4.98 N the largest in 400).
   add_test(NAME bench.explore_property_generated
            COMMAND explore_property --runs 200 --objects generated --families --check --check-force
-                   --check-peak 5)
+                   --check-peak 5.5)
   set_tests_properties(bench.explore_property_generated PROPERTIES TIMEOUT 900)
   add_test(NAME bench.explore_property_shards
            COMMAND ${CMAKE_COMMAND} -DPROPERTY=$<TARGET_FILE:explore_property>

@@ -885,14 +885,20 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
 void Explorer::DropPending() { contacts_dropped_ += static_cast<std::uint32_t>(pending_.Drop()); }
 
 bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
-  // Judged on a firm force only: as a press begins, friction and the filter tilt the faint
-  // reading (a bottle's side read as an undercut at the first cycles of a press).
+  // Judged on a firm force only. As a press begins and as the slide starts, friction builds
+  // up and tilts the reading (a bottle's vertical side read 6-7 degrees as the follow began,
+  // and three planes of the explore table's bottles were left as out of reach): until the
+  // follow has settled the tilt must last three times as long. Not judging until then let a
+  // mug's shaft touch and record 6 points in the generated property runs; asking twice the
+  // tilt until then, a vase's 7.
+  const bool settled = state_ == State::kFollow && follow_s_ > config_.jump_settle_s;
+  const int needed = settled ? config_.undercut_cycles : 3 * config_.undercut_cycles;
+  const double limit = config_.undercut_normal_z;
   const bool down = phase_ == Phase::kSides && !top_probe_ && in.in_contact &&
                     in.contact_status == Status::kOk &&
-                    in.normal_force >= 0.5 * config_.force_setpoint_n &&
-                    in.tip_normal.z() > config_.undercut_normal_z;
+                    in.normal_force >= 0.5 * config_.force_setpoint_n && in.tip_normal.z() > limit;
   undercut_cycles_ = down ? undercut_cycles_ + 1 : 0;
-  if (undercut_cycles_ < config_.undercut_cycles) return false;
+  if (undercut_cycles_ < needed) return false;
   undercut_cycles_ = 0;
   DropPending();
   // Out, away from the surface (the reading's direction is the surface's), never up into

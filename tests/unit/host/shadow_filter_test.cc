@@ -54,5 +54,25 @@ TEST(ShadowFilter, ASectionWithinTheShaftsReachOfTheAxisShadowsIt) {
   EXPECT_EQ(WithdrawShadowed(more, none, ShadowOptions{}), 0u);
 }
 
+TEST(ShadowFilter, PointsUnderAnUndercutMetAreWithdrawn) {
+  // A wall followed at 42 mm; 90 mm over it the exploration met an undercut (a vase's flare)
+  // and closed no plane there: the points whose shaft passed within reach of it go.
+  std::vector<RecordedContact> contacts, withdrawn;
+  Ring(contacts, 0, 0.030, 0.042);
+  ShadowOptions o;
+  const Vec3 tip_at_zero = Vec3(0.45, 0.0, 0.042) + 0.040 * Vec3::UnitX();
+  o.undercut_tips.push_back(tip_at_zero + Vec3(0.004, 0.0, 0.090));
+  EXPECT_EQ(WithdrawShadowed(contacts, withdrawn, o), 5u);  // the points within 15 mm of it
+  for (const RecordedContact& c : withdrawn)
+    EXPECT_LT((c.tip_centre.head<2>() - tip_at_zero.head<2>()).norm(), 0.019);
+  // Beyond the shaft's top (100 mm), or below the points: nothing.
+  std::vector<RecordedContact> again, none;
+  Ring(again, 0, 0.030, 0.042);
+  ShadowOptions high;
+  high.undercut_tips.push_back(tip_at_zero + Vec3(0.0, 0.0, 0.105));
+  high.undercut_tips.push_back(tip_at_zero + Vec3(0.0, 0.0, -0.030));
+  EXPECT_EQ(WithdrawShadowed(again, none, high), 0u);
+}
+
 }  // namespace
 }  // namespace tactus::host

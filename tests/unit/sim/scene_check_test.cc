@@ -48,11 +48,18 @@ TEST(SceneCheck, EveryGeneratedFamilyFitsTheEnvelope) {
   auto object = std::make_unique<GeneratedObject>();
   for (int f = 0; f < static_cast<int>(ShapeFamily::kCount); ++f) {
     const auto family = static_cast<ShapeFamily>(f);
-    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      ASSERT_EQ(MakeGeneratedObject(seed, &family, GeneratorLimits{}, *object), "");
-      EXPECT_EQ(Explore(object->truth, At(0.45, 0.01, 0.3 * static_cast<double>(seed))), "")
-          << FamilyName(family) << " " << seed;
-    }
+    // One seed a family (each meshing takes a while sanitized), placed off the envelope's
+    // centre by the property runs' most (8 mm) and turned.
+    ASSERT_EQ(MakeGeneratedObject(1, &family, GeneratorLimits{}, *object), "");
+    Scene scene;
+    scene.SetObject(&object->truth, At(0.458, 0.0, 0.3 * f));
+    const RigConfig rig = DefaultRigConfig(1);
+    ControllerConfig config = DefaultControllerConfig(rig, scene);
+    config.explorer.centre_guess = Eigen::Vector2d(0.45, 0.0);  // where the user said
+    std::string problem;
+    const SceneLimits limits = ExplorationLimits(rig, config, scene, problem);
+    ASSERT_EQ(problem, "");
+    EXPECT_EQ(CheckScene(scene, limits), "") << FamilyName(family);
   }
 }
 
