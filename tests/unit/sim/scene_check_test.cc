@@ -45,6 +45,9 @@ TEST(SceneCheck, TheBuiltInObjectsStartAtTheirPlace) {
 }
 
 TEST(SceneCheck, EveryGeneratedFamilyFitsTheEnvelope) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "meshes every family: runs in the optimised preset (host-release)";
+#endif
   auto object = std::make_unique<GeneratedObject>();
   for (int f = 0; f < static_cast<int>(ShapeFamily::kCount); ++f) {
     const auto family = static_cast<ShapeFamily>(f);

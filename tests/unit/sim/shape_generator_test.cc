@@ -98,11 +98,18 @@ TEST(ShapeGenerator, TheSeedsDrawEveryFamily) {
 
 // Each family, a few seeds: the mesh is closed (MeshShape accepts it), stands on the table
 // with no floating part, fits the limits, and its volume and surface agree with the solid.
+// Sanitized, a meshing takes about 15 s: one seed a family there, three in host-release.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::uint64_t kSeedsAFamily = 1;
+#else
+constexpr std::uint64_t kSeedsAFamily = 3;
+#endif
+
 TEST(GeneratedObject, EveryFamilyMeshesClosedAndStandsOnTheTable) {
   const GeneratorLimits limits;
   for (int fam = 0; fam < static_cast<int>(ShapeFamily::kCount); ++fam) {
     const auto family = static_cast<ShapeFamily>(fam);
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= kSeedsAFamily; ++seed) {
       GeneratedObject g;
       const std::string problem = MakeGeneratedObject(seed, &family, limits, g, 0.0015);
       ASSERT_EQ(problem, "") << FamilyName(family) << " seed " << seed;
