@@ -19,9 +19,11 @@ const char* const kTeleopHelp =
     "Drives the fingertip from a Phantom Omni on the simulated rig (the bottle at 450, 0 mm): "
     "while the grey button (the clutch) is held the tip follows the stylus, scaled, the "
     "Omni's +x as the robot's -y, +y as +z, +z as -x; the contact force comes back to the "
-    "stylus, scaled, clipped to 3.3 N, and off as soon as the stream is stale. Contacts are "
-    "recorded as in exploration. Writes contacts.csv, feedback.csv and summary.json. Exit: 0 "
-    "done, 2 bad usage or input (one line naming the file and line).";
+    "stylus, scaled, clipped to 3.3 N, and off as soon as the stream is stale. The motion "
+    "runs through the core's Controller: its force guard, hard limit, watchdogs and latched "
+    "stop. Contacts are recorded as in exploration. Writes contacts.csv, feedback.csv and "
+    "summary.json. Exit: 0 done, 1 stopped by the supervisor, 2 bad usage or input (one line "
+    "naming the file and line).";
 
 namespace {
 
