@@ -137,10 +137,8 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     g.force_offset = Vec3(c.force_offset_n[0], c.force_offset_n[1], c.force_offset_n[2]);
     g.torque_offset = Vec3(c.torque_offset_nm[0], c.torque_offset_nm[1], c.torque_offset_nm[2]);
   }
-  {  // before anything is written or started
-    std::string refused;
-    const sim::SceneLimits limits = sim::ExplorationLimits(rig, controller, scene, refused);
-    if (refused.empty()) refused = sim::CheckScene(scene, limits);
+  if (rig_kind != "sim") {  // before QEMU or the processes start (RunExplore checks the sim)
+    const std::string refused = sim::CheckExplorationScene(rig, controller, scene);
     if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
   }
   ExploreResult result;

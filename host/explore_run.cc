@@ -116,14 +116,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
     return std::string("the start position is out of the arm's reach (") + StatusName(q0.status()) +
            ")";
   }
-  {
-    std::string problem;
-    const sim::SceneLimits limits =
-        sim::ExplorationLimits(rig_config, controller_config, scene, problem);
-    if (problem.empty()) problem = sim::CheckScene(scene, limits);
-    if (!problem.empty()) return "the rig refuses the scene: " + problem;
-  }
   sim::Rig rig(rig_config, scene, q0.value());
+  const std::string refused = sim::CheckScene(scene, sim::ExplorationLimits(controller, rig));
+  if (!refused.empty()) return "the rig refuses the scene: " + refused;
   LocalBackend local(controller);
   ControllerBackend& run = backend != nullptr ? *backend : local;
   std::uint32_t planes_closed = 0;

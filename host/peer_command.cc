@@ -103,14 +103,9 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
     return Fail("the controller configuration is invalid");
   const Result<JointVector> q0 = sim::StartJoints(planner);
   if (!q0.ok()) return Fail("the start position is out of the arm's reach");
-  {
-    std::string refused;
-    const sim::SceneLimits limits = sim::ExplorationLimits(
-        rig_config, sim::DefaultControllerConfig(rig_config, scene), scene, refused);
-    if (refused.empty()) refused = sim::CheckScene(scene, limits);
-    if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
-  }
   const auto rig = std::make_unique<sim::Rig>(rig_config, scene, q0.value());
+  const std::string refused = sim::CheckScene(scene, sim::ExplorationLimits(planner, *rig));
+  if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
 
   hal::UdpPort mxt, can;
   hal::UdpConfig uc;

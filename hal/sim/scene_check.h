@@ -37,10 +37,13 @@ struct SceneLimits {
 // "" when the rig can start `scene`, or the one line that says why not.
 std::string CheckScene(const Scene& scene, const SceneLimits& limits);
 
-// The limits of an exploration: the controller's envelope and the start pose
-// (hal/sim/rig_loop.h StartJoints); `problem` set when the controller cannot be configured or
-// the start is out of reach.
-SceneLimits ExplorationLimits(const RigConfig& rig, const ControllerConfig& config,
-                              const Scene& scene, std::string& problem);
+// The limits of an exploration: the configured controller's envelope, and the tool as the
+// rig holds it at the start.
+SceneLimits ExplorationLimits(const Controller& configured, const Rig& at_start);
+
+// CheckScene for an exploration with this configuration: configures a controller and puts
+// the rig at its start (hal/sim/rig_loop.h StartJoints) to find the limits. "" or the line.
+std::string CheckExplorationScene(const RigConfig& rig, const ControllerConfig& config,
+                                  const Scene& scene);
 
 }  // namespace tactus::sim

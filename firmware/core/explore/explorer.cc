@@ -893,10 +893,10 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // tilt until then, a vase's 7.
   const bool settled = state_ == State::kFollow && follow_s_ > config_.jump_settle_s;
   const int needed = settled ? config_.undercut_cycles : 3 * config_.undercut_cycles;
-  const double limit = config_.undercut_normal_z;
   const bool down = phase_ == Phase::kSides && !top_probe_ && in.in_contact &&
                     in.contact_status == Status::kOk &&
-                    in.normal_force >= 0.5 * config_.force_setpoint_n && in.tip_normal.z() > limit;
+                    in.normal_force >= 0.5 * config_.force_setpoint_n &&
+                    in.tip_normal.z() > config_.undercut_normal_z;
   undercut_cycles_ = down ? undercut_cycles_ + 1 : 0;
   if (undercut_cycles_ < needed) return false;
   undercut_cycles_ = 0;

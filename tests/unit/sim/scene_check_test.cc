@@ -23,11 +23,7 @@ std::string Explore(const Shape& shape, const Iso3& world_from_object) {
   Scene scene;
   scene.SetObject(&shape, world_from_object);
   const RigConfig rig = DefaultRigConfig(1);
-  std::string problem;
-  const SceneLimits limits =
-      ExplorationLimits(rig, DefaultControllerConfig(rig, scene), scene, problem);
-  if (!problem.empty()) return "limits: " + problem;
-  return CheckScene(scene, limits);
+  return CheckExplorationScene(rig, DefaultControllerConfig(rig, scene), scene);
 }
 
 bool Says(const std::string& message, const char* part) {
@@ -59,10 +55,7 @@ TEST(SceneCheck, EveryGeneratedFamilyFitsTheEnvelope) {
     const RigConfig rig = DefaultRigConfig(1);
     ControllerConfig config = DefaultControllerConfig(rig, scene);
     config.explorer.centre_guess = Eigen::Vector2d(0.45, 0.0);  // where the user said
-    std::string problem;
-    const SceneLimits limits = ExplorationLimits(rig, config, scene, problem);
-    ASSERT_EQ(problem, "");
-    EXPECT_EQ(CheckScene(scene, limits), "") << FamilyName(family);
+    EXPECT_EQ(CheckExplorationScene(rig, config, scene), "") << FamilyName(family);
   }
 }
 
