@@ -74,5 +74,17 @@ TEST(GeneratedShapes, ATopProbeIntoARingsHoleEnds) {
   EXPECT_LT(r.robot_s, 300.0);
 }
 
+TEST(GeneratedShapes, ABackOffSlidingAlongAPrismsFaceIsNotReZeroedInContact) {
+  SKIP_SANITIZED();
+  // Two crossed boxes, friction 0.05: a reading jump at a corner backed off along the old
+  // normal, slid along the other face and ended still pressed at 1.4 N. Re-zeroed there, the
+  // follow read 1.4 N in free air and slid 250 mm off the object, recording points 211 mm off
+  // the surface until the workspace tripped (an unseen seed of the 2,500).
+  const RunRow r = RunGenerated(10072, "prism");
+  ExpectSafe(r);
+  EXPECT_LT(r.worst_error_mm, 2.0);
+  EXPECT_GE(r.planes, 5u);
+}
+
 }  // namespace
 }  // namespace tactus::property

@@ -39,6 +39,13 @@ constexpr double kEscapeLegTimeoutS = 3.0;
 // A back-off the guard holds (the tip wedged: a mug's shaft on its rim and the tip on its
 // side, each pushing another way) escapes after this: a property run sat 830 s in one.
 constexpr double kBackOffTimeoutS = 5.0;
+// A back-off that ends still pressed (it slid along a low-friction face instead of leaving
+// it: a prism's corner read a wrong normal) backs off again along the force it feels, this
+// many times, then escapes the way it came. Re-zeroing there took the contact into the bias:
+// the follow then read 1.4 N in free air and slid 250 mm off the object recording points.
+constexpr int kMaxBackOffRepeats = 2;
+// Above this the force's direction is the contact's, not noise (see BackOff).
+constexpr double kTrustForceN = 0.5;
 // Planes left as out of reach before the sides are given up for the top probe (a bowl's
 // undercut side, from its foot to its rim, 15 mm apart).
 constexpr int kMaxUnreachablePlanes = 40;
@@ -378,6 +385,15 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       }
       PositionTarget(0, out);
       if ((in.commanded - waypoints_[0]).norm() < 1e-6 && AtRest(in)) {
+        if (in.in_contact && in.force.norm() >= kTrustForceN) {
+          // Still touching: what follows (a re-zero, a search) needs the tip free.
+          if (++backoff_repeats_ > kMaxBackOffRepeats) {
+            BeginEscape(in, out, Reason::kUnexpectedContact);
+          } else {
+            BackOff(in.force, Vec3::Zero(), last_normal_, out, backoff_reason_);
+          }
+          break;
+        }
         if (phase_ == Phase::kTop) {
           NextTopPoint(out);
           break;
@@ -838,9 +854,8 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
                        ExplorerOutputs& out, Reason reason) {
   // Below half a newton the force's direction is mostly noise (a contact being left reads
   // 0.1 N: backing off along it drove the tip back into a cone at 80 mm/s, 12 N).
-  constexpr double kTrustN = 0.5;
   Vec3 dir = Vec3::UnitZ();
-  if (away.norm() >= kTrustN) {
+  if (away.norm() >= kTrustForceN) {
     dir = away.normalized();
   } else if (fallback.norm() > 1e-9) {
     dir = fallback.normalized();
@@ -851,6 +866,7 @@ void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallba
     backoff_in_transit_ = false;
     backoff_at_plane_ = false;
   }
+  if (state_ != State::kBackOff) backoff_repeats_ = 0;
   backoff_force_ = away.norm();
   // A force that points on along the motion is not the surface pushing back: a wrong
   // reading (a bias jump read a top press as a pull, and backing off along it drove the

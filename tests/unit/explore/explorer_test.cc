@@ -332,6 +332,43 @@ TEST(Explorer, AReadingThatJumpsInAFollowIsLeftAndTheStiffnessMeasuredAnew) {
   EXPECT_EQ(e.planes_given_up(), 0u);
 }
 
+TEST(Explorer, ABackOffThatEndsStillTouchingNeverReZeros) {
+  // A back-off along a wrong normal slides along a low-friction face and ends still pressed
+  // (1.4 N). A re-zero there takes the contact into the bias; it backs off again along the
+  // force it feels, then escapes the way it came, and never asks for a re-zero meanwhile.
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  StartFollowing(e, w, 300);
+  w.step_n = 0.75;
+  ExplorerOutputs o = e.Update(w.Sense());
+  ASSERT_TRUE(o.transitioned && o.reason == Reason::kReadingJumped);
+  w.Apply(o);
+  w.step_n = 0.0;
+  w.object = false;
+  w.phantom = 1.4;
+  w.phantom_direction = Vec3(0.0, 1.0, 0.0);
+  int backoffs = 0;
+  int cycles = 0;
+  for (; cycles < 20000 && e.state() != State::kEscape; ++cycles) {
+    o = e.Update(w.Sense());
+    EXPECT_FALSE(o.request_rezero);
+    if (o.transitioned && e.state() == State::kBackOff) ++backoffs;
+    w.Apply(o);
+  }
+  EXPECT_TRUE(e.state() == State::kEscape) << StateName(e.state());
+  EXPECT_EQ(backoffs, 2);
+  // Free again: the escape's end re-zeroes where nothing touches.
+  w.phantom = 0.0;
+  bool rezeroed = false;
+  for (int i = 0; i < 20000 && !rezeroed; ++i) {
+    o = e.Update(w.Sense());
+    rezeroed = o.request_rezero;
+    w.Apply(o);
+  }
+  EXPECT_TRUE(rezeroed);
+}
+
 TEST(Explorer, AJumpThresholdGrowsWithTheStiffnessTimesTheTipsTravel) {
   // At the follow's 35 mm/s on the 2,000 N/m cylinder, one 1 ms sample may move the force
   // by 0.07 N: the threshold is 0.5 N + 2 x that. A step above it leaves, one under it
