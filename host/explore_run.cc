@@ -74,6 +74,11 @@ void SetComplete(const ExploreOptions& options, ExploreResult& result) {
 
 namespace {
 
+// A point counts as recorded with the shaft touching (ground truth, for the tests and
+// summary.json) when the rig's shaft pressed with at least this: the Mini45's one-sample
+// noise in Fx (docs/REFERENCE: 0.020 N, 1 sigma).
+constexpr double kShaftLoadN = 0.02;
+
 // The Controller in this process.
 class LocalBackend final : public ControllerBackend {
  public:
@@ -189,7 +194,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
           if (it->t_ns <= out.contact.measured_ns) break;
         }
       }
-      c.shaft_touching = at->active;
+      // A brush below the sensor's one-sample noise moves neither the wrench nor the point
+      // (a vase's flare at 0.004 N, 50 mm up the shaft: 0.00 mm off the surface).
+      c.shaft_touching = at->active && at->force_n >= kShaftLoadN;
       c.shaft_force_n = at->force_n;
       c.shaft_point = at->point;
       if (c.shaft_touching) ++result.shaft_contacts_recorded;

@@ -99,8 +99,17 @@ double ForceGuard::RestSpeed(const Vec3& rest, const Vec3& force, double stiffne
   return StopSpeed(Budget(rest, force) / stiffness);
 }
 
-double ForceGuard::AwaySpeed(double stiffness) const {
-  return StopSpeed(config_.stop_force_n / stiffness);
+// Backing out, the present contact is assumed to fall as a new one rises; a shaft that drags
+// along an edge, or a tip wedged under a rim, does not let it fall (an escape from a mug's
+// handle held 1.4 N while it backed 5 mm out along the force, met the rim and peaked at 5.0 N
+// against the stop force's 4 N in the generated property runs). So the present force counts
+// against the new one here too, down to a share of the stop force that lets a back-off from
+// above the stop force still move.
+double ForceGuard::AwaySpeed(const Vec3& force, double stiffness) const {
+  constexpr double kLeastAwayShare = 0.5;
+  const double budget =
+      std::fmax(config_.stop_force_n - force.norm(), kLeastAwayShare * config_.stop_force_n);
+  return StopSpeed(budget / stiffness);
 }
 
 double ForceGuard::DownSpeed(double z) const { return StopSpeed(z - config_.floor_z); }
@@ -143,10 +152,14 @@ Vec3 ForceGuard::LimitForForce(const Vec3& target, const Vec3& force, const Vec3
   const double free = FreeSpeed(tip, target);
   Vec3 rest = Rest(target, force);
   const Vec3 away = target - rest;
+  const bool along = rest.norm() > 1e-9;
   const double allowed = std::fmax(free, RestSpeed(rest, force, stiffness));
   if (rest.norm() > allowed) rest *= allowed / rest.norm();
   Vec3 v = rest + away;
-  const double total = std::fmax(free, AwaySpeed(stiffness));
+  // The whole motion: what backing out may meet, and no less than what the part along the
+  // surface may keep.
+  const double total =
+      std::fmax(std::fmax(free, AwaySpeed(force, stiffness)), along ? allowed : 0.0);
   if (v.norm() > total) v *= total / v.norm();
   return v;
 }
@@ -158,9 +171,11 @@ double ForceGuard::LineSpeedCap(const Vec3& direction, const Vec3& force, const 
   const Vec3 d = direction / n;
   const Vec3 rest = Rest(d, force);
   const double free = FreeSpeed(tip, d);
-  double cap = std::fmax(free, AwaySpeed(stiffness));
-  if (rest.norm() > 1e-9)
-    cap = std::fmin(cap, std::fmax(free, RestSpeed(rest, force, stiffness)) / rest.norm());
+  double cap = std::fmax(free, AwaySpeed(force, stiffness));
+  if (rest.norm() > 1e-9) {
+    const double allowed = std::fmax(free, RestSpeed(rest, force, stiffness));
+    cap = std::fmin(std::fmax(cap, allowed), allowed / rest.norm());
+  }
   return std::fmin(cap, kUnlimited);
 }
 

@@ -11,9 +11,10 @@
 // A and J the brake's deceleration and jerk, budget the force the contact may still add:
 // for motion that does not leave the present contact, the force a new contact may add to
 // it without the sum passing stop_force_n (stop_force_n - |F| straight in, more along the
-// surface: force_guard.cc derives it); for the whole motion, stop_force_n, because what a
-// motion backing out along the force may meet is a new contact, the present one falling as
-// it goes. k is the stiffest contact the
+// surface: force_guard.cc derives it); for the whole motion, stop_force_n - |F| but at least
+// half of stop_force_n: what a motion backing out along the force may meet is a new contact,
+// and the present one need not fall as it goes (a shaft dragging on an edge). k is the
+// stiffest contact the
 // presses have measured times a margin, or the configuration's max_stiffness until one has.
 // The table is a known surface: the tip's centre never goes below `floor_z`, and it slows
 // down towards it so that a stop ends there.
@@ -89,7 +90,7 @@ class ForceGuard {
   double Budget(const Vec3& rest, const Vec3& force) const;
   Vec3 Rest(const Vec3& v, const Vec3& force) const;
   double RestSpeed(const Vec3& rest, const Vec3& force, double stiffness) const;
-  double AwaySpeed(double stiffness) const;
+  double AwaySpeed(const Vec3& force, double stiffness) const;
   double DownSpeed(double z) const;
   // How far the tip sphere at p is outside the envelope (<= 0: inside or none).
   double Clearance(const Vec3& p) const;

@@ -88,6 +88,21 @@ TEST(ForceGuard, PressingInLeavesOnlyTheForceStillToAdd) {
   EXPECT_NEAR(g.LimitVelocity(Vec3(0.01, 0.011, 0.0), Vec3(4.5, 0.0, 0.0), tip, k).y(), 0.0, 1e-15);
 }
 
+TEST(ForceGuard, BackingOutCountsThePresentForceDownToHalfTheStopForce) {
+  // A contact that does not fall as the tip backs out of it (a shaft dragging on an edge)
+  // adds to whatever the motion meets: straight out, the new contact may add 4 - 1.5 N; from
+  // above the stop force, half the stop force, so that a back-off still moves.
+  const ForceGuard g = Guard();
+  const Vec3 tip(0.45, 0.0, 0.05);
+  const double k = 2200.0;
+  const Vec3 out = g.LimitVelocity(Vec3(0.08, 0.0, 0.0), Vec3(1.5, 0.0, 0.0), tip, k);
+  EXPECT_NEAR(k * g.StopDistance(out.norm()), 2.5, 1e-9);
+  EXPECT_NEAR(g.LineSpeedCap(Vec3(1.0, 0.0, 0.0), Vec3(1.5, 0.0, 0.0), tip, k), out.norm(), 1e-12);
+  const Vec3 wedged = g.LimitVelocity(Vec3(0.08, 0.0, 0.0), Vec3(6.0, 0.0, 0.0), tip, k);
+  EXPECT_NEAR(k * g.StopDistance(wedged.norm()), 2.0, 1e-9);
+  EXPECT_GT(wedged.x(), 0.0);
+}
+
 // The worst sum over every orientation of the surface met, searched by brute force, is the
 // stop force: the budget is neither too small nor too large.
 TEST(ForceGuard, TheBudgetIsTheWorstCaseOverTheSurfaceMet) {
