@@ -192,6 +192,8 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   state_ = State::kIdle;
   pending_.SetDelay(config.pending_points);
   path_.SetSpacing(config.path_spacing);
+  force_loop_.set_gains({config.force_setpoint_n, config.force_gain, config.force_integral_gain,
+                         config.gain_reference_stiffness});
   return Status::kOk;
 }
 
@@ -625,7 +627,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       turned_ = 0.0;
       travel_since_record_ = config_.record_spacing;
       curvature_ = 0.0;
-      force_integral_ = 0.0;
+      force_loop_.Reset();
       bend_turn_ = 0.0;
       bend_travel_ = 0.0;
     }
@@ -704,22 +706,16 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   travel_since_record_ += ds;
   last_tip_ = in.tip;
 
-  // PI force regulation along the normal (the integral takes up the steady pull of the
-  // surface curving away), tangent speed slowed on tight curves and while the force is far
-  // from its setpoint, and the plane's z held.
-  const double error = fn - config_.force_setpoint_n;
-  const double windup = 0.01 / config_.force_integral_gain;
-  force_integral_ = std::fmax(-windup, std::fmin(windup, force_integral_ + error * in.dt));
+  // The force regulated along the normal (force_loop.h), the tangent speed slowed on tight
+  // curves and while the force is far from its setpoint, and the plane's z held.
+  const double vn = force_loop_.Update(fn, in.dt, stiffness_);
+  const double error = force_loop_.error();
   double speed = config_.tangent_speed;
   const double bend = curvature_ * config_.curvature_radius_ref;
   if (bend > 1.0) speed /= bend;
-  speed *= std::fmax(0.3, 1.0 - std::abs(error) / config_.force_setpoint_n);
+  speed *= force_loop_.TangentShare();
   const Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
-  const double vz =
-      std::fmax(-0.01, std::fmin(0.01, (planner_.current_z() - in.commanded.z()) / 0.05));
-  const double schedule = std::fmin(1.0, config_.gain_reference_stiffness / stiffness_);
-  const double vn =
-      schedule * (config_.force_gain * error + config_.force_integral_gain * force_integral_);
+  const double vz = ForceLoop::HeightSpeed(planner_.current_z(), in.commanded.z());
   out.target = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
 
   // Recorded once the force has stayed in its band for a while: a settling force tilts the

@@ -22,6 +22,7 @@
 #include "common/math.h"
 #include "common/status.h"
 #include "firmware/core/explore/contact_point.h"
+#include "firmware/core/explore/force_loop.h"
 #include "firmware/core/explore/path_memory.h"
 #include "firmware/core/explore/pending_contacts.h"
 #include "firmware/core/explore/plane_planner.h"
@@ -356,7 +357,7 @@ class Explorer {
   double travel_since_record_ = 0.0;
   double curvature_ = 0.0;  // rad/m
   double bend_turn_ = 0.0;
-  double force_integral_ = 0.0;
+  ForceLoop force_loop_;
   double bend_travel_ = 0.0;
   std::uint32_t fit_samples_ = 0;
   double travel_filtered_ = 0.0;
