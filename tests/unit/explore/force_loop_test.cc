@@ -69,7 +69,8 @@ double SteadyError(double recede_speed, double stiffness, bool integral) {
 }
 
 TEST(ForceLoop, ClosedOnASpringItHoldsTheSetpointAsTheSurfaceRecedes) {
-  for (double k : {1000.0, 4000.0, 8000.0}) {
+  const double stiffnesses[] = {1000.0, 4000.0, 8000.0};
+  for (double k : stiffnesses) {
     EXPECT_NEAR(SteadyError(0.0, k, true), 0.0, 1e-6) << k;
     EXPECT_NEAR(SteadyError(0.002, k, true), 0.0, 1e-3) << k;
     // Without the integral the 2 mm/s recession leaves v / (Kp min(1, k_ref / k)) behind.
