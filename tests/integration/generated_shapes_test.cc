@@ -86,5 +86,21 @@ TEST(GeneratedShapes, ABackOffSlidingAlongAPrismsFaceIsNotReZeroedInContact) {
   EXPECT_GE(r.planes, 5u);
 }
 
+TEST(GeneratedShapes, AWayUpThatStaysBlockedEndsInASafeStop) {
+  SKIP_SANITIZED();
+  // A bottle whose wide top overhangs every plane: the shaft meets it on each, and the way up
+  // from under it is blocked. Each back-off pushed down, the next transit went up into it
+  // again, for 850 s without end (an unseen seed). Now: back-offs, then escapes along the
+  // free path, then a trapped stop, within a minute and under the nominal force.
+  const RunRow r = RunGenerated(12401, "bottle");
+  ASSERT_TRUE(r.started) << r.problem;
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.trip, "trapped");
+  EXPECT_GE(r.escapes, 1u);
+  EXPECT_LT(r.robot_s, 120.0);
+  EXPECT_LE(r.max_force_n, kNominalPeakN);
+  EXPECT_EQ(r.shaft_points, 0u);
+}
+
 }  // namespace
 }  // namespace tactus::property

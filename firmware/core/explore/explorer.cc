@@ -46,6 +46,11 @@ constexpr double kBackOffTimeoutS = 5.0;
 constexpr int kMaxBackOffRepeats = 2;
 // Above this the force's direction is the contact's, not noise (see BackOff).
 constexpr double kTrustForceN = 0.5;
+// Transits that meet the object again before one arrives (the way up from under a bottle's
+// wide top blocked, each back-off pushed down and the next transit up into it again: a run
+// that went on 850 s): past this many it escapes along the free path; past twice as many it
+// stops trapped.
+constexpr int kMaxTransitHits = 6;
 // Planes left as out of reach before the sides are given up for the top probe (a bowl's
 // undercut side, from its foot to its rim, 15 mm apart).
 constexpr int kMaxUnreachablePlanes = 40;
@@ -210,6 +215,7 @@ void Explorer::Start(const Vec3& tip) {
   largest_step_fraction_ = 0.0;
   plane_s_ = 0.0;
   transit_replans_ = 0;
+  transit_hits_ = 0;
   wide_rise_ = false;
   backoff_in_transit_ = false;
   backoff_at_plane_ = false;
@@ -445,6 +451,16 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     // last leg is its descent).
     const bool at_plane =
         to_plane && last_leg && std::abs(waypoints_[waypoint_index_].z() - in.commanded.z()) < 1e-4;
+    if (++transit_hits_ > 2 * kMaxTransitHits) {
+      trapped_ = true;
+      Enter(State::kDone, Reason::kTrapped, out);
+      out.mode = MotionMode::kHold;
+      return;
+    }
+    if (transit_hits_ > kMaxTransitHits) {
+      BeginEscape(in, out, Reason::kUnexpectedContact);
+      return;
+    }
     // (Not against the motion: leaving a touch, the surface pushes along it.)
     BackOff(in.force, Vec3::Zero(), -in.commanded_velocity, out, Reason::kUnexpectedContact);
     backoff_in_transit_ = to_plane && !at_plane;
@@ -471,6 +487,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     PositionTarget(waypoint_index_, out);
     return;
   }
+  transit_hits_ = 0;
   switch (after_) {
     case After::kRezeroThenSearch:
       transit_replans_ = 0;

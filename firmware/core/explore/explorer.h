@@ -385,7 +385,9 @@ class Explorer {
   double escape_travel_ = 0.0;
   double escape_leg_s_ = 0.0;  // s on the current leg
   double backoff_s_ = 0.0;     // s in the current back-off
-  int backoff_repeats_ = 0;    // back-offs again from one that ended still touching
+  int backoff_repeats_ = 0;
+  int transit_hits_ = 0;  // transits that met the object since one last arrived    // back-offs
+                          // again from one that ended still touching
   Vec3 escape_last_ = Vec3::Zero();
   bool trapped_ = false;
   std::uint16_t unreachable_ = 0;
