@@ -452,9 +452,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     const bool at_plane =
         to_plane && last_leg && std::abs(waypoints_[waypoint_index_].z() - in.commanded.z()) < 1e-4;
     if (++transit_hits_ > 2 * kMaxTransitHits) {
-      trapped_ = true;
-      Enter(State::kDone, Reason::kTrapped, out);
-      out.mode = MotionMode::kHold;
+      StopTrapped(out);
       return;
     }
     if (transit_hits_ > kMaxTransitHits) {
@@ -938,22 +936,23 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   return true;
 }
 
+void Explorer::StopTrapped(ExplorerOutputs& out) {
+  trapped_ = true;
+  Enter(State::kDone, Reason::kTrapped, out);
+  out.mode = MotionMode::kHold;
+}
+
 void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
   if (path_.size() == 0) {  // no free path known yet (the first approach): along the force
     if (++escapes_ > config_.max_escapes) {
-      trapped_ = true;
-      Enter(State::kDone, Reason::kTrapped, out);
-      out.mode = MotionMode::kHold;
+      StopTrapped(out);
       return;
     }
     BackOff(in.force, Vec3::Zero(), Outward(), out, reason);
     return;
   }
   if (state_ == State::kEscape && ++escapes_ >= config_.max_escapes) {
-    // Every way out it knows ran into something: stop and hold, never push harder.
-    trapped_ = true;
-    Enter(State::kDone, Reason::kTrapped, out);
-    out.mode = MotionMode::kHold;
+    StopTrapped(out);
     return;
   }
   if (state_ != State::kEscape) {

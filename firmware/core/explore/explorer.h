@@ -296,6 +296,8 @@ class Explorer {
   // The held contacts were possibly the shaft's: dropped.
   void DropPending();
   // Leaves along the free path, newest point first (or, without one, along the force).
+  // Every way out it knows ran into something: stop and hold, never push harder.
+  void StopTrapped(ExplorerOutputs& out);
   void BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason);
   void UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out);
   // The next point of the free path to head for: the oldest that the straight line from
@@ -385,9 +387,8 @@ class Explorer {
   double escape_travel_ = 0.0;
   double escape_leg_s_ = 0.0;  // s on the current leg
   double backoff_s_ = 0.0;     // s in the current back-off
-  int backoff_repeats_ = 0;
-  int transit_hits_ = 0;  // transits that met the object since one last arrived    // back-offs
-                          // again from one that ended still touching
+  int backoff_repeats_ = 0;    // back-offs again from one that ended still touching
+  int transit_hits_ = 0;       // transits that met the object since one last arrived
   Vec3 escape_last_ = Vec3::Zero();
   bool trapped_ = false;
   std::uint16_t unreachable_ = 0;
