@@ -4,6 +4,9 @@
 #include <cmath>
 
 namespace tactus::sim {
+namespace {
+constexpr double kSlackMargin = 1e-9;  // m
+}  // namespace
 
 Status ContactMaterial::Validate() const {
   const double values[] = {stiffness_n_per_m, damping_ns_per_m, tangential_stiffness_n_per_m,
@@ -66,10 +69,26 @@ const ContactState& ContactPhysics::Step(const Scene& scene, const Iso3& world_f
   const Vec3 centre = world_from_sensor * tool_.tip_centre;
   const Vec3 origin = world_from_sensor.translation();
 
-  // Fingertip on the object.
-  const SurfaceQuery tip = scene.QueryObject(centre);
-  Resolve(radius - tip.distance, centre - tip.distance * tip.normal, tip.normal,
-          centre - radius * tip.normal, material_.stiffness_n_per_m, dt, tip_friction_, state_.tip);
+  if (&scene != last_scene_) SceneMoved();
+  last_scene_ = &scene;
+  // How far the tip and the sensor moved since the last step: a cached clearance shrinks
+  // at most by this much (the distance is 1-Lipschitz).
+  const double moved = std::fmax((centre - last_centre_).norm(), (origin - last_origin_).norm());
+
+  // Fingertip on the object: while its clearance cannot have been used up, it is not
+  // touching and the query is skipped (the same result as querying: no contact).
+  tip_slack_ -= moved;
+  if (tip_slack_ > 0.0) {
+    Resolve(-tip_slack_, centre, Vec3::UnitZ(), centre, material_.stiffness_n_per_m, dt,
+            tip_friction_, state_.tip);
+  } else {
+    const SurfaceQuery tip = scene.QueryObject(centre);
+    // A margin for the rounding in the running subtraction above.
+    tip_slack_ = tip.distance - radius - kSlackMargin;
+    Resolve(radius - tip.distance, centre - tip.distance * tip.normal, tip.normal,
+            centre - radius * tip.normal, material_.stiffness_n_per_m, dt, tip_friction_,
+            state_.tip);
+  }
 
   // Fingertip on the table.
   const SurfaceQuery table = scene.QueryTable(centre);
@@ -87,16 +106,13 @@ const ContactState& ContactPhysics::Step(const Scene& scene, const Iso3& world_f
   double best = 1e9;
   double best_t = 0.0;
   SurfaceQuery best_q;
-  if (&scene != last_scene_) shaft_slack_.fill(0.0);
-  last_scene_ = &scene;
   if (scene.ObjectBoundDistance(centre) < length + rs) {
     constexpr double kCoarse = 0.008;
     constexpr double kFine = 0.001;
     const int coarse_steps =
         std::min(static_cast<int>((length - start) / kCoarse) + 1, kMaxShaftSamples);
-    // A sample's clearance shrinks at most by how far the shaft moved since it was queried
-    // (the distance is 1-Lipschitz): while that cannot use it up, the query is skipped.
-    const double moved = std::fmax((centre - last_centre_).norm(), (origin - last_origin_).norm());
+    // A sample's clearance shrinks at most by how far the shaft moved since it was queried:
+    // while that cannot use it up, the query is skipped.
     for (int i = 0; i < coarse_steps; ++i) {
       double& slack = shaft_slack_[static_cast<std::size_t>(i)];
       slack -= moved;

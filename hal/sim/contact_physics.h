@@ -55,8 +55,11 @@ class ContactPhysics {
   // Advances by dt with the sensor at world_from_sensor.
   const ContactState& Step(const Scene& scene, const Iso3& world_from_sensor, double dt);
   const ContactState& state() const { return state_; }
-  // The scene moved: the shaft's cached clearances no longer hold.
-  void SceneMoved() { shaft_slack_.fill(0.0); }
+  // The scene moved: the tip's and the shaft's cached clearances no longer hold.
+  void SceneMoved() {
+    shaft_slack_.fill(0.0);
+    tip_slack_ = 0.0;
+  }
   const ContactMaterial& material() const { return material_; }
 
  private:
@@ -79,6 +82,9 @@ class ContactPhysics {
   // the shaft was then (docs/sim.md).
   static constexpr int kMaxShaftSamples = 32;
   std::array<double, kMaxShaftSamples> shaft_slack_{};
+  // The same for the fingertip: its clearance from the object beyond touching, the last
+  // query's tip distance less the radius less how far the tip has moved since.
+  double tip_slack_ = 0.0;
   Vec3 last_centre_ = Vec3::Zero();
   Vec3 last_origin_ = Vec3::Zero();
   const Scene* last_scene_ = nullptr;

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <unordered_map>
+#include <utility>
 
 namespace tactus::sim {
 namespace {
@@ -98,24 +98,51 @@ std::string ParseAscii(const std::string& text, const std::string& path,
   return "";
 }
 
-struct VertexKey {
-  double x, y, z;
-  bool operator==(const VertexKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct VertexKeyHash {
-  std::size_t operator()(const VertexKey& k) const {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (double c : {k.x, k.y, k.z}) {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &c, sizeof bits);
-      h = (h ^ bits) * 0xBF58476D1CE4E5B9ull;
-      h ^= h >> 31;
-    }
-    return static_cast<std::size_t>(h);
-  }
-};
 std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) {
   return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+// Lexicographic on (x, y, z); -0 and +0 compare equal, so they weld.
+bool Before(const Vec3& a, const Vec3& b) {
+  if (a.x() != b.x()) return a.x() < b.x();
+  if (a.y() != b.y()) return a.y() < b.y();
+  return a.z() < b.z();
+}
+
+// Welds the triangles' corners (3t + k) by exact position: each corner's vertex id, ids
+// given in the order of first use. Sorted, not hashed: a 100k-triangle generated object's
+// load was a third of its property run with hash maps.
+std::vector<std::uint32_t> WeldCorners(const std::vector<std::array<Vec3, 3>>& triangles,
+                                       std::vector<Vec3>& vertices) {
+  struct Corner {
+    Vec3 p;
+    std::uint32_t c;
+  };
+  const std::size_t n = 3 * triangles.size();
+  std::vector<Corner> sorted(n);
+  for (std::size_t c = 0; c < n; ++c)
+    sorted[c] = {triangles[c / 3][c % 3], static_cast<std::uint32_t>(c)};
+  std::sort(sorted.begin(), sorted.end(), [](const Corner& a, const Corner& b) {
+    if (Before(a.p, b.p)) return true;
+    if (Before(b.p, a.p)) return false;
+    return a.c < b.c;
+  });
+  // Each corner's first corner at the same place (the lowest index: ties sort by index).
+  std::vector<std::uint32_t> first(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool same = i > 0 && !Before(sorted[i - 1].p, sorted[i].p);
+    first[sorted[i].c] = same ? first[sorted[i - 1].c] : sorted[i].c;
+  }
+  std::vector<std::uint32_t> id(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    if (first[c] == c) {
+      id[c] = static_cast<std::uint32_t>(vertices.size());
+      vertices.push_back(triangles[c / 3][c % 3]);
+    } else {
+      id[c] = id[first[c]];
+    }
+  }
+  return id;
 }
 
 }  // namespace
@@ -163,68 +190,68 @@ std::string MeshShape::ParseStl(const std::string& data, const std::string& path
 
 std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& triangles,
                                     const std::string& name) {
-  std::vector<Vec3> vertices;
-  std::vector<Face> faces;
-  // Hashed, not ordered: every id below is assigned in the triangles' order, so the result
-  // does not depend on the containers (and the welding took most of a 400k-triangle load
-  // with ordered maps).
-  std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> index;
-  std::unordered_map<std::uint64_t, std::uint32_t> directed;  // edge (a << 32 | b) -> face
   for (std::size_t t = 0; t < triangles.size(); ++t) {
-    Face f{};
-    for (std::size_t k = 0; k < 3; ++k) {
-      const Vec3& p = triangles[t][k];
+    for (const Vec3& p : triangles[t]) {
       // Beyond 100 m is a corrupted file (and overflows the volume; found by fuzzing).
       if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 100.0)
         return name + ": triangle " + std::to_string(t) + ": a vertex beyond 100 m";
-      // + 0.0 turns -0 into +0, which compare equal (and welded in the ordered map).
-      const VertexKey key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
-      const auto it = index.find(key);
-      if (it != index.end()) {
-        f.v[k] = it->second;
-      } else {
-        f.v[k] = static_cast<std::uint32_t>(vertices.size());
-        index.emplace(key, f.v[k]);
-        vertices.push_back(p);
-      }
     }
+  }
+  std::vector<Vec3> vertices;
+  const std::vector<std::uint32_t> corner = WeldCorners(triangles, vertices);
+  std::vector<Face> faces(triangles.size());
+  // The directed edges (a << 32 | b) with their corner (3t + k), sorted: the same edge twice
+  // in the same direction is non-manifold, reported at the later triangle.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> directed;
+  directed.reserve(corner.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      faces[t].v[k] = corner[3 * t + k];
+      directed.emplace_back(EdgeKey(corner[3 * t + k], corner[3 * t + (k + 1) % 3]),
+                            static_cast<std::uint32_t>(3 * t + k));
+    }
+  }
+  std::sort(directed.begin(), directed.end());
+  std::size_t twice = faces.size();  // the first triangle that repeats a directed edge
+  for (std::size_t i = 1; i < directed.size(); ++i) {
+    if (directed[i].first == directed[i - 1].first)
+      twice = std::min<std::size_t>(twice, directed[i].second / 3);
+  }
+  for (std::size_t t = 0; t < faces.size(); ++t) {
+    Face& f = faces[t];
     const Vec3 n = (vertices[f.v[1]] - vertices[f.v[0]]).cross(vertices[f.v[2]] - vertices[f.v[0]]);
     if (!(n.norm() > 1e-18)) return name + ": triangle " + std::to_string(t) + " is degenerate";
     f.normal = n.normalized();
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (!directed.emplace(EdgeKey(f.v[k], f.v[(k + 1) % 3]), static_cast<std::uint32_t>(t))
-               .second) {
-        return name + ": triangle " + std::to_string(t) +
-               ": non-manifold (an edge used twice in the same direction: more than two "
-               "triangles on it, or inconsistent orientation)";
-      }
+    if (t == twice) {
+      return name + ": triangle " + std::to_string(t) +
+             ": non-manifold (an edge used twice in the same direction: more than two "
+             "triangles on it, or inconsistent orientation)";
     }
-    faces.push_back(f);
   }
-  // Closed: every directed edge has its reverse. Edge ids from the lower-indexed direction.
-  std::unordered_map<std::uint64_t, std::uint32_t> edge_id;
-  std::vector<Vec3> edge_normals;
+  // Closed: every directed edge has its reverse. An edge's id is given at its a < b
+  // direction, to both corners that use it.
   std::size_t boundary = 0;
-  for (const auto& [edge, face] : directed) {
+  std::uint32_t edges = 0;
+  for (const auto& [edge, c] : directed) {
     const auto a = static_cast<std::uint32_t>(edge >> 32), b = static_cast<std::uint32_t>(edge);
-    if (directed.find(EdgeKey(b, a)) == directed.end()) ++boundary;
+    const auto it = std::lower_bound(directed.begin(), directed.end(),
+                                     std::pair<std::uint64_t, std::uint32_t>(EdgeKey(b, a), 0));
+    if (it == directed.end() || it->first != EdgeKey(b, a)) {
+      ++boundary;
+    } else if (a < b) {
+      faces[c / 3].e[c % 3] = edges;
+      faces[it->second / 3].e[it->second % 3] = edges;
+      ++edges;
+    }
   }
   if (boundary > 0) {
     return name + ": not closed (" + std::to_string(boundary) +
            " edges belong to one triangle only)";
   }
-  for (std::size_t t = 0; t < faces.size(); ++t) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      const std::uint32_t a = faces[t].v[k], b = faces[t].v[(k + 1) % 3];
-      const std::uint64_t key = EdgeKey(std::min(a, b), std::max(a, b));
-      auto it = edge_id.find(key);
-      if (it == edge_id.end()) {
-        it = edge_id.emplace(key, static_cast<std::uint32_t>(edge_normals.size())).first;
-        edge_normals.push_back(Vec3::Zero());
-      }
-      faces[t].e[k] = it->second;
-      edge_normals[it->second] += faces[t].normal;
-    }
+  // Each edge's normal sums its two faces' in triangle order.
+  std::vector<Vec3> edge_normals(edges, Vec3::Zero());
+  for (const Face& f : faces) {
+    for (std::uint32_t e : f.e) edge_normals[e] += f.normal;
   }
   // Angle-weighted vertex pseudo-normals, the volume, the box.
   std::vector<Vec3> vertex_normals(vertices.size(), Vec3::Zero());
@@ -253,21 +280,31 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
   nodes_.clear();
   nodes_.reserve(2 * faces_.size());
   nodes_.push_back({});
-  Build(0, 0, static_cast<std::uint32_t>(faces_.size()));
+  std::vector<FaceBound> bounds(faces_.size());
+  for (std::size_t i = 0; i < faces_.size(); ++i) {
+    FaceBound& fb = bounds[i];
+    fb.box = Empty();
+    fb.centre = Vec3::Zero();
+    for (std::uint32_t v : faces_[i].v) {
+      Grow(fb.box, vertices_[v]);
+      fb.centre += vertices_[v] / 3.0;
+    }
+    const std::array<std::uint32_t, 3>& v = faces_[i].v;
+    fb.sum = vertices_[v[0]] + vertices_[v[1]] + vertices_[v[2]];
+  }
+  Build(0, 0, static_cast<std::uint32_t>(faces_.size()), bounds);
   return "";
 }
 
-void MeshShape::Build(std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
+void MeshShape::Build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
+                      const std::vector<FaceBound>& bounds) {
   Bounds box = Empty();
   Bounds centres = Empty();
   for (std::uint32_t i = begin; i < end; ++i) {
-    const Face& f = faces_[order_[i]];
-    Vec3 c = Vec3::Zero();
-    for (std::uint32_t v : f.v) {
-      Grow(box, vertices_[v]);
-      c += vertices_[v] / 3.0;
-    }
-    Grow(centres, c);
+    const FaceBound& fb = bounds[order_[i]];
+    box.lower = box.lower.cwiseMin(fb.box.lower);
+    box.upper = box.upper.cwiseMax(fb.box.upper);
+    Grow(centres, fb.centre);
   }
   nodes_[node].box = box;
   if (end - begin <= 4) {
@@ -278,19 +315,16 @@ void MeshShape::Build(std::uint32_t node, std::uint32_t begin, std::uint32_t end
   Eigen::Index axis = 0;
   (centres.upper - centres.lower).maxCoeff(&axis);
   const std::uint32_t mid = begin + (end - begin) / 2;
-  auto centre = [&](std::uint32_t f) {
-    const Face& face = faces_[f];
-    return vertices_[face.v[0]](axis) + vertices_[face.v[1]](axis) + vertices_[face.v[2]](axis);
-  };
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                   [&](std::uint32_t a, std::uint32_t b) { return centre(a) < centre(b); });
+  std::nth_element(
+      order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+      [&](std::uint32_t a, std::uint32_t b) { return bounds[a].sum(axis) < bounds[b].sum(axis); });
   const auto left = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back({});
   nodes_.push_back({});
   nodes_[node].first = left;
   nodes_[node].count = 0;
-  Build(left, begin, mid);
-  Build(left + 1, mid, end);
+  Build(left, begin, mid, bounds);
+  Build(left + 1, mid, end, bounds);
 }
 
 SurfaceQuery MeshShape::Query(const Vec3& p) const {

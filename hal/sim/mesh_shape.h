@@ -43,7 +43,15 @@ class MeshShape final : public Shape {
     std::uint32_t first;  // leaf: first face index in order_; inner: left child
     std::uint32_t count;  // leaf: number of faces; inner: 0 (right child = left + 1)
   };
-  void Build(std::uint32_t node, std::uint32_t begin, std::uint32_t end);
+  // A face's box, its centroid, and its corners' sum (the split key, exact in the order
+  // the corners are added).
+  struct FaceBound {
+    Bounds box;
+    Vec3 centre;
+    Vec3 sum;
+  };
+  void Build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
+             const std::vector<FaceBound>& bounds);
 
   std::vector<Vec3> vertices_;
   std::vector<Vec3> vertex_normals_;

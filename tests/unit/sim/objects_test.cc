@@ -267,5 +267,33 @@ TEST_F(ContactPhysicsTest, TheShaftCollides) {
   EXPECT_FALSE(physics.state().any());
 }
 
+TEST_F(ContactPhysicsTest, CachedClearancesGiveTheSameContactsAsQueryingEveryStep) {
+  // In from 30 mm out at 20 mm/s, onto the cylinder, along it, and out again: the physics
+  // that skips queries while a clearance lasts against one that forgets it every step.
+  ContactPhysics fresh(contact::ToolGeometry{}, ContactMaterial{});
+  int touching = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double t = i * 0.001;
+    // The tip centre's distance from the axis: 30 mm clear, in to 1 mm deep by 1.55 s,
+    // held there until 2.5 s, then out.
+    const double touch = 0.035 + 0.010;
+    double out = touch + 0.030 - 0.020 * t;
+    if (t > 1.55) out = touch - 0.001;
+    if (t > 2.5) out = touch - 0.001 + 0.040 * (t - 2.5);
+    const double a = 0.2 * t;
+    const Iso3 pose = ToolAt(Vec3(out * std::cos(a), out * std::sin(a), 0.06 - 0.01 * t));
+    const ContactState& cached = physics.Step(scene, pose, 0.001);
+    fresh.SceneMoved();
+    const ContactState& every = fresh.Step(scene, pose, 0.001);
+    ASSERT_EQ(cached.tip.active, every.tip.active) << "step " << i;
+    ASSERT_EQ(cached.shaft.active, every.shaft.active) << "step " << i;
+    ASSERT_EQ(cached.at_sensor.force, every.at_sensor.force) << "step " << i;
+    ASSERT_EQ(cached.at_sensor.torque, every.at_sensor.torque) << "step " << i;
+    if (cached.tip.active) ++touching;
+  }
+  EXPECT_GT(touching, 100);  // it did touch, and let go (the last steps are clear)
+  EXPECT_FALSE(physics.state().tip.active);
+}
+
 }  // namespace
 }  // namespace tactus::sim
