@@ -16,6 +16,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/drivers/mxt_test.cc
   unit/drivers/omni_bridge_test.cc
   unit/explore/explorer_test.cc
+  unit/explore/escape_test.cc
   unit/explore/force_loop_test.cc
   unit/explore/plane_planner_test.cc
   unit/kinematics/kinematics_test.cc

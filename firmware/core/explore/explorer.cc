@@ -31,11 +31,6 @@ double TurnBetween(const Vec3& a, const Vec3& b) {
 Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
 
-// An escape merges path points that lie this close to one straight leg: round a convex corner
-// a chord cuts in by no more than this (0.2 mm at 8,000 N/m: 1.6 N).
-constexpr double kEscapeStraightness = 0.0002;  // m
-// An escape leg the guard holds back this long (pressed where the path was free) has failed.
-constexpr double kEscapeLegTimeoutS = 3.0;
 // A back-off the guard holds (the tip wedged: a mug's shaft on its rim and the tip on its
 // side, each pushing another way) escapes after this: a property run sat 830 s in one.
 constexpr double kBackOffTimeoutS = 5.0;
@@ -192,11 +187,13 @@ Status ExplorerConfig::Validate() const {
 Status Explorer::Configure(const ExplorerConfig& config) {
   const Status s = config.Validate();
   if (s != Status::kOk) return s;
+  const Status escape = escape_.Configure(
+      {config.escape_distance, config.max_escapes, config.path_spacing, config.force_setpoint_n});
+  if (escape != Status::kOk) return escape;
   config_ = config;
   stiffness_ = config.default_stiffness;
   state_ = State::kIdle;
   pending_.SetDelay(config.pending_points);
-  path_.SetSpacing(config.path_spacing);
   force_loop_.set_gains({config.force_setpoint_n, config.force_gain, config.force_integral_gain,
                          config.gain_reference_stiffness});
   return Status::kOk;
@@ -224,11 +221,9 @@ void Explorer::Start(const Vec3& tip) {
   stiffest_ = 0.0;
   presses_ = 0;
   planes_given_up_ = 0;
-  path_.Reset();
+  escape_.Reset();
   pending_.Clear();
   undercut_cycles_ = 0;
-  escapes_ = 0;
-  escapes_total_ = 0;
   trapped_ = false;
   unreachable_ = 0;
   contacts_dropped_ = 0;
@@ -320,7 +315,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   // Where the tip went (an escape retraces it, so not while it does: its points are indexed
   // from the newest).
   if (state_ != State::kIdle && state_ != State::kDone && state_ != State::kEscape)
-    path_.Add(in.commanded);
+    escape_.Remember(in.commanded);
   UpdateState(in, out);
   // A held contact goes out when this update recorded none.
   ContactPoint released;
@@ -943,81 +938,34 @@ void Explorer::StopTrapped(ExplorerOutputs& out) {
 }
 
 void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
-  if (path_.size() == 0) {  // no free path known yet (the first approach): along the force
-    if (++escapes_ > config_.max_escapes) {
+  switch (escape_.Begin(commanded_, in.force.norm(), state_ == State::kEscape)) {
+    case Escape::Start::kTrapped:
       StopTrapped(out);
       return;
-    }
-    BackOff(in.force, Vec3::Zero(), Outward(), out, reason);
-    return;
+    case Escape::Start::kNoPath:  // along the force
+      BackOff(in.force, Vec3::Zero(), Outward(), out, reason);
+      return;
+    case Escape::Start::kEscaping:
+      break;
   }
-  if (state_ == State::kEscape && ++escapes_ >= config_.max_escapes) {
-    StopTrapped(out);
-    return;
-  }
-  if (state_ != State::kEscape) {
-    ++escapes_total_;
-    escape_point_ = NextEscapePoint(-1);
-    escape_travel_ = 0.0;
-  }
-  escape_leg_s_ = 0.0;
-  escape_force_ = in.force.norm();
-  escape_last_ = commanded_;
   Enter(State::kEscape, reason, out);
   out.mode = MotionMode::kPosition;
-  out.target = path_.Newest(escape_point_);
+  out.target = escape_.Target();
   out.speed_cap = config_.near_transit_speed;
-}
-
-int Explorer::NextEscapePoint(int from) const {
-  const int n = path_.size();
-  if (from + 1 >= n) return n - 1;
-  const Vec3 start = from < 0 ? commanded_ : path_.Newest(from);
-  int best = from + 1;
-  for (int j = from + 2; j < n; ++j) {
-    const Vec3 end = path_.Newest(j);
-    const Vec3 d = end - start;
-    const double len = d.norm();
-    bool straight = true;
-    for (int k = from + 1; k < j && straight; ++k) {
-      const Vec3 p = path_.Newest(k) - start;
-      const double along = len > 0.0 ? p.dot(d) / len : 0.0;
-      straight = (p - (len > 0.0 ? along / len : 0.0) * d).norm() <= kEscapeStraightness;
-    }
-    if (!straight) break;
-    best = j;
-  }
-  return best;
 }
 
 void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
-  escape_travel_ += (commanded_ - escape_last_).norm();
-  escape_last_ = commanded_;
-  // Into something again, on a path that was free: another escape, further back.
-  if (in.in_contact && in.force.norm() > std::fmax(2.0 * config_.force_setpoint_n,
-                                                   escape_force_ + config_.force_setpoint_n)) {
-    BeginEscape(in, out, Reason::kUnexpectedContact);
-    return;
-  }
-  const Vec3 target = path_.Newest(escape_point_);
+  const Escape::Progress progress =
+      escape_.Update(in.commanded, AtRest(in), in.in_contact, in.force.norm(), in.dt);
   out.mode = MotionMode::kPosition;
-  out.target = target;
+  out.target = escape_.Target();
   out.speed_cap = config_.near_transit_speed;
-  escape_leg_s_ += in.dt;
-  if (escape_leg_s_ > kEscapeLegTimeoutS) {  // held back on a path that should be free
+  if (progress == Escape::Progress::kBlocked) {
     BeginEscape(in, out, Reason::kUnexpectedContact);
     return;
   }
-  if ((in.commanded - target).norm() > 1e-6 || !AtRest(in)) return;
-  const bool last = escape_point_ >= path_.size() - 1;
-  if ((escape_travel_ < config_.escape_distance || in.in_contact) && !last) {
-    escape_point_ = NextEscapePoint(escape_point_);
-    escape_leg_s_ = 0.0;
-    out.target = path_.Newest(escape_point_);
-    return;
-  }
+  if (progress == Escape::Progress::kMoving) return;
   // Out. The place it got stuck in is left, as after any back-off there.
-  escapes_ = 0;
   if (phase_ == Phase::kTop) {
     NextTopPoint(out);
     out.reason = Reason::kEscaped;
@@ -1047,7 +995,7 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
 void Explorer::PlanNext(ExplorerOutputs& out) {
   plane_losses_ = 0;
   plane_s_ = 0.0;
-  escapes_ = 0;
+  escape_.Succeeded();
   pending_.Flush();
   double z = 0.0;
   const NextPlane next = planner_.NextZ(z);

@@ -22,8 +22,8 @@
 #include "common/math.h"
 #include "common/status.h"
 #include "firmware/core/explore/contact_point.h"
+#include "firmware/core/explore/escape.h"
 #include "firmware/core/explore/force_loop.h"
-#include "firmware/core/explore/path_memory.h"
 #include "firmware/core/explore/pending_contacts.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/stiffness_fit.h"
@@ -235,7 +235,7 @@ class Explorer {
   // contacts dropped as possibly the shaft's, escapes along the free path.
   std::uint16_t unreachable() const { return unreachable_; }
   std::uint32_t contacts_dropped() const { return contacts_dropped_; }
-  std::uint32_t escapes() const { return escapes_total_; }
+  std::uint32_t escapes() const { return escape_.total(); }
   const PlanePlanner& planner() const { return planner_; }
   std::uint16_t planes_closed() const { return static_cast<std::uint16_t>(planner_.count()); }
   std::uint16_t planes_given_up() const { return planes_given_up_; }
@@ -295,14 +295,12 @@ class Explorer {
   bool Undercut(const ExplorerInputs& in, ExplorerOutputs& out);
   // The held contacts were possibly the shaft's: dropped.
   void DropPending();
-  // Leaves along the free path, newest point first (or, without one, along the force).
   // Every way out it knows ran into something: stop and hold, never push harder.
   void StopTrapped(ExplorerOutputs& out);
+  // Leaves along the free path (explore/escape.h), or, without one, backs off along the
+  // force.
   void BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason);
   void UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out);
-  // The next point of the free path to head for: the oldest that the straight line from
-  // the current one passes within half a spacing of every point between.
-  int NextEscapePoint(int from) const;
 
   void UpdateState(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -377,23 +375,16 @@ class Explorer {
   Vec3 last_tip_ = Vec3::Zero();
   Eigen::Vector2d plane_centroid_ = Eigen::Vector2d::Zero();  // search target
 
-  // The free path, the contacts held back, the escape.
-  PathMemory path_;
+  // The contacts held back, the escape along the free path.
   PendingContacts pending_;
+  Escape escape_;
   int undercut_cycles_ = 0;
-  int escape_point_ = 0;       // the free path's point the escape heads for (0: the newest)
-  int escapes_ = 0;            // failed escapes since the last that got out
-  double escape_force_ = 0.0;  // N, |force| as the escape began
-  double escape_travel_ = 0.0;
-  double escape_leg_s_ = 0.0;  // s on the current leg
-  double backoff_s_ = 0.0;     // s in the current back-off
-  int backoff_repeats_ = 0;    // back-offs again from one that ended still touching
-  int transit_hits_ = 0;       // transits that met the object since one last arrived
-  Vec3 escape_last_ = Vec3::Zero();
+  double backoff_s_ = 0.0;   // s in the current back-off
+  int backoff_repeats_ = 0;  // back-offs again from one that ended still touching
+  int transit_hits_ = 0;     // transits that met the object since one last arrived
   bool trapped_ = false;
   std::uint16_t unreachable_ = 0;
   std::uint32_t contacts_dropped_ = 0;
-  std::uint32_t escapes_total_ = 0;
   std::uint64_t now_ns_ = 0;  // this update's, for the contacts it records
   double point_sigma_ = 0.0;
 
