@@ -157,6 +157,7 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
       result.max_force_n = total.norm();
       result.max_force_t_s = t;
       result.max_force_state = out.state;
+      result.max_force_shaft_n = truth.shaft.force.norm();
     }
     result.max_penetration_m =
         std::fmax(result.max_penetration_m,

@@ -68,6 +68,9 @@ struct ExploreResult {
   double max_force_n = 0.0;    // largest true contact force on the probe
   double max_force_t_s = 0.0;  // robot time of it
   explore::State max_force_state = explore::State::kIdle;  // the explorer's state then
+  // The shaft's part of it (ground truth, N): above 0 the peak was the tip and the shaft at
+  // once, where the force guard's stop model (one new contact) does not hold.
+  double max_force_shaft_n = 0.0;
   double max_penetration_m = 0.0;  // deepest true penetration of tip, shaft or table
   std::uint32_t supervisor_trips = 0;
   safety::Trip trip = safety::Trip::kNone;

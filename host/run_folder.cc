@@ -142,6 +142,7 @@ std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
     << "  \"realtime_factor\": " << (r.wall_time_s > 0.0 ? r.robot_time_s / r.wall_time_s : 0.0)
     << ",\n"
     << "  \"max_force_n\": " << r.max_force_n << ",\n"
+    << "  \"max_force_shaft_n\": " << r.max_force_shaft_n << ",\n"
     << "  \"supervisor_trips\": " << r.supervisor_trips << ",\n"
     << "  \"trip\": \"" << safety::TripName(r.trip) << "\",\n"
     << "  \"arm_refusals\": " << r.arm_refusals << ",\n"

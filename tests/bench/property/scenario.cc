@@ -25,8 +25,9 @@ void PrintVerbose(const host::ExploreResult& result, const RunOptions& o) {
     std::printf("    t %.3f s %s (%s) trip %s, tip %.1f %.1f %.1f mm\n", e.t_s,
                 explore::StateName(e.state), explore::ReasonName(e.reason),
                 safety::TripName(e.trip), e.tip.x() * 1e3, e.tip.y() * 1e3, e.tip.z() * 1e3);
-  std::printf("    largest force %.2f N at %.3f s in %s\n", result.max_force_n,
-              result.max_force_t_s, explore::StateName(result.max_force_state));
+  std::printf("    largest force %.2f N at %.3f s in %s (the shaft's part %.2f N)\n",
+              result.max_force_n, result.max_force_t_s, explore::StateName(result.max_force_state),
+              result.max_force_shaft_n);
   const double at = o.around_s >= 0.0 ? o.around_s : result.max_force_t_s;
   for (const host::LogRow& row : result.log) {
     if (row.t_s < at - 0.3 || row.t_s > at + 0.05) continue;
@@ -165,6 +166,7 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
   row.started = true;
   row.max_force_n = result.max_force_n;
   row.max_force_state = explore::StateName(result.max_force_state);
+  row.max_force_shaft_n = result.max_force_shaft_n;
   row.max_penetration_mm = result.max_penetration_m * 1e3;
   row.terminated = result.finished || (o.planes > 0 && result.planes >= o.planes) ||
                    result.trip != safety::Trip::kNone;

@@ -66,6 +66,7 @@ struct RunRow {
   double worst_error_mm = 0.0;
   double robot_s = 0.0, wall_s = 0.0;
   double force_limit_n = 0.0;
+  double max_force_shaft_n = 0.0;  // the shaft's part of max_force_n
 };
 
 // Runs one scenario; with options.verbose it prints the run's transitions and the record

@@ -12,7 +12,7 @@
 namespace tactus::property {
 namespace {
 
-constexpr int kColumns = 23;
+constexpr int kColumns = 24;
 
 std::string Number(double v) {
   char buffer[64];
@@ -51,7 +51,8 @@ bool ToUnsigned(const std::string& s, unsigned long long& v) {
 const char* const kTableHeader =
     "run_seed,object,family,stiffness_n_per_m,friction,started,max_force_n,max_force_state,"
     "max_penetration_mm,terminated,trip,complete,planes,planes_given_up,shaft_points,held,"
-    "jumps,largest_step_n,largest_step_fraction,worst_error_mm,robot_s,wall_s,force_limit_n";
+    "jumps,largest_step_n,largest_step_fraction,worst_error_mm,robot_s,wall_s,force_limit_n,"
+    "max_force_shaft_n";
 
 std::string FormatRow(const RunRow& r) {
   std::ostringstream o;
@@ -62,7 +63,8 @@ std::string FormatRow(const RunRow& r) {
     << (r.complete ? 1 : 0) << ',' << r.planes << ',' << r.planes_given_up << ',' << r.shaft_points
     << ',' << r.held << ',' << r.jumps << ',' << Number(r.largest_step_n) << ','
     << Number(r.largest_step_fraction) << ',' << Number(r.worst_error_mm) << ','
-    << Number(r.robot_s) << ',' << Number(r.wall_s) << ',' << Number(r.force_limit_n);
+    << Number(r.robot_s) << ',' << Number(r.wall_s) << ',' << Number(r.force_limit_n) << ','
+    << Number(r.max_force_shaft_n);
   return o.str();
 }
 
@@ -83,12 +85,12 @@ std::string ReadTable(const std::string& path, std::vector<RunRow>& rows) {
       return at + std::to_string(f.size()) + " fields, not " + std::to_string(kColumns);
     RunRow r;
     unsigned long long seed = 0, flags[3] = {}, counts[5] = {};
-    double d[11] = {};
+    double d[12] = {};
     bool ok = ToUnsigned(f[0], seed) && ToUnsigned(f[5], flags[0]) && ToUnsigned(f[9], flags[1]) &&
               ToUnsigned(f[11], flags[2]);
     for (std::size_t k = 0; k < 5 && ok; ++k) ok = ToUnsigned(f[12 + k], counts[k]);
-    const int doubles[] = {3, 4, 6, 8, 17, 18, 19, 20, 21, 22};
-    for (int k = 0; k < 10 && ok; ++k) ok = ToDouble(f[static_cast<std::size_t>(doubles[k])], d[k]);
+    const int doubles[] = {3, 4, 6, 8, 17, 18, 19, 20, 21, 22, 23};
+    for (int k = 0; k < 11 && ok; ++k) ok = ToDouble(f[static_cast<std::size_t>(doubles[k])], d[k]);
     if (!ok || flags[0] > 1 || flags[1] > 1 || flags[2] > 1) return at + "a field is not a number";
     r.run_seed = seed;
     r.object = f[1];
@@ -113,6 +115,7 @@ std::string ReadTable(const std::string& path, std::vector<RunRow>& rows) {
     r.robot_s = d[7];
     r.wall_s = d[8];
     r.force_limit_n = d[9];
+    r.max_force_shaft_n = d[10];
     rows.push_back(r);
   }
   return "";
@@ -152,6 +155,10 @@ Summary Summarize(const std::vector<RunRow>& rows) {
     }
     s.force_limit_n = std::fmax(s.force_limit_n, r.force_limit_n);
     s.over_limit += r.max_force_n > r.force_limit_n ? 1 : 0;
+    if (r.max_force_n > kNominalPeakN) {
+      ++s.over_nominal;
+      s.over_nominal_shaft += r.max_force_shaft_n >= kShaftTouchN ? 1 : 0;
+    }
     s.not_terminated += r.terminated ? 0 : 1;
     s.tripped += r.trip != "none" ? 1 : 0;
     s.incomplete += r.complete ? 0 : 1;
@@ -177,15 +184,17 @@ std::string FormatSummary(const Summary& s, const std::string& title) {
   std::snprintf(
       buffer, sizeof buffer,
       "%s: %ld runs (%.0f s robot, %.1f s wall): peak true contact force max %.2f N, p99.9 %.2f "
-      "N, p99 %.2f N, median %.2f N (hard limit %.1f N, %ld above); max penetration %.2f mm; %ld "
+      "N, p99 %.2f N, median %.2f N (hard limit %.1f N, %ld above; %ld above the nominal %.1f "
+      "N, %ld of them with the shaft touching at the peak); max penetration %.2f mm; %ld "
       "did not terminate, %ld tripped the supervisor, %ld incomplete, %ld shaft points recorded, "
       "%ld failed to start, %ld F/T samples held as outliers; worst surface error %.3f mm\n"
       "force reading: largest one-sample step taken %.2f N; in a follow, largest step %.2f of "
       "the jump threshold, %ld follows left on a jump in %ld runs\n",
       title.c_str(), s.runs, s.robot_s, s.wall_s, s.max_force, s.p999, s.p99, s.p50,
-      s.force_limit_n, s.over_limit, s.max_penetration_mm, s.not_terminated, s.tripped,
-      s.incomplete, s.shaft_points, s.not_started, s.held, s.worst_error_mm, s.largest_step_n,
-      s.largest_fraction, s.jumps, s.jump_runs);
+      s.force_limit_n, s.over_limit, s.over_nominal, kNominalPeakN, s.over_nominal_shaft,
+      s.max_penetration_mm, s.not_terminated, s.tripped, s.incomplete, s.shaft_points,
+      s.not_started, s.held, s.worst_error_mm, s.largest_step_n, s.largest_fraction, s.jumps,
+      s.jump_runs);
   std::string out = buffer;
   if (s.runs > s.not_started) {
     std::snprintf(buffer, sizeof buffer,

@@ -6,7 +6,8 @@
 // comma):
 //   run_seed,object,family,stiffness_n_per_m,friction,started,max_force_n,max_force_state,
 //   max_penetration_mm,terminated,trip,complete,planes,planes_given_up,shaft_points,held,
-//   jumps,largest_step_n,largest_step_fraction,worst_error_mm,robot_s,wall_s,force_limit_n
+//   jumps,largest_step_n,largest_step_fraction,worst_error_mm,robot_s,wall_s,force_limit_n,
+//   max_force_shaft_n
 // `started` 0 rows carry the reason in `trip` (commas replaced by semicolons).
 #pragma once
 
@@ -18,6 +19,8 @@
 namespace tactus::property {
 
 extern const char* const kTableHeader;
+inline constexpr double kNominalPeakN = 4.0;  // issue 22: no fault, any object
+inline constexpr double kShaftTouchN = 0.02;  // the Mini45's one-sample noise in Fx
 
 std::string FormatRow(const RunRow& row);
 // "" or "file:line: problem".
@@ -29,6 +32,9 @@ std::string CheckCoverage(std::vector<RunRow>& rows, std::uint64_t& base_seed, l
 struct Summary {
   long runs = 0, not_started = 0, over_limit = 0, not_terminated = 0, tripped = 0, incomplete = 0,
        shaft_points = 0, held = 0, jumps = 0, jump_runs = 0;
+  // Runs whose peak passed the nominal kNominalPeakN, and of those, the ones where the shaft
+  // touched at the peak (at least kShaftTouchN of it).
+  long over_nominal = 0, over_nominal_shaft = 0;
   double max_force = 0.0, p999 = 0.0, p99 = 0.0, p50 = 0.0;
   double max_penetration_mm = 0.0, worst_error_mm = 0.0, robot_s = 0.0, wall_s = 0.0;
   double largest_step_n = 0.0, largest_fraction = 0.0, force_limit_n = 0.0;

@@ -36,6 +36,7 @@ TEST(PropertyTable, ARowReadsBackAsWritten) {
   RunRow a = Row(7, 3.25);
   a.trip = "force_limit";
   a.shaft_points = 2;
+  a.max_force_shaft_n = 1.75;
   RunRow b = Row(8, 1.5);
   b.started = false;
   b.problem = "the object overlaps the tool, at its start";
@@ -48,6 +49,7 @@ TEST(PropertyTable, ARowReadsBackAsWritten) {
   EXPECT_DOUBLE_EQ(rows[0].max_force_n, 3.25);
   EXPECT_EQ(rows[0].trip, "force_limit");
   EXPECT_EQ(rows[0].shaft_points, 2u);
+  EXPECT_DOUBLE_EQ(rows[0].max_force_shaft_n, 1.75);
   EXPECT_FALSE(rows[1].started);
   EXPECT_EQ(rows[1].problem, "the object overlaps the tool; at its start");  // no commas
 }
@@ -94,6 +96,18 @@ TEST(PropertyTable, PercentilesAreNearestRank) {
   // 1001 started: rank ceil(0.99 * 1001) = 991 -> 9.91 N; ceil(0.999 * 1001) = 1000 -> 10.0 N.
   EXPECT_DOUBLE_EQ(s.p99, 9.91);
   EXPECT_DOUBLE_EQ(s.p999, 10.0);
+}
+
+TEST(PropertyTable, PeaksAboveTheNominalCountTheOnesWithTheShaftTouching) {
+  std::vector<RunRow> rows = {Row(1, 3.9), Row(2, 4.2), Row(3, 4.6), Row(4, 5.1)};
+  rows[2].max_force_shaft_n = 1.77;                // the tip and the shaft at once
+  rows[3].max_force_shaft_n = 0.5 * kShaftTouchN;  // a brush below the noise: the tip's own
+  rows[0].max_force_shaft_n = 2.0;                 // under the nominal: not counted
+  const Summary s = Summarize(rows);
+  EXPECT_EQ(s.over_nominal, 3);
+  EXPECT_EQ(s.over_nominal_shaft, 1);
+  EXPECT_NE(FormatSummary(s, "t").find("3 above the nominal 4.0 N, 1 of them with the shaft"),
+            std::string::npos);
 }
 
 }  // namespace
