@@ -5,7 +5,15 @@
 #include <numeric>
 #include <vector>
 
+#include "hal/sim/scene_check.h"
+
 namespace tactus::sim {
+
+double LowestZ(const IndexedMesh& mesh) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : mesh.vertices) z = std::min(z, v.z());
+  return z;
+}
 
 int FloatingParts(const IndexedMesh& mesh, double clearance) {
   std::vector<std::uint32_t> parent(mesh.vertices.size());
@@ -41,7 +49,12 @@ std::string MakeGeneratedObject(std::uint64_t seed, const ShapeFamily* family,
     if (s != Status::kOk) return "the generator refused seed " + std::to_string(seed);
     std::string problem = MeshSolid(out.shape.solid, options, out.mesh);
     if (!problem.empty()) return problem;
-    if (FloatingParts(out.mesh, 2.0 * cell) > 0) continue;
+    // A part floating over the table, or a cut that took the whole foot away (the rig
+    // refuses an object whose lowest point is above the table's tolerance: 2 blobs of the
+    // 10,000 property runs did not start), is drawn again.
+    if (FloatingParts(out.mesh, 2.0 * cell) > 0 ||
+        LowestZ(out.mesh) > SceneLimits{}.table_tolerance)
+      continue;
     out.drawn_seed = drawn;
     problem = out.truth.SetTriangles(
         out.mesh.Triangles(), std::string("generated ") + FamilyName(out.shape.family) + " (seed " +

@@ -30,6 +30,9 @@ std::string MakeGeneratedObject(std::uint64_t seed, const ShapeFamily* family,
                                 const GeneratorLimits& limits, GeneratedObject& out,
                                 double cell = kGeneratedCell);
 
+// The mesh's lowest vertex (z, metres; +infinity for no vertices).
+double LowestZ(const IndexedMesh& mesh);
+
 // The mesh's connected parts (by shared vertices) whose lowest point is above `clearance`:
 // a part that floats over the table.
 int FloatingParts(const IndexedMesh& mesh, double clearance);

@@ -20,7 +20,8 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr std::array<const char*, 5> kBuiltins = {"bottle", "sphere", "cylinder", "rounded_box",
                                                   "cone"};
 
-void PrintVerbose(const host::ExploreResult& result, const RunOptions& o) {
+void PrintVerbose(const host::ExploreResult& result, const contact::ToolGeometry& tool,
+                  const RunOptions& o) {
   for (const host::Event& e : result.events)
     std::printf("    t %.3f s %s (%s) trip %s, tip %.1f %.1f %.1f mm\n", e.t_s,
                 explore::StateName(e.state), explore::ReasonName(e.reason),
@@ -47,10 +48,11 @@ void PrintVerbose(const host::ExploreResult& result, const RunOptions& o) {
     const double vertical = tv.norm() > 1e-6 ? f.dot(tv.normalized()) / f.norm() : 0.0;
     // The moment about the tip centre along the horizontal tangent, over R |F|: a tip contact
     // sliding horizontally cannot make it (friction's moment is about the vertical tangent).
-    const Vec3 m_sensor = c.wrench.torque - Vec3(0.0, 0.0, 0.1).cross(c.wrench.force);
+    const Vec3 m_sensor = c.wrench.torque - tool.tip_centre.cross(c.wrench.force);
     const Vec3 m = Vec3(m_sensor.x(), -m_sensor.y(), -m_sensor.z());
     const Vec3 th = Vec3::UnitZ().cross(n);
-    const double out_of_plane = th.norm() > 1e-6 ? m.dot(th.normalized()) / (0.01 * f.norm()) : 0.0;
+    const double out_of_plane =
+        th.norm() > 1e-6 ? m.dot(th.normalized()) / (tool.tip_radius * f.norm()) : 0.0;
     std::printf("    point: shaft %d vertical share %.3f chi2 %.1f mu %.2f moment share %.3f\n",
                 c.shaft_touching ? 1 : 0, vertical, c.residual_chi2, c.friction_ratio,
                 out_of_plane);
@@ -185,7 +187,7 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
   row.worst_error_mm = result.SurfaceErrorMax() * 1e3;
   row.robot_s = result.robot_time_s;
   row.wall_s = result.wall_time_s;
-  if (o.verbose) PrintVerbose(result, o);
+  if (o.verbose) PrintVerbose(result, rig.tool, o);
   return row;
 }
 

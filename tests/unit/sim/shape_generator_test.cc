@@ -7,6 +7,7 @@
 
 #include "common/random.h"
 #include "hal/sim/generated_object.h"
+#include "hal/sim/scene_check.h"
 
 namespace tactus::sim {
 namespace {
@@ -138,6 +139,25 @@ TEST(GeneratedObject, AMugHasAHoleThroughItsHandle) {
   const long v = static_cast<long>(g.mesh.vertices.size());
   const long f = static_cast<long>(g.mesh.faces.size());
   EXPECT_EQ(v - 3 * f / 2 + f, 0);
+}
+
+TEST(GeneratedObject, ABlobWhoseCutTookItsFootIsDrawnAgain) {
+  // Two of the 10,000 property runs' blobs (shape seeds 105002062 and 946966514) had a cut
+  // take the foot away: the lowest point 1.0-1.1 mm over the table, which the rig refuses.
+  const ShapeFamily blob = ShapeFamily::kBlob;
+  for (const std::uint64_t seed : {105002062ull, 946966514ull}) {
+    GeneratedObject g;
+    ASSERT_EQ(MakeGeneratedObject(seed, &blob, GeneratorLimits{}, g), "") << seed;
+    EXPECT_NE(g.drawn_seed, seed);  // drawn again
+    EXPECT_LE(LowestZ(g.mesh), SceneLimits{}.table_tolerance) << seed;
+    GeneratedShape first;
+    ASSERT_EQ(GenerateShape(seed, blob, GeneratorLimits{}, first), Status::kOk);
+    SolidMeshOptions options;
+    options.cell = kGeneratedCell;
+    IndexedMesh mesh;
+    ASSERT_EQ(MeshSolid(first.solid, options, mesh), "");
+    EXPECT_GT(LowestZ(mesh), SceneLimits{}.table_tolerance) << seed;  // the draw it replaced
+  }
 }
 
 TEST(GeneratedObject, FloatingPartsAreCounted) {
