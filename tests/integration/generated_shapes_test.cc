@@ -102,5 +102,28 @@ TEST(GeneratedShapes, AWayUpThatStaysBlockedEndsInASafeStop) {
   EXPECT_EQ(r.shaft_points, 0u);
 }
 
+TEST(GeneratedShapes, OneContactAtTheStiffestAllowedStopsUnderTheNominalPeak) {
+  SKIP_SANITIZED();
+  // The guard's stop model (force_guard.h) for the single contact it is derived for: every
+  // built-in shape at the configuration's stiffest 10,000 N/m, nearly frictionless (the
+  // largest normal force for a given stop), two planes each: 3.67-3.75 N. The property runs'
+  // peaks above 4 N are the tip and the shaft meeting things at once, which it does not model.
+  for (const char* object : {"bottle", "sphere", "cylinder", "rounded_box", "cone"}) {
+    Scenario s;
+    s.object = object;
+    s.family = object;
+    s.stiffness = 10000.0;
+    s.kinetic_friction = 0.05;
+    RunOptions o;
+    o.planes = 2;
+    const RunRow r = property::Run(s, o);
+    ASSERT_TRUE(r.started) << r.problem;
+    EXPECT_EQ(r.trip, "none") << object;
+    EXPECT_LE(r.max_force_n, kNominalPeakN) << object << " in " << r.max_force_state;
+    EXPECT_GT(r.max_force_n, 2.0) << object;         // it did press and stop at that stiffness
+    EXPECT_LT(r.max_force_shaft_n, 0.02) << object;  // the tip alone
+  }
+}
+
 }  // namespace
 }  // namespace tactus::property
