@@ -432,6 +432,27 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
   }
 }
 
+void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
+  const bool to_plane = after_ == After::kRezeroThenSearch && phase_ == Phase::kSides;
+  const bool last_leg = waypoint_index_ == waypoint_count_ - 1;
+  // The last leg of a move to a plane runs in at the plane's z (the first approach's last
+  // leg is its descent).
+  const bool at_plane =
+      to_plane && last_leg && std::abs(waypoints_[waypoint_index_].z() - in.commanded.z()) < 1e-4;
+  if (++transit_hits_ > 2 * kMaxTransitHits) {
+    StopTrapped(out);
+    return;
+  }
+  if (transit_hits_ > kMaxTransitHits) {
+    BeginEscape(in, out, Reason::kUnexpectedContact);
+    return;
+  }
+  // (Not against the motion: leaving a touch, the surface pushes along it.)
+  BackOff(in.force, Vec3::Zero(), -in.commanded_velocity, out, Reason::kUnexpectedContact);
+  backoff_in_transit_ = to_plane && !at_plane;
+  backoff_at_plane_ = at_plane;
+}
+
 void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (after_ == After::kClosePlane) {
     ClosePlane(out);
@@ -440,24 +461,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (!in.in_contact) transit_armed_ = true;
   // A contact where none is expected; or, while still leaving a contact, a force that grows.
   if (in.in_contact && (transit_armed_ || in.force.norm() > 2.0 * config_.force_setpoint_n)) {
-    const bool to_plane = after_ == After::kRezeroThenSearch && phase_ == Phase::kSides;
-    const bool last_leg = waypoint_index_ == waypoint_count_ - 1;
-    // The last leg of a move to a plane runs in at the plane's z (the first approach's
-    // last leg is its descent).
-    const bool at_plane =
-        to_plane && last_leg && std::abs(waypoints_[waypoint_index_].z() - in.commanded.z()) < 1e-4;
-    if (++transit_hits_ > 2 * kMaxTransitHits) {
-      StopTrapped(out);
-      return;
-    }
-    if (transit_hits_ > kMaxTransitHits) {
-      BeginEscape(in, out, Reason::kUnexpectedContact);
-      return;
-    }
-    // (Not against the motion: leaving a touch, the surface pushes along it.)
-    BackOff(in.force, Vec3::Zero(), -in.commanded_velocity, out, Reason::kUnexpectedContact);
-    backoff_in_transit_ = to_plane && !at_plane;
-    backoff_at_plane_ = at_plane;
+    TransitHit(in, out);
     return;
   }
   // A transit starts from rest: following ends at 35 mm/s, and a position plan from rest is
@@ -476,6 +480,17 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   // Arrived at rest (a position plan ends pinned at v = a = 0), so the next waypoint's
   // plan starts from rest too.
   if ((in.commanded - target).norm() > 1e-6 || !AtRest(in)) return;
+  // Arrived still touching where a re-zero comes next (a transit that began in contact as a
+  // plane closed and dragged the tip along the surface down to the next plane, 1.5 N growing
+  // to 2.5 N, none of it a new contact): re-zeroing there took 2.5 N into the bias, and a
+  // back-off then pressed 6.7 N while it read 4.0 N (built-in property run 4527). It backs
+  // off as from a contact met on the way.
+  const bool rezero_next = after_ == After::kRezeroThenSearch || after_ == After::kTopProbe;
+  if (waypoint_index_ + 1 >= waypoint_count_ && rezero_next &&
+      (in.in_contact || in.force.norm() >= kTrustForceN)) {
+    TransitHit(in, out);
+    return;
+  }
   if (++waypoint_index_ < waypoint_count_) {
     PositionTarget(waypoint_index_, out);
     return;

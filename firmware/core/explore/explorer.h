@@ -304,6 +304,9 @@ class Explorer {
 
   void UpdateState(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
+  // A transit met the object (or arrived still touching it where a re-zero comes next): back
+  // off and re-plan, escape past kMaxTransitHits, stop trapped past twice as many.
+  void TransitHit(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out);
