@@ -369,6 +369,39 @@ TEST(Explorer, ABackOffThatEndsStillTouchingNeverReZeros) {
   EXPECT_TRUE(rezeroed);
 }
 
+TEST(Explorer, ATransitThatArrivesStillTouchingBacksOffInsteadOfReZeroing) {
+  // A transit that began in contact and never left it (the tip dragged along the surface
+  // from a closed plane down to the next one): at its end a re-zero would take the contact
+  // into the bias. It backs off as from a contact met on the way.
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  w.object = false;
+  w.phantom = 1.4;  // under the transit's 3 N for a contact it is still leaving
+  w.phantom_direction = Vec3(0.0, 1.0, 0.0);
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ExplorerOutputs o;
+  int cycles = 0;
+  for (; cycles < 20000 && e.state() == State::kTransit; ++cycles) {
+    o = e.Update(w.Sense());
+    EXPECT_FALSE(o.request_rezero);
+    w.Apply(o);
+  }
+  EXPECT_TRUE(e.state() == State::kBackOff) << StateName(e.state());
+  EXPECT_TRUE(o.reason == Reason::kUnexpectedContact) << ReasonName(o.reason);
+  EXPECT_NEAR(w.commanded.z(), 0.012, 1e-9);  // at the plane, where the re-zero would be
+  // Free again: the run goes on, and re-zeroes where nothing touches.
+  w.phantom = 0.0;
+  bool rezeroed = false;
+  for (int i = 0; i < 20000 && !rezeroed; ++i) {
+    o = e.Update(w.Sense());
+    rezeroed = o.request_rezero;
+    w.Apply(o);
+  }
+  EXPECT_TRUE(rezeroed);
+}
+
 TEST(Explorer, AJumpThresholdGrowsWithTheStiffnessTimesTheTipsTravel) {
   // At the follow's 35 mm/s on the 2,000 N/m cylinder, one 1 ms sample may move the force
   // by 0.07 N: the threshold is 0.5 N + 2 x that. A step above it leaves, one under it
