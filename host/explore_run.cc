@@ -74,11 +74,6 @@ void SetComplete(const ExploreOptions& options, ExploreResult& result) {
 
 namespace {
 
-// A point counts as recorded with the shaft touching (ground truth, for the tests and
-// summary.json) when the rig's shaft pressed with at least this: the Mini45's one-sample
-// noise in Fx (docs/REFERENCE: 0.020 N, 1 sigma).
-constexpr double kShaftLoadN = 0.02;
-
 // The Controller in this process.
 class LocalBackend final : public ControllerBackend {
  public:

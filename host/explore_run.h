@@ -55,6 +55,11 @@ struct Event {
   Vec3 tip;  // measured tip centre, world
 };
 
+// A point counts as recorded with the shaft touching (ground truth, for the tests and
+// summary.json), and a peak as the tip's and the shaft's, when the rig's shaft pressed with
+// at least this: the Mini45's one-sample noise in Fx (docs/REFERENCE: 0.020 N, 1 sigma).
+inline constexpr double kShaftLoadN = 0.02;
+
 struct ExploreResult {
   std::vector<RecordedContact> contacts;
   // Recorded, then withdrawn: under an overhang found later, where the shaft may have brushed

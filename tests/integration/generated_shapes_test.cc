@@ -6,12 +6,10 @@
 // true contact force at or under the nominal 4 N (the overhang's back-offs: under 5 N).
 #include <gtest/gtest.h>
 
-#include "tests/bench/property/scenario.h"
+#include "tests/bench/property/table.h"
 
 namespace tactus::property {
 namespace {
-
-constexpr double kNominalPeakN = 4.0;  // issue 22: no fault, any object of the generator
 
 RunRow RunGenerated(std::uint64_t run_seed, const char* family) {
   const Scenario s = Draw(run_seed, ObjectSet::kGenerated);

@@ -64,7 +64,6 @@ class Escape {
   const Vec3& Target() const { return path_.Newest(point_); }
   // Escapes begun since Reset (the retries of one escape count once).
   std::uint32_t total() const { return total_; }
-  const PathMemory& path() const { return path_; }
 
  private:
   // The next point to head for from point `from` (-1: from `commanded`): the oldest that the

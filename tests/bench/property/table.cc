@@ -157,7 +157,7 @@ Summary Summarize(const std::vector<RunRow>& rows) {
     s.over_limit += r.max_force_n > r.force_limit_n ? 1 : 0;
     if (r.max_force_n > kNominalPeakN) {
       ++s.over_nominal;
-      s.over_nominal_shaft += r.max_force_shaft_n >= kShaftTouchN ? 1 : 0;
+      s.over_nominal_shaft += r.max_force_shaft_n >= host::kShaftLoadN ? 1 : 0;
     }
     s.not_terminated += r.terminated ? 0 : 1;
     s.tripped += r.trip != "none" ? 1 : 0;

@@ -14,13 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "host/explore_run.h"
 #include "tests/bench/property/scenario.h"
 
 namespace tactus::property {
 
 extern const char* const kTableHeader;
 inline constexpr double kNominalPeakN = 4.0;  // issue 22: no fault, any object
-inline constexpr double kShaftTouchN = 0.02;  // the Mini45's one-sample noise in Fx
 
 std::string FormatRow(const RunRow& row);
 // "" or "file:line: problem".
@@ -33,7 +33,7 @@ struct Summary {
   long runs = 0, not_started = 0, over_limit = 0, not_terminated = 0, tripped = 0, incomplete = 0,
        shaft_points = 0, held = 0, jumps = 0, jump_runs = 0;
   // Runs whose peak passed the nominal kNominalPeakN, and of those, the ones where the shaft
-  // touched at the peak (at least kShaftTouchN of it).
+  // touched at the peak (at least host::kShaftLoadN of it).
   long over_nominal = 0, over_nominal_shaft = 0;
   double max_force = 0.0, p999 = 0.0, p99 = 0.0, p50 = 0.0;
   double max_penetration_mm = 0.0, worst_error_mm = 0.0, robot_s = 0.0, wall_s = 0.0;

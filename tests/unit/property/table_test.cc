@@ -100,9 +100,9 @@ TEST(PropertyTable, PercentilesAreNearestRank) {
 
 TEST(PropertyTable, PeaksAboveTheNominalCountTheOnesWithTheShaftTouching) {
   std::vector<RunRow> rows = {Row(1, 3.9), Row(2, 4.2), Row(3, 4.6), Row(4, 5.1)};
-  rows[2].max_force_shaft_n = 1.77;                // the tip and the shaft at once
-  rows[3].max_force_shaft_n = 0.5 * kShaftTouchN;  // a brush below the noise: the tip's own
-  rows[0].max_force_shaft_n = 2.0;                 // under the nominal: not counted
+  rows[2].max_force_shaft_n = 1.77;                     // the tip and the shaft at once
+  rows[3].max_force_shaft_n = 0.5 * host::kShaftLoadN;  // a brush below the noise: the tip's own
+  rows[0].max_force_shaft_n = 2.0;                      // under the nominal: not counted
   const Summary s = Summarize(rows);
   EXPECT_EQ(s.over_nominal, 3);
   EXPECT_EQ(s.over_nominal_shaft, 1);
