@@ -247,7 +247,8 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
                                    rig_config.tool.shaft_radius * rig_config.tool.shaft_radius));
   shadow.tip_radius = rig_config.tool.tip_radius;
   for (const Event& e : result.events)
-    if (e.state == explore::State::kBackOff && e.reason == explore::Reason::kUndercut)
+    if ((e.state == explore::State::kBackOff || e.state == explore::State::kEscape) &&
+        (e.reason == explore::Reason::kUndercut || e.reason == explore::Reason::kUnexpectedContact))
       shadow.undercut_tips.push_back(e.tip);
   WithdrawShadowed(result.contacts, result.withdrawn, shadow);
   result.shaft_contacts_recorded = 0;

@@ -100,6 +100,28 @@ TEST(GeneratedShapes, AWayUpThatStaysBlockedEndsInASafeStop) {
   EXPECT_EQ(r.shaft_points, 0u);
 }
 
+TEST(GeneratedShapes, AnEscapeKeepsNoPointTheShaftMayHaveTouched) {
+  SKIP_SANITIZED();
+  // A mug: the follow's reading jumps as the tip slides into the handle's gap, the back-off
+  // meets the object again and escapes. The points the follow still held went out after the
+  // escape, one of them with the shaft's foot on the handle (0.21 N, 11 mm above the tip's
+  // centre); an escape now drops them.
+  const RunRow r = RunGenerated(6946, "mug");
+  ExpectSafe(r);
+  EXPECT_GE(r.escapes, 1u);
+}
+
+TEST(GeneratedShapes, PointsUnderAFlareABackOffMetAreWithdrawn) {
+  SKIP_SANITIZED();
+  // A vase: the follow at 58 mm records a point with the shaft brushing the flare 46 mm above
+  // the tip's centre (0.15 N); the top probe's transits meet the flare at 73 mm and back off.
+  // Where a back-off met the object, the points whose shaft passed within reach of it are
+  // withdrawn, as under an undercut's back-off.
+  const RunRow r = RunGenerated(7052, "vase");
+  ExpectSafe(r);
+  EXPECT_GE(r.withdrawn, 1u);
+}
+
 TEST(GeneratedShapes, OneContactAtTheStiffestAllowedStopsUnderTheNominalPeak) {
   SKIP_SANITIZED();
   // The guard's stop model (force_guard.h) for the single contact it is derived for: every

@@ -953,6 +953,9 @@ void Explorer::StopTrapped(ExplorerOutputs& out) {
 }
 
 void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
+  // A back-off that meets the object again had the tool wedged (a tip between a handle and
+  // its mug): what the follow still holds may have been measured with the shaft touching.
+  DropPending();
   switch (escape_.Begin(commanded_, in.force.norm(), state_ == State::kEscape)) {
     case Escape::Start::kTrapped:
       StopTrapped(out);

@@ -332,6 +332,40 @@ TEST(Explorer, AReadingThatJumpsInAFollowIsLeftAndTheStiffnessMeasuredAnew) {
   EXPECT_EQ(e.planes_given_up(), 0u);
 }
 
+TEST(Explorer, AnEscapeDropsThePointsTheFollowStillHeld) {
+  // A back-off that meets the object again had the tool wedged (a tip between a mug's handle
+  // and its wall): the points the follow still held may have been measured with the shaft
+  // touching (the property runs' mugs recorded them once the escape was out).
+  Explorer e;
+  ExplorerConfig c = Config();
+  ASSERT_EQ(e.Configure(c), Status::kOk);
+  World w;
+  StartFollowing(e, w, 300);
+  const std::uint32_t dropped = e.contacts_dropped();
+  w.scale = 1.5;  // a reading jump leaves the follow, holding its last points
+  w.step_n = 0.75;
+  ExplorerOutputs o = e.Update(w.Sense());
+  ASSERT_TRUE(e.state() == State::kBackOff);
+  w.Apply(o);
+  w.step_n = 0.0;
+  w.phantom = 5.0;  // wherever the tip goes, it is pushed: the back-off meets the object again
+  int recorded = 0;
+  for (int i = 0; i < 2000 && e.state() != State::kEscape; ++i) {
+    o = e.Update(w.Sense());
+    recorded += o.record ? 1 : 0;
+    w.Apply(o);
+  }
+  ASSERT_TRUE(e.state() == State::kEscape) << StateName(e.state());
+  EXPECT_EQ(e.contacts_dropped(), dropped + static_cast<std::uint32_t>(c.pending_points));
+  w.phantom = 0.0;
+  for (int i = 0; i < 20000 && e.state() != State::kGuardedMove; ++i) {
+    o = e.Update(w.Sense());
+    recorded += o.record ? 1 : 0;
+    w.Apply(o);
+  }
+  EXPECT_EQ(recorded, 0);
+}
+
 TEST(Explorer, ABackOffThatEndsStillTouchingNeverReZeros) {
   // A back-off along a wrong normal slides along a low-friction face and ends still pressed
   // (1.4 N). A re-zero there takes the contact into the bias; it backs off again along the
