@@ -15,6 +15,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/drivers/ati_netcan_test.cc
   unit/drivers/mxt_test.cc
   unit/drivers/omni_bridge_test.cc
+  unit/explore/back_off_test.cc
   unit/explore/explorer_test.cc
   unit/explore/escape_test.cc
   unit/explore/force_loop_test.cc

@@ -31,16 +31,6 @@ double TurnBetween(const Vec3& a, const Vec3& b) {
 Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
 
-// A back-off the guard holds (the tip wedged: a mug's shaft on its rim and the tip on its
-// side, each pushing another way) escapes after this: a property run sat 830 s in one.
-constexpr double kBackOffTimeoutS = 5.0;
-// A back-off that ends still pressed (it slid along a low-friction face instead of leaving
-// it: a prism's corner read a wrong normal) backs off again along the force it feels, this
-// many times, then escapes the way it came. Re-zeroing there took the contact into the bias:
-// the follow then read 1.4 N in free air and slid 250 mm off the object recording points.
-constexpr int kMaxBackOffRepeats = 2;
-// Above this the force's direction is the contact's, not noise (see BackOff).
-constexpr double kTrustForceN = 0.5;
 // Transits that meet the object again before one arrives (the way up from under a bottle's
 // wide top blocked, each back-off pushed down and the next transit up into it again: a run
 // that went on 850 s): past this many it escapes along the free path; past twice as many it
@@ -190,6 +180,9 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   const Status escape = escape_.Configure(
       {config.escape_distance, config.max_escapes, config.path_spacing, config.force_setpoint_n});
   if (escape != Status::kOk) return escape;
+  const Status backoff =
+      backoff_.Configure({config.backoff_distance, config.floor_z, config.force_setpoint_n});
+  if (backoff != Status::kOk) return backoff;
   config_ = config;
   stiffness_ = config.default_stiffness;
   state_ = State::kIdle;
@@ -373,62 +366,55 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
     case State::kEscape:
       UpdateEscape(in, out);
       break;
-    case State::kBackOff:
-      // Backing off into something (between a mug's handle and its wall, or a direction from
-      // a faint reading): the force grows well past where it began. Out the way it came.
-      if (in.in_contact && in.force.norm() > std::fmax(2.0 * config_.force_setpoint_n,
-                                                       backoff_force_ + config_.force_setpoint_n)) {
-        BeginEscape(in, out, Reason::kUnexpectedContact);
-        break;
-      }
-      backoff_s_ += in.dt;
-      if (backoff_s_ > kBackOffTimeoutS) {
+    case State::kBackOff: {
+      const BackOff::Progress progress =
+          backoff_.Update(in.commanded, AtRest(in), in.in_contact, in.force.norm(), in.dt);
+      if (progress == BackOff::Progress::kWedged) {
         BeginEscape(in, out, Reason::kUnexpectedContact);
         break;
       }
       PositionTarget(0, out);
-      if ((in.commanded - waypoints_[0]).norm() < 1e-6 && AtRest(in)) {
-        if (in.in_contact && in.force.norm() >= kTrustForceN) {
-          // Still touching: what follows (a re-zero, a search) needs the tip free.
-          if (++backoff_repeats_ > kMaxBackOffRepeats) {
-            BeginEscape(in, out, Reason::kUnexpectedContact);
-          } else {
-            BackOff(in.force, Vec3::Zero(), last_normal_, out, backoff_reason_);
-          }
-          break;
-        }
-        if (phase_ == Phase::kTop) {
-          NextTopPoint(out);
-          break;
-        }
-        if (backoff_at_plane_) {
-          // The surface is nearer than the planes below said: search for it from here.
-          out.request_rezero = true;
-          rezero_cycles_ = 0;
-          Enter(State::kRezero, Reason::kBackedOff, out);
-          break;
-        }
-        // Something sticks out where the planes have not been (an overhang over a shaft
-        // contact, a wider object above): the next rise goes up at the search radius.
-        wide_rise_ = true;
-        if (backoff_in_transit_ && transit_replans_ < config_.max_transit_replans) {
-          // Hit on the way to a plane that was never reached: that says nothing about the
-          // plane, so it is planned again (marking it empty put the top too low).
-          ++transit_replans_;
-          PlanNext(out);
-          out.reason = Reason::kBackedOff;
-        } else if (backoff_reason_ == Reason::kShaftContact ||
-                   backoff_reason_ == Reason::kUndercut) {
-          // The object is there, out of this tool's reach: not an empty plane (marking it so
-          // put the top below a bowl's rim), and the run goes on above it.
-          ++unreachable_;
-          planner_.MarkUnreachable();
-          GiveUpPlane(out, Reason::kBackedOff, false);
-        } else {
-          GiveUpPlane(out, Reason::kBackedOff);
-        }
+      if (progress == BackOff::Progress::kMoving) break;
+      if (progress == BackOff::Progress::kStillTouching) {
+        BeginBackOff(in.force, Vec3::Zero(), last_normal_, out, backoff_reason_);
+        break;
       }
+      BackedOff(out);
       break;
+    }
+  }
+}
+
+// A back-off ended clear: what comes after it, from what it backed off from.
+void Explorer::BackedOff(ExplorerOutputs& out) {
+  if (phase_ == Phase::kTop) {
+    NextTopPoint(out);
+    return;
+  }
+  if (backoff_at_plane_) {
+    // The surface is nearer than the planes below said: search for it from here.
+    out.request_rezero = true;
+    rezero_cycles_ = 0;
+    Enter(State::kRezero, Reason::kBackedOff, out);
+    return;
+  }
+  // Something sticks out where the planes have not been (an overhang over a shaft
+  // contact, a wider object above): the next rise goes up at the search radius.
+  wide_rise_ = true;
+  if (backoff_in_transit_ && transit_replans_ < config_.max_transit_replans) {
+    // Hit on the way to a plane that was never reached: that says nothing about the
+    // plane, so it is planned again (marking it empty put the top too low).
+    ++transit_replans_;
+    PlanNext(out);
+    out.reason = Reason::kBackedOff;
+  } else if (backoff_reason_ == Reason::kShaftContact || backoff_reason_ == Reason::kUndercut) {
+    // The object is there, out of this tool's reach: not an empty plane (marking it so
+    // put the top below a bowl's rim), and the run goes on above it.
+    ++unreachable_;
+    planner_.MarkUnreachable();
+    GiveUpPlane(out, Reason::kBackedOff, false);
+  } else {
+    GiveUpPlane(out, Reason::kBackedOff);
   }
 }
 
@@ -448,7 +434,7 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   // (Not against the motion: leaving a touch, the surface pushes along it.)
-  BackOff(in.force, Vec3::Zero(), -in.commanded_velocity, out, Reason::kUnexpectedContact);
+  BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, out, Reason::kUnexpectedContact);
   backoff_in_transit_ = to_plane && !at_plane;
   backoff_at_plane_ = at_plane;
 }
@@ -487,7 +473,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   // off as from a contact met on the way.
   const bool rezero_next = after_ == After::kRezeroThenSearch || after_ == After::kTopProbe;
   if (waypoint_index_ + 1 >= waypoint_count_ && rezero_next &&
-      (in.in_contact || in.force.norm() >= kTrustForceN)) {
+      (in.in_contact || in.force.norm() >= BackOff::kTrustForceN)) {
     TransitHit(in, out);
     return;
   }
@@ -558,7 +544,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = config_.press_speed * direction_;
   if (OffTip(in)) {
     DropPending();
-    BackOff(in.force, direction_, -direction_, out, Reason::kShaftContact);
+    BeginBackOff(in.force, direction_, -direction_, out, Reason::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
@@ -583,7 +569,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       NextTopPoint(out);
       out.reason = Reason::kTopMissed;
     } else {
-      BackOff(in.force, direction_, -direction_, out, Reason::kContactLost);
+      BeginBackOff(in.force, direction_, -direction_, out, Reason::kContactLost);
     }
     return;
   }
@@ -670,7 +656,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   if (OffTip(in)) {
     DropPending();
-    BackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kShaftContact);
+    BeginBackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
@@ -800,7 +786,7 @@ void Explorer::LeaveAndRezero(ExplorerOutputs& out, Reason reason) {
   // Out along the last firm contact's normal (the follow keeps it under a faint force), not
   // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
   // and the plane's centre can be far off early in the first plane.
-  BackOff(Vec3::Zero(), Vec3::Zero(), last_normal_, out, reason);
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), last_normal_, out, reason);
   backoff_at_plane_ = true;
 }
 
@@ -871,48 +857,18 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
   if (top_probe_) pending_.Flush();
 }
 
-void Explorer::BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
-                       ExplorerOutputs& out, Reason reason) {
-  // Below half a newton the force's direction is mostly noise (a contact being left reads
-  // 0.1 N: backing off along it drove the tip back into a cone at 80 mm/s, 12 N).
-  Vec3 dir = Vec3::UnitZ();
-  if (away.norm() >= kTrustForceN) {
-    dir = away.normalized();
-  } else if (fallback.norm() > 1e-9) {
-    dir = fallback.normalized();
-  }
+void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
+                            ExplorerOutputs& out, Reason reason) {
   // A fresh back-off starts clean; one after an escape without a free path keeps what the
   // first one knew about the transit it came from.
   if (state_ != State::kBackOff && state_ != State::kEscape) {
     backoff_in_transit_ = false;
     backoff_at_plane_ = false;
   }
-  if (state_ != State::kBackOff) backoff_repeats_ = 0;
-  backoff_force_ = away.norm();
-  // A force that points on along the motion is not the surface pushing back: a wrong
-  // reading (a bias jump read a top press as a pull, and backing off along it drove the
-  // tip into the top, 15 N in the fault matrix). Then back the way the tip came, which is
-  // free.
-  if (pushing.norm() > 1e-9 && dir.dot(pushing) > 0.0) dir = -pushing.normalized();
-  // Never into the table (z = 0): a shaft contact low on the object can push the probe
-  // down, and backing off along it drove the tip into the table (a 28 N trip in the
-  // property runs). The tip's lowest point stays a millimetre above the table.
-  const double lowest = config_.floor_z;
-  if (commanded_.z() + config_.backoff_distance * dir.z() < lowest) {
-    dir.z() = std::fmin(1.0, (lowest - commanded_.z()) / config_.backoff_distance);
-    const double horizontal = std::sqrt(std::fmax(0.0, 1.0 - dir.z() * dir.z()));
-    const double h = std::hypot(dir.x(), dir.y());
-    if (h > 1e-9) {
-      dir.x() *= horizontal / h;
-      dir.y() *= horizontal / h;
-    } else {
-      dir = Vec3::UnitZ();
-    }
-  }
+  backoff_.Begin(commanded_, away, pushing, fallback, state_ == State::kBackOff);
   backoff_reason_ = reason;
-  backoff_s_ = 0.0;
-  // From the tip's commanded position (the generator's state), so the move is continuous.
-  waypoints_[0] = commanded_ + config_.backoff_distance * dir;
+  // One leg, capped near the object as a transit's.
+  waypoints_[0] = backoff_.Target();
   waypoint_count_ = 1;
   capped_[0] = Near(waypoints_[0]) || Near(commanded_);
   Enter(State::kBackOff, reason, out);
@@ -941,8 +897,8 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // Out, away from the surface (the reading's direction is the surface's), never up into
   // what leans over the tip.
   const Vec3 away = Horizontal(-in.tip_normal);
-  BackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : Outward(), out,
-          Reason::kUndercut);
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : Outward(), out,
+               Reason::kUndercut);
   return true;
 }
 
@@ -961,7 +917,7 @@ void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reaso
       StopTrapped(out);
       return;
     case Escape::Start::kNoPath:  // along the force
-      BackOff(in.force, Vec3::Zero(), Outward(), out, reason);
+      BeginBackOff(in.force, Vec3::Zero(), Outward(), out, reason);
       return;
     case Escape::Start::kEscaping:
       break;

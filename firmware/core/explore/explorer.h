@@ -21,6 +21,7 @@
 
 #include "common/math.h"
 #include "common/status.h"
+#include "firmware/core/explore/back_off.h"
 #include "firmware/core/explore/contact_point.h"
 #include "firmware/core/explore/escape.h"
 #include "firmware/core/explore/force_loop.h"
@@ -272,11 +273,13 @@ class Explorer {
   void NextTopPoint(ExplorerOutputs& out);
   // `counts`: towards the give-up limit, and an empty plane (not one out of reach).
   void GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts = true);
-  // Backs off along `away` (the measured force); along `fallback` when the force is too
-  // small to give a direction; and straight back against `pushing` (the direction a press
-  // pushes in; zero for none) when the direction would go on along it.
-  void BackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback, ExplorerOutputs& out,
-               Reason reason);
+  // Backs off (explore/back_off.h) along `away` (the measured force); along `fallback` when
+  // the force is too small to give a direction; and straight back against `pushing` (the
+  // direction a press pushes in; zero for none) when the direction would go on along it.
+  void BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
+                    ExplorerOutputs& out, Reason reason);
+  // A back-off ended clear: on with what it backed off from.
+  void BackedOff(ExplorerOutputs& out);
   void Record(const ExplorerInputs& in, ExplorerOutputs& out);
   void RecordAt(const Vec3& contact_point, const Vec3& tip_normal, double normal_force,
                 const Vec3& tip_centre, ExplorerOutputs& out);
@@ -346,7 +349,6 @@ class Explorer {
   // (at the plane's z, moving in to the search's start: the surface is nearer than planned).
   bool backoff_in_transit_ = false;
   bool backoff_at_plane_ = false;
-  double backoff_force_ = 0.0;  // N, |force| as the back-off began
   Reason backoff_reason_ = Reason::kNone;
   int transit_replans_ = 0;  // of the current plane, after unexpected contacts
   bool wide_rise_ = false;   // the next transit rises at search_radius (an overhang)
@@ -381,10 +383,9 @@ class Explorer {
   // The contacts held back, the escape along the free path.
   PendingContacts pending_;
   Escape escape_;
+  explore::BackOff backoff_;
   int undercut_cycles_ = 0;
-  double backoff_s_ = 0.0;   // s in the current back-off
-  int backoff_repeats_ = 0;  // back-offs again from one that ended still touching
-  int transit_hits_ = 0;     // transits that met the object since one last arrived
+  int transit_hits_ = 0;  // transits that met the object since one last arrived
   bool trapped_ = false;
   std::uint16_t unreachable_ = 0;
   std::uint32_t contacts_dropped_ = 0;
