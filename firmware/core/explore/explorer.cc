@@ -183,6 +183,8 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   const Status backoff =
       backoff_.Configure({config.backoff_distance, config.floor_z, config.force_setpoint_n});
   if (backoff != Status::kOk) return backoff;
+  const Status transit = transit_.Configure({config.force_setpoint_n});
+  if (transit != Status::kOk) return transit;
   config_ = config;
   stiffness_ = config.default_stiffness;
   state_ = State::kIdle;
@@ -228,7 +230,7 @@ void Explorer::Start(const Vec3& tip) {
   ExplorerOutputs ignored;
   commanded_ = tip;
   last_tip_ = tip;
-  waypoint_count_ = 0;
+  transit_.Clear();
   AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), config_.safe_z)});
   AddWaypoint(At(start, config_.safe_z));
   AddWaypoint(At(start, config_.planes.first_z));
@@ -241,11 +243,10 @@ void Explorer::Stop() {
 }
 
 void Explorer::AddWaypoint(const Vec3& p) {
-  if (waypoint_count_ >= kMaxWaypoints) return;
+  if (transit_.count() >= Transit::kMaxWaypoints) return;
   // The leg from the previous waypoint (the tip's position for the first).
-  const Vec3& from = waypoint_count_ > 0 ? waypoints_[waypoint_count_ - 1] : commanded_;
-  capped_[waypoint_count_] = Near(p) || (Near(from) && p.z() < config_.safe_z - 1e-3);
-  waypoints_[waypoint_count_++] = p;
+  const Vec3& from = transit_.count() > 0 ? transit_.Last() : commanded_;
+  transit_.Add(p, Near(p) || (Near(from) && p.z() < config_.safe_z - 1e-3));
 }
 
 Vec3 Explorer::Outward() const {
@@ -260,17 +261,16 @@ bool Explorer::Near(const Vec3& p) const {
          (p.head<2>() - plane_centroid_).norm() < config_.search_radius - 1e-3;
 }
 
-void Explorer::PositionTarget(int i, ExplorerOutputs& out) const {
+void Explorer::PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const {
   out.mode = MotionMode::kPosition;
-  out.target = waypoints_[i];
-  out.speed_cap = capped_[i] ? config_.near_transit_speed : 0.0;
+  out.target = target;
+  out.speed_cap = capped ? config_.near_transit_speed : 0.0;
 }
 
 void Explorer::BeginTransit(After after, ExplorerOutputs& out, Reason reason) {
   after_ = after;
-  waypoint_index_ = 0;
-  transit_armed_ = false;
-  transit_from_rest_ = false;
+  // Where a re-zero comes next, the tip must arrive free.
+  transit_.Begin(after == After::kRezeroThenSearch || after == After::kTopProbe);
   Enter(State::kTransit, reason, out);
 }
 
@@ -373,7 +373,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
         BeginEscape(in, out, Reason::kUnexpectedContact);
         break;
       }
-      PositionTarget(0, out);
+      PositionTarget(backoff_.Target(), backoff_capped_, out);
       if (progress == BackOff::Progress::kMoving) break;
       if (progress == BackOff::Progress::kStillTouching) {
         BeginBackOff(in.force, Vec3::Zero(), last_normal_, out, backoff_reason_);
@@ -420,11 +420,10 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
 
 void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
   const bool to_plane = after_ == After::kRezeroThenSearch && phase_ == Phase::kSides;
-  const bool last_leg = waypoint_index_ == waypoint_count_ - 1;
   // The last leg of a move to a plane runs in at the plane's z (the first approach's last
   // leg is its descent).
   const bool at_plane =
-      to_plane && last_leg && std::abs(waypoints_[waypoint_index_].z() - in.commanded.z()) < 1e-4;
+      to_plane && transit_.last_leg() && std::abs(transit_.Target().z() - in.commanded.z()) < 1e-4;
   if (++transit_hits_ > 2 * kMaxTransitHits) {
     StopTrapped(out);
     return;
@@ -444,42 +443,25 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     ClosePlane(out);
     return;
   }
-  if (!in.in_contact) transit_armed_ = true;
-  // A contact where none is expected; or, while still leaving a contact, a force that grows.
-  if (in.in_contact && (transit_armed_ || in.force.norm() > 2.0 * config_.force_setpoint_n)) {
-    TransitHit(in, out);
-    return;
-  }
-  // A transit starts from rest: following ends at 35 mm/s, and a position plan from rest is
-  // closed-form, where one from a moving state costs the generator up to ~70k instructions
-  // on the M7 in one cycle (docs/target.md). The brake takes about 50 ms.
-  if (!transit_from_rest_) {
-    if (!AtRest(in)) {
+  switch (transit_.Update(in.commanded, AtRest(in), in.in_contact, in.force.norm())) {
+    case Transit::Progress::kHit:
+      TransitHit(in, out);
+      return;
+    case Transit::Progress::kBraking:
       out.mode = MotionMode::kHold;
       out.target = Vec3::Zero();
       return;
-    }
-    transit_from_rest_ = true;
-  }
-  const Vec3& target = waypoints_[waypoint_index_];
-  PositionTarget(waypoint_index_, out);
-  // Arrived at rest (a position plan ends pinned at v = a = 0), so the next waypoint's
-  // plan starts from rest too.
-  if ((in.commanded - target).norm() > 1e-6 || !AtRest(in)) return;
-  // Arrived still touching where a re-zero comes next (a transit that began in contact as a
-  // plane closed and dragged the tip along the surface down to the next plane, 1.5 N growing
-  // to 2.5 N, none of it a new contact): re-zeroing there took 2.5 N into the bias, and a
-  // back-off then pressed 6.7 N while it read 4.0 N (built-in property run 4527). It backs
-  // off as from a contact met on the way.
-  const bool rezero_next = after_ == After::kRezeroThenSearch || after_ == After::kTopProbe;
-  if (waypoint_index_ + 1 >= waypoint_count_ && rezero_next &&
-      (in.in_contact || in.force.norm() >= BackOff::kTrustForceN)) {
-    TransitHit(in, out);
-    return;
-  }
-  if (++waypoint_index_ < waypoint_count_) {
-    PositionTarget(waypoint_index_, out);
-    return;
+    case Transit::Progress::kMoving:
+      PositionTarget(transit_.Target(), transit_.capped(), out);
+      return;
+    case Transit::Progress::kArrivedTouching:
+      // Backs off as from a contact met on the way (transit.h).
+      PositionTarget(transit_.Target(), transit_.capped(), out);
+      TransitHit(in, out);
+      return;
+    case Transit::Progress::kArrived:
+      PositionTarget(transit_.Target(), transit_.capped(), out);
+      break;
   }
   transit_hits_ = 0;
   switch (after_) {
@@ -748,7 +730,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     out.mode = MotionMode::kHold;
     out.target = Vec3::Zero();
     BeginTransit(After::kClosePlane, out, Reason::kPlaneClosed);
-    waypoint_count_ = 0;
+    transit_.Clear();
   }
 }
 
@@ -867,12 +849,10 @@ void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& f
   }
   backoff_.Begin(commanded_, away, pushing, fallback, state_ == State::kBackOff);
   backoff_reason_ = reason;
-  // One leg, capped near the object as a transit's.
-  waypoints_[0] = backoff_.Target();
-  waypoint_count_ = 1;
-  capped_[0] = Near(waypoints_[0]) || Near(commanded_);
+  // Capped near the object as a transit's leg.
+  backoff_capped_ = Near(backoff_.Target()) || Near(commanded_);
   Enter(State::kBackOff, reason, out);
-  PositionTarget(0, out);
+  PositionTarget(backoff_.Target(), backoff_capped_, out);
 }
 
 void Explorer::DropPending() { contacts_dropped_ += static_cast<std::uint32_t>(pending_.Drop()); }
@@ -994,7 +974,7 @@ void Explorer::PlanNext(ExplorerOutputs& out) {
   double r_here = std::fmax(r_out, from.norm());
   if (wide_rise_) r_here = std::fmax(r_here, config_.search_radius);
   wide_rise_ = false;
-  waypoint_count_ = 0;
+  transit_.Clear();
   AddWaypoint(At(plane_centroid_ + r_here * out_dir, tip.z()));
   AddWaypoint(At(plane_centroid_ + r_here * out_dir, z));
   AddWaypoint(At(plane_centroid_ + r_out * out_dir, z));
@@ -1007,7 +987,7 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
   pending_.Flush();
   const Vec3 tip = commanded_;
   if (planner_.count() == 0) {
-    waypoint_count_ = 0;
+    transit_.Clear();
     AddWaypoint({tip.x(), tip.y(), config_.safe_z});
     BeginTransit(After::kFinish, out, Reason::kNoObject);
     return;
@@ -1030,7 +1010,7 @@ void Explorer::NextTopPoint(ExplorerOutputs& out) {
   top_probe_ = false;
   ++top_index_;
   const int n = top_ring_ > 0.0 ? config_.top_probe_points : 1;
-  waypoint_count_ = 0;
+  transit_.Clear();
   AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), top_z_)});
   if (top_index_ >= n) {
     AddWaypoint({tip.x(), tip.y(), config_.safe_z});

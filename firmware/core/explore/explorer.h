@@ -28,6 +28,7 @@
 #include "firmware/core/explore/pending_contacts.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/stiffness_fit.h"
+#include "firmware/core/explore/transit.h"
 
 namespace tactus::explore {
 
@@ -255,14 +256,14 @@ class Explorer {
 
  private:
   enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish, kClosePlane };
-  static constexpr int kMaxWaypoints = 4;
 
   void Enter(State s, Reason r, ExplorerOutputs& out);
   void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
   void AddWaypoint(const Vec3& p);
   bool Near(const Vec3& p) const;
   Vec3 Outward() const;  // horizontal, from the plane's centre to the tip
-  void PositionTarget(int i, ExplorerOutputs& out) const;  // waypoint i, capped or not
+  // A position move to `target`, at near_transit_speed when `capped`.
+  void PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const;
   void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
                     ExplorerOutputs& out, Reason reason);
   void BeginPress(const Vec3& direction, ExplorerOutputs& out);
@@ -320,12 +321,7 @@ class Explorer {
   State state_ = State::kIdle;
   Phase phase_ = Phase::kSides;
   After after_ = After::kPlan;
-  Vec3 waypoints_[kMaxWaypoints];
-  bool capped_[kMaxWaypoints] = {};  // the leg to waypoint i runs at near_transit_speed
-  int waypoint_count_ = 0;
-  int waypoint_index_ = 0;
-  bool transit_armed_ = false;      // contact-free seen since the transit began
-  bool transit_from_rest_ = false;  // the transit's brake to rest is done
+  Transit transit_;
 
   Vec3 direction_ = Vec3::Zero();  // of the guarded move or press
   Vec3 move_start_ = Vec3::Zero();
@@ -384,6 +380,7 @@ class Explorer {
   PendingContacts pending_;
   Escape escape_;
   explore::BackOff backoff_;
+  bool backoff_capped_ = false;  // the back-off runs at near_transit_speed
   int undercut_cycles_ = 0;
   int transit_hits_ = 0;  // transits that met the object since one last arrived
   bool trapped_ = false;

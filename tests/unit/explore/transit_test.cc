@@ -1,0 +1,97 @@
+// The transit (firmware/core/explore/transit.h): a brake to rest, then each waypoint reached
+// at rest in turn; a contact once the tip has been free is a hit, so is a growing force while
+// a contact is still being left, and arriving touching where the tip must arrive free.
+#include "firmware/core/explore/transit.h"
+
+#include <cmath>
+
+#include "tests/support/test.h"
+
+namespace tactus::explore {
+namespace {
+
+const Vec3 kA(0.40, 0.0, 0.10);
+const Vec3 kB(0.40, 0.0, 0.05);
+const Vec3 kC(0.42, 0.0, 0.05);
+
+Transit ThreeLegs(bool arrive_free) {
+  Transit t;
+  EXPECT_EQ(t.Configure({1.5}), Status::kOk);
+  t.Clear();
+  t.Add(kA, false);
+  t.Add(kB, true);
+  t.Add(kC, true);
+  t.Begin(arrive_free);
+  return t;
+}
+
+TEST(Transit, RefusesABadConfiguration) {
+  Transit t;
+  EXPECT_EQ(t.Configure({0.0}), Status::kInvalidArgument);
+  EXPECT_EQ(t.Configure({std::nan("")}), Status::kNotFinite);
+}
+
+TEST(Transit, BrakesToRestThenReachesEachWaypointAtRest) {
+  Transit t = ThreeLegs(false);
+  EXPECT_EQ(t.count(), 3);
+  const Vec3 start(0.38, 0.0, 0.10);
+  // Still moving from the follow: hold until at rest.
+  EXPECT_EQ(t.Update(start, false, false, 0.0), Transit::Progress::kBraking);
+  EXPECT_EQ(t.Update(start, true, false, 0.0), Transit::Progress::kMoving);
+  EXPECT_TRUE(t.Target() == kA);
+  EXPECT_FALSE(t.capped());
+  // There but not at rest yet: still the same leg.
+  EXPECT_EQ(t.Update(kA, false, false, 0.0), Transit::Progress::kMoving);
+  EXPECT_EQ(t.index(), 0);
+  EXPECT_EQ(t.Update(kA, true, false, 0.0), Transit::Progress::kMoving);
+  EXPECT_TRUE(t.Target() == kB);
+  EXPECT_TRUE(t.capped());
+  EXPECT_EQ(t.Update(kB, true, false, 0.0), Transit::Progress::kMoving);
+  EXPECT_TRUE(t.last_leg());
+  EXPECT_EQ(t.Update(kC, true, false, 0.0), Transit::Progress::kArrived);
+  EXPECT_TRUE(t.Target() == kC);  // the last, once arrived
+}
+
+TEST(Transit, AContactOnceFreeIsAHitAndOneBeingLeftOnlyWhenItGrows) {
+  Transit t = ThreeLegs(false);
+  // It begins still touching what it leaves (a plane just closed): no hit at 2 N...
+  EXPECT_EQ(t.Update(kA, true, true, 2.0), Transit::Progress::kMoving);
+  // ...but past twice the setpoint there is.
+  EXPECT_EQ(t.Update(kA, true, true, 3.1), Transit::Progress::kHit);
+  // Free once, any contact after is a hit.
+  t.Begin(false);
+  EXPECT_EQ(t.Update(kA, true, false, 0.0), Transit::Progress::kMoving);
+  EXPECT_EQ(t.Update(kA, true, true, 0.2), Transit::Progress::kHit);
+}
+
+TEST(Transit, ArrivingTouchingWhereTheTipMustArriveFreeIsAHit) {
+  const bool cases[] = {true, false};
+  for (const bool arrive_free : cases) {
+    Transit t = ThreeLegs(arrive_free);
+    EXPECT_EQ(t.Update(kA, true, true, 1.5), Transit::Progress::kMoving);  // leaving a contact
+    EXPECT_EQ(t.Update(kB, true, true, 1.5), Transit::Progress::kMoving);  // dragged along it
+    // At the last waypoint, still pressed at 1.5 N (below the hit's 3 N).
+    EXPECT_EQ(t.Update(kC, true, true, 1.5),
+              arrive_free ? Transit::Progress::kArrivedTouching : Transit::Progress::kArrived);
+  }
+  // A force of 0.5 N without the detector's contact counts as touching too; 0.4 N does not.
+  Transit t = ThreeLegs(true);
+  t.Update(kA, true, false, 0.0);
+  t.Update(kB, true, false, 0.0);
+  EXPECT_EQ(t.Update(kC, true, false, 0.5), Transit::Progress::kArrivedTouching);
+  t = ThreeLegs(true);
+  t.Update(kA, true, false, 0.0);
+  t.Update(kB, true, false, 0.0);
+  EXPECT_EQ(t.Update(kC, true, false, 0.4), Transit::Progress::kArrived);
+}
+
+TEST(Transit, TakesAtMostItsWaypoints) {
+  Transit t;
+  ASSERT_EQ(t.Configure({1.5}), Status::kOk);
+  for (int i = 0; i < Transit::kMaxWaypoints + 2; ++i) t.Add(Vec3(0.4, 0.0, 0.01 * i), false);
+  EXPECT_EQ(t.count(), Transit::kMaxWaypoints);
+  EXPECT_TRUE(t.Last() == Vec3(0.4, 0.0, 0.01 * (Transit::kMaxWaypoints - 1)));
+}
+
+}  // namespace
+}  // namespace tactus::explore
