@@ -122,6 +122,19 @@ TEST(GeneratedShapes, PointsUnderAFlareABackOffMetAreWithdrawn) {
   EXPECT_GE(r.withdrawn, 1u);
 }
 
+TEST(GeneratedShapes, AnUndercutAtABoxsLowerEdgeBacksOffWithoutAnEscape) {
+  SKIP_SANITIZED();
+  // A built-in rounded box, 8,000 N/m: the first plane's follow meets the rounded lower edge
+  // (an undercut) pressing 3 N. The back-off leaves along the fallback, not the force, and
+  // measured what it ran into from zero: 3 N was "into something" at once, and three escapes
+  // along the follow's path later the run stopped trapped with 0 planes (built-in property
+  // run 5657). Measured from the force it leaves, it backs off and the run goes on.
+  const RunRow r = property::Run(Draw(5657, ObjectSet::kBuiltin), RunOptions{});
+  ExpectSafe(r);
+  EXPECT_EQ(r.escapes, 0u);
+  EXPECT_GE(r.planes, 5u);
+}
+
 TEST(GeneratedShapes, OneContactAtTheStiffestAllowedStopsUnderTheNominalPeak) {
   SKIP_SANITIZED();
   // The guard's stop model (force_guard.h) for the single contact it is derived for: every

@@ -20,7 +20,7 @@ Status BackOff::Configure(const BackOffConfig& config) {
 }
 
 void BackOff::Begin(const Vec3& commanded, const Vec3& away, const Vec3& pushing,
-                    const Vec3& fallback, bool repeat) {
+                    const Vec3& fallback, double force_n, bool repeat) {
   Vec3 dir = Vec3::UnitZ();
   if (away.norm() >= kTrustForceN) {
     dir = away.normalized();
@@ -28,7 +28,7 @@ void BackOff::Begin(const Vec3& commanded, const Vec3& away, const Vec3& pushing
     dir = fallback.normalized();
   }
   if (!repeat) repeats_ = 0;
-  force_ = away.norm();
+  force_ = force_n;
   if (pushing.norm() > 1e-9 && dir.dot(pushing) > 0.0) dir = -pushing.normalized();
   // Never into the table: a shaft contact low on the object can push the probe down, and
   // backing off along it drove the tip into the table (a 28 N trip in the property runs).

@@ -53,13 +53,15 @@ class BackOff {
   Status Configure(const BackOffConfig& config);
 
   // Begins from `commanded` (the generator's position, so the move is continuous). `away` is
-  // the force on the tip (pushing it away from what it touches; below kTrustForceN it says
-  // nothing and `fallback` is taken, or up when that is zero); `pushing` the motion that was
-  // pressing, if any: a force that points on along it is a wrong reading (a bias jump read a
-  // top press as a pull), and the way back is the way the tip came. `repeat`: begun again from
-  // a back-off that ended still touching (its repeats count on).
+  // the force to back off along (pushing the tip away from what it touches; below
+  // kTrustForceN, or zero where the force's direction is not to be trusted, `fallback` is
+  // taken, or up when that is zero); `pushing` the motion that was pressing, if any: a force
+  // that points on along it is a wrong reading (a bias jump read a top press as a pull), and
+  // the way back is the way the tip came. `force_n` is the force on the tip now, whatever
+  // its direction: what the back-off runs into is measured from it. `repeat`: begun again
+  // from a back-off that ended still touching (its repeats count on).
   void Begin(const Vec3& commanded, const Vec3& away, const Vec3& pushing, const Vec3& fallback,
-             bool repeat);
+             double force_n, bool repeat);
   // One cycle: `commanded` the generator's position and `at_rest` whether it has stopped; the
   // contact detector's `in_contact` and the force on the tip.
   Progress Update(const Vec3& commanded, bool at_rest, bool in_contact, double force_n, double dt);

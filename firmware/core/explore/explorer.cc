@@ -376,7 +376,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       PositionTarget(backoff_.Target(), backoff_capped_, out);
       if (progress == BackOff::Progress::kMoving) break;
       if (progress == BackOff::Progress::kStillTouching) {
-        BeginBackOff(in.force, Vec3::Zero(), last_normal_, out, backoff_reason_);
+        BeginBackOff(in.force, Vec3::Zero(), last_normal_, in.force.norm(), out, backoff_reason_);
         break;
       }
       BackedOff(out);
@@ -433,7 +433,8 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   // (Not against the motion: leaving a touch, the surface pushes along it.)
-  BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, out, Reason::kUnexpectedContact);
+  BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, in.force.norm(), out,
+               Reason::kUnexpectedContact);
   backoff_in_transit_ = to_plane && !at_plane;
   backoff_at_plane_ = at_plane;
 }
@@ -526,7 +527,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = config_.press_speed * direction_;
   if (OffTip(in)) {
     DropPending();
-    BeginBackOff(in.force, direction_, -direction_, out, Reason::kShaftContact);
+    BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
@@ -551,7 +552,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       NextTopPoint(out);
       out.reason = Reason::kTopMissed;
     } else {
-      BeginBackOff(in.force, direction_, -direction_, out, Reason::kContactLost);
+      BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kContactLost);
     }
     return;
   }
@@ -638,7 +639,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   if (OffTip(in)) {
     DropPending();
-    BeginBackOff(in.force, Vec3::Zero(), Outward(), out, Reason::kShaftContact);
+    BeginBackOff(in.force, Vec3::Zero(), Outward(), in.force.norm(), out, Reason::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
@@ -654,7 +655,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     // describes the old reading: the next press starts the pool again.
     ++reading_jumps_;
     presses_ = 0;
-    LeaveAndRezero(out, Reason::kReadingJumped);
+    LeaveAndRezero(in, out, Reason::kReadingJumped);
     return;
   }
   const bool solved = in.contact_status == Status::kOk;
@@ -663,7 +664,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (weak_s_ >= config_.weak_contact_s) {
     // The detector still reads a contact, so a re-acquire would take the drift for the
     // surface again: back off, re-zero, and search for the surface from there.
-    LeaveAndRezero(out, Reason::kContactLost);
+    LeaveAndRezero(in, out, Reason::kContactLost);
     return;
   }
   // Sliding onto a face that looks up: this plane runs over the object's top here.
@@ -763,12 +764,12 @@ void Explorer::LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out) {
                Reason::kContactLost);
 }
 
-void Explorer::LeaveAndRezero(ExplorerOutputs& out, Reason reason) {
+void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
   if (CountLoss(out)) return;
   // Out along the last firm contact's normal (the follow keeps it under a faint force), not
   // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
   // and the plane's centre can be far off early in the first plane.
-  BeginBackOff(Vec3::Zero(), Vec3::Zero(), last_normal_, out, reason);
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), last_normal_, in.force.norm(), out, reason);
   backoff_at_plane_ = true;
 }
 
@@ -840,14 +841,14 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
 }
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
-                            ExplorerOutputs& out, Reason reason) {
+                            double force_n, ExplorerOutputs& out, Reason reason) {
   // A fresh back-off starts clean; one after an escape without a free path keeps what the
   // first one knew about the transit it came from.
   if (state_ != State::kBackOff && state_ != State::kEscape) {
     backoff_in_transit_ = false;
     backoff_at_plane_ = false;
   }
-  backoff_.Begin(commanded_, away, pushing, fallback, state_ == State::kBackOff);
+  backoff_.Begin(commanded_, away, pushing, fallback, force_n, state_ == State::kBackOff);
   backoff_reason_ = reason;
   // Capped near the object as a transit's leg.
   backoff_capped_ = Near(backoff_.Target()) || Near(commanded_);
@@ -877,8 +878,8 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // Out, away from the surface (the reading's direction is the surface's), never up into
   // what leans over the tip.
   const Vec3 away = Horizontal(-in.tip_normal);
-  BeginBackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : Outward(), out,
-               Reason::kUndercut);
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : Outward(), in.force.norm(),
+               out, Reason::kUndercut);
   return true;
 }
 
@@ -897,7 +898,7 @@ void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reaso
       StopTrapped(out);
       return;
     case Escape::Start::kNoPath:  // along the force
-      BeginBackOff(in.force, Vec3::Zero(), Outward(), out, reason);
+      BeginBackOff(in.force, Vec3::Zero(), Outward(), in.force.norm(), out, reason);
       return;
     case Escape::Start::kEscaping:
       break;

@@ -274,10 +274,11 @@ class Explorer {
   void NextTopPoint(ExplorerOutputs& out);
   // `counts`: towards the give-up limit, and an empty plane (not one out of reach).
   void GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts = true);
-  // Backs off (explore/back_off.h) along `away` (the measured force); along `fallback` when
-  // the force is too small to give a direction; and straight back against `pushing` (the
-  // direction a press pushes in; zero for none) when the direction would go on along it.
-  void BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
+  // Backs off (explore/back_off.h) along `away` (the measured force; zero to take
+  // `fallback`); along `fallback` when the force is too small to give a direction; and
+  // straight back against `pushing` (the direction a press pushes in; zero for none) when the
+  // direction would go on along it. `force_n`: the force on the tip now.
+  void BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback, double force_n,
                     ExplorerOutputs& out, Reason reason);
   // A back-off ended clear: on with what it backed off from.
   void BackedOff(ExplorerOutputs& out);
@@ -291,7 +292,7 @@ class Explorer {
   // The follow cannot trust its reading of the surface (a faint or a jumping force): back
   // off along the last firm contact's normal, then re-zero and search; or give the plane up
   // after too many losses.
-  void LeaveAndRezero(ExplorerOutputs& out, Reason reason);
+  void LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason);
   // Counts a loss of the surface; true (and the plane given up) past max_losses_per_plane.
   bool CountLoss(ExplorerOutputs& out);
   bool ReadingJumped(const ExplorerInputs& in);

@@ -14,8 +14,10 @@
 // surface: force_guard.cc derives it); for the whole motion, stop_force_n - |F| but at least
 // half of stop_force_n: what a motion backing out along the force may meet is a new contact,
 // and the present one need not fall as it goes (a shaft dragging on an edge). k is the
-// stiffest contact the
-// presses have measured times a margin, or the configuration's max_stiffness until one has.
+// presses' pooled stiffness (the explorer's running mean, started again after a reading
+// jump) times a margin, or the configuration's max_stiffness until a press has measured one.
+// (Planning with the pool's stiffest press instead cost 1.8 % more robot time for no lower
+// peak on the 400 generated and 200 built-in property runs.)
 // The table is a known surface: the tip's centre never goes below `floor_z`, and it slows
 // down towards it so that a stop ends there.
 //
@@ -34,7 +36,7 @@ struct ForceGuardConfig {
   double stop_force_n = 4.0;
   // The stiffest contact the configuration allows: assumed until a press measures one.
   double max_stiffness_n_per_m = 10000.0;
-  double stiffness_margin = 1.1;  // on the stiffest press measured (its fit's noise)
+  double stiffness_margin = 1.1;  // on the presses' pooled stiffness (its fit's noise)
   // From a force at the sensor to the arm moving on the command made of it: the controller
   // adds the sensor period, the arm cycle (twice: the wait for the next and the step it
   // commands ahead) and the arm's own latency.
@@ -64,7 +66,7 @@ class ForceGuard {
   double StopSpeed(double distance) const;
   // The distance a stop from `speed` travels (latency included).
   double StopDistance(double speed) const;
-  // The stiffness the guard plans with, from the stiffest press so far (0: none yet).
+  // The stiffness the guard plans with, from the presses' pooled stiffness (0: none yet).
   double PlanningStiffness(double stiffest_measured) const;
 
   // A velocity target limited so that the motion stays stoppable: `force` is the contact
