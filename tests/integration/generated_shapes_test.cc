@@ -135,6 +135,17 @@ TEST(GeneratedShapes, AnUndercutAtABoxsLowerEdgeBacksOffWithoutAnEscape) {
   EXPECT_GE(r.planes, 5u);
 }
 
+TEST(GeneratedShapes, AFaintReadingOnABoxsSideIsNotItsTop) {
+  SKIP_SANITIZED();
+  // A built-in rounded box, 100 mm tall: after a round of losses and re-acquires at 27 mm,
+  // 0.1 N of drifted bias read as a face looking up, the plane was marked empty and the top
+  // put at 25 mm; the top probe's transits met the box's side and the run stopped trapped
+  // with 3 planes (built-in property run 6030).
+  const RunRow r = property::Run(Draw(6030, ObjectSet::kBuiltin), RunOptions{});
+  ExpectSafe(r);
+  EXPECT_GE(r.planes, 6u);
+}
+
 TEST(GeneratedShapes, OneContactAtTheStiffestAllowedStopsUnderTheNominalPeak) {
   SKIP_SANITIZED();
   // The guard's stop model (force_guard.h) for the single contact it is derived for: every

@@ -668,8 +668,10 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   // Sliding onto a face that looks up: this plane runs over the object's top here.
-  top_face_cycles_ =
-      solved && std::abs(in.tip_normal.z()) > config_.top_face_normal_z ? top_face_cycles_ + 1 : 0;
+  top_face_cycles_ = solved && fn >= config_.weak_contact_n &&
+                             std::abs(in.tip_normal.z()) > config_.top_face_normal_z
+                         ? top_face_cycles_ + 1
+                         : 0;
   if (top_face_cycles_ >= 10) {
     planner_.MarkEmpty();
     PlanNext(out);

@@ -491,6 +491,30 @@ TEST(Explorer, AFaintReadingDoesNotTurnTheFollow) {
   EXPECT_LT(w.velocity.dot(n0), 0.0);
 }
 
+TEST(Explorer, AFaintReadingThatLooksUpIsNotTheTop) {
+  // A drifted bias of 0.1-0.2 N down read as a face looking up: a 100 mm box's plane at 27 mm
+  // was marked empty, the top put at 25 mm, and the top probe's transits ran into the box's
+  // side until the run stopped trapped (built-in property run 6030). A firm force looking up
+  // still ends the plane.
+  const double forces[] = {0.2, 0.6};
+  for (const double force : forces) {
+    Explorer e;
+    ASSERT_EQ(e.Configure(Config()), Status::kOk);
+    World w;
+    StartFollowing(e, w, 300);
+    w.object = false;
+    w.phantom = force;
+    w.phantom_direction = -Vec3::UnitZ();  // the tip pushed down: the normal looks up
+    bool no_object = false;
+    for (int i = 0; i < 100 && !no_object; ++i) {  // 0.35 s, short of the faint-contact rule
+      const ExplorerOutputs o = e.Update(w.Sense());
+      no_object = o.transitioned && o.reason == Reason::kNoObject;
+      w.Apply(o);
+    }
+    EXPECT_EQ(no_object, force > Config().weak_contact_n) << force << " N";
+  }
+}
+
 TEST(Explorer, APlaneThatGoesOnTooLongIsGivenUp) {
   Explorer e;
   ExplorerConfig c = Config();
