@@ -17,6 +17,11 @@ RunRow RunGenerated(std::uint64_t run_seed, const char* family) {
   return Run(s, RunOptions{});
 }
 
+// A built-in property run, replayed from its seed.
+RunRow RunBuiltin(std::uint64_t run_seed) {
+  return Run(Draw(run_seed, ObjectSet::kBuiltin), RunOptions{});
+}
+
 void ExpectSafe(const RunRow& r, double peak_n = kNominalPeakN) {
   ASSERT_TRUE(r.started) << r.problem;
   EXPECT_TRUE(r.terminated) << r.object;
@@ -129,7 +134,7 @@ TEST(GeneratedShapes, AnUndercutAtABoxsLowerEdgeBacksOffWithoutAnEscape) {
   // measured what it ran into from zero: 3 N was "into something" at once, and three escapes
   // along the follow's path later the run stopped trapped with 0 planes (built-in property
   // run 5657). Measured from the force it leaves, it backs off and the run goes on.
-  const RunRow r = property::Run(Draw(5657, ObjectSet::kBuiltin), RunOptions{});
+  const RunRow r = RunBuiltin(5657);
   ExpectSafe(r);
   EXPECT_EQ(r.escapes, 0u);
   EXPECT_GE(r.planes, 5u);
@@ -141,7 +146,7 @@ TEST(GeneratedShapes, AFaintReadingOnABoxsSideIsNotItsTop) {
   // 0.1 N of drifted bias read as a face looking up, the plane was marked empty and the top
   // put at 25 mm; the top probe's transits met the box's side and the run stopped trapped
   // with 3 planes (built-in property run 6030).
-  const RunRow r = property::Run(Draw(6030, ObjectSet::kBuiltin), RunOptions{});
+  const RunRow r = RunBuiltin(6030);
   ExpectSafe(r);
   EXPECT_GE(r.planes, 6u);
 }

@@ -150,6 +150,16 @@ int RunUntil(Explorer& e, World& w, Reason reason, int max_cycles = 200000) {
   return -1;
 }
 
+// Steps until the explorer asks for a re-zero; false if it never does.
+bool RunUntilRezero(Explorer& e, World& w, int max_cycles = 20000) {
+  for (int i = 0; i < max_cycles; ++i) {
+    const ExplorerOutputs o = e.Update(w.Sense());
+    w.Apply(o);
+    if (o.request_rezero) return true;
+  }
+  return false;
+}
+
 // Starts from (0.36, 0, 0.30), over the cylinder's side, and runs until the first press
 // reaches the force setpoint; then follows for `cycles` arm cycles.
 void StartFollowing(Explorer& e, World& w, int cycles) {
@@ -394,13 +404,7 @@ TEST(Explorer, ABackOffThatEndsStillTouchingNeverReZeros) {
   EXPECT_EQ(backoffs, 2);
   // Free again: the escape's end re-zeroes where nothing touches.
   w.phantom = 0.0;
-  bool rezeroed = false;
-  for (int i = 0; i < 20000 && !rezeroed; ++i) {
-    o = e.Update(w.Sense());
-    rezeroed = o.request_rezero;
-    w.Apply(o);
-  }
-  EXPECT_TRUE(rezeroed);
+  EXPECT_TRUE(RunUntilRezero(e, w));
 }
 
 TEST(Explorer, ATransitThatArrivesStillTouchingBacksOffInsteadOfReZeroing) {
@@ -427,13 +431,7 @@ TEST(Explorer, ATransitThatArrivesStillTouchingBacksOffInsteadOfReZeroing) {
   EXPECT_NEAR(w.commanded.z(), 0.012, 1e-9);  // at the plane, where the re-zero would be
   // Free again: the run goes on, and re-zeroes where nothing touches.
   w.phantom = 0.0;
-  bool rezeroed = false;
-  for (int i = 0; i < 20000 && !rezeroed; ++i) {
-    o = e.Update(w.Sense());
-    rezeroed = o.request_rezero;
-    w.Apply(o);
-  }
-  EXPECT_TRUE(rezeroed);
+  EXPECT_TRUE(RunUntilRezero(e, w));
 }
 
 TEST(Explorer, AJumpThresholdGrowsWithTheStiffnessTimesTheTipsTravel) {
