@@ -16,10 +16,13 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/drivers/mxt_test.cc
   unit/drivers/omni_bridge_test.cc
   unit/explore/back_off_test.cc
+  unit/explore/dwell_test.cc
   unit/explore/explorer_test.cc
   unit/explore/escape_test.cc
+  unit/explore/follow_test.cc
   unit/explore/force_loop_test.cc
   unit/explore/plane_planner_test.cc
+  unit/explore/press_test.cc
   unit/explore/transit_test.cc
   unit/kinematics/kinematics_test.cc
   unit/node/fw_node_test.cc

@@ -16,6 +16,10 @@ add_library(tactus_core STATIC
   explore/escape.cc
   explore/transit.cc
   explore/explorer.cc
+  explore/explorer_config.cc
+  explore/follow.cc
+  explore/press.cc
+  explore/types.cc
   explore/plane_planner.cc
   kinematics/arm_model.cc
   kinematics/forward.cc

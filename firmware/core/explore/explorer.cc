@@ -11,22 +11,7 @@ namespace {
 // equivalence rests on it); 1e-11 m/s is also below the generator's rest (1e-9 of 0.08).
 bool AtRest(const ExplorerInputs& in) { return in.commanded_velocity.norm() < 1e-11; }
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
-
-Vec3 Horizontal(const Vec3& v) { return {v.x(), v.y(), 0.0}; }
-// The signed angle from horizontal unit a to b. A follow's normal turns by hundredths of a
-// radian a cycle: there the series of asin on the cross product (error below 1e-13 rad at
-// 0.05 rad) spares the M7's software atan2 every cycle.
-double TurnBetween(const Vec3& a, const Vec3& b) {
-  const double s = a.x() * b.y() - a.y() * b.x();
-  const double c = a.x() * b.x() + a.y() * b.y();
-  if (c > 0.0 && std::abs(s) < 0.05) {
-    const double s2 = s * s;
-    return s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0))));
-  }
-  return std::atan2(s, c);
-}
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
 Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
@@ -46,134 +31,6 @@ constexpr double kFloorArrival = 0.0005;  // m
 
 }  // namespace
 
-const char* StateName(State s) {
-  switch (s) {
-    case State::kIdle:
-      return "idle";
-    case State::kTransit:
-      return "transit";
-    case State::kRezero:
-      return "rezero";
-    case State::kGuardedMove:
-      return "guarded_move";
-    case State::kPress:
-      return "press";
-    case State::kFollow:
-      return "follow";
-    case State::kReacquire:
-      return "reacquire";
-    case State::kSearch:
-      return "search";
-    case State::kBackOff:
-      return "back_off";
-    case State::kEscape:
-      return "escape";
-    case State::kDone:
-      return "done";
-  }
-  return "unknown";
-}
-
-const char* ReasonName(Reason r) {
-  switch (r) {
-    case Reason::kNone:
-      return "none";
-    case Reason::kStarted:
-      return "started";
-    case Reason::kArrived:
-      return "arrived";
-    case Reason::kRezeroed:
-      return "rezeroed";
-    case Reason::kContact:
-      return "contact";
-    case Reason::kMaxTravel:
-      return "max_travel";
-    case Reason::kForceReached:
-      return "force_reached";
-    case Reason::kContactLost:
-      return "contact_lost";
-    case Reason::kReacquired:
-      return "reacquired";
-    case Reason::kPlaneClosed:
-      return "plane_closed";
-    case Reason::kPlaneGivenUp:
-      return "plane_given_up";
-    case Reason::kNoObject:
-      return "no_object";
-    case Reason::kTopFound:
-      return "top_found";
-    case Reason::kTopContact:
-      return "top_contact";
-    case Reason::kTopMissed:
-      return "top_missed";
-    case Reason::kShaftContact:
-      return "shaft_contact";
-    case Reason::kUnexpectedContact:
-      return "unexpected_contact";
-    case Reason::kBackedOff:
-      return "backed_off";
-    case Reason::kStopped:
-      return "stopped";
-    case Reason::kFinished:
-      return "finished";
-    case Reason::kReadingJumped:
-      return "reading_jumped";
-    case Reason::kUndercut:
-      return "undercut";
-    case Reason::kEscaped:
-      return "escaped";
-    case Reason::kTrapped:
-      return "trapped";
-  }
-  return "unknown";
-}
-
-Status ExplorerConfig::Validate() const {
-  const Status planes_ok = planes.Validate();
-  if (planes_ok != Status::kOk) return planes_ok;
-  const double positive[] = {search_radius,
-                             tip_radius,
-                             guarded_speed,
-                             press_speed,
-                             near_transit_speed,
-                             force_setpoint_n,
-                             force_gain,
-                             tangent_speed,
-                             curvature_radius_ref,
-                             gain_reference_stiffness,
-                             force_integral_gain,
-                             record_spacing,
-                             clearance,
-                             reacquire_travel,
-                             backoff_distance,
-                             max_press_travel,
-                             close_distance,
-                             default_stiffness,
-                             weak_contact_n,
-                             weak_contact_s,
-                             max_plane_s,
-                             undercut_normal_z,
-                             escape_distance,
-                             path_spacing};
-  for (double v : positive) {
-    if (!std::isfinite(v)) return Status::kNotFinite;
-    if (v <= 0.0) return Status::kInvalidArgument;
-  }
-  for (double v : {jump_floor_n, jump_stiffness_margin, jump_settle_s}) {  // 0 allowed
-    if (!std::isfinite(v)) return Status::kNotFinite;
-    if (v < 0.0) return Status::kInvalidArgument;
-  }
-  if (!centre_guess.allFinite() || !std::isfinite(start_azimuth) || !std::isfinite(safe_z) ||
-      !std::isfinite(floor_z))
-    return Status::kNotFinite;
-  if (safe_z <= planes.first_z || top_probe_points < 1 || top_probe_points > 16 ||
-      top_dwell_cycles < 1 || top_dwell_cycles > 1000 || max_losses_per_plane < 1 ||
-      max_transit_replans < 0 || undercut_cycles < 1 || pending_points < 0 ||
-      pending_points > PendingContacts::kCapacity || max_escapes < 1 || floor_z >= safe_z)
-    return Status::kInvalidArgument;
-  return Status::kOk;
-}
-
 Status Explorer::Configure(const ExplorerConfig& config) {
   const Status s = config.Validate();
   if (s != Status::kOk) return s;
@@ -185,12 +42,32 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   if (backoff != Status::kOk) return backoff;
   const Status transit = transit_.Configure({config.force_setpoint_n});
   if (transit != Status::kOk) return transit;
+  const Status press =
+      press_.Configure({config.press_speed, config.force_setpoint_n, config.max_press_travel,
+                        config.force_filter_time_constant_s, config.top_face_normal_z});
+  if (press != Status::kOk) return press;
+  FollowConfig follow;
+  follow.gains = {config.force_setpoint_n, config.force_gain, config.force_integral_gain,
+                  config.gain_reference_stiffness};
+  follow.tangent_speed = config.tangent_speed;
+  follow.curvature_radius_ref = config.curvature_radius_ref;
+  follow.record_spacing = config.record_spacing;
+  follow.record_force_band = config.record_force_band;
+  follow.record_settle_cycles = config.record_settle_cycles;
+  follow.close_distance = config.close_distance;
+  follow.undercut_normal_z = config.undercut_normal_z;
+  follow.top_face_normal_z = config.top_face_normal_z;
+  follow.weak_contact_n = config.weak_contact_n;
+  follow.weak_contact_s = config.weak_contact_s;
+  follow.jump_floor_n = config.jump_floor_n;
+  follow.jump_stiffness_margin = config.jump_stiffness_margin;
+  follow.jump_settle_s = config.jump_settle_s;
+  const Status follow_ok = follow_.Configure(follow);
+  if (follow_ok != Status::kOk) return follow_ok;
   config_ = config;
-  stiffness_ = config.default_stiffness;
+  pool_.Reset(config.default_stiffness);
   state_ = State::kIdle;
   pending_.SetDelay(config.pending_points);
-  force_loop_.set_gains({config.force_setpoint_n, config.force_gain, config.force_integral_gain,
-                         config.gain_reference_stiffness});
   return Status::kOk;
 }
 
@@ -204,7 +81,7 @@ void Explorer::Start(const Vec3& tip) {
   planner_.Reset(config_.planes);
   plane_losses_ = 0;
   reading_jumps_ = 0;
-  largest_step_fraction_ = 0.0;
+  follow_.ResetRun();
   plane_s_ = 0.0;
   transit_replans_ = 0;
   transit_hits_ = 0;
@@ -212,9 +89,7 @@ void Explorer::Start(const Vec3& tip) {
   backoff_in_transit_ = false;
   backoff_at_plane_ = false;
   phase_ = Phase::kSides;
-  stiffness_ = config_.default_stiffness;
-  stiffest_ = 0.0;
-  presses_ = 0;
+  pool_.Reset(config_.default_stiffness);
   planes_given_up_ = 0;
   escape_.Reset();
   pending_.Clear();
@@ -229,7 +104,6 @@ void Explorer::Start(const Vec3& tip) {
       config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
   ExplorerOutputs ignored;
   commanded_ = tip;
-  last_tip_ = tip;
   transit_.Clear();
   AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), config_.safe_z)});
   AddWaypoint(At(start, config_.safe_z));
@@ -281,21 +155,15 @@ void Explorer::BeginGuarded(State s, const Vec3& direction, double travel, const
   max_travel_ = travel;
   if (direction_.z() < 0.0)
     max_travel_ = std::fmin(travel, (from.z() - config_.floor_z - kFloorArrival) / -direction_.z());
-  lost_cycles_ = 0;
   Enter(s, reason, out);
 }
 
 void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
-  direction_ = direction.normalized();
-  fit_.Reset();
-  top_face_cycles_ = 0;
-  settled_cycles_ = 0;
-  travel_primed_ = false;
-  dwelling_ = false;
-  along_sum_ = 0.0;
-  press_start_ = commanded_;
-  press_s_ = 0.0;
-  lost_cycles_ = 0;
+  // A top probe presses on a face that looks up; a side press that meets one is above the
+  // sides.
+  press_.Begin(direction, commanded_, move_start_, max_travel_ + config_.max_press_travel,
+               !top_probe_);
+  direction_ = press_.direction();
   off_tip_cycles_ = 0;
   Enter(State::kPress, Reason::kContact, out);
 }
@@ -360,6 +228,9 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
     case State::kPress:
       UpdatePress(in, out);
       break;
+    case State::kDwell:
+      UpdateDwell(in, out);
+      break;
     case State::kFollow:
       UpdateFollow(in, out);
       break;
@@ -376,7 +247,8 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       PositionTarget(backoff_.Target(), backoff_capped_, out);
       if (progress == BackOff::Progress::kMoving) break;
       if (progress == BackOff::Progress::kStillTouching) {
-        BeginBackOff(in.force, Vec3::Zero(), last_normal_, in.force.norm(), out, backoff_reason_);
+        BeginBackOff(in.force, Vec3::Zero(), follow_.last_normal(), in.force.norm(), out,
+                     backoff_reason_);
         break;
       }
       BackedOff(out);
@@ -524,115 +396,91 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
 
 void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
-  out.target = config_.press_speed * direction_;
+  out.target = press_.Velocity();
   if (OffTip(in)) {
     DropPending();
     BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
-  if (!in.in_contact) {
-    if (++lost_cycles_ < 3) return;
-    if (top_probe_) {
+  switch (press_.Update(in)) {
+    case Press::Progress::kPressing:
+      return;
+    case Press::Progress::kLost:
+      if (top_probe_) {
+        NextTopPoint(out);
+        out.reason = Reason::kTopMissed;
+        return;
+      }
+      BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
+                   Reason::kContactLost);
+      return;
+    case Press::Progress::kHeld:
+      // A touch that missed.
+      if (top_probe_) {
+        NextTopPoint(out);
+        out.reason = Reason::kTopMissed;
+      } else {
+        BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kContactLost);
+      }
+      return;
+    case Press::Progress::kTopFace:
+      // Touching a face that looks up (or down), not a side: this z is above the object's
+      // sides here. The plane counts as empty; the top is probed from above.
+      planner_.MarkEmpty();
+      PlanNext(out);
+      out.reason = Reason::kNoObject;
+      return;
+    case Press::Progress::kOvershot:
+      BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
+                   Reason::kContactLost);
+      return;
+    case Press::Progress::kReached:
+      break;
+  }
+  if (press_.measured_stiffness() > 0.0) pool_.Add(press_.measured_stiffness());
+  if (top_probe_) {
+    dwell_.Begin(config_.top_dwell_cycles);
+    Enter(State::kDwell, Reason::kForceReached, out);
+    UpdateDwell(in, out);
+    return;
+  }
+  Enter(State::kFollow, Reason::kForceReached, out);
+  if (!plane_started_) {
+    plane_started_ = true;
+    follow_.BeginPlane(in.tip);
+  }
+  follow_.Resume(in.tip, in.tip_normal, press_.top_face_cycles());
+}
+
+void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
+  out.mode = MotionMode::kHold;
+  out.target = Vec3::Zero();
+  if (OffTip(in)) {
+    DropPending();
+    BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kShaftContact);
+    return;
+  }
+  switch (dwell_.Update(in)) {
+    case Dwell::Progress::kHolding:
+      return;
+    case Dwell::Progress::kTouchLost:  // pressed on, back to the setpoint
+      out.mode = MotionMode::kVelocity;
+      out.target = press_.Velocity();
+      return;
+    case Dwell::Progress::kLost:
       NextTopPoint(out);
       out.reason = Reason::kTopMissed;
       return;
-    }
-    BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
-                 Reason::kContactLost);
-    return;
+    case Dwell::Progress::kDone:
+      break;
   }
-  lost_cycles_ = 0;
-  // A press that cannot reach the setpoint in twice the time its travel takes is held (the
-  // table under a top probe in a ring's hole, the force guard between two walls): left as a
-  // touch that missed.
-  press_s_ += in.dt;
-  if (!dwelling_ && press_s_ > 2.0 * config_.max_press_travel / config_.press_speed) {
-    if (top_probe_) {
-      NextTopPoint(out);
-      out.reason = Reason::kTopMissed;
-    } else {
-      BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kContactLost);
-    }
-    return;
+  if (dwell_.solved()) {
+    RecordAt(dwell_.point(), dwell_.normal(), dwell_.force(), in.tip, out);
+    ++top_contacts_;
   }
-  if (dwelling_) {
-    Dwell(in, out);
-    return;
-  }
-  const bool solved = in.contact_status == Status::kOk;
-  const double fn = solved ? in.normal_force : in.force.norm();
-  if (solved) {
-    // Travel into the surface along its normal, against the normal force.
-    const double along = in.tip_normal.dot(direction_);
-    // The force comes through the conditioner's low-pass: lag the travel by the same
-    // filter, or the fit reads the lag as softness.
-    const double travel = (in.tip - press_start_).dot(direction_);
-    if (fit_.count() == 0 && !travel_primed_) {
-      travel_filtered_ = travel;
-      travel_primed_ = true;
-    }
-    const double tau = config_.force_filter_time_constant_s;
-    travel_filtered_ +=
-        (tau > 0.0 ? 1.0 - std::exp(-in.dt / tau) : 1.0) * (travel - travel_filtered_);
-    if (along > 0.2 && fn > 0.25 && fn < 1.05 * config_.force_setpoint_n) {
-      fit_.Add(travel_filtered_, fn);
-      along_sum_ += along;
-    }
-  }
-  top_face_cycles_ =
-      !top_probe_ && solved && std::abs(in.tip_normal.z()) > config_.top_face_normal_z
-          ? top_face_cycles_ + 1
-          : 0;
-  if (top_face_cycles_ >= 5) {
-    // Touching a face that looks up (or down), not a side: this z is above the object's
-    // sides here. The plane counts as empty; the top is probed from above.
-    planner_.MarkEmpty();
-    PlanNext(out);
-    out.reason = Reason::kNoObject;
-    return;
-  }
-  if (fn >= config_.force_setpoint_n) {
-    // Force against travel along the press is k times the cosine between the press and
-    // the normal; presses are pooled (a running mean) against the fit's noise.
-    fit_samples_ = fit_.count();
-    const double slope = fit_.Stiffness(0.0);
-    if (slope > 0.0 && along_sum_ > 0.0) {
-      const double k = slope / (along_sum_ / fit_.count());
-      stiffness_ = presses_ == 0 ? k : stiffness_ + (k - stiffness_) / (presses_ + 1.0);
-      stiffest_ = std::fmax(stiffest_, k);
-      if (presses_ < 15) ++presses_;
-    }
-    if (top_probe_) {
-      dwelling_ = true;
-      dwell_cycles_ = dwell_solved_ = 0;
-      dwell_point_ = dwell_normal_ = Vec3::Zero();
-      dwell_force_ = 0.0;
-      Dwell(in, out);
-      return;
-    }
-    Enter(State::kFollow, Reason::kForceReached, out);
-    weak_s_ = 0.0;
-    follow_s_ = 0.0;
-    const Vec3 u = Horizontal(-in.tip_normal);
-    if (!plane_started_) {
-      plane_started_ = true;
-      first_follow_ = in.tip;
-      turned_ = 0.0;
-      travel_since_record_ = config_.record_spacing;
-      curvature_ = 0.0;
-      force_loop_.Reset();
-      bend_turn_ = 0.0;
-      bend_travel_ = 0.0;
-    }
-    if (u.norm() > 1e-6) last_normal_ = u.normalized();
-    last_tip_ = in.tip;
-    return;
-  }
-  if ((in.tip - move_start_).dot(direction_) > max_travel_ + config_.max_press_travel) {
-    BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
-                 Reason::kContactLost);
-  }
+  NextTopPoint(out);
+  out.reason = Reason::kTopContact;
 }
 
 void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -643,98 +491,43 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   if (Undercut(in, out)) return;
-  if (!in.in_contact) {
-    out.target = Vec3::Zero();
-    if (++lost_cycles_ >= 2) LoseSurface(in, out);
-    return;
+  const Follow::Progress progress = follow_.Update(in, pool_.value(), planner_.current_z());
+  out.target = follow_.velocity();
+  switch (progress) {
+    case Follow::Progress::kFollowing:
+      if (follow_.record()) Record(in, out);
+      return;
+    case Follow::Progress::kLost:
+      LoseSurface(in, out);
+      return;
+    case Follow::Progress::kReadingJumped:
+      // The presses' pooled stiffness describes the old reading: the next press starts the
+      // pool again.
+      ++reading_jumps_;
+      pool_.Restart();
+      LeaveAndRezero(in, out, Reason::kReadingJumped);
+      return;
+    case Follow::Progress::kFaint:
+      // The detector still reads a contact, so a re-acquire would take the drift for the
+      // surface again: back off, re-zero, and search for the surface from there.
+      LeaveAndRezero(in, out, Reason::kContactLost);
+      return;
+    case Follow::Progress::kTopFace:
+      planner_.MarkEmpty();
+      PlanNext(out);
+      out.reason = Reason::kNoObject;
+      return;
+    case Follow::Progress::kRound:
+      break;
   }
-  lost_cycles_ = 0;
-  follow_s_ += in.dt;
-  if (follow_s_ > config_.jump_settle_s && ReadingJumped(in)) {
-    // Before anything is recorded from the new reading. The presses' pooled stiffness
-    // describes the old reading: the next press starts the pool again.
-    ++reading_jumps_;
-    presses_ = 0;
-    LeaveAndRezero(in, out, Reason::kReadingJumped);
-    return;
-  }
-  const bool solved = in.contact_status == Status::kOk;
-  const double fn = solved ? in.normal_force : in.force.norm();
-  weak_s_ = fn < config_.weak_contact_n ? weak_s_ + in.dt : 0.0;
-  if (weak_s_ >= config_.weak_contact_s) {
-    // The detector still reads a contact, so a re-acquire would take the drift for the
-    // surface again: back off, re-zero, and search for the surface from there.
-    LeaveAndRezero(in, out, Reason::kContactLost);
-    return;
-  }
-  // Sliding onto a face that looks up: this plane runs over the object's top here.
-  top_face_cycles_ = solved && fn >= config_.weak_contact_n &&
-                             std::abs(in.tip_normal.z()) > config_.top_face_normal_z
-                         ? top_face_cycles_ + 1
-                         : 0;
-  if (top_face_cycles_ >= 10) {
-    planner_.MarkEmpty();
-    PlanNext(out);
-    out.reason = Reason::kNoObject;
-    return;
-  }
-  // The normal from a faint force is its noise's direction: the follow keeps the last firm
-  // one (explore_property --seed 1200, a stiff rounded box: 9.82 N when the follow turned
-  // to the noise after a near loss of contact, 3.81 N with this).
-  if (solved && fn >= config_.weak_contact_n) {
-    const Vec3 u = Horizontal(-in.tip_normal);
-    if (u.norm() > 1e-3) {
-      const Vec3 un = u.normalized();
-      const double turn = TurnBetween(last_normal_, un);
-      turned_ += turn;
-      last_normal_ = un;
-      // Curvature over at least 2 mm of travel, so that the normal's noise averages out.
-      bend_turn_ += turn;
-      bend_travel_ += Horizontal(in.tip - last_tip_).norm();
-      if (bend_travel_ >= 0.005) {
-        curvature_ = std::abs(bend_turn_) / bend_travel_;
-        bend_turn_ = 0.0;
-        bend_travel_ = 0.0;
-      }
-    }
-  }
-  const double ds = Horizontal(in.tip - last_tip_).norm();
-  travel_since_record_ += ds;
-  last_tip_ = in.tip;
-
-  // The force regulated along the normal (force_loop.h), the tangent speed slowed on tight
-  // curves and while the force is far from its setpoint, and the plane's z held.
-  const double vn = force_loop_.Update(fn, in.dt, stiffness_);
-  const double error = force_loop_.error();
-  double speed = config_.tangent_speed;
-  const double bend = curvature_ * config_.curvature_radius_ref;
-  if (bend > 1.0) speed /= bend;
-  speed *= force_loop_.TangentShare();
-  const Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
-  const double vz = ForceLoop::HeightSpeed(planner_.current_z(), in.commanded.z());
-  out.target = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
-
-  // Recorded once the force has stayed in its band for a while: a settling force tilts the
-  // normal estimate (friction changing between stick and slip).
-  const bool in_band = solved &&
-                       std::abs(error) < config_.record_force_band * config_.force_setpoint_n &&
-                       in.tip_normal.z() <= config_.undercut_normal_z;
-  settled_cycles_ = in_band ? settled_cycles_ + 1 : 0;
-  if (in_band && settled_cycles_ >= config_.record_settle_cycles &&
-      travel_since_record_ >= config_.record_spacing) {
-    Record(in, out);
-    travel_since_record_ = 0.0;
-  }
-  const double home = Horizontal(in.tip - first_follow_).norm();
-  if ((turned_ >= kTwoPi - 0.1 && home < config_.close_distance) || turned_ >= kTwoPi + 0.6) {
-    // Round: brake, and close the plane and plan the next on the transit's first cycle, so
-    // that the follow's work and the plane's are not one control step (the costliest on the
-    // M7: docs/target.md).
-    out.mode = MotionMode::kHold;
-    out.target = Vec3::Zero();
-    BeginTransit(After::kClosePlane, out, Reason::kPlaneClosed);
-    transit_.Clear();
-  }
+  if (follow_.record()) Record(in, out);
+  // Round: brake, and close the plane and plan the next on the transit's first cycle, so
+  // that the follow's work and the plane's are not one control step (the costliest on the
+  // M7: docs/target.md).
+  out.mode = MotionMode::kHold;
+  out.target = Vec3::Zero();
+  BeginTransit(After::kClosePlane, out, Reason::kPlaneClosed);
+  transit_.Clear();
 }
 
 void Explorer::ClosePlane(ExplorerOutputs& out) {
@@ -762,7 +555,7 @@ bool Explorer::CountLoss(ExplorerOutputs& out) {
 
 void Explorer::LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (CountLoss(out)) return;
-  BeginGuarded(State::kReacquire, -last_normal_, config_.reacquire_travel, in.tip, out,
+  BeginGuarded(State::kReacquire, -follow_.last_normal(), config_.reacquire_travel, in.tip, out,
                Reason::kContactLost);
 }
 
@@ -771,18 +564,8 @@ void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Re
   // Out along the last firm contact's normal (the follow keeps it under a faint force), not
   // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
   // and the plane's centre can be far off early in the first plane.
-  BeginBackOff(Vec3::Zero(), Vec3::Zero(), last_normal_, in.force.norm(), out, reason);
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), follow_.last_normal(), in.force.norm(), out, reason);
   backoff_at_plane_ = true;
-}
-
-bool Explorer::ReadingJumped(const ExplorerInputs& in) {
-  if (config_.jump_floor_n <= 0.0) return false;  // off
-  const double threshold = config_.jump_floor_n + config_.jump_stiffness_margin * stiffness_ *
-                                                      in.commanded_velocity.norm() *
-                                                      in.force_step_s;
-  const double fraction = in.force_step_n / threshold;
-  largest_step_fraction_ = std::fmax(largest_step_fraction_, fraction);
-  return fraction > 1.0;
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {
@@ -797,28 +580,6 @@ bool Explorer::OffTip(const ExplorerInputs& in) {
   return off_tip_cycles_ >= 5;
 }
 
-void Explorer::Dwell(const ExplorerInputs& in, ExplorerOutputs& out) {
-  out.mode = MotionMode::kHold;
-  out.target = Vec3::Zero();
-  if (in.contact_status == Status::kOk) {
-    dwell_point_ += in.contact_point;
-    dwell_normal_ += in.tip_normal;
-    dwell_force_ += in.normal_force;
-    ++dwell_solved_;
-  }
-  if (++dwell_cycles_ < std::max(1, config_.top_dwell_cycles)) return;
-  dwelling_ = false;
-  if (dwell_solved_ > 0) {
-    const double n = static_cast<double>(dwell_solved_);
-    const Vec3 normal =
-        dwell_normal_.norm() > 0.0 ? Vec3(dwell_normal_.normalized()) : -Vec3::UnitZ();
-    RecordAt(dwell_point_ / n, normal, dwell_force_ / n, in.tip, out);
-    ++top_contacts_;
-  }
-  NextTopPoint(out);
-  out.reason = Reason::kTopContact;
-}
-
 void Explorer::Record(const ExplorerInputs& in, ExplorerOutputs& out) {
   RecordAt(in.contact_point, in.tip_normal, in.normal_force, in.tip, out);
 }
@@ -826,12 +587,12 @@ void Explorer::Record(const ExplorerInputs& in, ExplorerOutputs& out) {
 void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, double normal_force,
                         const Vec3& tip_centre, ExplorerOutputs& out) {
   const double fn = std::fmax(0.0, normal_force);
-  const double deformation = std::fmin(0.003, fn / stiffness_);
+  const double deformation = std::fmin(0.003, fn / pool_.value());
   ContactPoint c;
   c.point = contact_point - deformation * tip_normal;
   c.normal = -tip_normal;
   c.deformation = deformation;
-  c.stiffness = stiffness_;
+  c.stiffness = pool_.value();
   c.normal_force = fn;
   c.plane = top_probe_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
   c.measured_ns = now_ns_;
@@ -867,7 +628,7 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // follow has settled the tilt must last three times as long. Not judging until then let a
   // mug's shaft touch and record 6 points in the generated property runs; asking twice the
   // tilt until then, a vase's 7.
-  const bool settled = state_ == State::kFollow && follow_s_ > config_.jump_settle_s;
+  const bool settled = state_ == State::kFollow && follow_.elapsed_s() > config_.jump_settle_s;
   const int needed = settled ? config_.undercut_cycles : 3 * config_.undercut_cycles;
   const bool down = phase_ == Phase::kSides && !top_probe_ && in.in_contact &&
                     in.contact_status == Status::kOk &&

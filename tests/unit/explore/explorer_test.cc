@@ -774,10 +774,15 @@ TEST(Explorer, ATopTouchDwellsAndRecordsTheMean) {
   w.jitter = 0.5e-3;  // +-0.5 mm on each solution: the dwell's mean cancels it
   int holds = 0;
   bool recorded = false;
+  bool entered = false;  // the dwell shows in the events
   for (int i = 0; i < 200000 && !recorded; ++i) {
     const ExplorerOutputs o = e.Update(w.Sense());
     w.Apply(o);
-    if (e.state() == State::kPress && o.mode == MotionMode::kHold) ++holds;
+    if (o.transitioned && o.state == State::kDwell) {
+      entered = true;
+      EXPECT_TRUE(o.reason == Reason::kForceReached);
+    }
+    if (e.state() == State::kDwell && o.mode == MotionMode::kHold) ++holds;
     // The last plane's held contacts go out as the top probe begins; then the top touch.
     if (o.record && o.contact.plane == Explorer::kTopPlane) {
       recorded = true;
@@ -787,7 +792,8 @@ TEST(Explorer, ATopTouchDwellsAndRecordsTheMean) {
     }
   }
   EXPECT_TRUE(recorded);
-  EXPECT_EQ(holds, 19);  // the 20th cycle records and leaves the press
+  EXPECT_TRUE(entered);
+  EXPECT_EQ(holds, 19);  // the 20th cycle records and leaves the dwell
 }
 
 TEST(Explorer, StopHolds) {

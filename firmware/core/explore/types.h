@@ -1,0 +1,84 @@
+// The explorer's vocabulary, shared by its skills (press, follow, dwell, back-off, transit,
+// escape) and by whatever reads its events: the states, the reasons a transition carries,
+// the phase of a run, and the inputs each update reads. Allocation-free.
+#pragma once
+
+#include <cstdint>
+
+#include "common/math.h"
+#include "common/status.h"
+
+namespace tactus::explore {
+
+// The horizontal part of a world vector (the planes are horizontal).
+inline Vec3 Horizontal(const Vec3& v) { return {v.x(), v.y(), 0.0}; }
+
+enum class State : std::uint8_t {
+  kIdle,
+  kTransit,      // a position move through waypoints (approach, retract, next plane, top)
+  kRezero,       // holding still while the F/T bias is re-zeroed
+  kGuardedMove,  // searching along a direction until contact or max travel
+  kPress,        // pressing on to the force setpoint, measuring the local stiffness
+  kFollow,       // tangent following with force regulation
+  kReacquire,    // contact lost: back along the last normal
+  kSearch,       // another search direction: towards the plane's centroid
+  kBackOff,      // away from an off-tip or unexpected contact
+  kEscape,       // a back-off ran into something: back along the free path it came by
+  kDwell,        // a top touch held still at the setpoint, its solutions averaged
+  kDone,
+};
+
+enum class Reason : std::uint8_t {
+  kNone,
+  kStarted,
+  kArrived,
+  kRezeroed,
+  kContact,
+  kMaxTravel,
+  kForceReached,
+  kContactLost,
+  kReacquired,
+  kPlaneClosed,
+  kPlaneGivenUp,
+  kNoObject,
+  kTopFound,
+  kTopContact,
+  kTopMissed,
+  kShaftContact,
+  kUnexpectedContact,
+  kBackedOff,
+  kStopped,
+  kFinished,
+  kReadingJumped,  // the force reading changed faster than the contact can (a sensor fault)
+  kUndercut,       // the surface faces down here: the shaft may touch what is above it
+  kEscaped,        // back out along the free path; the place is left
+  kTrapped,        // every escape ran into something: stopped, never pushing harder
+};
+
+const char* StateName(State s);
+const char* ReasonName(Reason r);
+
+enum class Phase : std::uint8_t { kSides, kTop };
+
+struct ExplorerInputs {
+  double dt = 0.0035;                      // s since the last update (the arm cycle)
+  std::uint64_t now_ns = 0;                // the controller's clock (recorded contacts carry it)
+  Vec3 tip = Vec3::Zero();                 // measured tip centre, world
+  Vec3 commanded = Vec3::Zero();           // the generator's position, world
+  Vec3 commanded_velocity = Vec3::Zero();  // world
+  bool in_contact = false;                 // the contact detector
+  bool rezeroing = false;                  // the conditioner is still re-zeroing
+  Vec3 force = Vec3::Zero();               // conditioned force on the tip, world
+  // The contact solver's result this cycle (valid when in_contact), world frame.
+  Status contact_status = Status::kForceTooSmall;
+  Vec3 contact_point = Vec3::Zero();  // on the tip sphere
+  Vec3 tip_normal = Vec3::Zero();     // the tip's outward normal at the contact
+  double normal_force = 0.0;          // N
+  double point_sigma = 0.0;           // m, the solver's
+  // The largest one-sample change of the force reading along the contact normal since
+  // the last update, N, and the longest time between those samples, s.
+  double force_step_n = 0.0;
+  double force_step_s = 0.001;
+};
+
+}  // namespace tactus::explore
