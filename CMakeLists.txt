@@ -39,6 +39,8 @@ enable_testing()
 #   tactus_board_*       firmware/boards/    board support (startup, console, counters)
 #   tactus_hal_*         hal/                device interfaces, drivers and backends
 #   tactus_sim           hal/sim/            the simulated rig
+#   tactus_harness       hal/harness/        the controller against the rig in lock-step
+#   tactus_robot         firmware/config/    the robot description and its controller config
 #   tactus (host app)    host/               the command line
 add_subdirectory(common)
 add_subdirectory(firmware)
@@ -47,3 +49,32 @@ if(NOT TACTUS_TARGET_M7)
   add_subdirectory(host)
 endif()
 add_subdirectory(tests)
+
+# The real firmware never links the simulator or its harness (issue 23): checked over the
+# link graph at configure time, so that a dependency added anywhere below fails the build.
+function(tactus_forbid_links target)
+  set(pending ${target})
+  set(seen "")
+  while(pending)
+    list(POP_FRONT pending current)
+    if(current IN_LIST seen OR NOT TARGET ${current})
+      continue()
+    endif()
+    list(APPEND seen ${current})
+    if(current STREQUAL "tactus_sim" OR current STREQUAL "tactus_harness")
+      message(FATAL_ERROR "${target} links ${current}: the real firmware must not link the simulator")
+    endif()
+    get_target_property(links ${current} LINK_LIBRARIES)
+    get_target_property(interface ${current} INTERFACE_LINK_LIBRARIES)
+    foreach(l IN LISTS links interface)
+      if(l AND NOT l MATCHES "NOTFOUND$" AND NOT l MATCHES "^\\$<")
+        list(APPEND pending ${l})
+      endif()
+    endforeach()
+  endwhile()
+endfunction()
+foreach(t tactus-fw pil_explore_m7 tactus_fw_node tactus_robot)
+  if(TARGET ${t})
+    tactus_forbid_links(${t})
+  endif()
+endforeach()

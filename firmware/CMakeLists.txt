@@ -1,17 +1,18 @@
 add_subdirectory(core)
+add_subdirectory(config)
 if(TACTUS_TARGET_M7)
   add_subdirectory(boards/mps2_an500)
 endif()
 if(TACTUS_TARGET_M7)
   # The firmware-in-the-loop image: the Controller and the simulated rig on the M7.
-  tactus_firmware_image(fil_explore_m7 SOURCES fil/fil_main.cc LIBRARIES tactus_sim tactus_core)
+  tactus_firmware_image(fil_explore_m7 SOURCES fil/fil_main.cc LIBRARIES tactus_harness tactus_sim tactus_core)
 endif()
 if(TACTUS_TARGET_M7)
   tactus_firmware_image(uart_echo_probe EXCLUDE_FROM_ALL SOURCES fil/uart_echo_probe.cc)
 endif()
 if(TACTUS_TARGET_M7)
   # The processor-in-the-loop image: the Controller on the M7, its devices on the host.
-  tactus_firmware_image(pil_explore_m7 SOURCES pil/pil_main.cc LIBRARIES tactus_fw_node tactus_sim tactus_core)
+  tactus_firmware_image(pil_explore_m7 SOURCES pil/pil_main.cc LIBRARIES tactus_fw_node tactus_robot tactus_core)
 endif()
 
 # The firmware node: the Controller with its devices and the host link (heap-free; the
@@ -21,6 +22,6 @@ target_link_libraries(tactus_fw_node PUBLIC tactus_core tactus_drivers PRIVATE t
 if(NOT TACTUS_TARGET_M7)
   # tactus-fw: the node as a Linux process (firmware/linux/fw_main.cc), next to tactus.
   add_executable(tactus-fw linux/fw_main.cc)
-  target_link_libraries(tactus-fw PRIVATE tactus_fw_node tactus_hal_linux tactus_sim tactus_build_flags)
+  target_link_libraries(tactus-fw PRIVATE tactus_fw_node tactus_hal_linux tactus_robot tactus_build_flags)
   set_target_properties(tactus-fw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/host)
 endif()

@@ -22,11 +22,21 @@ endif()
 add_library(tactus_sim STATIC sim/ft_sensor_sim.cc sim/shape.cc sim/profile_shape.cc sim/objects.cc
             sim/contact_physics.cc sim/arm_sim.cc sim/rig.cc sim/omni_sim.cc
             sim/verification_probe.cc sim/ati_netcan_sim.cc sim/ati_can_bus.cc
-            sim/mxt_controller_sim.cc sim/rig_loop.cc sim/fil_run.cc sim/rig_peer.cc sim/fault_injection.cc
+            sim/mxt_controller_sim.cc sim/rig_peer.cc sim/fault_injection.cc
             sim/csg.cc sim/shape_generator.cc)
-target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_drivers tactus_core PRIVATE tactus_build_flags)
+target_link_libraries(tactus_sim PUBLIC tactus_hal tactus_drivers tactus_core tactus_robot PRIVATE tactus_build_flags)
 if(NOT TACTUS_TARGET_M7)
   # Mesh objects allocate: host builds only.
   target_sources(tactus_sim PRIVATE sim/mesh_shape.cc sim/sdf_mesher.cc sim/generated_object.cc
                  sim/scene_check.cc)
+endif()
+
+# The harness: the controller against the simulated rig in lock-step (rig_loop), the
+# firmware-in-the-loop run, the scene check for an exploration. Above both: the simulator does
+# not know the controller's configuration, and tactus-fw and the processor-in-the-loop image
+# link neither.
+add_library(tactus_harness STATIC harness/rig_loop.cc harness/fil_run.cc)
+target_link_libraries(tactus_harness PUBLIC tactus_sim tactus_core tactus_robot PRIVATE tactus_build_flags)
+if(NOT TACTUS_TARGET_M7)
+  target_sources(tactus_harness PRIVATE harness/exploration_scene.cc)
 endif()

@@ -3,7 +3,7 @@
 add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
             run_folder.cc shadow_filter.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_sim tactus_hal_linux PRIVATE tactus_build_flags)
+target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_harness tactus_sim tactus_hal_linux PRIVATE tactus_build_flags)
 
 # The files the host reads: the TOML configuration and run folders (small, so the fuzzers
 # link them without the model).
@@ -21,7 +21,7 @@ add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.
             model/metrics.cc model/export.cc model_files.cc verify.cc
             mcap_writer.cc run_mcap.cc calibrate.cc teleop.cc)
 target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_host_files tactus_sim
+target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_host_files tactus_harness tactus_sim
                       PRIVATE assimp::assimp tactus_build_flags)
 
 # The report: SVG plots and one HTML page whose 3-D view is three.js, bundled by esbuild

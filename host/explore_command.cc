@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/sim/scene_check.h"
+#include "hal/harness/exploration_scene.h"
 #include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
@@ -123,11 +123,11 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   options.world_from_object = WorldFromObject(info);
   scene.SetObject(shape, options.world_from_object);
 
-  sim::RigConfig rig = sim::DefaultRigConfig(options.seed);
+  sim::RigConfig rig = harness::DefaultRigConfig(options.seed);
   rig.material.kinetic_friction = config.rig.kinetic_friction;
   rig.material.static_friction = config.rig.static_friction;
   rig.material.stiffness_n_per_m = config.rig.stiffness_n_per_m;
-  ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
+  ControllerConfig controller = harness::DefaultControllerConfig(rig, scene);
   if (config.calibration.valid) {  // the tool as `tactus calibrate` found it
     const HostConfig::Calibration& c = config.calibration;
     contact::ToolGravity& g = controller.conditioner.gravity;
@@ -138,7 +138,7 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     g.torque_offset = Vec3(c.torque_offset_nm[0], c.torque_offset_nm[1], c.torque_offset_nm[2]);
   }
   if (rig_kind != "sim") {  // before QEMU or the processes start (RunExplore checks the sim)
-    const std::string refused = sim::CheckExplorationScene(rig, controller, scene);
+    const std::string refused = harness::CheckExplorationScene(rig, controller, scene);
     if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
   }
   ExploreResult result;
@@ -148,7 +148,7 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   QemuPilBackend pil;
   ControllerBackend* backend = nullptr;
   if (rig_kind == "qemu") {
-    // The image is configured for the default run (hal/sim/rig_loop.h): the object at
+    // The image is configured for the default run (hal/harness/rig_loop.h): the object at
     // 450,0 mm, upright.
     if (at_x != 450.0 || at_y != 0.0 || at_yaw_deg != 0.0)
       return Fail("--rig qemu explores the object at the default place (--at 450,0,0)");

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <deque>
 
-#include "hal/sim/scene_check.h"
+#include "hal/harness/exploration_scene.h"
 #include "host/run_journal.h"
 #include "host/shadow_filter.h"
 
@@ -79,7 +79,7 @@ class LocalBackend final : public ControllerBackend {
  public:
   explicit LocalBackend(Controller& controller) : controller_(controller) {}
   ControllerOutputs Step(sim::Rig& rig, bool start, bool, Status& arm_status) override {
-    return sim::StepRigAndController(rig, controller_, start, arm_status);
+    return harness::StepRigAndController(rig, controller_, start, arm_status);
   }
   std::string Finish(ExploreResult& result) override {
     const explore::Explorer& e = controller_.explorer();
@@ -111,13 +111,13 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   if (configured != Status::kOk) {
     return std::string("the controller configuration is invalid (") + StatusName(configured) + ")";
   }
-  const Result<JointVector> q0 = sim::StartJoints(controller);
+  const Result<JointVector> q0 = harness::StartJoints(controller);
   if (!q0.ok()) {
     return std::string("the start position is out of the arm's reach (") + StatusName(q0.status()) +
            ")";
   }
   sim::Rig rig(rig_config, scene, q0.value());
-  const std::string refused = sim::CheckScene(scene, sim::ExplorationLimits(controller, rig));
+  const std::string refused = sim::CheckScene(scene, harness::ExplorationLimits(controller, rig));
   if (!refused.empty()) return "the rig refuses the scene: " + refused;
   LocalBackend local(controller);
   ControllerBackend& run = backend != nullptr ? *backend : local;

@@ -9,8 +9,8 @@
 
 #include "common/pil_messages.h"
 #include "firmware/core/controller.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/rig.h"
-#include "hal/sim/rig_loop.h"
 
 namespace tactus::host {
 
@@ -117,7 +117,7 @@ using ProgressFn = std::function<void(const std::string&)>;
 class ControllerBackend {
  public:
   virtual ~ControllerBackend() = default;
-  // One lock-step with the rig, as sim::StepRigAndController. `want_pose`: this step's
+  // One lock-step with the rig, as harness::StepRigAndController. `want_pose`: this step's
   // outputs must carry the tip, the sensor pose and the wrench (a log row).
   virtual ControllerOutputs Step(sim::Rig& rig, bool start, bool want_pose, Status& arm_status) = 0;
   // The explorer's counters at the end (planes, top contacts, stiffness, trips). Empty, or

@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "hal/harness/exploration_scene.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/linux/rt_loop.h"
 #include "hal/linux/udp_port.h"
-#include "hal/sim/rig_loop.h"
 #include "hal/sim/rig_peer.h"
-#include "hal/sim/scene_check.h"
 #include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/object_files.h"
@@ -92,19 +92,19 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
   if (!unknown.empty()) return Fail(unknown);
   sim::Scene scene;
   scene.SetObject(shape, WorldFromObject(info));
-  sim::RigConfig rig_config = sim::DefaultRigConfig(seed);
+  sim::RigConfig rig_config = harness::DefaultRigConfig(seed);
   rig_config.material.kinetic_friction = config.rig.kinetic_friction;
   rig_config.material.static_friction = config.rig.static_friction;
   rig_config.material.stiffness_n_per_m = config.rig.stiffness_n_per_m;
   if (rig_config.Validate() != Status::kOk) return Fail("the rig configuration is invalid");
   // The arm starts where the explorer wants it (as in tactus explore).
   static Controller planner;
-  if (planner.Configure(sim::DefaultControllerConfig(rig_config, scene)) != Status::kOk)
+  if (planner.Configure(harness::DefaultControllerConfig(rig_config, scene)) != Status::kOk)
     return Fail("the controller configuration is invalid");
-  const Result<JointVector> q0 = sim::StartJoints(planner);
+  const Result<JointVector> q0 = harness::StartJoints(planner);
   if (!q0.ok()) return Fail("the start position is out of the arm's reach");
   const auto rig = std::make_unique<sim::Rig>(rig_config, scene, q0.value());
-  const std::string refused = sim::CheckScene(scene, sim::ExplorationLimits(planner, *rig));
+  const std::string refused = sim::CheckScene(scene, harness::ExplorationLimits(planner, *rig));
   if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
 
   hal::UdpPort mxt, can;

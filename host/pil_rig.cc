@@ -127,7 +127,7 @@ ControllerOutputs QemuPilBackend::Step(sim::Rig& rig, bool start, bool want_pose
     out.trip = safety::Trip::kLinkTimeout;
     return out;
   }
-  const ControllerInputs in = sim::StepRig(rig, start, arm_status);
+  const ControllerInputs in = harness::StepRig(rig, start, arm_status);
   link::PilInputs m;
   m.now_ns = in.now_ns;
   m.ft_new = in.ft_new;

@@ -6,9 +6,9 @@
 
 #include "firmware/core/contact/fusion_solver.h"
 #include "firmware/core/controller.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/omni_sim.h"
 #include "hal/sim/rig.h"
-#include "hal/sim/rig_loop.h"
 #include "hal/sim/scene_check.h"
 #include "host/object_files.h"
 
@@ -105,10 +105,10 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   if (!problem.empty()) return problem;
   sim::Scene scene;
   scene.SetObject(shape, Iso3(Eigen::Translation3d(o.object_at)));
-  const sim::RigConfig rig_config = sim::DefaultRigConfig(o.seed);
+  const sim::RigConfig rig_config = harness::DefaultRigConfig(o.seed);
   // The core's Controller runs the operator's mission: the force guard (its stop force the
   // option's), the supervisor's hard limit and watchdogs, the latched stop.
-  ControllerConfig cc = sim::DefaultControllerConfig(rig_config, scene);
+  ControllerConfig cc = harness::DefaultControllerConfig(rig_config, scene);
   cc.teleop.stale_s = o.stale_s;
   cc.teleop.max_speed = o.max_tip_speed;
   cc.guard.stop_force_n = o.max_contact_force_n;
@@ -141,7 +141,7 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   double last_record = -1.0, next_feedback_row = 0.0;
   ControllerOutputs out;
   while (rig.now_ns() < end_ns) {
-    ControllerInputs in = sim::StepRig(rig, first, arm_status);
+    ControllerInputs in = harness::StepRig(rig, first, arm_status);
     if (first) in.command = Command::kStartTeleop;
     first = false;
     hal::StylusSample s;

@@ -6,8 +6,8 @@
 #include "firmware/core/contact/paper_rule.h"
 #include "firmware/core/contact/wrench_solver.h"
 #include "firmware/core/kinematics/inverse.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/rig.h"
-#include "hal/sim/rig_loop.h"
 #include "hal/sim/verification_probe.h"
 
 namespace tactus::host {
@@ -32,7 +32,8 @@ contact::ContactEstimate Solve(VerifySolver s, const contact::SolverConfig& c, c
 // One arc of touches: the rig held still, the probe pressing; appends the window points.
 std::string RunArc(const VerifyOptions& o, const sim::VerificationProbeConfig& pc,
                    const Vec3& across, int first_touch, VerifyResult& result) {
-  sim::RigConfig config = sim::DefaultRigConfig(o.seed + static_cast<std::uint64_t>(first_touch));
+  sim::RigConfig config =
+      harness::DefaultRigConfig(o.seed + static_cast<std::uint64_t>(first_touch));
   if (!o.drift) config.sensor.drift_10min.setZero();
   config.material.kinetic_friction = o.friction;
   config.material.static_friction = o.friction > 0.0 ? o.friction + 0.05 : 0.0;

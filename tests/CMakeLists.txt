@@ -8,6 +8,7 @@ endif()
 # minitest on the Cortex-M7 (QEMU). See tests/support/test.h.
 set(TACTUS_CORE_TEST_SOURCES
   unit/common/host_link_test.cc
+  unit/config/robot_test.cc
   unit/common/fw_messages_test.cc
   unit/contact/conditioning_test.cc
   unit/contact/friction_test.cc
@@ -40,7 +41,7 @@ if(TACTUS_TARGET_M7)
 
   tactus_firmware_image(core_tests_m7
     SOURCES ${TACTUS_CORE_TEST_SOURCES}
-    LIBRARIES tactus_fw_node tactus_core tactus_drivers tactus_sim tactus_minitest)
+    LIBRARIES tactus_fw_node tactus_core tactus_drivers tactus_harness tactus_sim tactus_minitest)
   add_test(NAME m7.core_tests COMMAND core_tests_m7)
   set_tests_properties(m7.core_tests PROPERTIES TIMEOUT 300)
 
@@ -99,7 +100,7 @@ else()
 
   add_executable(core_tests ${TACTUS_CORE_TEST_SOURCES})
   target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(core_tests PRIVATE tactus_fw_node tactus_core tactus_drivers tactus_sim GTest::gtest_main tactus_build_flags)
+  target_link_libraries(core_tests PRIVATE tactus_fw_node tactus_core tactus_drivers tactus_harness tactus_sim GTest::gtest_main tactus_build_flags)
   gtest_discover_tests(core_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
 
   add_subdirectory(bench)
@@ -111,7 +112,7 @@ else()
                            unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc
                            unit/linux/serial_port_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(sim_tests PRIVATE tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
+  target_link_libraries(sim_tests PRIVATE tactus_harness tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)
 
   # The property runs' table and its merge (tests/bench/property).
@@ -137,7 +138,7 @@ else()
   # The host twin of the firmware-in-the-loop image (the m7 preset's equivalence test runs it).
   add_executable(fil_host fil/fil_host.cc)
   target_include_directories(fil_host PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(fil_host PRIVATE tactus_sim tactus_build_flags)
+  target_link_libraries(fil_host PRIVATE tactus_harness tactus_sim tactus_build_flags)
 
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
@@ -294,7 +295,7 @@ else()
     # drivers and the node, in lock-step; it writes its table into docs/reliability.md.
     add_executable(fault_matrix faults/fault_matrix.cc)
     target_include_directories(fault_matrix PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(fault_matrix PRIVATE tactus_fw_node tactus_sim tactus_build_flags)
+    target_link_libraries(fault_matrix PRIVATE tactus_fw_node tactus_harness tactus_sim tactus_build_flags)
     add_test(NAME faults.matrix
              COMMAND fault_matrix --doc ${PROJECT_SOURCE_DIR}/docs/reliability.md)
     set_tests_properties(faults.matrix PROPERTIES TIMEOUT 600)
@@ -315,7 +316,7 @@ else()
     # Debian's kernel under qemu-system-x86_64 with vcan0 (tests/kernel/run-guest).
     add_executable(socketcan_guest kernel/socketcan_guest.cc)
     target_include_directories(socketcan_guest PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(socketcan_guest PRIVATE tactus_hal_linux tactus_drivers tactus_sim tactus_build_flags)
+    target_link_libraries(socketcan_guest PRIVATE tactus_hal_linux tactus_drivers tactus_harness tactus_sim tactus_build_flags)
     target_link_options(socketcan_guest PRIVATE -static)
     add_test(NAME kernel.socketcan
              COMMAND ${PROJECT_SOURCE_DIR}/tests/kernel/run-guest $<TARGET_FILE:socketcan_guest>)

@@ -1,5 +1,5 @@
 // Firmware-in-the-loop image for mps2-an500 (QEMU): the core's Controller with the
-// simulated rig compiled in, running a shortened exploration (hal/sim/fil_run.h) and
+// simulated rig compiled in, running a shortened exploration (hal/harness/fil_run.h) and
 // streaming its transitions and contacts over semihosting. Each Controller::Step is
 // counted in instructions (SysTick under -icount shift=0) and reported by the explorer's
 // state, split into sample-only steps and arm-cycle steps (solver, explorer, trajectory,
@@ -16,7 +16,7 @@
 
 #include "firmware/boards/mps2_an500/instruction_counter.h"
 #include "firmware/boards/mps2_an500/semihosting.h"
-#include "hal/sim/fil_run.h"
+#include "hal/harness/fil_run.h"
 
 extern std::uint32_t __stack_bottom, __stack_top;
 
@@ -36,7 +36,7 @@ struct Cost {
   }
 };
 
-class Sink final : public tactus::sim::FilSink {
+class Sink final : public tactus::harness::FilSink {
  public:
   void Line(const char* text, std::size_t length) override {
     tactus::board::SemihostWrite(text, length);
@@ -60,8 +60,8 @@ void Write(const char* text) { tactus::board::SemihostWrite(text); }
 void WriteCost(const char* what, const char* kind, const Cost& c) {
   char line[160];
   char* p = line;
-  using tactus::sim::AppendText;
-  using tactus::sim::AppendUnsigned;
+  using tactus::harness::AppendText;
+  using tactus::harness::AppendUnsigned;
   AppendText(p, "P ");
   AppendText(p, what);
   AppendText(p, " ");
@@ -104,7 +104,7 @@ std::uint32_t StackUsedBytes() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  tactus::sim::FilOptions options;
+  tactus::harness::FilOptions options;
   std::uint64_t budget = 0;  // 0: not checked
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
@@ -128,7 +128,8 @@ int main(int argc, char** argv) {
   }
   PaintStack();
   tactus::board::InstructionCounterStart();
-  const tactus::Status s = tactus::sim::RunFil(options, g_sink, &tactus::board::InstructionCount);
+  const tactus::Status s =
+      tactus::harness::RunFil(options, g_sink, &tactus::board::InstructionCount);
   if (s != tactus::Status::kOk) {
     Write("fil: the run could not start (unknown object or bad configuration)\n");
     return 2;
@@ -144,11 +145,11 @@ int main(int argc, char** argv) {
   WriteCost("all", "all", g_sink.all());
   char line[96];
   char* p = line;
-  tactus::sim::AppendText(p, "M controller_bytes ");
-  tactus::sim::AppendUnsigned(p, tactus::sim::ControllerStateBytes());
-  tactus::sim::AppendText(p, " stack_used_bytes ");
-  tactus::sim::AppendUnsigned(p, StackUsedBytes());
-  tactus::sim::AppendText(p, "\n");
+  tactus::harness::AppendText(p, "M controller_bytes ");
+  tactus::harness::AppendUnsigned(p, tactus::harness::ControllerStateBytes());
+  tactus::harness::AppendText(p, " stack_used_bytes ");
+  tactus::harness::AppendUnsigned(p, StackUsedBytes());
+  tactus::harness::AppendText(p, "\n");
   tactus::board::SemihostWrite(line, static_cast<std::size_t>(p - line));
   if (budget > 0 && g_sink.all().max > budget) {
     Write("fil: a control step took more instructions than the budget\n");

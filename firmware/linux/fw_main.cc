@@ -11,7 +11,7 @@
 // It prints "tactus-fw: link ADDRESS:PORT" once its sockets are open (the port it bound),
 // runs until SIGINT, SIGTERM, a quit command or --duration, then prints its figures.
 //
-// The controller is the default run's (hal/sim/rig_loop.h: the nominal RV-7FL, Mini45 and
+// The controller is the default run's (hal/harness/rig_loop.h: the nominal RV-7FL, Mini45 and
 // probe) with the object expected at --at. Exit: 0 stopped cleanly; 1 a device never came
 // up; 2 bad usage or a socket that would not open.
 #include <CLI/CLI.hpp>
@@ -23,6 +23,7 @@
 #include <memory>
 #include <string>
 
+#include "firmware/config/robot.h"
 #include "firmware/node/fw_node.h"
 #include "hal/drivers/ati_netcan.h"
 #include "hal/drivers/datagram_can_bus.h"
@@ -32,7 +33,6 @@
 #include "hal/linux/serial_port.h"
 #include "hal/linux/socketcan_bus.h"
 #include "hal/linux/udp_port.h"
-#include "hal/sim/rig_loop.h"
 
 namespace {
 
@@ -132,12 +132,10 @@ int Run(int argc, char** argv) {
   if (silence_ms != 0.0 && !(silence_ms >= 1.0 && silence_ms <= 100.0))
     return Fail("--tolerate-silence wants 1 to 100 ms");
 
-  // The controller: the default run's, the object expected at --at.
-  tactus::sim::Scene scene;
-  scene.SetObject(nullptr, tactus::Iso3(Eigen::Translation3d(at_mm[0] * 1e-3, at_mm[1] * 1e-3,
-                                                             at_mm[2] * 1e-3)));
-  const tactus::sim::RigConfig rig = tactus::sim::DefaultRigConfig(1);
-  tactus::ControllerConfig config = tactus::sim::DefaultControllerConfig(rig, scene);
+  // The controller: the default robot's (firmware/config/robot.h), the object expected at --at.
+  const tactus::config::Robot robot;
+  tactus::ControllerConfig config = tactus::config::ControllerConfigFor(
+      robot, tactus::Vec3(at_mm[0] * 1e-3, at_mm[1] * 1e-3, at_mm[2] * 1e-3));
   config.limits.link_timeout_ns = tactus::safety::kMaxWatchdogNs;  // the host must be heard
   tactus::hal::MxtArmConfig arm_config;
   if (silence_ms > 0.0) {

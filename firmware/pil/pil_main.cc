@@ -15,9 +15,9 @@
 #include "common/host_link.h"
 #include "common/pil_messages.h"
 #include "firmware/boards/mps2_an500/uart.h"
+#include "firmware/config/robot.h"
 #include "firmware/core/controller.h"
 #include "firmware/node/fw_node.h"
-#include "hal/sim/rig_loop.h"
 
 namespace {
 
@@ -55,11 +55,10 @@ ControllerInputs ToCore(const link::PilInputs& m) {
 
 int main(int, char**) {
   tactus::board::UartInit();
-  tactus::sim::Scene scene;  // only for the expected placement: nothing is simulated here
-  scene.SetObject(nullptr, tactus::Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
-  const tactus::sim::RigConfig rig = tactus::sim::DefaultRigConfig(1);
-  if (g_controller.Configure(tactus::sim::DefaultControllerConfig(rig, scene)) !=
-      tactus::Status::kOk) {
+  // The default robot's controller (firmware/config/robot.h), the object expected where the
+  // host's rig places it.
+  if (g_controller.Configure(tactus::config::ControllerConfigFor(
+          tactus::config::Robot(), tactus::Vec3(0.45, 0.0, 0.0))) != tactus::Status::kOk) {
     return 2;
   }
   link::FrameDecoder decoder;

@@ -15,6 +15,7 @@
 
 #include "common/random.h"
 #include "common/status.h"
+#include "firmware/config/robot.h"
 #include "firmware/core/kinematics/arm_model.h"
 
 namespace tactus::sim {
@@ -22,9 +23,13 @@ namespace tactus::sim {
 using kinematics::JointVector;
 
 struct ArmSimConfig {
-  kinematics::ArmModel model = kinematics::ArmModel::Default();
-  double cycle_s = 0.0035;  // MXT cycle: 0.0035 (CR800) or 0.00711 (CR750)
-  int delay_cycles = 2;     // cycles between an accepted target and its effect
+  // The default robot's arm and MXT cycle (firmware/config/robot.h).
+  kinematics::ArmModel model = config::Robot().arm;
+  double cycle_s = config::Robot().arm_cycle_s;
+  // The robot's latency (config::Robot::arm_latency_s) as this model makes it up: cycles
+  // between an accepted target and its effect, then the servo's lag (a test holds the sum
+  // to the robot's).
+  int delay_cycles = 2;
   double servo_time_constant_s = 0.004;
   // rad/s and rad/s^2 per joint; RV-7FL catalogue speeds are 288-720 deg/s, far above what
   // exploration uses: these are conservative servo limits.

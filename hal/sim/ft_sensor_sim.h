@@ -13,13 +13,14 @@
 #pragma once
 
 #include "common/random.h"
+#include "firmware/config/robot.h"
 #include "firmware/core/contact/wrench_noise.h"
 #include "hal/ft_sensor.h"
 
 namespace tactus::sim {
 
 struct FtSensorSimConfig {
-  double rate_hz = 1000.0;
+  double rate_hz = config::Robot().sensor_rate_hz;  // the default robot's
   contact::WrenchNoise noise = contact::WrenchNoise::Mini45Sample();
   Vec6 bias = Vec6::Zero();
   // Standard deviation of the drift after 600 s, per axis (N, N*m).

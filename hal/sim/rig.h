@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "firmware/config/robot.h"
 #include "firmware/core/contact/tool_geometry.h"
 #include "hal/sim/arm_sim.h"
 #include "hal/sim/contact_physics.h"
@@ -21,12 +22,12 @@ struct RigConfig {
   ArmSimConfig arm;
   FtSensorSimConfig sensor;
   ContactMaterial material;
-  contact::ToolGeometry tool;
-  // The probe below the sensor: a 60 g aluminium shaft and tip with its centre of mass
-  // half way down (an estimate for a 100 mm probe).
-  double tool_mass_kg = 0.060;
-  Vec3 tool_centre_of_mass{0.0, 0.0, 0.050};  // m, sensor frame
-  Vec3 gravity_world{0.0, 0.0, -kStandardGravity};
+  // The default robot's (firmware/config/robot.h): the tool, the probe's mass and its centre
+  // of mass in the sensor frame, gravity.
+  contact::ToolGeometry tool = config::Robot().tool;
+  double tool_mass_kg = config::Robot().tool_mass_kg;
+  Vec3 tool_centre_of_mass = config::Robot().tool_centre_of_mass;  // m, sensor frame
+  Vec3 gravity_world = config::Robot().gravity_world;
 
   Status Validate() const;
 };

@@ -4,9 +4,6 @@
 #include <cstdio>
 #include <limits>
 
-#include "firmware/core/controller.h"
-#include "hal/sim/rig_loop.h"
-
 namespace tactus::sim {
 namespace {
 
@@ -160,30 +157,6 @@ std::string CheckScene(const Scene& scene, const SceneLimits& limits) {
              Mm(gap) + " mm from its surface";
   }
   return "";
-}
-
-SceneLimits ExplorationLimits(const Controller& configured, const Rig& at_start) {
-  SceneLimits limits;
-  limits.world_from_sensor = at_start.WorldFromSensor();
-  limits.tool = at_start.config().tool;
-  const safety::ForceGuardConfig& guard = configured.config().guard;
-  limits.envelope_centre = guard.envelope_centre;
-  limits.envelope_radius = guard.envelope_radius;
-  limits.envelope_top = guard.envelope_top;
-  return limits;
-}
-
-std::string CheckExplorationScene(const RigConfig& rig, const ControllerConfig& config,
-                                  const Scene& scene) {
-  static Controller controller;  // static: the core's state is large for a stack
-  const Status configured = controller.Configure(config);
-  if (configured != Status::kOk)
-    return std::string("the controller configuration is invalid (") + StatusName(configured) + ")";
-  const Result<JointVector> q0 = StartJoints(controller);
-  if (!q0.ok())
-    return std::string("the start position is out of the arm's reach (") + StatusName(q0.status()) +
-           ")";
-  return CheckScene(scene, ExplorationLimits(controller, Rig(rig, scene, q0.value())));
 }
 
 }  // namespace tactus::sim

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "firmware/core/contact/tool_geometry.h"
-#include "firmware/core/controller.h"
 #include "hal/sim/objects.h"
 #include "hal/sim/rig.h"
 
@@ -36,14 +35,5 @@ struct SceneLimits {
 
 // "" when the rig can start `scene`, or the one line that says why not.
 std::string CheckScene(const Scene& scene, const SceneLimits& limits);
-
-// The limits of an exploration: the configured controller's envelope, and the tool as the
-// rig holds it at the start.
-SceneLimits ExplorationLimits(const Controller& configured, const Rig& at_start);
-
-// CheckScene for an exploration with this configuration: configures a controller and puts
-// the rig at its start (hal/sim/rig_loop.h StartJoints) to find the limits. "" or the line.
-std::string CheckExplorationScene(const RigConfig& rig, const ControllerConfig& config,
-                                  const Scene& scene);
 
 }  // namespace tactus::sim

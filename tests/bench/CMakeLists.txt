@@ -30,7 +30,7 @@ target_link_libraries(motion_gbench PRIVATE tactus_core benchmark::benchmark tac
 
 add_executable(sim_bench sim_bench.cc)
 target_include_directories(sim_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim_bench PRIVATE tactus_sim tactus_host_lib tactus_build_flags)
+target_link_libraries(sim_bench PRIVATE tactus_harness tactus_sim tactus_host_lib tactus_build_flags)
 if(NOT TACTUS_SANITIZE)
   add_test(NAME bench.sim_figures COMMAND sim_bench --seconds 2 --check)
   set_tests_properties(bench.sim_figures PROPERTIES TIMEOUT 600)

@@ -1,4 +1,4 @@
-// The host twin of the firmware-in-the-loop image: the same run (hal/sim/fil_run.h) built
+// The host twin of the firmware-in-the-loop image: the same run (hal/harness/fil_run.h) built
 // for the host, and the equivalence check against the M7's output.
 //
 //   fil_host [object=NAME] [seed=N] [planes=N] [steps=N]                 prints the run's lines
@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "hal/sim/fil_run.h"
+#include "hal/harness/fil_run.h"
 
 namespace {
 
-class Collect final : public tactus::sim::FilSink {
+class Collect final : public tactus::harness::FilSink {
  public:
   void Line(const char* text, std::size_t length) override {
     lines.emplace_back(text, length - 1);  // without the '\n'
@@ -79,7 +79,7 @@ std::string CompareLine(const std::string& host, const std::string& target, doub
 }  // namespace
 
 int main(int argc, char** argv) {
-  tactus::sim::FilOptions options;
+  tactus::harness::FilOptions options;
   std::string compare;
   std::string object = "bottle";
   for (int i = 1; i < argc; ++i) {
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   }
   options.object = object.c_str();
   Collect host;
-  if (tactus::sim::RunFil(options, host) != tactus::Status::kOk) {
+  if (tactus::harness::RunFil(options, host) != tactus::Status::kOk) {
     std::fprintf(stderr, "fil_host: the run could not start (object '%s')\n", object.c_str());
     return 2;
   }

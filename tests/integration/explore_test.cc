@@ -21,10 +21,11 @@ ExploreResult Explore(const char* object, std::uint64_t seed, double max_time_s 
   options.seed = seed;
   options.max_robot_time_s = max_time_s;
   scene.SetObject(objects.Find(object), options.world_from_object);
-  const sim::RigConfig rig = sim::DefaultRigConfig(seed);
+  const sim::RigConfig rig = harness::DefaultRigConfig(seed);
   ExploreResult r;
-  EXPECT_EQ(RunExplore(rig, sim::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
-            "");
+  EXPECT_EQ(
+      RunExplore(rig, harness::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
+      "");
   return r;
 }
 
@@ -82,10 +83,11 @@ TEST(Explore, StlObjectEndToEnd) {
   sim::Scene scene;
   ExploreOptions options;
   scene.SetObject(&mesh, options.world_from_object);
-  const sim::RigConfig rig = sim::DefaultRigConfig(1);
+  const sim::RigConfig rig = harness::DefaultRigConfig(1);
   ExploreResult r;
-  ASSERT_EQ(RunExplore(rig, sim::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
-            "");
+  ASSERT_EQ(
+      RunExplore(rig, harness::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
+      "");
   EXPECT_TRUE(r.complete);
   EXPECT_LE(r.max_force_n, 5.0);
   EXPECT_EQ(r.shaft_contacts_recorded, 0u);
@@ -108,9 +110,9 @@ TEST(Explore, EveryBuiltInShapeAndAProfileMeetTheBounds) {
       sim::Scene scene;
       ExploreOptions options;
       scene.SetObject(&vase, options.world_from_object);
-      const sim::RigConfig rig = sim::DefaultRigConfig(1);
+      const sim::RigConfig rig = harness::DefaultRigConfig(1);
       ASSERT_EQ(
-          RunExplore(rig, sim::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
+          RunExplore(rig, harness::DefaultControllerConfig(rig, scene), scene, options, nullptr, r),
           "");
     } else {
       r = Explore(name, 1);

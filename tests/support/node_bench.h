@@ -16,10 +16,10 @@
 #include "firmware/node/fw_node.h"
 #include "hal/drivers/ati_netcan.h"
 #include "hal/drivers/datagram_can_bus.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/datagram_pipe.h"
 #include "hal/sim/fault_injection.h"
 #include "hal/sim/objects.h"
-#include "hal/sim/rig_loop.h"
 #include "hal/sim/rig_peer.h"
 
 namespace tactus::fw {
@@ -27,7 +27,7 @@ namespace tactus::fw {
 struct NodeBench {
   sim::BuiltinObjects objects;
   sim::Scene scene;
-  sim::RigConfig rig_config = sim::DefaultRigConfig(3);
+  sim::RigConfig rig_config = harness::DefaultRigConfig(3);
   Controller controller;
   sim::DatagramPipe mxt_pipe, can_pipe, link_pipe;
   sim::FaultyPort can_link{can_pipe.a, 11};
@@ -55,10 +55,10 @@ struct NodeBench {
   // when something did not come up.
   bool Begin(const char* object = "cylinder") {
     scene.SetObject(objects.Find(object), Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
-    ControllerConfig c = sim::DefaultControllerConfig(rig_config, scene);
+    ControllerConfig c = harness::DefaultControllerConfig(rig_config, scene);
     c.limits.link_timeout_ns = safety::kMaxWatchdogNs;
     if (controller.Configure(c) != Status::kOk) return false;
-    const Result<JointVector> q0 = sim::StartJoints(controller);
+    const Result<JointVector> q0 = harness::StartJoints(controller);
     if (!q0.ok()) return false;
     rig.emplace(rig_config, scene, q0.value());
     peer.emplace(*rig, mxt_pipe.b, can_pipe.b);

@@ -151,9 +151,9 @@ TEST(NoAllocation, ControllerAndRigInTheLoop) {
   sim::BuiltinObjects objects;
   sim::Scene scene;
   scene.SetObject(objects.Find("bottle"), Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
-  const sim::RigConfig rig_config = sim::DefaultRigConfig(1);
+  const sim::RigConfig rig_config = harness::DefaultRigConfig(1);
   Controller controller;
-  ASSERT_EQ(controller.Configure(sim::DefaultControllerConfig(rig_config, scene)), Status::kOk);
+  ASSERT_EQ(controller.Configure(harness::DefaultControllerConfig(rig_config, scene)), Status::kOk);
   JointVector seed;
   seed << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
   const Result<JointVector> q0 = controller.JointsForTip(Vec3(0.36, 0.0, 0.30), seed);
@@ -164,7 +164,8 @@ TEST(NoAllocation, ControllerAndRigInTheLoop) {
 
   AllocationGuard guard;
   for (int step = 0; step < 30000; ++step) {
-    const ControllerOutputs out = sim::StepRigAndController(rig, controller, step == 0, arm_status);
+    const ControllerOutputs out =
+        harness::StepRigAndController(rig, controller, step == 0, arm_status);
     contacts += out.contact_recorded ? 1 : 0;
   }
   EXPECT_EQ(guard.allocations(), 0);

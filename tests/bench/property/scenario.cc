@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "common/random.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/generated_object.h"
 #include "hal/sim/objects.h"
-#include "hal/sim/rig_loop.h"
 #include "host/explore_run.h"
 #include "host/object_files.h"
 
@@ -151,11 +151,11 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
                               Eigen::AngleAxisd(s.yaw, Vec3::UnitZ());
   sim::Scene scene;
   scene.SetObject(shape, options.world_from_object);
-  sim::RigConfig rig = sim::DefaultRigConfig(options.seed);
+  sim::RigConfig rig = harness::DefaultRigConfig(options.seed);
   rig.material.kinetic_friction = s.kinetic_friction;
   rig.material.static_friction = s.kinetic_friction + 0.05;
   rig.material.stiffness_n_per_m = s.stiffness;
-  ControllerConfig controller = sim::DefaultControllerConfig(rig, scene);
+  ControllerConfig controller = harness::DefaultControllerConfig(rig, scene);
   controller.explorer.centre_guess = told.head<2>();  // where the user said it stands
   if (o.jump_settle_s >= 0.0) controller.explorer.jump_settle_s = o.jump_settle_s;
   row.force_limit_n = controller.limits.force_limit_n;

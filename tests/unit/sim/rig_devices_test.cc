@@ -8,10 +8,10 @@
 #include "firmware/core/contact/fusion_solver.h"
 #include "firmware/core/kinematics/forward.h"
 #include "firmware/core/kinematics/inverse.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/objects.h"
 #include "hal/sim/omni_sim.h"
 #include "hal/sim/rig.h"
-#include "hal/sim/rig_loop.h"
 #include "hal/sim/verification_probe.h"
 
 namespace tactus::sim {
@@ -207,9 +207,10 @@ TEST(ArmStatus, ALostLinkLatchesAnArmTimeoutAndARefusalLatchesArmRefused) {
     BuiltinObjects objects;
     Scene scene;
     scene.SetObject(objects.Find("bottle"), Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
-    const RigConfig rig_config = DefaultRigConfig(1);
+    const RigConfig rig_config = harness::DefaultRigConfig(1);
     Controller controller;
-    ASSERT_EQ(controller.Configure(DefaultControllerConfig(rig_config, scene)), Status::kOk);
+    ASSERT_EQ(controller.Configure(harness::DefaultControllerConfig(rig_config, scene)),
+              Status::kOk);
     JointVector seed;
     seed << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
     const Result<JointVector> q0 = controller.JointsForTip(Vec3(0.36, 0.0, 0.30), seed);
@@ -217,16 +218,16 @@ TEST(ArmStatus, ALostLinkLatchesAnArmTimeoutAndARefusalLatchesArmRefused) {
     Rig rig(rig_config, scene, q0.value());
     Status arm_status = Status::kOk;
     for (int step = 0; step < 200; ++step)
-      (void)StepRigAndController(rig, controller, step == 0, arm_status);
+      (void)harness::StepRigAndController(rig, controller, step == 0, arm_status);
     ASSERT_FALSE(controller.supervisor().tripped());
     arm_status = verdict;
-    ControllerOutputs out = StepRigAndController(rig, controller, false, arm_status);
+    ControllerOutputs out = harness::StepRigAndController(rig, controller, false, arm_status);
     EXPECT_TRUE(controller.supervisor().tripped());
     EXPECT_TRUE(
         controller.supervisor().trip() ==
         (verdict == Status::kOffline ? safety::Trip::kArmTimeout : safety::Trip::kArmRefused));
     for (int step = 0; step < 10; ++step)
-      out = StepRigAndController(rig, controller, false, arm_status);
+      out = harness::StepRigAndController(rig, controller, false, arm_status);
     EXPECT_TRUE(controller.supervisor().tripped());  // latched
   }
 }

@@ -1,15 +1,14 @@
 // The rig's scene check: objects that float over the table, outgrow the exploration's
 // envelope, stand at the arm's base or on the tool's start pose are refused with a line that
 // says so; the built-in and generated objects at their places are not.
-#include "hal/sim/scene_check.h"
-
 #include <gtest/gtest.h>
 
 #include <memory>
 
+#include "hal/harness/exploration_scene.h"
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/generated_object.h"
 #include "hal/sim/objects.h"
-#include "hal/sim/rig_loop.h"
 
 namespace tactus::sim {
 namespace {
@@ -22,8 +21,8 @@ Iso3 At(double x, double y, double yaw = 0.0) {
 std::string Explore(const Shape& shape, const Iso3& world_from_object) {
   Scene scene;
   scene.SetObject(&shape, world_from_object);
-  const RigConfig rig = DefaultRigConfig(1);
-  return CheckExplorationScene(rig, DefaultControllerConfig(rig, scene), scene);
+  const RigConfig rig = harness::DefaultRigConfig(1);
+  return harness::CheckExplorationScene(rig, harness::DefaultControllerConfig(rig, scene), scene);
 }
 
 bool Says(const std::string& message, const char* part) {
@@ -52,10 +51,10 @@ TEST(SceneCheck, EveryGeneratedFamilyFitsTheEnvelope) {
     ASSERT_EQ(MakeGeneratedObject(1, &family, GeneratorLimits{}, *object), "");
     Scene scene;
     scene.SetObject(&object->truth, At(0.458, 0.0, 0.3 * f));
-    const RigConfig rig = DefaultRigConfig(1);
-    ControllerConfig config = DefaultControllerConfig(rig, scene);
+    const RigConfig rig = harness::DefaultRigConfig(1);
+    ControllerConfig config = harness::DefaultControllerConfig(rig, scene);
     config.explorer.centre_guess = Eigen::Vector2d(0.45, 0.0);  // where the user said
-    EXPECT_EQ(CheckExplorationScene(rig, config, scene), "") << FamilyName(family);
+    EXPECT_EQ(harness::CheckExplorationScene(rig, config, scene), "") << FamilyName(family);
   }
 }
 

@@ -1,21 +1,21 @@
-#include "hal/sim/fil_run.h"
+#include "hal/harness/fil_run.h"
 
 #include <cstring>
 #include <optional>
 
+#include "hal/harness/rig_loop.h"
 #include "hal/sim/objects.h"
-#include "hal/sim/rig_loop.h"
 
-namespace tactus::sim {
+namespace tactus::harness {
 namespace {
 
 // The run's objects live in static storage: the Controller (~22 KB) and the rig would
 // crowd the 64 KB stack of the M7 image.
 struct FilState {
-  BuiltinObjects objects;
-  Scene scene;
+  sim::BuiltinObjects objects;
+  sim::Scene scene;
   Controller controller;
-  std::optional<Rig> rig;  // emplaced in place: no heap
+  std::optional<sim::Rig> rig;  // emplaced in place: no heap
 };
 FilState& State() {
   static FilState state;
@@ -54,16 +54,16 @@ std::size_t ControllerStateBytes() { return sizeof(Controller); }
 
 Status RunFil(const FilOptions& options, FilSink& sink, CostCounter counter) {
   FilState& s = State();
-  const Shape* shape = s.objects.Find(options.object);
+  const sim::Shape* shape = s.objects.Find(options.object);
   if (shape == nullptr) return Status::kInvalidArgument;
   s.scene.SetObject(shape, Iso3(Eigen::Translation3d(0.45, 0.0, 0.0)));
-  const RigConfig rig_config = DefaultRigConfig(options.seed);
+  const sim::RigConfig rig_config = DefaultRigConfig(options.seed);
   if (s.controller.Configure(DefaultControllerConfig(rig_config, s.scene)) != Status::kOk) {
     return Status::kInvalidArgument;
   }
   const Result<kinematics::JointVector> q0 = StartJoints(s.controller);
   if (!q0.ok()) return q0.status();
-  Rig& rig = s.rig.emplace(rig_config, s.scene, q0.value());
+  sim::Rig& rig = s.rig.emplace(rig_config, s.scene, q0.value());
 
   char line[256];
   Status arm_status = Status::kOk;
@@ -118,4 +118,4 @@ Status RunFil(const FilOptions& options, FilSink& sink, CostCounter counter) {
   return Status::kOk;
 }
 
-}  // namespace tactus::sim
+}  // namespace tactus::harness

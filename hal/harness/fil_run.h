@@ -16,7 +16,7 @@
 
 #include "firmware/core/controller.h"
 
-namespace tactus::sim {
+namespace tactus::harness {
 
 struct FilOptions {
   const char* object = "bottle";
@@ -57,4 +57,4 @@ void AppendHex(char*& out, double value);
 void AppendUnsigned(char*& out, std::uint64_t value);
 void AppendText(char*& out, const char* text);
 
-}  // namespace tactus::sim
+}  // namespace tactus::harness
