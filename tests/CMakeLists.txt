@@ -11,6 +11,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/config/robot_test.cc
   unit/common/fw_messages_test.cc
   unit/contact/conditioning_test.cc
+  unit/controller_test.cc
   unit/contact/friction_test.cc
   unit/contact/solvers_test.cc
   unit/drivers/ati_netcan_test.cc
