@@ -25,6 +25,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/force_loop_test.cc
   unit/explore/plane_planner_test.cc
   unit/explore/press_test.cc
+  unit/explore/top_probe_test.cc
   unit/explore/transit_test.cc
   unit/kinematics/kinematics_test.cc
   unit/node/fw_node_test.cc

@@ -11,8 +11,6 @@ namespace {
 // equivalence rests on it); 1e-11 m/s is also below the generator's rest (1e-9 of 0.08).
 bool AtRest(const ExplorerInputs& in) { return in.commanded_velocity.norm() < 1e-11; }
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
-
 Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
 
@@ -64,6 +62,9 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   follow.jump_settle_s = config.jump_settle_s;
   const Status follow_ok = follow_.Configure(follow);
   if (follow_ok != Status::kOk) return follow_ok;
+  const Status top =
+      top_probe_.Configure({config.top_probe_points, config.tip_radius, config.floor_z});
+  if (top != Status::kOk) return top;
   config_ = config;
   pool_.Reset(config.default_stiffness);
   state_ = State::kIdle;
@@ -162,7 +163,7 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
   // A top probe presses on a face that looks up; a side press that meets one is above the
   // sides.
   press_.Begin(direction, commanded_, move_start_, max_travel_ + config_.max_press_travel,
-               !top_probe_);
+               !touching_top_);
   direction_ = press_.direction();
   off_tip_cycles_ = 0;
   Enter(State::kPress, Reason::kContact, out);
@@ -211,8 +212,8 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
     case State::kRezero:
       out.mode = MotionMode::kVelocity;
       out.target = Vec3::Zero();
-      if (++rezero_cycles_ > 2 && !in.rezeroing && top_probe_) {
-        BeginGuarded(State::kGuardedMove, -Vec3::UnitZ(), top_z_ - top_floor_z_, in.tip, out,
+      if (++rezero_cycles_ > 2 && !in.rezeroing && touching_top_) {
+        BeginGuarded(State::kGuardedMove, -Vec3::UnitZ(), top_probe_.travel(), in.tip, out,
                      Reason::kRezeroed);
       } else if (rezero_cycles_ > 2 && !in.rezeroing) {
         const Eigen::Vector2d to = plane_centroid_ - in.tip.head<2>();
@@ -347,7 +348,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     case After::kTopProbe:
       // Re-zeroed before each touch: an axial contact's position rests on the torque alone,
       // and the torque drifts (about 1.2 mN*m per minute).
-      top_probe_ = true;
+      touching_top_ = true;
       out.request_rezero = true;
       rezero_cycles_ = 0;
       Enter(State::kRezero, Reason::kArrived, out);
@@ -368,12 +369,12 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = config_.guarded_speed * direction_;
   if (in.in_contact) {
     BeginPress(direction_, out);
-    if (!top_probe_ && plane_started_) out.reason = Reason::kReacquired;
+    if (!touching_top_ && plane_started_) out.reason = Reason::kReacquired;
     return;
   }
   const double travel = (in.tip - move_start_).dot(direction_);
   if (travel < max_travel_) return;
-  if (top_probe_) {
+  if (touching_top_) {
     NextTopPoint(out);
     out.reason = Reason::kTopMissed;
     return;
@@ -407,7 +408,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     case Press::Progress::kPressing:
       return;
     case Press::Progress::kLost:
-      if (top_probe_) {
+      if (touching_top_) {
         NextTopPoint(out);
         out.reason = Reason::kTopMissed;
         return;
@@ -417,7 +418,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       return;
     case Press::Progress::kHeld:
       // A touch that missed.
-      if (top_probe_) {
+      if (touching_top_) {
         NextTopPoint(out);
         out.reason = Reason::kTopMissed;
       } else {
@@ -439,7 +440,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       break;
   }
   if (press_.measured_stiffness() > 0.0) pool_.Add(press_.measured_stiffness());
-  if (top_probe_) {
+  if (touching_top_) {
     dwell_.Begin(config_.top_dwell_cycles);
     Enter(State::kDwell, Reason::kForceReached, out);
     UpdateDwell(in, out);
@@ -594,13 +595,13 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
   c.deformation = deformation;
   c.stiffness = pool_.value();
   c.normal_force = fn;
-  c.plane = top_probe_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
+  c.plane = touching_top_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
   c.measured_ns = now_ns_;
   c.point_sigma = point_sigma_;
-  if (!top_probe_) planner_.AddContact(c.point, tip_centre);
+  if (!touching_top_) planner_.AddContact(c.point, tip_centre);
   // Held back a few points (a top touch goes out at once: nothing of the shaft to wait for).
   if (pending_.Push(c, out.contact)) out.record = true;
-  if (top_probe_) pending_.Flush();
+  if (touching_top_) pending_.Flush();
 }
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
@@ -630,7 +631,7 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // tilt until then, a vase's 7.
   const bool settled = state_ == State::kFollow && follow_.elapsed_s() > config_.jump_settle_s;
   const int needed = settled ? config_.undercut_cycles : 3 * config_.undercut_cycles;
-  const bool down = phase_ == Phase::kSides && !top_probe_ && in.in_contact &&
+  const bool down = phase_ == Phase::kSides && !touching_top_ && in.in_contact &&
                     in.contact_status == Status::kOk &&
                     in.normal_force >= 0.5 * config_.force_setpoint_n &&
                     in.tip_normal.z() > config_.undercut_normal_z;
@@ -724,7 +725,7 @@ void Explorer::PlanNext(ExplorerOutputs& out) {
   const Vec3 tip = commanded_;
   planner_.Begin(z);
   plane_started_ = false;
-  top_probe_ = false;
+  touching_top_ = false;
   const bool have = planner_.count() > 0;
   plane_centroid_ = have ? planner_.Nearest(z).centroid : config_.centre_guess;
   const double r_out =
@@ -756,34 +757,23 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
     BeginTransit(After::kFinish, out, Reason::kNoObject);
     return;
   }
-  const PlaneSummary& top = planner_.plane(planner_.count() - 1);
-  top_centre_ = top.centroid;
-  top_ring_ = top.radius > 0.004 ? 0.5 * top.radius : 0.0;
-  // Over the top: the tip's underside clear of the highest plane that touched or rode onto
-  // the object (a plane that slid onto a face looking up did not sweep the centre clear).
-  top_z_ = std::fmax(tip.z(), std::fmax(top.z, planner_.empty_z()) + config_.tip_radius) + 0.005;
-  // Not below the table: in a ring's hole the probe would go down to it.
-  top_floor_z_ = std::fmax(top.z - config_.tip_radius, config_.floor_z);
-  top_index_ = -1;
+  top_probe_.Begin(planner_.plane(planner_.count() - 1), planner_.empty_z(), tip.z());
   NextTopPoint(out);
   out.reason = Reason::kTopFound;
 }
 
 void Explorer::NextTopPoint(ExplorerOutputs& out) {
   const Vec3 tip = commanded_;
-  top_probe_ = false;
-  ++top_index_;
-  const int n = top_ring_ > 0.0 ? config_.top_probe_points : 1;
+  touching_top_ = false;
   transit_.Clear();
-  AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), top_z_)});
-  if (top_index_ >= n) {
+  AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), top_probe_.z())});
+  Eigen::Vector2d xy;
+  if (!top_probe_.Next(xy)) {
     AddWaypoint({tip.x(), tip.y(), config_.safe_z});
     BeginTransit(After::kFinish, out, Reason::kTopContact);
     return;
   }
-  Eigen::Vector2d xy = top_centre_;
-  if (top_index_ > 0) xy += top_ring_ * Dir(kTwoPi * (top_index_ - 1) / (n - 1));
-  AddWaypoint(At(xy, top_z_));
+  AddWaypoint(At(xy, top_probe_.z()));
   BeginTransit(After::kTopProbe, out, Reason::kTopContact);
 }
 

@@ -30,6 +30,7 @@
 #include "firmware/core/explore/pending_contacts.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/press.h"
+#include "firmware/core/explore/top_probe.h"
 #include "firmware/core/explore/transit.h"
 #include "firmware/core/explore/types.h"
 
@@ -165,7 +166,7 @@ class Explorer {
   Vec3 direction_ = Vec3::Zero();  // of the guarded move or press
   Vec3 move_start_ = Vec3::Zero();
   double max_travel_ = 0.0;
-  bool top_probe_ = false;  // the press is a top probe
+  bool touching_top_ = false;  // the guarded move, press or dwell is a top touch
   int off_tip_cycles_ = 0;
   int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
@@ -198,11 +199,7 @@ class Explorer {
   double point_sigma_ = 0.0;
 
   // Top probe.
-  Eigen::Vector2d top_centre_ = Eigen::Vector2d::Zero();
-  double top_ring_ = 0.0;
-  double top_z_ = 0.0;
-  double top_floor_z_ = 0.0;
-  int top_index_ = 0;
+  TopProbe top_probe_;
   std::uint16_t top_contacts_ = 0;
   std::uint16_t planes_given_up_ = 0;
 };
