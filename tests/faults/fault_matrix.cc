@@ -177,7 +177,7 @@ bool RunToPhase(NodeBench& b, PhaseId phase) {
         settle = 20;
         break;
       case PhaseId::kTop:
-        now = e.phase() == explore::Phase::kTop && s == explore::State::kGuardedMove;
+        now = e.phase() == explore::Phase::kTop && s == explore::State::kTopMove;
         settle = 50;
         break;
     }

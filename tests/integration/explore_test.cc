@@ -63,7 +63,8 @@ TEST(Explore, BottleEndToEnd) {
     states.insert(explore::StateName(e.state));
     reasons.insert(explore::ReasonName(e.reason));
   }
-  for (const char* s : {"transit", "rezero", "guarded_move", "press", "follow", "done"})
+  for (const char* s : {"transit", "rezero", "guarded_move", "press", "follow", "top_move",
+                        "top_press", "dwell", "done"})
     EXPECT_TRUE(states.count(s)) << s;
   for (const char* s : {"arrived", "rezeroed", "contact", "force_reached", "plane_closed",
                         "no_object", "top_contact", "finished"})

@@ -87,8 +87,7 @@ void Explorer::Start(const Vec3& tip) {
   transit_replans_ = 0;
   transit_hits_ = 0;
   wide_rise_ = false;
-  backoff_in_transit_ = false;
-  backoff_at_plane_ = false;
+  backoff_then_ = BackOffThen::kLeave;
   phase_ = Phase::kSides;
   pool_.Reset(config_.default_stiffness);
   planes_given_up_ = 0;
@@ -100,6 +99,7 @@ void Explorer::Start(const Vec3& tip) {
   contacts_dropped_ = 0;
   top_contacts_ = 0;
   plane_started_ = false;
+  after_rezero_ = AfterRezero::kSearch;  // a run stopped during a top touch starts afresh
   plane_centroid_ = config_.centre_guess;
   const Eigen::Vector2d start =
       config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
@@ -160,13 +160,13 @@ void Explorer::BeginGuarded(State s, const Vec3& direction, double travel, const
 }
 
 void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
-  // A top probe presses on a face that looks up; a side press that meets one is above the
+  // A top touch presses on a face that looks up; a side press that meets one is above the
   // sides.
-  press_.Begin(direction, commanded_, move_start_, max_travel_ + config_.max_press_travel,
-               !touching_top_);
+  const bool top = state_ == State::kTopMove;
+  press_.Begin(direction, commanded_, move_start_, max_travel_ + config_.max_press_travel, !top);
   direction_ = press_.direction();
   off_tip_cycles_ = 0;
-  Enter(State::kPress, Reason::kContact, out);
+  Enter(top ? State::kTopPress : State::kPress, Reason::kContact, out);
 }
 
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
@@ -212,8 +212,8 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
     case State::kRezero:
       out.mode = MotionMode::kVelocity;
       out.target = Vec3::Zero();
-      if (++rezero_cycles_ > 2 && !in.rezeroing && touching_top_) {
-        BeginGuarded(State::kGuardedMove, -Vec3::UnitZ(), top_probe_.travel(), in.tip, out,
+      if (++rezero_cycles_ > 2 && !in.rezeroing && after_rezero_ == AfterRezero::kTopTouch) {
+        BeginGuarded(State::kTopMove, -Vec3::UnitZ(), top_probe_.travel(), in.tip, out,
                      Reason::kRezeroed);
       } else if (rezero_cycles_ > 2 && !in.rezeroing) {
         const Eigen::Vector2d to = plane_centroid_ - in.tip.head<2>();
@@ -222,11 +222,13 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       }
       break;
     case State::kGuardedMove:
+    case State::kTopMove:
     case State::kReacquire:
     case State::kSearch:
       UpdateGuarded(in, out);
       break;
     case State::kPress:
+    case State::kTopPress:
       UpdatePress(in, out);
       break;
     case State::kDwell:
@@ -264,7 +266,7 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
     NextTopPoint(out);
     return;
   }
-  if (backoff_at_plane_) {
+  if (backoff_then_ == BackOffThen::kSearchHere) {
     // The surface is nearer than the planes below said: search for it from here.
     out.request_rezero = true;
     rezero_cycles_ = 0;
@@ -274,7 +276,7 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
   // Something sticks out where the planes have not been (an overhang over a shaft
   // contact, a wider object above): the next rise goes up at the search radius.
   wide_rise_ = true;
-  if (backoff_in_transit_ && transit_replans_ < config_.max_transit_replans) {
+  if (backoff_then_ == BackOffThen::kReplan && transit_replans_ < config_.max_transit_replans) {
     // Hit on the way to a plane that was never reached: that says nothing about the
     // plane, so it is planned again (marking it empty put the top too low).
     ++transit_replans_;
@@ -308,8 +310,11 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
   // (Not against the motion: leaving a touch, the surface pushes along it.)
   BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, in.force.norm(), out,
                Reason::kUnexpectedContact);
-  backoff_in_transit_ = to_plane && !at_plane;
-  backoff_at_plane_ = at_plane;
+  if (at_plane) {
+    backoff_then_ = BackOffThen::kSearchHere;
+  } else if (to_plane) {
+    backoff_then_ = BackOffThen::kReplan;
+  }
 }
 
 void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -341,6 +346,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   switch (after_) {
     case After::kRezeroThenSearch:
       transit_replans_ = 0;
+      after_rezero_ = AfterRezero::kSearch;
       out.request_rezero = true;
       rezero_cycles_ = 0;
       Enter(State::kRezero, Reason::kArrived, out);
@@ -348,7 +354,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     case After::kTopProbe:
       // Re-zeroed before each touch: an axial contact's position rests on the torque alone,
       // and the torque drifts (about 1.2 mN*m per minute).
-      touching_top_ = true;
+      after_rezero_ = AfterRezero::kTopTouch;
       out.request_rezero = true;
       rezero_cycles_ = 0;
       Enter(State::kRezero, Reason::kArrived, out);
@@ -369,12 +375,12 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = config_.guarded_speed * direction_;
   if (in.in_contact) {
     BeginPress(direction_, out);
-    if (!touching_top_ && plane_started_) out.reason = Reason::kReacquired;
+    if (!TopTouch() && plane_started_) out.reason = Reason::kReacquired;
     return;
   }
   const double travel = (in.tip - move_start_).dot(direction_);
   if (travel < max_travel_) return;
-  if (touching_top_) {
+  if (TopTouch()) {
     NextTopPoint(out);
     out.reason = Reason::kTopMissed;
     return;
@@ -408,7 +414,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     case Press::Progress::kPressing:
       return;
     case Press::Progress::kLost:
-      if (touching_top_) {
+      if (TopTouch()) {
         NextTopPoint(out);
         out.reason = Reason::kTopMissed;
         return;
@@ -418,7 +424,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       return;
     case Press::Progress::kHeld:
       // A touch that missed.
-      if (touching_top_) {
+      if (TopTouch()) {
         NextTopPoint(out);
         out.reason = Reason::kTopMissed;
       } else {
@@ -440,7 +446,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       break;
   }
   if (press_.measured_stiffness() > 0.0) pool_.Add(press_.measured_stiffness());
-  if (touching_top_) {
+  if (TopTouch()) {
     dwell_.Begin(config_.top_dwell_cycles);
     Enter(State::kDwell, Reason::kForceReached, out);
     UpdateDwell(in, out);
@@ -566,7 +572,7 @@ void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Re
   // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
   // and the plane's centre can be far off early in the first plane.
   BeginBackOff(Vec3::Zero(), Vec3::Zero(), follow_.last_normal(), in.force.norm(), out, reason);
-  backoff_at_plane_ = true;
+  backoff_then_ = BackOffThen::kSearchHere;
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {
@@ -595,23 +601,20 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
   c.deformation = deformation;
   c.stiffness = pool_.value();
   c.normal_force = fn;
-  c.plane = touching_top_ ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
+  c.plane = TopTouch() ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
   c.measured_ns = now_ns_;
   c.point_sigma = point_sigma_;
-  if (!touching_top_) planner_.AddContact(c.point, tip_centre);
+  if (!TopTouch()) planner_.AddContact(c.point, tip_centre);
   // Held back a few points (a top touch goes out at once: nothing of the shaft to wait for).
   if (pending_.Push(c, out.contact)) out.record = true;
-  if (touching_top_) pending_.Flush();
+  if (TopTouch()) pending_.Flush();
 }
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
                             double force_n, ExplorerOutputs& out, Reason reason) {
   // A fresh back-off starts clean; one after an escape without a free path keeps what the
   // first one knew about the transit it came from.
-  if (state_ != State::kBackOff && state_ != State::kEscape) {
-    backoff_in_transit_ = false;
-    backoff_at_plane_ = false;
-  }
+  if (state_ != State::kBackOff && state_ != State::kEscape) backoff_then_ = BackOffThen::kLeave;
   backoff_.Begin(commanded_, away, pushing, fallback, force_n, state_ == State::kBackOff);
   backoff_reason_ = reason;
   // Capped near the object as a transit's leg.
@@ -631,7 +634,7 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // tilt until then, a vase's 7.
   const bool settled = state_ == State::kFollow && follow_.elapsed_s() > config_.jump_settle_s;
   const int needed = settled ? config_.undercut_cycles : 3 * config_.undercut_cycles;
-  const bool down = phase_ == Phase::kSides && !touching_top_ && in.in_contact &&
+  const bool down = phase_ == Phase::kSides && !TopTouch() && in.in_contact &&
                     in.contact_status == Status::kOk &&
                     in.normal_force >= 0.5 * config_.force_setpoint_n &&
                     in.tip_normal.z() > config_.undercut_normal_z;
@@ -725,7 +728,7 @@ void Explorer::PlanNext(ExplorerOutputs& out) {
   const Vec3 tip = commanded_;
   planner_.Begin(z);
   plane_started_ = false;
-  touching_top_ = false;
+  after_rezero_ = AfterRezero::kSearch;
   const bool have = planner_.count() > 0;
   plane_centroid_ = have ? planner_.Nearest(z).centroid : config_.centre_guess;
   const double r_out =
@@ -764,7 +767,7 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
 
 void Explorer::NextTopPoint(ExplorerOutputs& out) {
   const Vec3 tip = commanded_;
-  touching_top_ = false;
+  after_rezero_ = AfterRezero::kSearch;
   transit_.Clear();
   AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), top_probe_.z())});
   Eigen::Vector2d xy;

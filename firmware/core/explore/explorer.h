@@ -7,14 +7,17 @@
 //   contact lost -> reacquire (back along the last normal) -> new search direction
 //           (towards the plane's centroid) -> the plane is given up
 //   plane closed -> retract -> next plane's z (PlanePlanner) -> rezero -> guarded move
-//   a plane with no object -> (top found) -> top probe: downward guarded moves over the last
-//           contour -> done
+//   a plane with no object -> (top found) -> top probe (explore/top_probe.h): for each point
+//           over the last contour, transit -> rezero -> top_move (down) -> top_press ->
+//           dwell (the mean of the held solutions) -> done
 //   a contact off the tip (the shaft) -> back off along the force, give up the plane
 //   a contact where none is expected (moving between planes) -> back off, re-plan
 //
 // It runs once per arm cycle, in Cartesian space (the tip centre, world frame, orientation
 // held by the controller), and asks for motion as a position or velocity target for the
-// trajectory generator. Every transition carries its reason.
+// trajectory generator. Every transition carries its reason. The skills (press, follow,
+// dwell, back-off, transit, escape) are classes of their own that report their progress;
+// this class keeps the transitions and what each one leads to.
 #pragma once
 
 #include <cstdint>
@@ -65,7 +68,8 @@ class Explorer {
   // Whether this state reads the contact solver's point and normal (the controller solves
   // only then: a transit, a back-off or a search uses the force alone).
   bool WantsContact() const {
-    return state_ == State::kPress || state_ == State::kFollow || state_ == State::kDwell;
+    return state_ == State::kPress || state_ == State::kFollow || state_ == State::kTopPress ||
+           state_ == State::kDwell;
   }
   // Finished, and every recorded contact out.
   bool done() const { return state_ == State::kDone && pending_.size() == 0; }
@@ -95,6 +99,10 @@ class Explorer {
   enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish, kClosePlane };
 
   void Enter(State s, Reason r, ExplorerOutputs& out);
+  // A top touch's move down, press or dwell.
+  bool TopTouch() const {
+    return state_ == State::kTopMove || state_ == State::kTopPress || state_ == State::kDwell;
+  }
   void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
   void AddWaypoint(const Vec3& p);
   bool Near(const Vec3& p) const;
@@ -166,17 +174,21 @@ class Explorer {
   Vec3 direction_ = Vec3::Zero();  // of the guarded move or press
   Vec3 move_start_ = Vec3::Zero();
   double max_travel_ = 0.0;
-  bool touching_top_ = false;  // the guarded move, press or dwell is a top touch
+  // What the re-zero leads to: the search of a plane, or a top touch.
+  enum class AfterRezero : std::uint8_t { kSearch, kTopTouch };
+  AfterRezero after_rezero_ = AfterRezero::kSearch;
   int off_tip_cycles_ = 0;
   int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   double plane_s_ = 0.0;           // s on the current plane (searching, pressing, following)
   int plane_losses_ = 0;           // contact losses while following the current plane
   std::uint32_t reading_jumps_ = 0;
-  // The back-off began on the way to a plane (before its last leg), or on that last leg
-  // (at the plane's z, moving in to the search's start: the surface is nearer than planned).
-  bool backoff_in_transit_ = false;
-  bool backoff_at_plane_ = false;
+  // What a back-off that ends clear leads to: the place left (the plane given up, or out of
+  // reach), the plane planned again (it was hit on the way to a plane, before the last leg),
+  // or a re-zero and a search from here (hit on that last leg, at the plane's z: the surface
+  // is nearer than planned; or a follow that could not trust its reading).
+  enum class BackOffThen : std::uint8_t { kLeave, kReplan, kSearchHere };
+  BackOffThen backoff_then_ = BackOffThen::kLeave;
   Reason backoff_reason_ = Reason::kNone;
   int transit_replans_ = 0;  // of the current plane, after unexpected contacts
   bool wide_rise_ = false;   // the next transit rises at search_radius (an overhang)

@@ -24,6 +24,10 @@ const char* StateName(State s) {
       return "back_off";
     case State::kEscape:
       return "escape";
+    case State::kTopMove:
+      return "top_move";
+    case State::kTopPress:
+      return "top_press";
     case State::kDwell:
       return "dwell";
     case State::kDone:

@@ -24,6 +24,8 @@ enum class State : std::uint8_t {
   kSearch,       // another search direction: towards the plane's centroid
   kBackOff,      // away from an off-tip or unexpected contact
   kEscape,       // a back-off ran into something: back along the free path it came by
+  kTopMove,      // a top touch: down over a top point until contact
+  kTopPress,     // a top touch: on to the force setpoint, on a face that looks up
   kDwell,        // a top touch held still at the setpoint, its solutions averaged
   kDone,
 };

@@ -4,6 +4,7 @@
 #include "firmware/core/explore/explorer.h"
 
 #include <cmath>
+#include <cstring>
 
 #include "tests/support/test.h"
 
@@ -623,7 +624,7 @@ TEST(Explorer, APressReadingAPullBacksOffTheWayItCame) {
   e.Start(w.commanded);
   ASSERT_GE(RunUntil(e, w, Reason::kTopFound), 0);
   ASSERT_GE(RunUntil(e, w, Reason::kRezeroed), 0);  // the first top touch moves down
-  ASSERT_TRUE(e.state() == State::kGuardedMove);
+  ASSERT_TRUE(e.state() == State::kTopMove);
   const double z = w.commanded.z();
   for (int i = 0; i < 10 && e.state() != State::kBackOff; ++i) {
     ExplorerInputs in = w.Sense();
@@ -794,6 +795,34 @@ TEST(Explorer, ATopTouchDwellsAndRecordsTheMean) {
   EXPECT_TRUE(recorded);
   EXPECT_TRUE(entered);
   EXPECT_EQ(holds, 19);  // the 20th cycle records and leaves the dwell
+}
+
+TEST(Explorer, ARunStoppedDuringATopTouchStartsAfresh) {
+  // The top touch is a state of its own (top_move, top_press, dwell), and what the re-zero
+  // leads to is set on each arrival: a new run's first re-zero searches its first plane.
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  w.height = 0.03;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  ASSERT_GE(RunUntil(e, w, Reason::kTopFound), 0);
+  ASSERT_GE(RunUntil(e, w, Reason::kRezeroed), 0);
+  ASSERT_TRUE(e.state() == State::kTopMove);
+  EXPECT_EQ(std::strcmp(StateName(e.state()), "top_move"), 0);
+  e.Stop();
+  World fresh;
+  fresh.height = 0.03;
+  fresh.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(fresh.commanded);
+  ASSERT_GE(RunUntil(e, fresh, Reason::kRezeroed), 0);
+  EXPECT_TRUE(e.state() == State::kGuardedMove) << StateName(e.state());
+  EXPECT_TRUE(e.phase() == Phase::kSides);
+  // Across towards the plane's centre, not down as a top touch goes.
+  const ExplorerOutputs o = e.Update(fresh.Sense());
+  EXPECT_TRUE(o.mode == MotionMode::kVelocity);
+  EXPECT_NEAR(o.target.z(), 0.0, 1e-12);
+  EXPECT_GT(o.target.head<2>().norm(), 0.01);
 }
 
 TEST(Explorer, StopHolds) {
