@@ -34,6 +34,7 @@ ControllerConfig ControllerConfigFor(const Robot& robot, const Vec3& object_at) 
   c.limits.workspace_lower =
       Vec3(object_at.x() - 0.25, object_at.y() - 0.25, object_at.z() + 0.008);
   c.limits.workspace_upper = Vec3(object_at.x() + 0.25, object_at.y() + 0.25, object_at.z() + 0.60);
+  c.limits.table_z = object_at.z();  // the object stands on the table
   c.arm_latency_s = robot.arm_latency_s;
   // The table the tip must stay off: its lowest point a millimetre above.
   c.guard.floor_z = object_at.z() + robot.tool.tip_radius + 0.001;

@@ -70,6 +70,9 @@ Status Controller::Configure(const ControllerConfig& config) {
                         config_.limits.workspace_upper) != Status::kOk)
     return Status::kInvalidArgument;
   static_cast<void>(supervisor_.SetLimits(config.limits));
+  // The whole tool against the workspace and the table (the tool geometry is validated).
+  static_cast<void>(
+      supervisor_.SetTool({config.solver.tool.tip_radius, config.solver.tool.shaft_radius}));
   // The guard's latency and brake follow from the rest of the configuration.
   config_.guard.latency_s = config.sensor_period_s + config.arm_cycle_s + config.arm_latency_s;
   config_.guard.deceleration = config.cartesian.acceleration;
@@ -314,8 +317,8 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     // The operator's target, through the same guard and motion checks as the explorer's.
     step = GuardedStep(teleop_.Update(now_ns_, conditioner_.rezeroing(), motion_.position),
                        rotation * fast_force_, dt);
-    const safety::MotionCheck check{step.next.position, step.next.velocity, step.next.acceleration};
-    if (supervisor_.CheckMotion(check) != safety::Trip::kNone) step = generator_.Brake(motion_, dt);
+    if (supervisor_.CheckMotion(ToolMotion(step.next)) != safety::Trip::kNone)
+      step = generator_.Brake(motion_, dt);
   } else {
     const explore::ExplorerOutputs eo = explorer_.Update(ei);
     if (explorer_.trapped()) supervisor_.Latch(safety::Trip::kTrapped);
@@ -331,8 +334,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
       in_contact_ = false;
     }
     step = GuardedStep(eo, rotation * fast_force_, dt);
-    const safety::MotionCheck check{step.next.position, step.next.velocity, step.next.acceleration};
-    if (supervisor_.CheckMotion(check) != safety::Trip::kNone) {
+    if (supervisor_.CheckMotion(ToolMotion(step.next)) != safety::Trip::kNone) {
       explorer_.Stop();
       step = generator_.Brake(motion_, dt);
     }
@@ -346,6 +348,14 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   }
   out.arm_command_valid = true;
   out.arm_command = commanded_;
+}
+
+safety::MotionCheck Controller::ToolMotion(const motion::MotionState<3>& next) const {
+  safety::MotionCheck check{next.position, next.velocity, next.acceleration};
+  // The shaft's far end, at the sensor, in the orientation the tool is held in.
+  check.has_tool_end = true;
+  check.tool_end = next.position - config_.tool_orientation * config_.solver.tool.tip_centre;
+  return check;
 }
 
 motion::MotionStep<3> Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force,

@@ -152,6 +152,8 @@ class Controller {
   motion::MotionStep<3> GuardedStep(const explore::ExplorerOutputs& command, const Vec3& force,
                                     double dt);
   safety::SupervisorInputs SupervisorView(std::uint64_t now) const;
+  // The supervisor's check of a motion step: the tip and the whole tool.
+  safety::MotionCheck ToolMotion(const motion::MotionState<3>& next) const;
 
   ControllerConfig config_;
   contact::WrenchConditioner conditioner_{contact::ConditionerConfig{}};

@@ -173,6 +173,32 @@ TEST(Controller, TheRezeroTheExplorerAsksForTakesTheBiasOut) {
   EXPECT_LT(out.wrench.force.norm(), 1e-9);
 }
 
+TEST(Controller, ChecksTheWholeToolNotTheTipAlone) {
+  // The box's top 50 mm over the tip's safe height: the tip centre stays inside, but the
+  // vertical tool's far end (100 mm above the tip) does not. The first motion trips.
+  static Controller c;
+  ControllerConfig config = Config();
+  config.limits.workspace_upper.z() = config.explorer.safe_z + 0.05;
+  ASSERT_EQ(c.Configure(config), Status::kOk);
+  Bench b(c);
+  b.q = StartJoints(c);
+  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
+  static_cast<void>(b.Step(Command::kStart));
+  safety::Trip trip = safety::Trip::kNone;
+  for (int i = 0; i < 4 * kStepsPerArmCycle && trip == safety::Trip::kNone; ++i)
+    trip = b.Step().trip;
+  EXPECT_TRUE(trip == safety::Trip::kWorkspace);
+  // With room for the tool it runs.
+  static Controller roomy;
+  config.limits.workspace_upper.z() = config.explorer.safe_z + 0.15;
+  ASSERT_EQ(roomy.Configure(config), Status::kOk);
+  Bench r(roomy);
+  r.q = StartJoints(roomy);
+  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(r.Step());
+  static_cast<void>(r.Step(Command::kStart));
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(r.Step().trip == safety::Trip::kNone);
+}
+
 TEST(Controller, TheLinkWatchdogRunsAcrossSteps) {
   static Controller c;
   ControllerConfig config = Config();

@@ -41,7 +41,7 @@ const char* TripName(Trip t) {
 Status SupervisorLimits::Validate() const {
   if (!std::isfinite(force_limit_n) || !std::isfinite(speed_limit) ||
       !std::isfinite(acceleration_limit) || !workspace_lower.allFinite() ||
-      !workspace_upper.allFinite()) {
+      !workspace_upper.allFinite() || !std::isfinite(table_z)) {
     return Status::kNotFinite;
   }
   if (force_limit_n <= 0.0 || force_limit_n > kMaxForceLimitN || speed_limit <= 0.0 ||
@@ -77,12 +77,34 @@ Trip Supervisor::Check(const SupervisorInputs& in) {
   return trip_;
 }
 
+Status ToolCapsule::Validate() const {
+  if (!std::isfinite(tip_radius) || !std::isfinite(shaft_radius)) return Status::kNotFinite;
+  if (tip_radius < 0.0 || shaft_radius < 0.0) return Status::kInvalidArgument;
+  return Status::kOk;
+}
+
+Status Supervisor::SetTool(const ToolCapsule& tool) {
+  const Status s = tool.Validate();
+  if (s == Status::kOk) tool_ = tool;
+  return s;
+}
+
+bool Supervisor::BelowTable(const MotionCheck& m) const {
+  // The capsule's lowest point is at one of its ends.
+  return std::fmin(m.position.z() - tool_.tip_radius, m.tool_end.z() - tool_.shaft_radius) <
+         limits_.table_z;
+}
+
 Trip Supervisor::CheckMotion(const MotionCheck& m) {
+  const auto outside = [this](const Vec3& p) {
+    return (p - limits_.workspace_lower).minCoeff() < 0.0 ||
+           (limits_.workspace_upper - p).minCoeff() < 0.0;
+  };
   Trip t = Trip::kNone;
-  if (!m.position.allFinite() || !m.velocity.allFinite() || !m.acceleration.allFinite()) {
+  if (!m.position.allFinite() || !m.velocity.allFinite() || !m.acceleration.allFinite() ||
+      (m.has_tool_end && !m.tool_end.allFinite())) {
     t = Trip::kNotFinite;
-  } else if ((m.position - limits_.workspace_lower).minCoeff() < 0.0 ||
-             (limits_.workspace_upper - m.position).minCoeff() < 0.0) {
+  } else if (outside(m.position) || (m.has_tool_end && (outside(m.tool_end) || BelowTable(m)))) {
     t = Trip::kWorkspace;
   } else if (m.velocity.norm() > limits_.speed_limit * (1.0 + 1e-9)) {
     t = Trip::kSpeed;

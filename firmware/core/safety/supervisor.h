@@ -47,6 +47,9 @@ struct SupervisorLimits {
   double acceleration_limit = 1.5;           // m/s^2
   Vec3 workspace_lower{0.20, -0.30, 0.008};  // m, tip centre, world
   Vec3 workspace_upper{0.75, 0.30, 0.60};
+  // m, world: the table's top. With the tool set (Supervisor::SetTool), no part of it, the tip
+  // sphere or the shaft, may go below.
+  double table_z = 0.0;
   std::uint64_t ft_timeout_ns = 5'000'000;    // 5 sensor periods at 1 kHz
   std::uint64_t arm_timeout_ns = 30'000'000;  // about 4 MXT cycles at 7.11 ms
   std::uint64_t link_timeout_ns = 0;          // 0: no host link watched (the sim rig)
@@ -64,10 +67,25 @@ struct SupervisorInputs {
   std::uint64_t last_link_ns = 0;
 };
 
+// The tool as the supervisor checks it: a capsule from the tip centre (with the tip sphere's
+// radius) to the shaft's far end at the sensor (with the shaft's radius). The workspace box
+// holds both ends (the box is convex: the segment between them stays inside too), and the
+// capsule's lowest point stays over the table: a tilted tool's shaft can reach what its tip
+// centre does not.
+struct ToolCapsule {
+  double tip_radius = 0.0;    // m
+  double shaft_radius = 0.0;  // m
+  Status Validate() const;
+};
+
 struct MotionCheck {
-  Vec3 position = Vec3::Zero();
+  Vec3 position = Vec3::Zero();  // the tip centre, world
   Vec3 velocity = Vec3::Zero();
   Vec3 acceleration = Vec3::Zero();
+  // The shaft's far end (world, where it meets the sensor), when the tool is checked as a
+  // capsule; without it, the tip centre alone.
+  bool has_tool_end = false;
+  Vec3 tool_end = Vec3::Zero();
 };
 
 class Supervisor {
@@ -79,6 +97,9 @@ class Supervisor {
   Trip Check(const SupervisorInputs& in);
   // The arm-cycle checks on the commanded motion.
   Trip CheckMotion(const MotionCheck& m);
+  // The tool's capsule for the motion checks that give its far end (kInvalidArgument for a
+  // negative or non-finite radius; the tool is unchanged then).
+  Status SetTool(const ToolCapsule& tool);
   // Latches the first trip (the checks above, an arm refusal, no IK, a stop request); kNone
   // and later trips change nothing.
   void Latch(Trip t) {
@@ -95,7 +116,10 @@ class Supervisor {
   std::uint32_t trip_count() const { return trips_; }
 
  private:
+  ToolCapsule tool_;
   Trip Evaluate(const SupervisorInputs& in) const;
+  // The tool's capsule (m's tip centre and far end) reaches below the table.
+  bool BelowTable(const MotionCheck& m) const;
 
   SupervisorLimits limits_;
   Trip trip_ = Trip::kNone;

@@ -89,6 +89,70 @@ TEST(Supervisor, MotionChecks) {
   }
 }
 
+TEST(Supervisor, TheWholeToolStaysInTheWorkspaceAndOverTheTable) {
+  // A tip centre well inside, and the tool checked as a capsule from it to the shaft's end.
+  const ToolCapsule tool{0.010, 0.004};
+  const Vec3 tip(0.45, 0.0, 0.05);
+  SupervisorLimits at_table;  // the box's floor at the table: only the capsule check bites
+  at_table.workspace_lower.z() = 0.0;
+  at_table.table_z = 0.0;
+  const auto check = [&](const Vec3& end) {
+    Supervisor s;
+    EXPECT_EQ(s.SetLimits(at_table), Status::kOk);
+    EXPECT_EQ(s.SetTool(tool), Status::kOk);
+    MotionCheck m;
+    m.position = tip;
+    m.has_tool_end = true;
+    m.tool_end = end;
+    return s.CheckMotion(m);
+  };
+  // Vertical, the shaft above the tip: inside.
+  EXPECT_TRUE(check(tip + Vec3(0.0, 0.0, 0.10)) == Trip::kNone);
+  // Tilted 60 degrees towards +x: the sensor end still inside the box.
+  EXPECT_TRUE(check(tip + 0.10 * Vec3(std::sin(1.0471975511965976), 0.0,
+                                      std::cos(1.0471975511965976))) == Trip::kNone);
+  // Tilted so far that the shaft's end leaves the box (past its upper x, 0.75 m), though the
+  // tip centre is inside.
+  const Vec3 near_edge(0.70, 0.0, 0.05);
+  {
+    Supervisor s;
+    ASSERT_EQ(s.SetLimits({}), Status::kOk);
+    ASSERT_EQ(s.SetTool(tool), Status::kOk);
+    MotionCheck m;
+    m.position = near_edge;
+    EXPECT_TRUE(s.CheckMotion(m) == Trip::kNone);  // the tip centre alone passes
+    m.has_tool_end = true;
+    m.tool_end = near_edge + Vec3(0.08, 0.0, 0.06);
+    EXPECT_TRUE(s.CheckMotion(m) == Trip::kWorkspace);
+  }
+  // The shaft pointing down past the horizontal: its end 2 mm over the table, under its
+  // radius: below the table.
+  EXPECT_TRUE(check(Vec3(0.45, 0.098, 0.002)) == Trip::kWorkspace);
+  EXPECT_TRUE(check(Vec3(0.45, 0.098, 0.005)) == Trip::kNone);
+  // The tip sphere's lowest point below the table, the tip centre above the box's floor.
+  {
+    Supervisor s;
+    SupervisorLimits limits;
+    limits.workspace_lower.z() = 0.005;
+    limits.table_z = 0.0;
+    ASSERT_EQ(s.SetLimits(limits), Status::kOk);
+    ASSERT_EQ(s.SetTool(tool), Status::kOk);
+    MotionCheck m;
+    m.position = Vec3(0.45, 0.0, 0.008);
+    m.has_tool_end = true;
+    m.tool_end = m.position + Vec3(0.0, 0.0, 0.1);
+    EXPECT_TRUE(s.CheckMotion(m) == Trip::kWorkspace);
+  }
+  // A non-finite end trips as any non-finite motion does; a bad tool is refused.
+  EXPECT_TRUE(check(Vec3(std::nan(""), 0.0, 0.1)) == Trip::kNotFinite);
+  Supervisor s;
+  EXPECT_EQ(s.SetTool({-0.01, 0.004}), Status::kInvalidArgument);
+  EXPECT_EQ(s.SetTool({0.01, std::nan("")}), Status::kNotFinite);
+  SupervisorLimits limits;
+  limits.table_z = std::nan("");
+  EXPECT_EQ(s.SetLimits(limits), Status::kNotFinite);
+}
+
 TEST(Supervisor, LimitsCannotExceedTheCompiledMaxima) {
   Supervisor s;
   SupervisorLimits limits;
