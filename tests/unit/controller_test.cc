@@ -55,6 +55,11 @@ struct Bench {
     if (out.arm_command_valid) q = out.arm_command;
     return out;
   }
+  // One arm cycle's steps (the joints reported), then Command::kStart.
+  ControllerOutputs Start() {
+    for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(Step());
+    return Step(Command::kStart);
+  }
 };
 
 // The joints with the tip at the explorer's first approach point, over the search circle.
@@ -90,8 +95,7 @@ TEST(Controller, StartsOnlyOnceTheArmHasReported) {
   static_cast<void>(b.Step(Command::kStart));  // no joints yet: where would it start from?
   EXPECT_FALSE(c.running());
   b.report_joints = true;
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
-  const ControllerOutputs out = b.Step(Command::kStart);
+  const ControllerOutputs out = b.Start();
   EXPECT_TRUE(c.running());
   EXPECT_TRUE(out.state == explore::State::kTransit);
 }
@@ -151,8 +155,7 @@ TEST(Controller, TheRezeroTheExplorerAsksForTakesTheBiasOut) {
   Bench b(c);
   b.q = StartJoints(c);
   b.raw.force = Vec3(0.0, 0.0, 0.1);
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
-  static_cast<void>(b.Step(Command::kStart));
+  static_cast<void>(b.Start());
   bool rezeroing = false;
   int steps_in_rezero = 0;
   for (int i = 0; i < 20000 && !rezeroing; ++i) {
@@ -182,8 +185,7 @@ TEST(Controller, ChecksTheWholeToolNotTheTipAlone) {
   ASSERT_EQ(c.Configure(config), Status::kOk);
   Bench b(c);
   b.q = StartJoints(c);
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
-  static_cast<void>(b.Step(Command::kStart));
+  static_cast<void>(b.Start());
   safety::Trip trip = safety::Trip::kNone;
   for (int i = 0; i < 4 * kStepsPerArmCycle && trip == safety::Trip::kNone; ++i)
     trip = b.Step().trip;
@@ -194,8 +196,7 @@ TEST(Controller, ChecksTheWholeToolNotTheTipAlone) {
   ASSERT_EQ(roomy.Configure(config), Status::kOk);
   Bench r(roomy);
   r.q = StartJoints(roomy);
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(r.Step());
-  static_cast<void>(r.Step(Command::kStart));
+  static_cast<void>(r.Start());
   for (int i = 0; i < 200; ++i) ASSERT_TRUE(r.Step().trip == safety::Trip::kNone);
 }
 
@@ -207,8 +208,7 @@ TEST(Controller, TheLinkWatchdogRunsAcrossSteps) {
   Bench b(c);
   b.q = StartJoints(c);
   b.link = true;
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
-  static_cast<void>(b.Step(Command::kStart));
+  static_cast<void>(b.Start());
   for (int i = 0; i < 200; ++i) ASSERT_TRUE(b.Step().trip == safety::Trip::kNone);
   b.link = false;  // the host goes quiet
   int quiet_ms = 0;
@@ -227,8 +227,7 @@ TEST(Controller, TheArmsAnswerLatchesItsTrip) {
   ASSERT_EQ(c.Configure(Config()), Status::kOk);
   Bench b(c);
   b.q = StartJoints(c);
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
-  static_cast<void>(b.Step(Command::kStart));
+  static_cast<void>(b.Start());
   for (int i = 0; i < 10; ++i) static_cast<void>(b.Step());
   b.arm_status = Status::kOffline;  // its link lost
   EXPECT_TRUE(b.Step().trip == safety::Trip::kArmTimeout);
@@ -241,15 +240,13 @@ TEST(Controller, ARefusedCommandAndANonFiniteSampleLatch) {
   ASSERT_EQ(c.Configure(Config()), Status::kOk);
   Bench b(c);
   b.q = StartJoints(c);
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
-  static_cast<void>(b.Step(Command::kStart));
+  static_cast<void>(b.Start());
   b.arm_status = Status::kJointLimit;
   EXPECT_TRUE(b.Step().trip == safety::Trip::kArmRefused);
   b.arm_status = Status::kOk;
   // Reset: a fresh run; then a NaN in the reading.
   static_cast<void>(b.Step(Command::kReset));
-  for (int i = 0; i < kStepsPerArmCycle; ++i) static_cast<void>(b.Step());
-  static_cast<void>(b.Step(Command::kStart));
+  static_cast<void>(b.Start());
   ASSERT_TRUE(c.running());
   b.raw.torque.x() = std::nan("");
   EXPECT_TRUE(b.Step().trip == safety::Trip::kNotFinite);

@@ -47,6 +47,33 @@ struct Cylinder {
 // The tip pressed on at 1.5 N at azimuth 0, at z = 0.05.
 Vec3 Pressed(const Cylinder& c) { return {c.radius + c.tip_radius - 1.5 / c.k, 0.0, 0.05}; }
 
+// The tip moved by the follow's velocity round `cyl`, from Pressed(): its unwrapped azimuth
+// and its path are kept.
+struct Drive {
+  explicit Drive(const Cylinder& c) : cyl(c), tip(Pressed(c)) {}
+  const Cylinder& cyl;
+  Vec3 tip;
+  Vec3 v = Vec3::Zero();
+  double turned = 0.0;  // rad, the tip's azimuth, unwrapped
+  double travel = 0.0;  // m, the tip's path
+  ExplorerInputs in;    // what the last Step sensed
+
+  void Begin(Follow& f) {
+    f.BeginPlane(tip);
+    f.Resume(tip, cyl.Sense(tip, v).tip_normal, 0);
+  }
+  Follow::Progress Step(Follow& f) {
+    in = cyl.Sense(tip, v);
+    const Follow::Progress progress = f.Update(in, cyl.k, 0.05);
+    v = f.velocity();
+    const Vec3 next = tip + v * kDt;
+    turned += std::atan2(tip.x() * next.y() - tip.y() * next.x(), Horizontal(tip).dot(next));
+    travel += Horizontal(next - tip).norm();
+    tip = next;
+    return progress;
+  }
+};
+
 TEST(Follow, RefusesABadConfiguration) {
   Follow f;
   FollowConfig c = Config();
@@ -65,30 +92,21 @@ TEST(Follow, GoesRoundACylinderAndClosesThePlane) {
   Follow f;
   ASSERT_EQ(f.Configure(Config()), Status::kOk);
   const Cylinder cyl;
-  Vec3 tip = Pressed(cyl);
-  Vec3 v = Vec3::Zero();
-  f.BeginPlane(tip);
-  f.Resume(tip, cyl.Sense(tip, v).tip_normal, 0);
+  Drive d(cyl);
+  d.Begin(f);
   int records = 0;
   double worst_error = 0.0;
   Follow::Progress progress = Follow::Progress::kFollowing;
-  double turned = 0.0;  // the tip's azimuth, unwrapped
-  double travel = 0.0;  // the tip's path
   for (int i = 0; i < 100000 && progress == Follow::Progress::kFollowing; ++i) {
-    const ExplorerInputs in = cyl.Sense(tip, v);
-    progress = f.Update(in, cyl.k, 0.05);
-    if (i > 300) worst_error = std::fmax(worst_error, std::abs(in.normal_force - 1.5));
+    progress = d.Step(f);
+    if (i > 300) worst_error = std::fmax(worst_error, std::abs(d.in.normal_force - 1.5));
     records += f.record() ? 1 : 0;
-    v = f.velocity();
-    const Vec3 next = tip + v * kDt;
-    turned += std::atan2(tip.x() * next.y() - tip.y() * next.x(), Horizontal(tip).dot(next));
-    travel += Horizontal(next - tip).norm();
-    tip = next;
   }
+  const double travel = d.travel;
   EXPECT_TRUE(progress == Follow::Progress::kRound);
-  EXPECT_NEAR(turned, 2.0 * kPi, 0.15);  // round once, back near the first point
-  EXPECT_LT(worst_error, 0.3);           // regulated at the setpoint
-  EXPECT_NEAR(tip.z(), 0.05, 1e-6);      // the plane's height held
+  EXPECT_NEAR(d.turned, 2.0 * kPi, 0.15);  // round once, back near the first point
+  EXPECT_LT(worst_error, 0.3);             // regulated at the setpoint
+  EXPECT_NEAR(d.tip.z(), 0.05, 1e-6);      // the plane's height held
   // A point at the first cycle past each 2 mm of the tip's path (the first at once): at most
   // one cycle's travel (0.12 mm at 35 mm/s) past the spacing.
   EXPECT_GT(travel, 0.9 * 2.0 * kPi * (cyl.radius + cyl.tip_radius));
@@ -174,27 +192,20 @@ TEST(Follow, ResumingKeepsThePlanesTurn) {
   Follow f;
   ASSERT_EQ(f.Configure(Config()), Status::kOk);
   const Cylinder cyl;
-  Vec3 tip = Pressed(cyl);
-  Vec3 v = Vec3::Zero();
-  f.BeginPlane(tip);
-  f.Resume(tip, cyl.Sense(tip, v).tip_normal, 0);
-  double turned = 0.0;
+  Drive d(cyl);
+  d.Begin(f);
   Follow::Progress progress = Follow::Progress::kFollowing;
   bool resumed = false;
   for (int i = 0; i < 100000 && progress == Follow::Progress::kFollowing; ++i) {
-    if (!resumed && turned > kPi) {
-      f.Resume(tip, cyl.Sense(tip, v).tip_normal, 0);
+    if (!resumed && d.turned > kPi) {
+      f.Resume(d.tip, cyl.Sense(d.tip, d.v).tip_normal, 0);
       resumed = true;
     }
-    progress = f.Update(cyl.Sense(tip, v), cyl.k, 0.05);
-    v = f.velocity();
-    const Vec3 next = tip + v * kDt;
-    turned += std::atan2(tip.x() * next.y() - tip.y() * next.x(), Horizontal(tip).dot(next));
-    tip = next;
+    progress = d.Step(f);
   }
   EXPECT_TRUE(resumed);
   EXPECT_TRUE(progress == Follow::Progress::kRound);
-  EXPECT_NEAR(turned, 2.0 * kPi, 0.15);
+  EXPECT_NEAR(d.turned, 2.0 * kPi, 0.15);
 }
 
 }  // namespace
