@@ -30,6 +30,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/kinematics/kinematics_test.cc
   unit/node/fw_node_test.cc
   unit/motion/jerk_profile_test.cc
+  unit/motion/pose_generator_test.cc
   unit/motion/trajectory_generator_test.cc
   unit/safety/force_guard_test.cc
   unit/safety/supervisor_test.cc
@@ -111,6 +112,7 @@ else()
   add_executable(sim_tests unit/sim/ft_sensor_sim_test.cc unit/sim/objects_test.cc
                            unit/sim/shape_generator_test.cc unit/sim/scene_check_test.cc
                            unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
+                           unit/sim/tilted_tool_test.cc
                            unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc
                            unit/linux/serial_port_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -9,9 +9,12 @@ Status Robot::Validate() const {
   for (double v : values) {
     if (!std::isfinite(v)) return Status::kNotFinite;
   }
-  if (!tool_centre_of_mass.allFinite() || !gravity_world.allFinite()) return Status::kNotFinite;
+  if (!tool_centre_of_mass.allFinite() || !gravity_world.allFinite() ||
+      !max_joint_speed.allFinite())
+    return Status::kNotFinite;
   if (tool_mass_kg < 0.0 || !(arm_cycle_s > 0.0) || arm_latency_s < 0.0 ||
-      !(sensor_rate_hz > 0.0) || !(rezero_s > 0.0) || stuck_samples < 1)
+      !(sensor_rate_hz > 0.0) || !(rezero_s > 0.0) || stuck_samples < 1 ||
+      !(max_joint_speed.minCoeff() > 0.0))
     return Status::kInvalidArgument;
   return Status::kOk;
 }
@@ -21,6 +24,7 @@ ControllerConfig ControllerConfigFor(const Robot& robot, const Vec3& object_at) 
   c.arm = robot.arm;
   c.solver.tool = robot.tool;
   c.arm_cycle_s = robot.arm_cycle_s;
+  c.max_joint_speed = robot.max_joint_speed;
   c.sensor_period_s = 1.0 / robot.sensor_rate_hz;
   c.gravity_world = robot.gravity_world;
   // The tool's weight as a calibration finds it (`tactus calibrate`, issue 7). Re-zeroing

@@ -28,6 +28,10 @@ struct Robot {
   // From a target the controller accepts to the arm moving: two MXT cycles of the
   // controller's filter and communication, and its servo's 4 ms.
   double arm_latency_s = 2 * 0.0035 + 0.004;
+  // rad/s per joint the controller commands at most (a larger step is refused before it
+  // goes out: a wrist turning over near a singularity); RV-7FL catalogue speeds are
+  // 288-720 deg/s, far above what exploration uses: conservative servo limits.
+  JointVector max_joint_speed = JointVector::Constant(3.0);
   double sensor_rate_hz = 1000.0;  // the Net CAN OEM board's output rate
   Vec3 gravity_world{0.0, 0.0, -kStandardGravity};
   // Samples in a row that must differ before the F/T reading counts as alive (the Mini45's

@@ -26,6 +26,7 @@ add_library(tactus_core STATIC
   kinematics/forward.cc
   kinematics/inverse.cc
   motion/jerk_profile.cc
+  motion/pose_generator.cc
   safety/force_guard.cc
   safety/supervisor.cc
   teleop/teleop_skill.cc)

@@ -8,6 +8,10 @@
 
 namespace tactus {
 namespace {
+// A tilt measured at the start below this is the home orientation's rounding (rad).
+constexpr double kHomeTiltRad = 1e-9;
+// Tilts past this (rad, 80 degrees) are not offered: the shaft would lie along the table.
+constexpr double kMaxTiltRad = 1.3962634015954636;
 constexpr double kEnvelopeMargin = 0.002;  // m between the object's envelope and the tip's paths
 // Friction can swing across the slide by up to its size at stick and slip (the property runs'
 // rough bottles: 0.69 N at a 0.43 ratio): a step of the reading across the slide counts only
@@ -43,7 +47,9 @@ Status ControllerConfig::Validate() const {
       drift_10min.minCoeff() < 0.0 || !std::isfinite(arm_cycle_s) || arm_cycle_s <= 0.0 ||
       rezero_samples == 0 || !(sensor_period_s > 0.0) || !(force_retract_m >= 0.0) ||
       !std::isfinite(arm_latency_s) || arm_latency_s < 0.0 || !gravity_world.allFinite() ||
-      !tool_orientation.allFinite() ||
+      !max_joint_speed.allFinite() || !(max_joint_speed.minCoeff() > 0.0) ||
+      !tool_orientation.allFinite() || !angular.Valid() || !(max_tilt_rad >= 0.0) ||
+      !(max_tilt_rad <= kMaxTiltRad) ||
       !(tool_orientation * tool_orientation.transpose()).isIdentity(1e-9) ||
       tool_orientation.determinant() < 0.0 || !arm.HasMelfaLayout()) {
     return Status::kInvalidArgument;
@@ -88,18 +94,34 @@ Status Controller::Configure(const ControllerConfig& config) {
   static_cast<void>(guard_.Configure(config_.guard));
   guard_limited_ = 0;
   cross_slide_allowance_n_ = kCrossSlideFrictionRatio * config.explorer.force_setpoint_n;
-  std::array<motion::Limits, 3> limits;
-  limits.fill(config.cartesian);
-  static_cast<void>(generator_.SetLimits(limits));
+  static_cast<void>(generator_.SetLimits(config.cartesian, config.angular));
   configured_ = true;
   running_ = false;
   return Status::kOk;
 }
 
 Result<JointVector> Controller::JointsForTip(const Vec3& tip, const JointVector& near) const {
+  return JointsForPose(tip, Vec3::Zero(), near);
+}
+
+Mat3 Controller::ToolOrientation(const Vec3& tilt) const {
+  const double angle = tilt.norm();
+  if (angle == 0.0) return config_.tool_orientation;
+  return Eigen::AngleAxisd(angle, tilt / angle).toRotationMatrix() * config_.tool_orientation;
+}
+
+Vec3 Controller::BoundedTilt(const Vec3& tilt) const {
+  const double angle = tilt.norm();
+  if (!(angle > config_.max_tilt_rad)) return tilt;
+  return tilt * (config_.max_tilt_rad / angle);
+}
+
+Result<JointVector> Controller::JointsForPose(const Vec3& tip, const Vec3& tilt,
+                                              const JointVector& near) const {
+  const Mat3 orientation = ToolOrientation(tilt);
   Iso3 world_from_sensor = Iso3::Identity();
-  world_from_sensor.linear() = config_.tool_orientation;
-  world_from_sensor.translation() = tip - config_.tool_orientation * config_.solver.tool.tip_centre;
+  world_from_sensor.linear() = orientation;
+  world_from_sensor.translation() = tip - orientation * config_.solver.tool.tip_centre;
   const Iso3 flange = world_from_sensor * config_.solver.tool.flange_from_sensor.inverse();
   Result<JointVector> q = kinematics::SolveNearest(config_.arm, flange, near);
   if (q.status() == Status::kSingular) return q.value();
@@ -191,7 +213,12 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     case Command::kStartTeleop:
       if (have_joints_ && !running_ && !supervisor_.tripped()) {
         motion_ = {};
-        motion_.position = tip_;
+        motion_.tip.position = tip_;
+        // The tool turns from where it is to what the skills ask: from the measured
+        // orientation's tilt off the home one (none, to rounding, on a start from home).
+        const Eigen::AngleAxisd off(world_from_sensor_.linear() *
+                                    config_.tool_orientation.transpose());
+        if (off.angle() > kHomeTiltRad) motion_.tilt.position = off.angle() * off.axis();
         commanded_ = measured_;
         teleop_mission_ = in.command == Command::kStartTeleop;
         if (teleop_mission_) {
@@ -245,8 +272,8 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   ei.dt = dt;
   ei.now_ns = now_ns_;
   ei.tip = tip_;
-  ei.commanded = motion_.position;
-  ei.commanded_velocity = motion_.velocity;
+  ei.commanded = motion_.tip.position;
+  ei.commanded_velocity = motion_.tip.velocity;
   ei.in_contact = in_contact_;
   ei.rezeroing = conditioner_.rezeroing();
   ei.force = rotation * wrench_.force;
@@ -265,7 +292,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     // part along the surface (at the last normal) above min_sliding_speed. Pressing or
     // regulating the force moves the tip along the normal, and a stuck contact's friction
     // has no known direction.
-    Vec3 velocity = rotation.transpose() * motion_.velocity;
+    Vec3 velocity = rotation.transpose() * motion_.tip.velocity;
     velocity -= velocity.dot(last_normal_) * last_normal_;
     const bool sliding = velocity.norm() > config_.min_sliding_speed;
     const bool learning = friction_.learning();
@@ -295,13 +322,13 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     last_binormal_ = Vec3::Zero();
   }
 
-  motion::MotionStep<3> step;
+  motion::PoseStep step;
   if (supervisor_.tripped()) {
     if (explorer_.state() != explore::State::kIdle) explorer_.Stop();
     if (supervisor_.trip() == safety::Trip::kForceLimit) {
       if (!retract_planned_) {
         const double f = ei.force.norm();
-        retract_target_ = motion_.position +
+        retract_target_ = motion_.tip.position +
                           (f > 0.0 ? Vec3(ei.force / f) : Vec3::UnitZ()) * config_.force_retract_m;
         retract_planned_ = true;
       }
@@ -309,16 +336,17 @@ void Controller::ArmCycle(ControllerOutputs& out) {
       explore::ExplorerOutputs retract;
       retract.mode = explore::MotionMode::kPosition;
       retract.target = retract_target_;
-      step = GuardedStep(retract, rotation * fast_force_, dt);
+      retract.tilt = motion_.tilt.position;  // the tool turns no further
+      GuardedStep(retract, rotation * fast_force_, dt, step);
     } else {
-      step = generator_.Brake(motion_, dt);
+      generator_.Brake(motion_, dt, step);
     }
   } else if (teleop_mission_) {
     // The operator's target, through the same guard and motion checks as the explorer's.
-    step = GuardedStep(teleop_.Update(now_ns_, conditioner_.rezeroing(), motion_.position),
-                       rotation * fast_force_, dt);
+    GuardedStep(teleop_.Update(now_ns_, conditioner_.rezeroing(), motion_.tip.position),
+                rotation * fast_force_, dt, step);
     if (supervisor_.CheckMotion(ToolMotion(step.next)) != safety::Trip::kNone)
-      step = generator_.Brake(motion_, dt);
+      generator_.Brake(motion_, dt, step);
   } else {
     const explore::ExplorerOutputs eo = explorer_.Update(ei);
     if (explorer_.trapped()) supervisor_.Latch(safety::Trip::kTrapped);
@@ -333,14 +361,20 @@ void Controller::ArmCycle(ControllerOutputs& out) {
       detector_.Reset();
       in_contact_ = false;
     }
-    step = GuardedStep(eo, rotation * fast_force_, dt);
+    GuardedStep(eo, rotation * fast_force_, dt, step);
     if (supervisor_.CheckMotion(ToolMotion(step.next)) != safety::Trip::kNone) {
       explorer_.Stop();
-      step = generator_.Brake(motion_, dt);
+      generator_.Brake(motion_, dt, step);
     }
   }
-  const Result<JointVector> q = JointsForTip(step.next.position, commanded_);
-  if (q.ok()) {
+  const Result<JointVector> q =
+      JointsForPose(step.next.tip.position, step.next.tilt.position, commanded_);
+  // A pose the arm cannot reach from the last command within a cycle at its joint speeds (the
+  // nearest solution took another branch): not sent.
+  const bool too_fast = q.ok() && ((q.value() - commanded_).cwiseAbs().array() >
+                                   config_.max_joint_speed.array() * config_.arm_cycle_s)
+                                      .any();
+  if (q.ok() && !too_fast) {
     commanded_ = q.value();
     motion_ = step.next;
   } else {
@@ -350,23 +384,24 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   out.arm_command = commanded_;
 }
 
-safety::MotionCheck Controller::ToolMotion(const motion::MotionState<3>& next) const {
-  safety::MotionCheck check{next.position, next.velocity, next.acceleration};
-  // The shaft's far end, at the sensor, in the orientation the tool is held in.
+safety::MotionCheck Controller::ToolMotion(const motion::PoseState& next) const {
+  safety::MotionCheck check{next.tip.position, next.tip.velocity, next.tip.acceleration};
+  // The shaft's far end, at the sensor, in the orientation the tool is turned to.
   check.has_tool_end = true;
-  check.tool_end = next.position - config_.tool_orientation * config_.solver.tool.tip_centre;
+  check.tool_end =
+      next.tip.position - ToolOrientation(next.tilt.position) * config_.solver.tool.tip_centre;
   return check;
 }
 
-motion::MotionStep<3> Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force,
-                                              double dt) {
+void Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force, double dt,
+                             motion::PoseStep& step) {
   const double k = guard_.PlanningStiffness(explorer_.stiffness_measured());
-  const Vec3& tip = motion_.position;
-  motion::MotionStep<3> step;
+  const Vec3& tip = motion_.tip.position;
+  const Vec3 tilt = BoundedTilt(eo.tilt);
   bool limited = false;
   switch (eo.mode) {
     case explore::MotionMode::kHold:
-      step = generator_.ToVelocity(motion_, Vec3::Zero(), dt);
+      generator_.ToVelocity(motion_, Vec3::Zero(), tilt, dt, step);
       break;
     case explore::MotionMode::kPosition: {
       const Vec3 target = guard_.ClampTarget(eo.target);
@@ -377,18 +412,17 @@ motion::MotionStep<3> Controller::GuardedStep(const explore::ExplorerOutputs& eo
       const double wanted = eo.speed_cap > 0.0 ? eo.speed_cap : config_.limits.speed_limit;
       limited = cap < wanted || target != eo.target;
       generator_.SetSpeedCap(std::fmax(std::fmin(wanted, cap), 1e-6));
-      step = generator_.ToPosition(motion_, target, dt);
+      generator_.ToPose(motion_, target, tilt, dt, step);
       break;
     }
     case explore::MotionMode::kVelocity: {
       const Vec3 v = guard_.LimitVelocity(eo.target, force, tip, k);
       limited = (v - eo.target).norm() > 1e-12;
-      step = generator_.ToVelocity(motion_, v, dt);
+      generator_.ToVelocity(motion_, v, tilt, dt, step);
       break;
     }
   }
   if (limited) ++guard_limited_;
-  return step;
 }
 
 }  // namespace tactus

@@ -6,9 +6,10 @@
 //   -> contact detector -> supervisor (force limit, NaN, watchdogs)
 // and, on the steps where the arm wants its next command (each MXT cycle):
 //   contact solver (fusion, told the sliding direction) -> world transform (forward
-//   kinematics of the measured joints) -> explorer -> trajectory generator (3 Cartesian
-//   DoF of the tip centre, orientation held) -> supervisor motion checks -> inverse
-//   kinematics nearest the last command -> joint command.
+//   kinematics of the measured joints) -> explorer -> trajectory generator (the tip centre
+//   and the tool's tilt, synchronised: motion/pose_generator.h) -> supervisor motion checks
+//   (the whole tool) -> inverse kinematics of the full pose nearest the last command -> joint
+//   command.
 // A latched supervisor trip brakes the generator to a stop and holds (category 2); a force
 // trip first retracts along the contact force. Only Command::kReset clears it.
 #pragma once
@@ -24,7 +25,7 @@
 #include "firmware/core/contact/wrench_conditioner.h"
 #include "firmware/core/explore/explorer.h"
 #include "firmware/core/kinematics/arm_model.h"
-#include "firmware/core/motion/trajectory_generator.h"
+#include "firmware/core/motion/pose_generator.h"
 #include "firmware/core/safety/force_guard.h"
 #include "firmware/core/safety/supervisor.h"
 #include "firmware/core/teleop/teleop_skill.h"
@@ -51,10 +52,24 @@ struct ControllerConfig {
   double arm_latency_s = 0.011;
   // Per Cartesian axis; the line's speed stays within the supervisor's 0.15 m/s.
   motion::Limits cartesian{0.08, 0.8, 100.0};
-  // The sensor frame's orientation in the world while exploring: the tool pointing down.
+  // The sensor frame's orientation in the world at rest: the tool pointing down. A skill
+  // tilts it by a rotation vector (world frame): R = Exp(tilt) * tool_orientation.
   Mat3 tool_orientation = Vec3(1.0, -1.0, -1.0).asDiagonal();
+  // Per axis of the tilt's rotation vector (rad/s, rad/s^2, rad/s^3), which bound the tool's
+  // angular velocity too. The tool turns about the tip centre, unguarded by the force guard
+  // (which sees the tip's motion): at 0.5 rad/s a point of the shaft 50 mm above the tip
+  // moves at 25 mm/s, the speed of a follow.
+  motion::Limits angular{0.5, 2.0, 20.0};
+  // The largest tilt a skill may command (rad): larger ones are scaled down to it. The
+  // contact solver, the gravity compensation and the world transform are checked up to it
+  // (tests/unit/sim/tilted_tool_test.cc).
+  double max_tilt_rad = 1.0471975511965976;  // 60 degrees
   Vec3 gravity_world{0.0, 0.0, -kStandardGravity};
   double arm_cycle_s = 0.0035;
+  // rad/s per joint: a command whose step from the last one is faster than this is not sent
+  // (a wrist turning over near a singularity, a joint at its limit taking another branch);
+  // the supervisor latches `unreachable` and the arm holds.
+  JointVector max_joint_speed = JointVector::Constant(3.0);
   double sensor_period_s = 0.001;      // one Step per sample
   std::uint32_t rezero_samples = 100;  // 0.1 s at 1 kHz
   // A sensor whose six channels repeat bit for bit this many samples in a row is stuck (a
@@ -126,6 +141,13 @@ class Controller {
 
   // Joints that put the tip centre at `tip` in the tool orientation, nearest to `near`.
   Result<JointVector> JointsForTip(const Vec3& tip, const JointVector& near) const;
+  // The same with the tool tilted by `tilt` (a rotation vector, world) from it.
+  Result<JointVector> JointsForPose(const Vec3& tip, const Vec3& tilt,
+                                    const JointVector& near) const;
+  // The sensor frame's orientation at `tilt`: Exp(tilt) * tool_orientation.
+  Mat3 ToolOrientation(const Vec3& tilt) const;
+  // The tilt the generator is at (the last command's), rad.
+  const Vec3& commanded_tilt() const { return motion_.tilt.position; }
 
   ControllerOutputs Step(const ControllerInputs& in);
   // F/T samples the conditioner held back as one-sample outliers.
@@ -149,11 +171,13 @@ class Controller {
  private:
   void ArmCycle(ControllerOutputs& out);
   // The explorer's motion through the force guard into the generator's next step.
-  motion::MotionStep<3> GuardedStep(const explore::ExplorerOutputs& command, const Vec3& force,
-                                    double dt);
+  void GuardedStep(const explore::ExplorerOutputs& command, const Vec3& force, double dt,
+                   motion::PoseStep& step);
+  // A skill's tilt, scaled down to max_tilt_rad.
+  Vec3 BoundedTilt(const Vec3& tilt) const;
   safety::SupervisorInputs SupervisorView(std::uint64_t now) const;
   // The supervisor's check of a motion step: the tip and the whole tool.
-  safety::MotionCheck ToolMotion(const motion::MotionState<3>& next) const;
+  safety::MotionCheck ToolMotion(const motion::PoseState& next) const;
 
   ControllerConfig config_;
   contact::WrenchConditioner conditioner_{contact::ConditionerConfig{}};
@@ -165,8 +189,8 @@ class Controller {
   safety::Supervisor supervisor_;
   safety::ForceGuard guard_;
   std::uint32_t guard_limited_ = 0;
-  motion::TrajectoryGenerator<3> generator_;
-  motion::MotionState<3> motion_;
+  motion::PoseGenerator generator_;
+  motion::PoseState motion_;
 
   bool configured_ = false;
   bool running_ = false;

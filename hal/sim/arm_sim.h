@@ -31,9 +31,8 @@ struct ArmSimConfig {
   // to the robot's).
   int delay_cycles = 2;
   double servo_time_constant_s = 0.004;
-  // rad/s and rad/s^2 per joint; RV-7FL catalogue speeds are 288-720 deg/s, far above what
-  // exploration uses: these are conservative servo limits.
-  JointVector max_velocity = JointVector::Constant(3.0);
+  // rad/s and rad/s^2 per joint: the robot's joint speeds (config::Robot::max_joint_speed).
+  JointVector max_velocity = config::Robot().max_joint_speed;
   JointVector max_acceleration = JointVector::Constant(30.0);
   double encoder_noise_rad = 0.0;  // sigma per joint reading
   std::uint64_t seed = 2;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "firmware/core/kinematics/forward.h"
 #include "tests/support/test.h"
 
 namespace tactus {
@@ -198,6 +199,74 @@ TEST(Controller, ChecksTheWholeToolNotTheTipAlone) {
   r.q = StartJoints(roomy);
   static_cast<void>(r.Start());
   for (int i = 0; i < 200; ++i) ASSERT_TRUE(r.Step().trip == safety::Trip::kNone);
+}
+
+// The tool's angle off its home orientation (pointing down) at joints `q`, rad.
+double TiltOf(const Controller& c, const JointVector& q) {
+  const Mat3 r =
+      (kinematics::Flange(c.config().arm, q) * c.config().solver.tool.flange_from_sensor).linear();
+  return Eigen::AngleAxisd(r * c.config().tool_orientation.transpose()).angle();
+}
+
+// A start with the tool tilted: the tool turns upright about the tip centre, jerk-limited,
+// without overshoot, while the explorer's first move runs; the tip is not thrown about.
+TEST(Controller, AStartWithTheToolTiltedTurnsItUprightAboutTheTip) {
+  static Controller c;
+  ASSERT_EQ(c.Configure(Config()), Status::kOk);
+  Bench b(c);
+  const JointVector upright = StartJoints(c);
+  // The shaft leaning away from the arm's base (about +y): the way back to upright stays
+  // clear of the wrist's singularity, which lies 6 degrees the other way from upright here
+  // (J5 = 0.10 rad; towards it the wrist would have to spin, and the command is refused).
+  const Vec3 tilt(0.0, 0.45, 0.0);
+  const Vec3 tip =
+      (kinematics::Flange(c.config().arm, upright) * c.config().solver.tool.flange_from_sensor) *
+      c.config().solver.tool.tip_centre;
+  const Result<JointVector> q0 = c.JointsForPose(tip, tilt, upright);
+  ASSERT_TRUE(q0.ok());
+  b.q = q0.value();
+  EXPECT_NEAR(TiltOf(c, b.q), tilt.norm(), 1e-9);
+  ASSERT_TRUE(b.Start().arm_command_valid);
+  double last = TiltOf(c, b.q);
+  const double per_cycle = c.config().angular.velocity * std::sqrt(3.0) * c.config().arm_cycle_s;
+  int cycles = 0;
+  while (TiltOf(c, b.q) > 1e-9 && cycles < 2000) {
+    const ControllerOutputs out = b.Step();
+    if (!out.arm_command_valid) continue;
+    ++cycles;
+    const double now = TiltOf(c, b.q);
+    EXPECT_LE(now, last + 1e-12);              // no overshoot: it only comes back
+    EXPECT_LE(last - now, per_cycle + 1e-12);  // at the tilt's speed limit at most
+    last = now;
+  }
+  EXPECT_LT(TiltOf(c, b.q), 1e-9);
+  EXPECT_GT(cycles, 200);  // 0.45 rad at 0.5 rad/s: about a second, not a jump
+  EXPECT_FALSE(c.supervisor().tripped()) << safety::TripName(c.supervisor().trip());
+  EXPECT_LT(c.commanded_tilt().norm(), 1e-12);
+}
+
+// A command whose joints would move faster than the arm's joint speeds is not sent: the
+// supervisor latches `unreachable` and the arm keeps the last command (here with joint speeds
+// set so low that the explorer's first transit is already too fast).
+TEST(Controller, NeverSendsAJointStepFasterThanTheArmAllows) {
+  static Controller c;
+  ControllerConfig config = Config();
+  config.max_joint_speed = JointVector::Constant(1e-4);  // rad/s
+  ASSERT_EQ(c.Configure(config), Status::kOk);
+  Bench b(c);
+  b.q = StartJoints(c);
+  static_cast<void>(b.Start());
+  JointVector last = b.q;
+  for (int i = 0; i < 400 && !c.supervisor().tripped(); ++i) {
+    const ControllerOutputs out = b.Step();
+    if (!out.arm_command_valid) continue;
+    EXPECT_LE((out.arm_command - last).cwiseAbs().maxCoeff(), 1e-4 * config.arm_cycle_s + 1e-15);
+    last = out.arm_command;
+  }
+  ASSERT_TRUE(c.supervisor().tripped());
+  EXPECT_TRUE(c.supervisor().trip() == safety::Trip::kUnreachable);
+  config.max_joint_speed(3) = 0.0;
+  EXPECT_EQ(c.Configure(config), Status::kInvalidArgument);
 }
 
 TEST(Controller, TheLinkWatchdogRunsAcrossSteps) {

@@ -13,11 +13,11 @@
 //   a contact off the tip (the shaft) -> back off along the force, give up the plane
 //   a contact where none is expected (moving between planes) -> back off, re-plan
 //
-// It runs once per arm cycle, in Cartesian space (the tip centre, world frame, orientation
-// held by the controller), and asks for motion as a position or velocity target for the
-// trajectory generator. Every transition carries its reason. The skills (press, follow,
-// dwell, back-off, transit, escape) are classes of their own that report their progress;
-// this class keeps the transitions and what each one leads to.
+// It runs once per arm cycle, in Cartesian space (the tip centre, world frame, the tool
+// upright), and asks for motion as a position or velocity target for the trajectory
+// generator, with the tool's tilt (ExplorerOutputs::tilt; zero here). Every transition carries its
+// reason. The skills (press, follow, dwell, back-off, transit, escape) are classes of their own
+// that report their progress; this class keeps the transitions and what each one leads to.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +45,10 @@ struct ExplorerOutputs {
   MotionMode mode = MotionMode::kHold;
   Vec3 target = Vec3::Zero();  // position (kPosition) or velocity (kVelocity), world
   double speed_cap = 0.0;      // m/s along a kPosition move; 0: the generator's limits
+  // The tool's tilt off its home orientation (pointing down): a rotation vector, world frame,
+  // rad. The tool turns about the tip centre to it, synchronised with a kPosition move. The
+  // plane sweep keeps it upright (zero).
+  Vec3 tilt = Vec3::Zero();
   bool request_rezero = false;
   bool record = false;
   ContactPoint contact;

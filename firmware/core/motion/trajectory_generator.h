@@ -99,7 +99,6 @@ class TrajectoryGenerator {
       return FollowKept();
     }
     kept_.valid = false;
-    Step step;
     const Vec delta = target - current.position;
     Vec direction;
     if (LineThrough(current, delta, direction)) {
@@ -113,37 +112,39 @@ class TrajectoryGenerator {
         return Remember(Finish(current, direction, fastest_[0], dt, Sync::kPhase));
       }
     }
-    // Each cycle's roots start next to the previous cycle's (warm start).
-    double slowest = 0.0;
-    for (int i = 0; i < N; ++i) {
-      static_cast<void>(Profile::PlanPosition(StateOf(current, i), target(i), Capped(i),
-                                              Extrapolated(i), fastest_[Idx(i)]));
-      prev_vp_[Idx(i)] = hint_vp_[Idx(i)];
-      hint_vp_[Idx(i)] = fastest_[Idx(i)].peak_velocity_target();
-      slowest = std::fmax(slowest, fastest_[Idx(i)].duration());
-    }
-    step.sync = Sync::kTime;
-    std::array<const Profile*, kAxes> profiles;
-    for (int i = 0; i < N; ++i) {
-      const Profile& fastest = fastest_[Idx(i)];
-      profiles[Idx(i)] = &fastest;
-      // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
-      // synchronised already.
-      if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
-      if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
-                                  hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
-        profiles[Idx(i)] = &slowed_[Idx(i)];
-        hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
-      } else {
-        step.sync = Sync::kPartial;
+    return TimeSynced(current, target, dt, 0.0, true);
+  }
+
+  // As ToPosition, but taking at least `duration` s to the target (to finish together with
+  // another generator: the tool's orientation with its position). A start on the straight
+  // line stays on it; otherwise every axis takes the longer of `duration` and the slowest
+  // axis's minimum. Plans afresh every call (nothing is kept). A duration at or below the
+  // minimum is ToPosition's plan.
+  Step ToPositionIn(const State& current, const Vec& target, double duration, double dt) {
+    kept_.valid = false;
+    if (!current.AllFinite() || !target.allFinite() || !std::isfinite(dt) ||
+        !std::isfinite(duration))
+      return BrakeStep(current, dt, true);
+    const Vec delta = target - current.position;
+    Vec direction;
+    if (LineThrough(current, delta, direction)) {
+      Limits line = LineLimits(direction);
+      line.velocity = std::fmin(line.velocity, speed_cap_);
+      const State along = Project(current, direction);
+      const motion::State start = StateOf(along, 0);
+      const double length = delta.dot(direction);
+      if (Profile::PlanPosition(start, length, line, hint_line_, fastest_[0]) == Status::kOk) {
+        if (fastest_[0].duration() >= duration - 1e-9)
+          return Finish(current, direction, fastest_[0], dt, Sync::kPhase);
+        // A line that cannot take that long (it would first have to overshoot) keeps its
+        // own minimum time, and says so.
+        if (Profile::PlanPositionIn(start, length, line, duration, fastest_[0], Profile::kNoHint,
+                                    slowed_[0]) != Status::kOk)
+          return Finish(current, direction, fastest_[0], dt, Sync::kPartial);
+        return Finish(current, direction, slowed_[0], dt, Sync::kPhase);
       }
     }
-    Sample(profiles, dt, step);
-    step.remaining_s = slowest;
-    StartKeeping(current, target, dt, false, Vec::Zero(), step.sync);
-    kept_.profiles = profiles;
-    kept_.duration = slowest;
-    return Remember(Keep(step));
+    return TimeSynced(current, target, dt, duration, false);
   }
 
   Step ToVelocity(const State& current, const Vec& velocity, double dt) {
@@ -271,6 +272,44 @@ class TrajectoryGenerator {
     }
     Sample(profiles, dt, step);
     return Keep(step);
+  }
+
+  // Every axis on its own profile, the faster ones stretched to the slowest's time (or to
+  // `at_least`, if longer); `keep`: the plan is kept for the next cycles.
+  Step TimeSynced(const State& current, const Vec& target, double dt, double at_least, bool keep) {
+    Step step;
+    // Each cycle's roots start next to the previous cycle's (warm start).
+    double slowest = at_least;
+    for (int i = 0; i < N; ++i) {
+      static_cast<void>(Profile::PlanPosition(StateOf(current, i), target(i), Capped(i),
+                                              Extrapolated(i), fastest_[Idx(i)]));
+      prev_vp_[Idx(i)] = hint_vp_[Idx(i)];
+      hint_vp_[Idx(i)] = fastest_[Idx(i)].peak_velocity_target();
+      slowest = std::fmax(slowest, fastest_[Idx(i)].duration());
+    }
+    step.sync = Sync::kTime;
+    std::array<const Profile*, kAxes> profiles;
+    for (int i = 0; i < N; ++i) {
+      const Profile& fastest = fastest_[Idx(i)];
+      profiles[Idx(i)] = &fastest;
+      // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
+      // synchronised already.
+      if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
+      if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
+                                  hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
+        profiles[Idx(i)] = &slowed_[Idx(i)];
+        hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
+      } else {
+        step.sync = Sync::kPartial;
+      }
+    }
+    Sample(profiles, dt, step);
+    step.remaining_s = slowest;
+    if (!keep) return Keep(step);
+    StartKeeping(current, target, dt, false, Vec::Zero(), step.sync);
+    kept_.profiles = profiles;
+    kept_.duration = slowest;
+    return Remember(Keep(step));
   }
 
   // The brake to rest. Its status is kNotFinite when it stands in for rejected input (or

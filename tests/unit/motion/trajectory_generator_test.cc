@@ -205,6 +205,68 @@ TEST(TrajectoryGenerator, AFollowedPlanIsKeptAndEqualsAFreshPlan) {
   EXPECT_FALSE(gen.followed_kept_plan());
 }
 
+// Re-planned every cycle to take `duration` from the first call: arrives then, not sooner.
+TEST(TrajectoryGenerator, AStretchedPlanArrivesAtTheGivenTime) {
+  Gen3 gen;
+  ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
+  Random random(44);
+  for (int trial = 0; trial < 10; ++trial) {
+    Gen3::State state;
+    if (trial % 2 == 1) {  // a moving start: time synchronisation, not the line
+      state.velocity = Vec(random.Uniform(-0.03, 0.03), random.Uniform(-0.03, 0.03), 0.01);
+    }
+    const Vec target(random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1), random.Uniform(0, 0.1));
+    const double fastest = gen.ToPosition(state, target, kDt).remaining_s;
+    const double duration = fastest * 1.7 + 0.2;
+    const int cycles = static_cast<int>(std::ceil(duration / kDt - 1e-9));
+    double worst_ratio = 0.0;
+    for (int cycle = 0; cycle < cycles; ++cycle) {
+      const double left = duration - cycle * kDt;
+      const Gen3::Step step = gen.ToPositionIn(state, target, left, kDt);
+      EXPECT_EQ(step.status, Status::kOk);
+      // In its last ~90 ms a stretched line brakes on a profile the minimum-time family does
+      // not hold (issue 27: one braking pulse that never returns to zero acceleration), so a
+      // fresh plan from there takes up to one cycle longer than the stretched plan had left.
+      if (left > 0.1) {
+        EXPECT_NEAR(step.remaining_s, left, 1e-6) << "trial " << trial << " cycle " << cycle;
+      } else {
+        EXPECT_LE(step.remaining_s, left + 2.0 * kDt) << "trial " << trial << " cycle " << cycle;
+      }
+      if (cycle == cycles - 60) {
+        EXPECT_GT((step.next.position - target).norm(), 1e-7);  // not there 60 ms early
+      }
+      for (int i = 0; i < 3; ++i) {
+        const Limits& l = gen.limits()[static_cast<std::size_t>(i)];
+        worst_ratio = std::fmax(worst_ratio, std::fabs(step.next.velocity(i)) / l.velocity);
+        worst_ratio = std::fmax(worst_ratio, std::fabs(step.next.acceleration(i)) / l.acceleration);
+      }
+      state = step.next;
+    }
+    EXPECT_LT((state.position - target).norm(), 1e-9);
+    EXPECT_LT(state.velocity.norm(), 1e-9);
+    EXPECT_LE(worst_ratio, 1.0 + 1e-6);
+  }
+}
+
+// A duration at or below the minimum is the fastest plan: ToPosition's step.
+TEST(TrajectoryGenerator, AStretchShorterThanTheMinimumIsTheFastestPlan) {
+  Gen3 a, b;
+  ASSERT_EQ(a.SetLimits(TipLimits()), Status::kOk);
+  ASSERT_EQ(b.SetLimits(TipLimits()), Status::kOk);
+  Gen3::State state;
+  state.velocity = Vec(0.02, -0.01, 0.0);
+  const Vec target(0.05, 0.02, -0.03);
+  const Gen3::Step fastest = a.ToPosition(state, target, kDt);
+  const Gen3::Step stretched = b.ToPositionIn(state, target, 0.0, kDt);
+  EXPECT_NEAR((fastest.next.position - stretched.next.position).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(fastest.remaining_s, stretched.remaining_s, 1e-12);
+  // Non-finite: a brake, never NaN.
+  const Gen3::Step bad =
+      b.ToPositionIn(state, target, std::numeric_limits<double>::quiet_NaN(), kDt);
+  EXPECT_EQ(bad.status, Status::kNotFinite);
+  EXPECT_TRUE(bad.next.AllFinite());
+}
+
 TEST(TrajectoryGenerator, VelocityModeKeepsTheDirection) {
   Gen3 gen;
   ASSERT_EQ(gen.SetLimits(TipLimits()), Status::kOk);
