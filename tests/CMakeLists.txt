@@ -24,6 +24,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/follow_test.cc
   unit/explore/force_loop_test.cc
   unit/explore/plane_planner_test.cc
+  unit/explore/plane_sweep_test.cc
   unit/explore/press_test.cc
   unit/explore/top_probe_test.cc
   unit/explore/transit_test.cc

@@ -21,6 +21,7 @@ add_library(tactus_core STATIC
   explore/press.cc
   explore/types.cc
   explore/plane_planner.cc
+  explore/plane_sweep.cc
   explore/top_probe.cc
   kinematics/arm_model.cc
   kinematics/forward.cc

@@ -19,9 +19,6 @@ Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimut
 // that went on 850 s): past this many it escapes along the free path; past twice as many it
 // stops trapped.
 constexpr int kMaxTransitHits = 6;
-// Planes left as out of reach before the sides are given up for the top probe (a bowl's
-// undercut side, from its foot to its rim, 15 mm apart).
-constexpr int kMaxUnreachablePlanes = 40;
 // A guarded move down ends this far above the floor: the force guard slows a motion towards
 // the floor in proportion to what is left of it, so the floor itself is reached only after
 // ever more time (a ring's hole took the top probe 400 s to the table).
@@ -65,6 +62,10 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   const Status top =
       top_probe_.Configure({config.top_probe_points, config.tip_radius, config.floor_z});
   if (top != Status::kOk) return top;
+  const Status sweep = sweep_.Configure({config.planes, config.centre_guess, config.search_radius,
+                                         config.start_azimuth, config.clearance, config.max_plane_s,
+                                         config.max_losses_per_plane, config.max_transit_replans});
+  if (sweep != Status::kOk) return sweep;
   config_ = config;
   pool_.Reset(config.default_stiffness);
   state_ = State::kIdle;
@@ -79,28 +80,20 @@ void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
 }
 
 void Explorer::Start(const Vec3& tip) {
-  planner_.Reset(config_.planes);
-  plane_losses_ = 0;
+  sweep_.Start();
   reading_jumps_ = 0;
   follow_.ResetRun();
-  plane_s_ = 0.0;
-  transit_replans_ = 0;
   transit_hits_ = 0;
-  wide_rise_ = false;
   backoff_then_ = BackOffThen::kLeave;
   phase_ = Phase::kSides;
   pool_.Reset(config_.default_stiffness);
-  planes_given_up_ = 0;
   escape_.Reset();
   pending_.Clear();
   undercut_cycles_ = 0;
   trapped_ = false;
-  unreachable_ = 0;
   contacts_dropped_ = 0;
   top_contacts_ = 0;
-  plane_started_ = false;
   after_rezero_ = AfterRezero::kSearch;  // a run stopped during a top touch starts afresh
-  plane_centroid_ = config_.centre_guess;
   const Eigen::Vector2d start =
       config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
   ExplorerOutputs ignored;
@@ -124,16 +117,11 @@ void Explorer::AddWaypoint(const Vec3& p) {
   transit_.Add(p, Near(p) || (Near(from) && p.z() < config_.safe_z - 1e-3));
 }
 
-Vec3 Explorer::Outward() const {
-  const Eigen::Vector2d centre =
-      planner_.current_contacts() >= 3 ? planner_.CurrentCentroid() : plane_centroid_;
-  const Eigen::Vector2d out = commanded_.head<2>() - centre;
-  return out.norm() > 1e-6 ? Vec3(out.x(), out.y(), 0.0).normalized() : Vec3(Vec3::UnitZ());
-}
+Vec3 Explorer::Outward() const { return sweep_.Outward(commanded_); }
 
 bool Explorer::Near(const Vec3& p) const {
   return p.z() < config_.safe_z - 1e-3 &&
-         (p.head<2>() - plane_centroid_).norm() < config_.search_radius - 1e-3;
+         (p.head<2>() - sweep_.centre()).norm() < config_.search_radius - 1e-3;
 }
 
 void Explorer::PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const {
@@ -195,8 +183,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
        state_ == State::kPress || state_ == State::kFollow)) {
     // A plane that goes on for longer than this is not closing (a follow round a sphere's
     // underside whose normal never turned went on for 340 s in the property runs).
-    plane_s_ += in.dt;
-    if (plane_s_ > config_.max_plane_s) {
+    if (sweep_.Tick(in.dt)) {
       GiveUpPlane(out, Reason::kPlaneGivenUp);
       return;
     }
@@ -216,7 +203,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
         BeginGuarded(State::kTopMove, -Vec3::UnitZ(), top_probe_.travel(), in.tip, out,
                      Reason::kRezeroed);
       } else if (rezero_cycles_ > 2 && !in.rezeroing) {
-        const Eigen::Vector2d to = plane_centroid_ - in.tip.head<2>();
+        const Eigen::Vector2d to = sweep_.centre() - in.tip.head<2>();
         BeginGuarded(State::kGuardedMove, At(to, 0.0), to.norm() + 0.002, in.tip, out,
                      Reason::kRezeroed);
       }
@@ -275,18 +262,16 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
   }
   // Something sticks out where the planes have not been (an overhang over a shaft
   // contact, a wider object above): the next rise goes up at the search radius.
-  wide_rise_ = true;
-  if (backoff_then_ == BackOffThen::kReplan && transit_replans_ < config_.max_transit_replans) {
+  sweep_.RiseWide();
+  if (backoff_then_ == BackOffThen::kReplan && sweep_.Replan()) {
     // Hit on the way to a plane that was never reached: that says nothing about the
     // plane, so it is planned again (marking it empty put the top too low).
-    ++transit_replans_;
     PlanNext(out);
     out.reason = Reason::kBackedOff;
   } else if (backoff_reason_ == Reason::kShaftContact || backoff_reason_ == Reason::kUndercut) {
     // The object is there, out of this tool's reach: not an empty plane (marking it so
     // put the top below a bowl's rim), and the run goes on above it.
-    ++unreachable_;
-    planner_.MarkUnreachable();
+    sweep_.MarkUnreachable();
     GiveUpPlane(out, Reason::kBackedOff, false);
   } else {
     GiveUpPlane(out, Reason::kBackedOff);
@@ -345,7 +330,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   transit_hits_ = 0;
   switch (after_) {
     case After::kRezeroThenSearch:
-      transit_replans_ = 0;
+      sweep_.Arrived();
       after_rezero_ = AfterRezero::kSearch;
       out.request_rezero = true;
       rezero_cycles_ = 0;
@@ -375,7 +360,7 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = config_.guarded_speed * direction_;
   if (in.in_contact) {
     BeginPress(direction_, out);
-    if (!TopTouch() && plane_started_) out.reason = Reason::kReacquired;
+    if (!TopTouch() && sweep_.follow_started()) out.reason = Reason::kReacquired;
     return;
   }
   const double travel = (in.tip - move_start_).dot(direction_);
@@ -386,17 +371,15 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   if (state_ == State::kReacquire) {
-    const Eigen::Vector2d centre =
-        planner_.current_contacts() >= 3 ? planner_.CurrentCentroid() : plane_centroid_;
-    const Eigen::Vector2d to = centre - in.tip.head<2>();
+    const Eigen::Vector2d to = sweep_.SearchCentre() - in.tip.head<2>();
     BeginGuarded(State::kSearch, At(to, 0.0), to.norm() + 0.002, in.tip, out, Reason::kMaxTravel);
     return;
   }
-  if (state_ == State::kSearch || planner_.current_contacts() > 0) {
+  if (state_ == State::kSearch || sweep_.planner().current_contacts() > 0) {
     GiveUpPlane(out, Reason::kMaxTravel);
     return;
   }
-  planner_.MarkEmpty();
+  sweep_.planner().MarkEmpty();
   out.reason = Reason::kNoObject;
   PlanNext(out);  // kTopFound when that settles the top
 }
@@ -434,7 +417,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     case Press::Progress::kTopFace:
       // Touching a face that looks up (or down), not a side: this z is above the object's
       // sides here. The plane counts as empty; the top is probed from above.
-      planner_.MarkEmpty();
+      sweep_.planner().MarkEmpty();
       PlanNext(out);
       out.reason = Reason::kNoObject;
       return;
@@ -453,8 +436,8 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   Enter(State::kFollow, Reason::kForceReached, out);
-  if (!plane_started_) {
-    plane_started_ = true;
+  if (!sweep_.follow_started()) {
+    sweep_.StartFollow();
     follow_.BeginPlane(in.tip);
   }
   follow_.Resume(in.tip, in.tip_normal, press_.top_face_cycles());
@@ -498,7 +481,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   if (Undercut(in, out)) return;
-  const Follow::Progress progress = follow_.Update(in, pool_.value(), planner_.current_z());
+  const Follow::Progress progress = follow_.Update(in, pool_.value(), sweep_.planner().current_z());
   out.target = follow_.velocity();
   switch (progress) {
     case Follow::Progress::kFollowing:
@@ -520,7 +503,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
       LeaveAndRezero(in, out, Reason::kContactLost);
       return;
     case Follow::Progress::kTopFace:
-      planner_.MarkEmpty();
+      sweep_.planner().MarkEmpty();
       PlanNext(out);
       out.reason = Reason::kNoObject;
       return;
@@ -540,7 +523,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
 void Explorer::ClosePlane(ExplorerOutputs& out) {
   out.mode = MotionMode::kHold;
   out.target = Vec3::Zero();
-  if (planner_.Close() != Status::kOk) {
+  if (sweep_.planner().Close() != Status::kOk) {
     GiveUpPlane(out, Reason::kPlaneGivenUp);
     return;
   }
@@ -555,7 +538,7 @@ void Explorer::ClosePlane(ExplorerOutputs& out) {
 }
 
 bool Explorer::CountLoss(ExplorerOutputs& out) {
-  if (++plane_losses_ <= config_.max_losses_per_plane) return false;
+  if (!sweep_.CountLoss()) return false;
   GiveUpPlane(out, Reason::kPlaneGivenUp);
   return true;
 }
@@ -601,10 +584,10 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
   c.deformation = deformation;
   c.stiffness = pool_.value();
   c.normal_force = fn;
-  c.plane = TopTouch() ? kTopPlane : static_cast<std::uint16_t>(planner_.count());
+  c.plane = TopTouch() ? kTopPlane : static_cast<std::uint16_t>(sweep_.planner().count());
   c.measured_ns = now_ns_;
   c.point_sigma = point_sigma_;
-  if (!TopTouch()) planner_.AddContact(c.point, tip_centre);
+  if (!TopTouch()) sweep_.planner().AddContact(c.point, tip_centre);
   // Held back a few points (a top touch goes out at once: nothing of the shaft to wait for).
   if (pending_.Push(c, out.contact)) out.record = true;
   if (TopTouch()) pending_.Flush();
@@ -693,20 +676,13 @@ void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
     out.reason = Reason::kEscaped;
     return;
   }
-  wide_rise_ = true;
+  sweep_.RiseWide();
   GiveUpPlane(out, Reason::kEscaped);
 }
 
 void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
-  if (counts) ++planes_given_up_;
   pending_.Flush();
-  if (planner_.current_contacts() >= 3) {
-    static_cast<void>(planner_.Close());
-  } else if (counts) {
-    planner_.MarkEmpty();
-  }
-  planner_.MarkTried();
-  if (planes_given_up_ > 8 || unreachable_ > kMaxUnreachablePlanes) {
+  if (sweep_.GiveUp(counts)) {
     StartTopProbe(out);
   } else {
     PlanNext(out);
@@ -715,37 +691,16 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
 }
 
 void Explorer::PlanNext(ExplorerOutputs& out) {
-  plane_losses_ = 0;
-  plane_s_ = 0.0;
   escape_.Succeeded();
   pending_.Flush();
-  double z = 0.0;
-  const NextPlane next = planner_.NextZ(z);
-  if (next != NextPlane::kPlane) {
+  PlaneSweep::Waypoints way;
+  if (!sweep_.Next(commanded_, way)) {
     StartTopProbe(out);
     return;
   }
-  const Vec3 tip = commanded_;
-  planner_.Begin(z);
-  plane_started_ = false;
   after_rezero_ = AfterRezero::kSearch;
-  const bool have = planner_.count() > 0;
-  plane_centroid_ = have ? planner_.Nearest(z).centroid : config_.centre_guess;
-  const double r_out =
-      have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
-  const Eigen::Vector2d from = tip.head<2>() - plane_centroid_;
-  // Out from the centroid towards the tip: its direction as a unit vector, not as an azimuth
-  // through atan2, cos and sin (about 2,000 instructions of the M7's software libm on the step
-  // that closes a plane, the costliest of a run: docs/target.md).
-  const Eigen::Vector2d out_dir =
-      from.norm() > 0.005 ? Eigen::Vector2d(from / from.norm()) : Dir(config_.start_azimuth);
-  double r_here = std::fmax(r_out, from.norm());
-  if (wide_rise_) r_here = std::fmax(r_here, config_.search_radius);
-  wide_rise_ = false;
   transit_.Clear();
-  AddWaypoint(At(plane_centroid_ + r_here * out_dir, tip.z()));
-  AddWaypoint(At(plane_centroid_ + r_here * out_dir, z));
-  AddWaypoint(At(plane_centroid_ + r_out * out_dir, z));
+  for (const Vec3& p : way) AddWaypoint(p);
   BeginTransit(After::kRezeroThenSearch, out,
                out.reason == Reason::kNone ? Reason::kPlaneClosed : out.reason);
 }
@@ -754,13 +709,14 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
   phase_ = Phase::kTop;
   pending_.Flush();
   const Vec3 tip = commanded_;
-  if (planner_.count() == 0) {
+  const PlanePlanner& planner = sweep_.planner();
+  if (planner.count() == 0) {
     transit_.Clear();
     AddWaypoint({tip.x(), tip.y(), config_.safe_z});
     BeginTransit(After::kFinish, out, Reason::kNoObject);
     return;
   }
-  top_probe_.Begin(planner_.plane(planner_.count() - 1), planner_.empty_z(), tip.z());
+  top_probe_.Begin(planner.plane(planner.count() - 1), planner.empty_z(), tip.z());
   NextTopPoint(out);
   out.reason = Reason::kTopFound;
 }

@@ -17,7 +17,9 @@
 // upright), and asks for motion as a position or velocity target for the trajectory
 // generator, with the tool's tilt (ExplorerOutputs::tilt; zero here). Every transition carries its
 // reason. The skills (press, follow, dwell, back-off, transit, escape) are classes of their own
-// that report their progress; this class keeps the transitions and what each one leads to.
+// that report their progress; the plane sweep's bookkeeping (the next plane and the way there,
+// the plane's time and losses, the give-up counts) is PlaneSweep's (explore/plane_sweep.h);
+// this class keeps the transitions and what each one leads to.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +34,7 @@
 #include "firmware/core/explore/follow.h"
 #include "firmware/core/explore/pending_contacts.h"
 #include "firmware/core/explore/plane_planner.h"
+#include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
 #include "firmware/core/explore/top_probe.h"
 #include "firmware/core/explore/transit.h"
@@ -81,12 +84,14 @@ class Explorer {
   bool trapped() const { return trapped_; }
   // Since Start: planes left as unreachable from here (shaft contacts, undercuts), recorded
   // contacts dropped as possibly the shaft's, escapes along the free path.
-  std::uint16_t unreachable() const { return unreachable_; }
+  std::uint16_t unreachable() const { return sweep_.unreachable(); }
   std::uint32_t contacts_dropped() const { return contacts_dropped_; }
   std::uint32_t escapes() const { return escape_.total(); }
-  const PlanePlanner& planner() const { return planner_; }
-  std::uint16_t planes_closed() const { return static_cast<std::uint16_t>(planner_.count()); }
-  std::uint16_t planes_given_up() const { return planes_given_up_; }
+  const PlanePlanner& planner() const { return sweep_.planner(); }
+  std::uint16_t planes_closed() const {
+    return static_cast<std::uint16_t>(sweep_.planner().count());
+  }
+  std::uint16_t planes_given_up() const { return sweep_.given_up(); }
   std::uint16_t top_contacts() const { return top_contacts_; }
   double stiffness() const { return pool_.value(); }
   // The stiffest single press since Start (N/m; 0 before the first).
@@ -165,7 +170,7 @@ class Explorer {
   void UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out);
 
   ExplorerConfig config_;
-  PlanePlanner planner_;
+  PlaneSweep sweep_;
   Press press_;
   Dwell dwell_;
   Follow follow_;
@@ -184,8 +189,6 @@ class Explorer {
   int off_tip_cycles_ = 0;
   int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
-  double plane_s_ = 0.0;           // s on the current plane (searching, pressing, following)
-  int plane_losses_ = 0;           // contact losses while following the current plane
   std::uint32_t reading_jumps_ = 0;
   // What a back-off that ends clear leads to: the place left (the plane given up, or out of
   // reach), the plane planned again (it was hit on the way to a plane, before the last leg),
@@ -194,12 +197,6 @@ class Explorer {
   enum class BackOffThen : std::uint8_t { kLeave, kReplan, kSearchHere };
   BackOffThen backoff_then_ = BackOffThen::kLeave;
   Reason backoff_reason_ = Reason::kNone;
-  int transit_replans_ = 0;  // of the current plane, after unexpected contacts
-  bool wide_rise_ = false;   // the next transit rises at search_radius (an overhang)
-
-  // The plane's follow has begun (its circle counts on across presses).
-  bool plane_started_ = false;
-  Eigen::Vector2d plane_centroid_ = Eigen::Vector2d::Zero();  // search target
 
   // The contacts held back, the escape along the free path.
   PendingContacts pending_;
@@ -209,7 +206,6 @@ class Explorer {
   int undercut_cycles_ = 0;
   int transit_hits_ = 0;  // transits that met the object since one last arrived
   bool trapped_ = false;
-  std::uint16_t unreachable_ = 0;
   std::uint32_t contacts_dropped_ = 0;
   std::uint64_t now_ns_ = 0;  // this update's, for the contacts it records
   double point_sigma_ = 0.0;
@@ -217,7 +213,6 @@ class Explorer {
   // Top probe.
   TopProbe top_probe_;
   std::uint16_t top_contacts_ = 0;
-  std::uint16_t planes_given_up_ = 0;
 };
 
 }  // namespace tactus::explore

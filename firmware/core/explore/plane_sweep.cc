@@ -1,0 +1,102 @@
+#include "firmware/core/explore/plane_sweep.h"
+
+#include <cmath>
+
+namespace tactus::explore {
+namespace {
+Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
+}  // namespace
+
+Status SweepConfig::Validate() const {
+  const Status planes_ok = planes.Validate();
+  if (planes_ok != Status::kOk) return planes_ok;
+  if (!centre_guess.allFinite() || !std::isfinite(search_radius) || !std::isfinite(start_azimuth) ||
+      !std::isfinite(clearance) || !std::isfinite(max_plane_s))
+    return Status::kNotFinite;
+  if (search_radius <= 0.0 || clearance <= 0.0 || max_plane_s <= 0.0 || max_losses_per_plane < 1 ||
+      max_transit_replans < 0)
+    return Status::kInvalidArgument;
+  return Status::kOk;
+}
+
+Status PlaneSweep::Configure(const SweepConfig& config) {
+  const Status s = config.Validate();
+  if (s != Status::kOk) return s;
+  config_ = config;
+  Start();
+  return Status::kOk;
+}
+
+void PlaneSweep::Start() {
+  planner_.Reset(config_.planes);
+  centre_ = config_.centre_guess;
+  plane_s_ = 0.0;
+  losses_ = 0;
+  replans_ = 0;
+  wide_rise_ = false;
+  follow_started_ = false;
+  given_up_ = 0;
+  unreachable_ = 0;
+}
+
+bool PlaneSweep::Next(const Vec3& tip, Waypoints& way) {
+  losses_ = 0;
+  plane_s_ = 0.0;
+  double z = 0.0;
+  if (planner_.NextZ(z) != NextPlane::kPlane) return false;
+  planner_.Begin(z);
+  follow_started_ = false;
+  const bool have = planner_.count() > 0;
+  centre_ = have ? planner_.Nearest(z).centroid : config_.centre_guess;
+  const double r_out =
+      have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
+  const Eigen::Vector2d from = tip.head<2>() - centre_;
+  // Out from the centre towards the tip: its direction as a unit vector, not as an azimuth
+  // through atan2, cos and sin (about 2,000 instructions of the M7's software libm on the step
+  // that closes a plane, the costliest of a run: docs/target.md).
+  const Eigen::Vector2d out_dir =
+      from.norm() > kOnCentre
+          ? Eigen::Vector2d(from / from.norm())
+          : Eigen::Vector2d(std::cos(config_.start_azimuth), std::sin(config_.start_azimuth));
+  double r_here = std::fmax(r_out, from.norm());
+  if (wide_rise_) r_here = std::fmax(r_here, config_.search_radius);
+  wide_rise_ = false;
+  way[0] = At(centre_ + r_here * out_dir, tip.z());
+  way[1] = At(centre_ + r_here * out_dir, z);
+  way[2] = At(centre_ + r_out * out_dir, z);
+  return true;
+}
+
+bool PlaneSweep::Tick(double dt) {
+  plane_s_ += dt;
+  return plane_s_ > config_.max_plane_s;
+}
+
+bool PlaneSweep::GiveUp(bool counts) {
+  if (counts) ++given_up_;
+  if (planner_.current_contacts() >= 3) {
+    static_cast<void>(planner_.Close());
+  } else if (counts) {
+    planner_.MarkEmpty();
+  }
+  planner_.MarkTried();
+  return given_up_ > kMaxGivenUp || unreachable_ > kMaxUnreachablePlanes;
+}
+
+void PlaneSweep::MarkUnreachable() {
+  ++unreachable_;
+  planner_.MarkUnreachable();
+}
+
+bool PlaneSweep::Replan() {
+  if (replans_ >= config_.max_transit_replans) return false;
+  ++replans_;
+  return true;
+}
+
+Vec3 PlaneSweep::Outward(const Vec3& tip) const {
+  const Eigen::Vector2d out = tip.head<2>() - SearchCentre();
+  return out.norm() > 1e-6 ? Vec3(out.x(), out.y(), 0.0).normalized() : Vec3(Vec3::UnitZ());
+}
+
+}  // namespace tactus::explore
