@@ -75,7 +75,7 @@ Status Explorer::Configure(const ExplorerConfig& config) {
 
 void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
   state_ = s;
-  out.transitioned = true;
+  out.transitioned = r != Reason::kNone;
   out.reason = r;
 }
 
@@ -147,14 +147,14 @@ void Explorer::BeginGuarded(State s, const Vec3& direction, double travel, const
   Enter(s, reason, out);
 }
 
-void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out) {
+void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out, Reason reason) {
   // A top touch presses on a face that looks up; a side press that meets one is above the
   // sides.
   const bool top = state_ == State::kTopMove;
   press_.Begin(direction, commanded_, move_start_, max_travel_ + config_.max_press_travel, !top);
   direction_ = press_.direction();
   off_tip_cycles_ = 0;
-  Enter(top ? State::kTopPress : State::kPress, Reason::kContact, out);
+  Enter(top ? State::kTopPress : State::kPress, reason, out);
 }
 
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
@@ -250,7 +250,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
 // A back-off ended clear: what comes after it, from what it backed off from.
 void Explorer::BackedOff(ExplorerOutputs& out) {
   if (phase_ == Phase::kTop) {
-    NextTopPoint(out);
+    NextTopPoint(out, Reason::kTopContact);
     return;
   }
   if (backoff_then_ == BackOffThen::kSearchHere) {
@@ -266,8 +266,7 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
   if (backoff_then_ == BackOffThen::kReplan && sweep_.Replan()) {
     // Hit on the way to a plane that was never reached: that says nothing about the
     // plane, so it is planned again (marking it empty put the top too low).
-    PlanNext(out);
-    out.reason = Reason::kBackedOff;
+    PlanNext(out, {Reason::kBackedOff, Reason::kBackedOff, Reason::kBackedOff});
   } else if (backoff_reason_ == Reason::kShaftContact || backoff_reason_ == Reason::kUndercut) {
     // The object is there, out of this tool's reach: not an empty plane (marking it so
     // put the top below a bowl's rim), and the run goes on above it.
@@ -345,7 +344,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
       Enter(State::kRezero, Reason::kArrived, out);
       break;
     case After::kPlan:
-      PlanNext(out);
+      PlanNext(out, {Reason::kPlaneClosed, Reason::kTopFound, Reason::kNoObject});
       break;
     case After::kFinish:
       Enter(State::kDone, Reason::kFinished, out);
@@ -359,15 +358,14 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   out.target = config_.guarded_speed * direction_;
   if (in.in_contact) {
-    BeginPress(direction_, out);
-    if (!TopTouch() && sweep_.follow_started()) out.reason = Reason::kReacquired;
+    BeginPress(direction_, out,
+               !TopTouch() && sweep_.follow_started() ? Reason::kReacquired : Reason::kContact);
     return;
   }
   const double travel = (in.tip - move_start_).dot(direction_);
   if (travel < max_travel_) return;
   if (TopTouch()) {
-    NextTopPoint(out);
-    out.reason = Reason::kTopMissed;
+    NextTopPoint(out, Reason::kTopMissed);
     return;
   }
   if (state_ == State::kReacquire) {
@@ -380,8 +378,7 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   sweep_.planner().MarkEmpty();
-  out.reason = Reason::kNoObject;
-  PlanNext(out);  // kTopFound when that settles the top
+  PlanNext(out, {Reason::kNoObject, Reason::kTopFound, Reason::kNoObject});
 }
 
 void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -398,8 +395,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       return;
     case Press::Progress::kLost:
       if (TopTouch()) {
-        NextTopPoint(out);
-        out.reason = Reason::kTopMissed;
+        NextTopPoint(out, Reason::kTopMissed);
         return;
       }
       BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
@@ -408,8 +404,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     case Press::Progress::kHeld:
       // A touch that missed.
       if (TopTouch()) {
-        NextTopPoint(out);
-        out.reason = Reason::kTopMissed;
+        NextTopPoint(out, Reason::kTopMissed);
       } else {
         BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kContactLost);
       }
@@ -418,8 +413,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       // Touching a face that looks up (or down), not a side: this z is above the object's
       // sides here. The plane counts as empty; the top is probed from above.
       sweep_.planner().MarkEmpty();
-      PlanNext(out);
-      out.reason = Reason::kNoObject;
+      PlanNext(out, {Reason::kNoObject, Reason::kNoObject, Reason::kNoObject});
       return;
     case Press::Progress::kOvershot:
       BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
@@ -459,8 +453,7 @@ void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
       out.target = press_.Velocity();
       return;
     case Dwell::Progress::kLost:
-      NextTopPoint(out);
-      out.reason = Reason::kTopMissed;
+      NextTopPoint(out, Reason::kTopMissed);
       return;
     case Dwell::Progress::kDone:
       break;
@@ -469,8 +462,7 @@ void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
     RecordAt(dwell_.point(), dwell_.normal(), dwell_.force(), in.tip, out);
     ++top_contacts_;
   }
-  NextTopPoint(out);
-  out.reason = Reason::kTopContact;
+  NextTopPoint(out, Reason::kTopContact);
 }
 
 void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -504,8 +496,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
       return;
     case Follow::Progress::kTopFace:
       sweep_.planner().MarkEmpty();
-      PlanNext(out);
-      out.reason = Reason::kNoObject;
+      PlanNext(out, {Reason::kNoObject, Reason::kNoObject, Reason::kNoObject});
       return;
     case Follow::Progress::kRound:
       break;
@@ -528,13 +519,8 @@ void Explorer::ClosePlane(ExplorerOutputs& out) {
     return;
   }
   pending_.Flush();
-  out.reason = Reason::kPlaneClosed;
-  PlanNext(out);  // kTopFound when that was the last plane
-  // Still the transit the plane closed into: only a new reason (the top found) is news.
-  if (out.reason == Reason::kPlaneClosed) {
-    out.transitioned = false;
-    out.reason = Reason::kNone;
-  }
+  // Still the transit the plane closed into: only the top found is news.
+  PlanNext(out, {Reason::kNone, Reason::kTopFound, Reason::kNoObject});
 }
 
 bool Explorer::CountLoss(ExplorerOutputs& out) {
@@ -672,8 +658,7 @@ void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (progress == Escape::Progress::kMoving) return;
   // Out. The place it got stuck in is left, as after any back-off there.
   if (phase_ == Phase::kTop) {
-    NextTopPoint(out);
-    out.reason = Reason::kEscaped;
+    NextTopPoint(out, Reason::kEscaped);
     return;
   }
   sweep_.RiseWide();
@@ -683,29 +668,27 @@ void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
 void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
   pending_.Flush();
   if (sweep_.GiveUp(counts)) {
-    StartTopProbe(out);
+    StartTopProbe(out, reason, reason);
   } else {
-    PlanNext(out);
+    PlanNext(out, {reason, reason, reason});
   }
-  out.reason = reason;
 }
 
-void Explorer::PlanNext(ExplorerOutputs& out) {
+void Explorer::PlanNext(ExplorerOutputs& out, const PlanReasons& reasons) {
   escape_.Succeeded();
   pending_.Flush();
   PlaneSweep::Waypoints way;
   if (!sweep_.Next(commanded_, way)) {
-    StartTopProbe(out);
+    StartTopProbe(out, reasons.top, reasons.no_top);
     return;
   }
   after_rezero_ = AfterRezero::kSearch;
   transit_.Clear();
   for (const Vec3& p : way) AddWaypoint(p);
-  BeginTransit(After::kRezeroThenSearch, out,
-               out.reason == Reason::kNone ? Reason::kPlaneClosed : out.reason);
+  BeginTransit(After::kRezeroThenSearch, out, reasons.plane);
 }
 
-void Explorer::StartTopProbe(ExplorerOutputs& out) {
+void Explorer::StartTopProbe(ExplorerOutputs& out, Reason found, Reason none) {
   phase_ = Phase::kTop;
   pending_.Flush();
   const Vec3 tip = commanded_;
@@ -713,15 +696,14 @@ void Explorer::StartTopProbe(ExplorerOutputs& out) {
   if (planner.count() == 0) {
     transit_.Clear();
     AddWaypoint({tip.x(), tip.y(), config_.safe_z});
-    BeginTransit(After::kFinish, out, Reason::kNoObject);
+    BeginTransit(After::kFinish, out, none);
     return;
   }
   top_probe_.Begin(planner.plane(planner.count() - 1), planner.empty_z(), tip.z());
-  NextTopPoint(out);
-  out.reason = Reason::kTopFound;
+  NextTopPoint(out, found);
 }
 
-void Explorer::NextTopPoint(ExplorerOutputs& out) {
+void Explorer::NextTopPoint(ExplorerOutputs& out, Reason reason) {
   const Vec3 tip = commanded_;
   after_rezero_ = AfterRezero::kSearch;
   transit_.Clear();
@@ -729,11 +711,11 @@ void Explorer::NextTopPoint(ExplorerOutputs& out) {
   Eigen::Vector2d xy;
   if (!top_probe_.Next(xy)) {
     AddWaypoint({tip.x(), tip.y(), config_.safe_z});
-    BeginTransit(After::kFinish, out, Reason::kTopContact);
+    BeginTransit(After::kFinish, out, reason);
     return;
   }
   AddWaypoint(At(xy, top_probe_.z()));
-  BeginTransit(After::kTopProbe, out, Reason::kTopContact);
+  BeginTransit(After::kTopProbe, out, reason);
 }
 
 }  // namespace tactus::explore

@@ -107,6 +107,8 @@ class Explorer {
  private:
   enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish, kClosePlane };
 
+  // The one place a transition and its reason are set; Reason::kNone enters `s` without an
+  // event (the move goes on: a transit that closed a plane and runs on to the next).
   void Enter(State s, Reason r, ExplorerOutputs& out);
   // A top touch's move down, press or dwell.
   bool TopTouch() const {
@@ -120,12 +122,22 @@ class Explorer {
   void PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const;
   void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
                     ExplorerOutputs& out, Reason reason);
-  void BeginPress(const Vec3& direction, ExplorerOutputs& out);
-  void PlanNext(ExplorerOutputs& out);
+  void BeginPress(const Vec3& direction, ExplorerOutputs& out, Reason reason);
+  // The reasons a plan reports: on to the next plane (kNone: no event, the move goes on), on
+  // to the top probe, or to the end with no plane closed to probe above.
+  struct PlanReasons {
+    Reason plane;
+    Reason top;
+    Reason no_top;
+  };
+  // The next plane (PlaneSweep::Next), or the top probe when the sides are done.
+  void PlanNext(ExplorerOutputs& out, const PlanReasons& reasons);
   // The follow went round: the plane closes and the next is planned (a transit's first cycle).
   void ClosePlane(ExplorerOutputs& out);
-  void StartTopProbe(ExplorerOutputs& out);
-  void NextTopPoint(ExplorerOutputs& out);
+  // The top probe begins (`found`), or the run ends with no plane to probe above (`none`).
+  void StartTopProbe(ExplorerOutputs& out, Reason found, Reason none);
+  // The next top point, or the end when none is left: either reported as `reason`.
+  void NextTopPoint(ExplorerOutputs& out, Reason reason);
   // `counts`: towards the give-up limit, and an empty plane (not one out of reach).
   void GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts = true);
   // Backs off (explore/back_off.h) along `away` (the measured force; zero to take
