@@ -67,3 +67,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
                    -P ${PROJECT_SOURCE_DIR}/cmake/PropertyShards.cmake)
   set_tests_properties(bench.explore_property_shards PROPERTIES TIMEOUT 300)
 endif()
+
+# The wrist along a lean carried round a circle (docs/motion.md, "The wrist near upright").
+add_executable(wrist_reach wrist_reach.cc)
+target_include_directories(wrist_reach PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(wrist_reach PRIVATE tactus_robot tactus_core tactus_build_flags)

@@ -14,11 +14,6 @@ bool AtRest(const ExplorerInputs& in) { return in.commanded_velocity.norm() < 1e
 Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
 
-// Transits that meet the object again before one arrives (the way up from under a bottle's
-// wide top blocked, each back-off pushed down and the next transit up into it again: a run
-// that went on 850 s): past this many it escapes along the free path; past twice as many it
-// stops trapped.
-constexpr int kMaxTransitHits = 6;
 // A guarded move down ends this far above the floor: the force guard slows a motion towards
 // the floor in proportion to what is left of it, so the floor itself is reached only after
 // ever more time (a ring's hole took the top probe 400 s to the table).
@@ -83,8 +78,8 @@ void Explorer::Start(const Vec3& tip) {
   sweep_.Start();
   reading_jumps_ = 0;
   follow_.ResetRun();
-  transit_hits_ = 0;
-  backoff_then_ = BackOffThen::kLeave;
+  transit_.ResetHits();
+  backoff_from_ = PlaneSweep::BackedOffFrom::kPlane;
   phase_ = Phase::kSides;
   pool_.Reset(config_.default_stiffness);
   escape_.Reset();
@@ -253,27 +248,23 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
     NextTopPoint(out, Reason::kTopContact);
     return;
   }
-  if (backoff_then_ == BackOffThen::kSearchHere) {
-    // The surface is nearer than the planes below said: search for it from here.
-    out.request_rezero = true;
-    rezero_cycles_ = 0;
-    Enter(State::kRezero, Reason::kBackedOff, out);
-    return;
-  }
-  // Something sticks out where the planes have not been (an overhang over a shaft
-  // contact, a wider object above): the next rise goes up at the search radius.
-  sweep_.RiseWide();
-  if (backoff_then_ == BackOffThen::kReplan && sweep_.Replan()) {
-    // Hit on the way to a plane that was never reached: that says nothing about the
-    // plane, so it is planned again (marking it empty put the top too low).
-    PlanNext(out, {Reason::kBackedOff, Reason::kBackedOff, Reason::kBackedOff});
-  } else if (backoff_reason_ == Reason::kShaftContact || backoff_reason_ == Reason::kUndercut) {
-    // The object is there, out of this tool's reach: not an empty plane (marking it so
-    // put the top below a bowl's rim), and the run goes on above it.
-    sweep_.MarkUnreachable();
-    GiveUpPlane(out, Reason::kBackedOff, false);
-  } else {
-    GiveUpPlane(out, Reason::kBackedOff);
+  const bool out_of_reach =
+      backoff_reason_ == Reason::kShaftContact || backoff_reason_ == Reason::kUndercut;
+  switch (sweep_.BackedOff(backoff_from_, out_of_reach)) {
+    case PlaneSweep::AfterBackOff::kSearchHere:
+      out.request_rezero = true;
+      rezero_cycles_ = 0;
+      Enter(State::kRezero, Reason::kBackedOff, out);
+      return;
+    case PlaneSweep::AfterBackOff::kReplan:
+      PlanNext(out, {Reason::kBackedOff, Reason::kBackedOff, Reason::kBackedOff});
+      return;
+    case PlaneSweep::AfterBackOff::kUnreachable:
+      GiveUpPlane(out, Reason::kBackedOff, false);
+      return;
+    case PlaneSweep::AfterBackOff::kGiveUp:
+      GiveUpPlane(out, Reason::kBackedOff);
+      return;
   }
 }
 
@@ -283,21 +274,23 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
   // leg is its descent).
   const bool at_plane =
       to_plane && transit_.last_leg() && std::abs(transit_.Target().z() - in.commanded.z()) < 1e-4;
-  if (++transit_hits_ > 2 * kMaxTransitHits) {
-    StopTrapped(out);
-    return;
-  }
-  if (transit_hits_ > kMaxTransitHits) {
-    BeginEscape(in, out, Reason::kUnexpectedContact);
-    return;
+  switch (transit_.Hit()) {
+    case Transit::AfterHit::kTrapped:
+      StopTrapped(out);
+      return;
+    case Transit::AfterHit::kEscape:
+      BeginEscape(in, out, Reason::kUnexpectedContact);
+      return;
+    case Transit::AfterHit::kBackOff:
+      break;
   }
   // (Not against the motion: leaving a touch, the surface pushes along it.)
   BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, in.force.norm(), out,
                Reason::kUnexpectedContact);
   if (at_plane) {
-    backoff_then_ = BackOffThen::kSearchHere;
+    backoff_from_ = PlaneSweep::BackedOffFrom::kSearchHere;
   } else if (to_plane) {
-    backoff_then_ = BackOffThen::kReplan;
+    backoff_from_ = PlaneSweep::BackedOffFrom::kWay;
   }
 }
 
@@ -326,7 +319,7 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
       PositionTarget(transit_.Target(), transit_.capped(), out);
       break;
   }
-  transit_hits_ = 0;
+  transit_.ResetHits();
   switch (after_) {
     case After::kRezeroThenSearch:
       sweep_.Arrived();
@@ -541,7 +534,7 @@ void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Re
   // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
   // and the plane's centre can be far off early in the first plane.
   BeginBackOff(Vec3::Zero(), Vec3::Zero(), follow_.last_normal(), in.force.norm(), out, reason);
-  backoff_then_ = BackOffThen::kSearchHere;
+  backoff_from_ = PlaneSweep::BackedOffFrom::kSearchHere;
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {
@@ -583,7 +576,8 @@ void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& f
                             double force_n, ExplorerOutputs& out, Reason reason) {
   // A fresh back-off starts clean; one after an escape without a free path keeps what the
   // first one knew about the transit it came from.
-  if (state_ != State::kBackOff && state_ != State::kEscape) backoff_then_ = BackOffThen::kLeave;
+  if (state_ != State::kBackOff && state_ != State::kEscape)
+    backoff_from_ = PlaneSweep::BackedOffFrom::kPlane;
   backoff_.Begin(commanded_, away, pushing, fallback, force_n, state_ == State::kBackOff);
   backoff_reason_ = reason;
   // Capped near the object as a transit's leg.

@@ -174,7 +174,7 @@ class Explorer {
   void UpdateState(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
   // A transit met the object (or arrived still touching it where a re-zero comes next): back
-  // off and re-plan, escape past kMaxTransitHits, stop trapped past twice as many.
+  // off and re-plan, escape past Transit::kMaxHits, stop trapped past twice as many.
   void TransitHit(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -202,12 +202,8 @@ class Explorer {
   int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   std::uint32_t reading_jumps_ = 0;
-  // What a back-off that ends clear leads to: the place left (the plane given up, or out of
-  // reach), the plane planned again (it was hit on the way to a plane, before the last leg),
-  // or a re-zero and a search from here (hit on that last leg, at the plane's z: the surface
-  // is nearer than planned; or a follow that could not trust its reading).
-  enum class BackOffThen : std::uint8_t { kLeave, kReplan, kSearchHere };
-  BackOffThen backoff_then_ = BackOffThen::kLeave;
+  // What a back-off backed off from (PlaneSweep::BackedOff decides what comes after it).
+  PlaneSweep::BackedOffFrom backoff_from_ = PlaneSweep::BackedOffFrom::kPlane;
   Reason backoff_reason_ = Reason::kNone;
 
   // The contacts held back, the escape along the free path.
@@ -216,7 +212,6 @@ class Explorer {
   explore::BackOff backoff_;
   bool backoff_capped_ = false;  // the back-off runs at near_transit_speed
   int undercut_cycles_ = 0;
-  int transit_hits_ = 0;  // transits that met the object since one last arrived
   bool trapped_ = false;
   std::uint32_t contacts_dropped_ = 0;
   std::uint64_t now_ns_ = 0;  // this update's, for the contacts it records

@@ -94,6 +94,19 @@ bool PlaneSweep::Replan() {
   return true;
 }
 
+PlaneSweep::AfterBackOff PlaneSweep::BackedOff(BackedOffFrom from, bool out_of_reach) {
+  if (from == BackedOffFrom::kSearchHere) return AfterBackOff::kSearchHere;
+  RiseWide();
+  // Marking a plane empty when only its way met the object put the top too low; marking an
+  // out-of-reach plane empty put it below a bowl's rim.
+  if (from == BackedOffFrom::kWay && Replan()) return AfterBackOff::kReplan;
+  if (out_of_reach) {
+    MarkUnreachable();
+    return AfterBackOff::kUnreachable;
+  }
+  return AfterBackOff::kGiveUp;
+}
+
 Vec3 PlaneSweep::Outward(const Vec3& tip) const {
   const Eigen::Vector2d out = tip.head<2>() - SearchCentre();
   return out.norm() > 1e-6 ? Vec3(out.x(), out.y(), 0.0).normalized() : Vec3(Vec3::UnitZ());

@@ -61,6 +61,25 @@ class PlaneSweep {
   bool Replan();
   // Arrived on the plane.
   void Arrived() { replans_ = 0; }
+
+  // What a back-off on the sides backed off from.
+  enum class BackedOffFrom : std::uint8_t {
+    kPlane,       // the plane (a contact off the tip, an undercut, a lost surface)
+    kWay,         // the way to a plane, before its last leg: says nothing about the plane
+    kSearchHere,  // the way's last leg at the plane's z (the surface is nearer than the
+                  // planes below said), or a follow that could not trust its reading
+  };
+  enum class AfterBackOff : std::uint8_t {
+    kSearchHere,   // re-zero and search from here
+    kReplan,       // the plane planned again
+    kUnreachable,  // the plane left as out of reach (not empty; the run goes on above it)
+    kGiveUp,       // the plane given up
+  };
+  // A back-off on the sides ended clear: what comes next. `out_of_reach`: it backed off from
+  // a shaft contact or an undercut. Anything but a search from here means something sticks
+  // out where the planes have not been (an overhang, a wider object above): the next way
+  // rises wide.
+  AfterBackOff BackedOff(BackedOffFrom from, bool out_of_reach);
   // Something sticks out where the planes have not been: the next way rises at the search
   // radius.
   void RiseWide() { wide_rise_ = true; }

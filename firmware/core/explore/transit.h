@@ -27,6 +27,11 @@ struct TransitConfig {
 class Transit {
  public:
   static constexpr int kMaxWaypoints = 4;
+  // Transits that meet the object again before one arrives (the way up from under a bottle's
+  // wide top blocked, each back-off pushed down and the next transit up into it again: a run
+  // that went on 850 s): past this many it escapes along the free path; past twice as many it
+  // stops trapped.
+  static constexpr int kMaxHits = 6;
 
   enum class Progress : std::uint8_t {
     kBraking,          // to rest before the first plan: hold
@@ -37,6 +42,16 @@ class Transit {
   };
 
   Status Configure(const TransitConfig& config);
+
+  // What a hit leads to, from the hits since a transit last arrived.
+  enum class AfterHit : std::uint8_t { kBackOff, kEscape, kTrapped };
+  AfterHit Hit() {
+    ++hits_;
+    if (hits_ > 2 * kMaxHits) return AfterHit::kTrapped;
+    return hits_ > kMaxHits ? AfterHit::kEscape : AfterHit::kBackOff;
+  }
+  // A transit arrived (or a run begins): the count starts again.
+  void ResetHits() { hits_ = 0; }
 
   // The waypoints, in order; `capped`: the leg to this one runs at the near-object speed. A
   // waypoint past kMaxWaypoints is ignored.
@@ -71,6 +86,7 @@ class Transit {
   bool arrive_free_ = false;
   bool armed_ = false;      // contact-free seen since the transit began
   bool from_rest_ = false;  // the brake to rest is done
+  int hits_ = 0;            // transits that met the object since one last arrived
 };
 
 }  // namespace tactus::explore

@@ -125,6 +125,32 @@ TEST(PlaneSweep, AWayThatMetTheObjectIsPlannedAgainTwiceAPlane) {
   EXPECT_TRUE(s.Replan());
 }
 
+// After a back-off on the sides: a search from here when the surface was nearer than planned;
+// else the next way rises wide, and the plane is planned again (its way met the object, twice
+// a plane), left as out of reach (the shaft, an undercut) or given up.
+TEST(PlaneSweep, WhatABackOffLeadsTo) {
+  using From = PlaneSweep::BackedOffFrom;
+  using Then = PlaneSweep::AfterBackOff;
+  PlaneSweep s;
+  ASSERT_EQ(s.Configure(Config()), Status::kOk);
+  PlaneSweep::Waypoints way;
+  ASSERT_TRUE(s.Next(Vec3(0.45, 0.0, 0.30), way));
+  Contour(s, Eigen::Vector2d(0.45, 0.0), 0.012, 0.030);
+  const Vec3 tip(0.45, 0.040, 0.012);
+  EXPECT_TRUE(s.BackedOff(From::kSearchHere, true) == Then::kSearchHere);
+  ASSERT_TRUE(s.Next(tip, way));
+  EXPECT_NEAR((way[0].head<2>() - Eigen::Vector2d(0.45, 0.0)).norm(), 0.048, 1e-9);  // not wide
+  EXPECT_TRUE(s.BackedOff(From::kWay, false) == Then::kReplan);
+  EXPECT_TRUE(s.BackedOff(From::kWay, false) == Then::kReplan);
+  EXPECT_TRUE(s.BackedOff(From::kWay, false) == Then::kGiveUp);  // the third
+  ASSERT_TRUE(s.Next(tip, way));
+  EXPECT_NEAR((way[0].head<2>() - Eigen::Vector2d(0.45, 0.0)).norm(), 0.090, 1e-9);  // wide
+  EXPECT_EQ(s.unreachable(), 0);
+  EXPECT_TRUE(s.BackedOff(From::kPlane, true) == Then::kUnreachable);
+  EXPECT_EQ(s.unreachable(), 1);
+  EXPECT_TRUE(s.BackedOff(From::kPlane, false) == Then::kGiveUp);
+}
+
 TEST(PlaneSweep, OutwardIsFromThePlanesOwnContactsOnceItHasThree) {
   PlaneSweep s;
   ASSERT_EQ(s.Configure(Config()), Status::kOk);

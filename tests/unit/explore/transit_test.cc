@@ -85,6 +85,20 @@ TEST(Transit, ArrivingTouchingWhereTheTipMustArriveFreeIsAHit) {
   EXPECT_EQ(t.Update(kC, true, false, 0.4), Transit::Progress::kArrived);
 }
 
+// Hits since a transit last arrived: back off up to kMaxHits, then escape, past twice as many
+// stop trapped; an arrival starts the count again, a new set of waypoints does not.
+TEST(Transit, HitsWithoutAnArrivalEscapeThenStopTrapped) {
+  Transit t = ThreeLegs(false);
+  for (int i = 0; i < Transit::kMaxHits; ++i) {
+    EXPECT_TRUE(t.Hit() == Transit::AfterHit::kBackOff);
+    t.Clear();  // the next transit
+  }
+  for (int i = 0; i < Transit::kMaxHits; ++i) EXPECT_TRUE(t.Hit() == Transit::AfterHit::kEscape);
+  EXPECT_TRUE(t.Hit() == Transit::AfterHit::kTrapped);
+  t.ResetHits();
+  EXPECT_TRUE(t.Hit() == Transit::AfterHit::kBackOff);
+}
+
 TEST(Transit, TakesAtMostItsWaypoints) {
   Transit t;
   ASSERT_EQ(t.Configure({1.5}), Status::kOk);
