@@ -11,9 +11,6 @@ namespace {
 // equivalence rests on it); 1e-11 m/s is also below the generator's rest (1e-9 of 0.08).
 bool AtRest(const ExplorerInputs& in) { return in.commanded_velocity.norm() < 1e-11; }
 
-Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
-Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
-
 // A guarded move down ends this far above the floor: the force guard slows a motion towards
 // the floor in proportion to what is left of it, so the floor itself is reached only after
 // ever more time (a ring's hole took the top probe 400 s to the table).

@@ -3,10 +3,6 @@
 #include <cmath>
 
 namespace tactus::explore {
-namespace {
-Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
-}  // namespace
-
 Status SweepConfig::Validate() const {
   const Status planes_ok = planes.Validate();
   if (planes_ok != Status::kOk) return planes_ok;
@@ -55,9 +51,7 @@ bool PlaneSweep::Next(const Vec3& tip, Waypoints& way) {
   // through atan2, cos and sin (about 2,000 instructions of the M7's software libm on the step
   // that closes a plane, the costliest of a run: docs/target.md).
   const Eigen::Vector2d out_dir =
-      from.norm() > kOnCentre
-          ? Eigen::Vector2d(from / from.norm())
-          : Eigen::Vector2d(std::cos(config_.start_azimuth), std::sin(config_.start_azimuth));
+      from.norm() > kOnCentre ? Eigen::Vector2d(from / from.norm()) : Dir(config_.start_azimuth);
   double r_here = std::fmax(r_out, from.norm());
   if (wide_rise_) r_here = std::fmax(r_here, config_.search_radius);
   wide_rise_ = false;

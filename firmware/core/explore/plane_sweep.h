@@ -11,6 +11,7 @@
 #include "common/math.h"
 #include "common/status.h"
 #include "firmware/core/explore/plane_planner.h"
+#include "firmware/core/explore/types.h"
 
 namespace tactus::explore {
 

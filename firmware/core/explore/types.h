@@ -3,6 +3,7 @@
 // the phase of a run, and the inputs each update reads. Allocation-free.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "common/math.h"
@@ -12,6 +13,9 @@ namespace tactus::explore {
 
 // The horizontal part of a world vector (the planes are horizontal).
 inline Vec3 Horizontal(const Vec3& v) { return {v.x(), v.y(), 0.0}; }
+// A point of the plane at height z over `xy`, and the horizontal unit vector at an azimuth.
+inline Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
+inline Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
 
 enum class State : std::uint8_t {
   kIdle,

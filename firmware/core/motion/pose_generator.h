@@ -53,9 +53,6 @@ class PoseGenerator {
   // Both to rest.
   void Brake(const PoseState& current, double dt, PoseStep& out);
 
-  // Whether the tip's last ToPosition followed its kept plan (the cost figures).
-  bool followed_kept_plan() const { return tip_.followed_kept_plan(); }
-
  private:
   using Step3 = MotionStep<3>;
   // At rest on `target` (exactly: nothing left to plan).

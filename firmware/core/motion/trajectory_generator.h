@@ -102,8 +102,7 @@ class TrajectoryGenerator {
     const Vec delta = target - current.position;
     Vec direction;
     if (LineThrough(current, delta, direction)) {
-      Limits line = LineLimits(direction);
-      line.velocity = std::fmin(line.velocity, speed_cap_);
+      const Limits line = CappedLineLimits(direction);
       const State along = Project(current, direction);
       if (Profile::PlanPosition(StateOf(along, 0), delta.dot(direction), line, hint_line_,
                                 fastest_[0]) == Status::kOk) {
@@ -128,8 +127,7 @@ class TrajectoryGenerator {
     const Vec delta = target - current.position;
     Vec direction;
     if (LineThrough(current, delta, direction)) {
-      Limits line = LineLimits(direction);
-      line.velocity = std::fmin(line.velocity, speed_cap_);
+      const Limits line = CappedLineLimits(direction);
       const State along = Project(current, direction);
       const motion::State start = StateOf(along, 0);
       const double length = delta.dot(direction);
@@ -217,6 +215,13 @@ class TrajectoryGenerator {
       line.acceleration = std::fmin(line.acceleration, limits_[Idx(i)].acceleration / c);
       line.jerk = std::fmin(line.jerk, limits_[Idx(i)].jerk / c);
     }
+    return line;
+  }
+
+  // The line's limits with the position plans' speed cap.
+  Limits CappedLineLimits(const Vec& u) const {
+    Limits line = LineLimits(u);
+    line.velocity = std::fmin(line.velocity, speed_cap_);
     return line;
   }
 
