@@ -18,6 +18,8 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/drivers/mxt_test.cc
   unit/drivers/omni_bridge_test.cc
   unit/explore/back_off_test.cc
+  unit/explore/contact_checks_test.cc
+  unit/explore/contact_recorder_test.cc
   unit/explore/dwell_test.cc
   unit/explore/explorer_test.cc
   unit/explore/escape_test.cc
@@ -26,6 +28,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/plane_planner_test.cc
   unit/explore/plane_sweep_test.cc
   unit/explore/press_test.cc
+  unit/explore/skill_configs_test.cc
   unit/explore/top_probe_test.cc
   unit/explore/transit_test.cc
   unit/kinematics/kinematics_test.cc

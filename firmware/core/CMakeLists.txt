@@ -17,6 +17,8 @@ add_library(tactus_core STATIC
   explore/transit.cc
   explore/explorer.cc
   explore/explorer_config.cc
+  explore/skill_configs.cc
+  explore/contact_recorder.cc
   explore/follow.cc
   explore/press.cc
   explore/types.cc

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "firmware/core/explore/skill_configs.h"
+
 namespace tactus::explore {
 namespace {
 
@@ -21,47 +23,20 @@ constexpr double kFloorArrival = 0.0005;  // m
 Status Explorer::Configure(const ExplorerConfig& config) {
   const Status s = config.Validate();
   if (s != Status::kOk) return s;
-  const Status escape = escape_.Configure(
-      {config.escape_distance, config.max_escapes, config.path_spacing, config.force_setpoint_n});
-  if (escape != Status::kOk) return escape;
-  const Status backoff =
-      backoff_.Configure({config.backoff_distance, config.floor_z, config.force_setpoint_n});
-  if (backoff != Status::kOk) return backoff;
-  const Status transit = transit_.Configure({config.force_setpoint_n});
-  if (transit != Status::kOk) return transit;
-  const Status press =
-      press_.Configure({config.press_speed, config.force_setpoint_n, config.max_press_travel,
-                        config.force_filter_time_constant_s, config.top_face_normal_z});
-  if (press != Status::kOk) return press;
-  FollowConfig follow;
-  follow.gains = {config.force_setpoint_n, config.force_gain, config.force_integral_gain,
-                  config.gain_reference_stiffness};
-  follow.tangent_speed = config.tangent_speed;
-  follow.curvature_radius_ref = config.curvature_radius_ref;
-  follow.record_spacing = config.record_spacing;
-  follow.record_force_band = config.record_force_band;
-  follow.record_settle_cycles = config.record_settle_cycles;
-  follow.close_distance = config.close_distance;
-  follow.undercut_normal_z = config.undercut_normal_z;
-  follow.top_face_normal_z = config.top_face_normal_z;
-  follow.weak_contact_n = config.weak_contact_n;
-  follow.weak_contact_s = config.weak_contact_s;
-  follow.jump_floor_n = config.jump_floor_n;
-  follow.jump_stiffness_margin = config.jump_stiffness_margin;
-  follow.jump_settle_s = config.jump_settle_s;
-  const Status follow_ok = follow_.Configure(follow);
-  if (follow_ok != Status::kOk) return follow_ok;
-  const Status top =
-      top_probe_.Configure({config.top_probe_points, config.tip_radius, config.floor_z});
-  if (top != Status::kOk) return top;
-  const Status sweep = sweep_.Configure({config.planes, config.centre_guess, config.search_radius,
-                                         config.start_azimuth, config.clearance, config.max_plane_s,
-                                         config.max_losses_per_plane, config.max_transit_replans});
-  if (sweep != Status::kOk) return sweep;
+  // Each skill its share; the first refusal is returned.
+  Status skill = escape_.Configure(EscapeConfigOf(config));
+  if (skill == Status::kOk) skill = backoff_.Configure(BackOffConfigOf(config));
+  if (skill == Status::kOk) skill = transit_.Configure(TransitConfigOf(config));
+  if (skill == Status::kOk) skill = press_.Configure(PressConfigOf(config));
+  if (skill == Status::kOk) skill = follow_.Configure(FollowConfigOf(config));
+  if (skill == Status::kOk) skill = top_probe_.Configure(TopProbeConfigOf(config));
+  if (skill == Status::kOk) skill = sweep_.Configure(SweepConfigOf(config));
+  if (skill != Status::kOk) return skill;
   config_ = config;
   pool_.Reset(config.default_stiffness);
   state_ = State::kIdle;
-  pending_.SetDelay(config.pending_points);
+  recorder_.SetDelay(config.pending_points);
+  undercut_.Configure(config.undercut_cycles, config.undercut_normal_z);
   return Status::kOk;
 }
 
@@ -80,10 +55,9 @@ void Explorer::Start(const Vec3& tip) {
   phase_ = Phase::kSides;
   pool_.Reset(config_.default_stiffness);
   escape_.Reset();
-  pending_.Clear();
-  undercut_cycles_ = 0;
+  recorder_.Clear();
+  undercut_.Reset();
   trapped_ = false;
-  contacts_dropped_ = 0;
   top_contacts_ = 0;
   after_rezero_ = AfterRezero::kSearch;  // a run stopped during a top touch starts afresh
   const Eigen::Vector2d start =
@@ -145,15 +119,14 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out, Reason re
   const bool top = state_ == State::kTopMove;
   press_.Begin(direction, commanded_, move_start_, max_travel_ + config_.max_press_travel, !top);
   direction_ = press_.direction();
-  off_tip_cycles_ = 0;
+  off_tip_.Reset();
   Enter(top ? State::kTopPress : State::kPress, reason, out);
 }
 
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   ExplorerOutputs out;
   commanded_ = in.commanded;
-  now_ns_ = in.now_ns;
-  point_sigma_ = in.point_sigma;
+  recorder_.Stamp(in.now_ns, in.point_sigma);
   // Where the tip went (an escape retraces it, so not while it does: its points are indexed
   // from the newest).
   if (state_ != State::kIdle && state_ != State::kDone && state_ != State::kEscape)
@@ -161,7 +134,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   UpdateState(in, out);
   // A held contact goes out when this update recorded none.
   ContactPoint released;
-  if (!out.record && pending_.Release(released)) {
+  if (!out.record && recorder_.Release(released)) {
     out.record = true;
     out.contact = released;
   }
@@ -508,7 +481,7 @@ void Explorer::ClosePlane(ExplorerOutputs& out) {
     GiveUpPlane(out, Reason::kPlaneGivenUp);
     return;
   }
-  pending_.Flush();
+  recorder_.Flush();
   // Still the transit the plane closed into: only the top found is news.
   PlanNext(out, {Reason::kNone, Reason::kTopFound, Reason::kNoObject});
 }
@@ -535,15 +508,7 @@ void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Re
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {
-  // The line of action misses the tip, or the wrench is not one tip contact (a shaft
-  // contact fails the fit's residual gate).
-  if (in.in_contact &&
-      (in.contact_status == Status::kOffTip || in.contact_status == Status::kInconsistent)) {
-    ++off_tip_cycles_;
-  } else {
-    off_tip_cycles_ = 0;
-  }
-  return off_tip_cycles_ >= 5;
+  return off_tip_.Update(in.in_contact, in.contact_status);
 }
 
 void Explorer::Record(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -552,21 +517,13 @@ void Explorer::Record(const ExplorerInputs& in, ExplorerOutputs& out) {
 
 void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, double normal_force,
                         const Vec3& tip_centre, ExplorerOutputs& out) {
-  const double fn = std::fmax(0.0, normal_force);
-  const double deformation = std::fmin(0.003, fn / pool_.value());
-  ContactPoint c;
-  c.point = contact_point - deformation * tip_normal;
-  c.normal = -tip_normal;
-  c.deformation = deformation;
-  c.stiffness = pool_.value();
-  c.normal_force = fn;
-  c.plane = TopTouch() ? kTopPlane : static_cast<std::uint16_t>(sweep_.planner().count());
-  c.measured_ns = now_ns_;
-  c.point_sigma = point_sigma_;
-  if (!TopTouch()) sweep_.planner().AddContact(c.point, tip_centre);
-  // Held back a few points (a top touch goes out at once: nothing of the shaft to wait for).
-  if (pending_.Push(c, out.contact)) out.record = true;
-  if (TopTouch()) pending_.Flush();
+  const bool top = TopTouch();
+  const ContactPoint c =
+      recorder_.Make(contact_point, tip_normal, normal_force, pool_.value(),
+                     top ? kTopPlane : static_cast<std::uint16_t>(sweep_.planner().count()));
+  if (!top) sweep_.planner().AddContact(c.point, tip_centre);
+  // A top touch goes out at once: nothing of the shaft to wait for.
+  if (recorder_.Hold(c, top, out.contact)) out.record = true;
 }
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
@@ -583,24 +540,18 @@ void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& f
   PositionTarget(backoff_.Target(), backoff_capped_, out);
 }
 
-void Explorer::DropPending() { contacts_dropped_ += static_cast<std::uint32_t>(pending_.Drop()); }
+void Explorer::DropPending() { recorder_.Drop(); }
 
 bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
-  // Judged on a firm force only. As a press begins and as the slide starts, friction builds
-  // up and tilts the reading (a bottle's vertical side read 6-7 degrees as the follow began,
-  // and three planes of the explore table's bottles were left as out of reach): until the
-  // follow has settled the tilt must last three times as long. Not judging until then let a
-  // mug's shaft touch and record 6 points in the generated property runs; asking twice the
-  // tilt until then, a vase's 7.
+  // Judged on a firm force only, and with the tilt lasting longer until the follow has
+  // settled (explore/contact_checks.h): the three explore-table bottle planes read as
+  // undercuts as a press began without it; not judging at all until then let a mug's shaft
+  // touch and record 6 points in the generated property runs, asking twice the tilt a vase's 7.
   const bool settled = state_ == State::kFollow && follow_.elapsed_s() > config_.jump_settle_s;
-  const int needed = settled ? config_.undercut_cycles : 3 * config_.undercut_cycles;
-  const bool down = phase_ == Phase::kSides && !TopTouch() && in.in_contact &&
-                    in.contact_status == Status::kOk &&
-                    in.normal_force >= 0.5 * config_.force_setpoint_n &&
-                    in.tip_normal.z() > config_.undercut_normal_z;
-  undercut_cycles_ = down ? undercut_cycles_ + 1 : 0;
-  if (undercut_cycles_ < needed) return false;
-  undercut_cycles_ = 0;
+  const bool judged = phase_ == Phase::kSides && !TopTouch() && in.in_contact &&
+                      in.contact_status == Status::kOk &&
+                      in.normal_force >= 0.5 * config_.force_setpoint_n;
+  if (!undercut_.Update(judged, in.tip_normal.z(), settled)) return false;
   DropPending();
   // Out, away from the surface (the reading's direction is the surface's), never up into
   // what leans over the tip.
@@ -657,7 +608,7 @@ void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
 }
 
 void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
-  pending_.Flush();
+  recorder_.Flush();
   if (sweep_.GiveUp(counts)) {
     StartTopProbe(out, reason, reason);
   } else {
@@ -667,7 +618,7 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
 
 void Explorer::PlanNext(ExplorerOutputs& out, const PlanReasons& reasons) {
   escape_.Succeeded();
-  pending_.Flush();
+  recorder_.Flush();
   PlaneSweep::Waypoints way;
   if (!sweep_.Next(commanded_, way)) {
     StartTopProbe(out, reasons.top, reasons.no_top);
@@ -681,7 +632,7 @@ void Explorer::PlanNext(ExplorerOutputs& out, const PlanReasons& reasons) {
 
 void Explorer::StartTopProbe(ExplorerOutputs& out, Reason found, Reason none) {
   phase_ = Phase::kTop;
-  pending_.Flush();
+  recorder_.Flush();
   const Vec3 tip = commanded_;
   const PlanePlanner& planner = sweep_.planner();
   if (planner.count() == 0) {

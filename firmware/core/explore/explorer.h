@@ -27,12 +27,13 @@
 #include "common/math.h"
 #include "common/status.h"
 #include "firmware/core/explore/back_off.h"
+#include "firmware/core/explore/contact_checks.h"
 #include "firmware/core/explore/contact_point.h"
+#include "firmware/core/explore/contact_recorder.h"
 #include "firmware/core/explore/dwell.h"
 #include "firmware/core/explore/escape.h"
 #include "firmware/core/explore/explorer_config.h"
 #include "firmware/core/explore/follow.h"
-#include "firmware/core/explore/pending_contacts.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
@@ -79,13 +80,13 @@ class Explorer {
            state_ == State::kDwell;
   }
   // Finished, and every recorded contact out.
-  bool done() const { return state_ == State::kDone && pending_.size() == 0; }
+  bool done() const { return state_ == State::kDone && recorder_.held() == 0; }
   // Stopped because every escape ran into something (the controller latches a safe stop).
   bool trapped() const { return trapped_; }
   // Since Start: planes left as unreachable from here (shaft contacts, undercuts), recorded
   // contacts dropped as possibly the shaft's, escapes along the free path.
   std::uint16_t unreachable() const { return sweep_.unreachable(); }
-  std::uint32_t contacts_dropped() const { return contacts_dropped_; }
+  std::uint32_t contacts_dropped() const { return recorder_.dropped(); }
   std::uint32_t escapes() const { return escape_.total(); }
   const PlanePlanner& planner() const { return sweep_.planner(); }
   std::uint16_t planes_closed() const {
@@ -198,7 +199,7 @@ class Explorer {
   // What the re-zero leads to: the search of a plane, or a top touch.
   enum class AfterRezero : std::uint8_t { kSearch, kTopTouch };
   AfterRezero after_rezero_ = AfterRezero::kSearch;
-  int off_tip_cycles_ = 0;
+  OffTipCheck off_tip_;
   int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   std::uint32_t reading_jumps_ = 0;
@@ -207,15 +208,12 @@ class Explorer {
   Reason backoff_reason_ = Reason::kNone;
 
   // The contacts held back, the escape along the free path.
-  PendingContacts pending_;
+  ContactRecorder recorder_;
   Escape escape_;
   explore::BackOff backoff_;
   bool backoff_capped_ = false;  // the back-off runs at near_transit_speed
-  int undercut_cycles_ = 0;
+  UndercutCheck undercut_;
   bool trapped_ = false;
-  std::uint32_t contacts_dropped_ = 0;
-  std::uint64_t now_ns_ = 0;  // this update's, for the contacts it records
-  double point_sigma_ = 0.0;
 
   // Top probe.
   TopProbe top_probe_;
