@@ -36,6 +36,16 @@ Mat3 DeviceToWorld() {
   return r;
 }
 
+Vec3 TiltFromStylus(const Quat& anchor, const Quat& now, const Vec3& anchor_tilt) {
+  const Mat3 to_world = DeviceToWorld();
+  const Mat3 turn = to_world * (now * anchor.conjugate()).toRotationMatrix() * to_world.transpose();
+  const double a = anchor_tilt.norm();
+  const Mat3 start = a > 0.0 ? Mat3(Eigen::AngleAxisd(a, anchor_tilt / a).toRotationMatrix())
+                             : Mat3(Mat3::Identity());
+  const Eigen::AngleAxisd tilt(turn * start);
+  return tilt.angle() * tilt.axis();
+}
+
 std::vector<hal::StylusSample> DemoStylusScript(const TeleopOptions& o) {
   std::vector<hal::StylusSample> out;
   const Mat3 to_device = DeviceToWorld().transpose();
@@ -137,6 +147,8 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   const std::uint64_t end_ns = stylus.back().timestamp_ns + 500'000'000ull;
   bool clutch = false, finished = false, first = true;
   Vec3 target = start, anchor_stylus = Vec3::Zero(), anchor_tip = start;
+  Vec3 tilt = Vec3::Zero(), anchor_tilt = Vec3::Zero();
+  Quat anchor_turn = Quat::Identity();
   Status arm_status = Status::kOk;
   double last_record = -1.0, next_feedback_row = 0.0;
   ControllerOutputs out;
@@ -151,18 +163,28 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
       if (s.grey && !clutch) {  // the clutch closes: the stylus and the tip line up here
         anchor_stylus = s.position;
         anchor_tip = target;
+        anchor_turn = s.orientation;
+        anchor_tilt = tilt;
       }
       clutch = s.grey;
-      if (clutch) target = anchor_tip + o.scale * (to_world * (s.position - anchor_stylus));
+      if (clutch) {
+        target = anchor_tip + o.scale * (to_world * (s.position - anchor_stylus));
+        if (o.follow_orientation) tilt = TiltFromStylus(anchor_turn, s.orientation, anchor_tilt);
+      }
       // Released, the last target stays: the tip holds while the stylus is repositioned.
       in.teleop_new = true;
       in.teleop_target = target;
+      in.teleop_tilt = tilt;
     }
     out = controller.Step(in);
     arm_status = out.arm_command_valid ? rig.CommandJoints(out.arm_command) : Status::kOk;
     if (out.teleop_stale) ++result.stale_steps;
     const double t = static_cast<double>(rig.now_ns()) * 1e-9;
     const Vec3 force_world = out.world_from_sensor.linear() * out.wrench.force;
+    result.max_tilt_rad =
+        std::max(result.max_tilt_rad,
+                 Eigen::AngleAxisd(out.world_from_sensor.linear() * cc.tool_orientation.transpose())
+                     .angle());
     const sim::ContactState& truth = rig.contact();
     result.max_contact_force = std::max(
         result.max_contact_force, (truth.tip.force + truth.shaft.force + truth.table.force).norm());

@@ -33,6 +33,9 @@ struct TeleopOptions {
   double force_limit_n = 10.0;
   double record_period_s = 0.01;     // at most one contact this often
   double contact_threshold_n = 0.5;  // |F| above: a contact to record
+  // The tool turns as the stylus turns (with the clutch held, from where the clutch closed,
+  // 1:1, the core bounding the tilt to 60 degrees); false keeps it pointing down.
+  bool follow_orientation = true;
 };
 
 struct TeleopContact {
@@ -61,6 +64,7 @@ struct TeleopResult {
   double stale_max_rendered = 0.0;          // the largest force rendered while stale (must be 0)
   std::uint64_t held_steps = 0;             // arm cycles the core's force guard slowed the tip
   safety::Trip trip = safety::Trip::kNone;  // the supervisor's latched stop, if any
+  double max_tilt_rad = 0.0;                // the tool's largest tilt off pointing down, measured
 };
 
 // The stylus's script for the default demonstration: three touches on the default bottle's
@@ -75,5 +79,10 @@ std::string RunTeleop(const TeleopOptions& options, const std::vector<hal::Stylu
 // The device -> world rotation: the Omni's +x (right) is the robot's -y, +y (up) is +z,
 // +z (towards the operator) is -x: the operator faces the robot along +x.
 Mat3 DeviceToWorld();
+
+// The tool's tilt (a rotation vector off pointing down, world frame) when the stylus has
+// turned from `anchor` to `now` (device frame) with the clutch held, starting from the tilt
+// `anchor_tilt` the tool had when the clutch closed: the same turn, in the world.
+Vec3 TiltFromStylus(const Quat& anchor, const Quat& now, const Vec3& anchor_tilt);
 
 }  // namespace tactus::host

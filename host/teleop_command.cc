@@ -18,7 +18,8 @@ namespace tactus::host {
 const char* const kTeleopHelp =
     "Drives the fingertip from a Phantom Omni on the simulated rig (the bottle at 450, 0 mm): "
     "while the grey button (the clutch) is held the tip follows the stylus, scaled, the "
-    "Omni's +x as the robot's -y, +y as +z, +z as -x; the contact force comes back to the "
+    "Omni's +x as the robot's -y, +y as +z, +z as -x, and the tool turns as the stylus turns "
+    "(up to 60 degrees; --upright keeps it pointing down); the contact force comes back to the "
     "stylus, scaled, clipped to 3.3 N, and off as soon as the stream is stale. The motion "
     "runs through the core's Controller: its force guard, hard limit, watchdogs and latched "
     "stop. Contacts are recorded as in exploration. Writes contacts.csv, feedback.csv and "
@@ -41,18 +42,16 @@ std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& 
     if (line.empty() || line[0] == '#' || (n == 1 && line.rfind("timestamp_s", 0) == 0)) continue;
     std::stringstream ss(line);
     std::string f;
-    double v[6];
+    double v[10];
     int k = 0;
+    const std::string want =
+        ": want 6 numbers (timestamp_s, x_mm, y_mm, z_mm, grey, white) or 10 (and the stylus's "
+        "orientation as a quaternion qw, qx, qy, qz)";
     while (std::getline(ss, f, ',')) {
-      if (k >= 6 || !cli::ParseDouble(f, v[k])) {
-        return path + ":" + std::to_string(n) +
-               ": want 6 numbers (timestamp_s, x_mm, y_mm, z_mm, grey, white)";
-      }
+      if (k >= 10 || !cli::ParseDouble(f, v[k])) return path + ":" + std::to_string(n) + want;
       ++k;
     }
-    if (k != 6)
-      return path + ":" + std::to_string(n) +
-             ": want 6 numbers (timestamp_s, x_mm, y_mm, z_mm, grey, white)";
+    if (k != 6 && k != 10) return path + ":" + std::to_string(n) + want;
     if (!(v[0] > last_t) || v[0] > 1e6)
       return path + ":" + std::to_string(n) + ": times must increase";
     if (std::abs(v[1]) > 1000 || std::abs(v[2]) > 1000 || std::abs(v[3]) > 1000)
@@ -63,6 +62,14 @@ std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& 
     s.position = Vec3(v[1], v[2], v[3]) * 1e-3;
     s.grey = v[4] != 0.0;
     s.white = v[5] != 0.0;
+    if (k == 10) {
+      const Quat q(v[6], v[7], v[8], v[9]);
+      // A unit quaternion to the file's rounding: anything else is not an orientation.
+      if (std::abs(q.norm() - 1.0) > 1e-3)
+        return path + ":" + std::to_string(n) +
+               ": the orientation is not a unit quaternion (norm " + std::to_string(q.norm()) + ")";
+      s.orientation = q.normalized();
+    }
     out.push_back(s);
   }
   if (out.empty()) return path + ": no stylus samples";
@@ -81,12 +88,17 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   o.max_tip_speed = config.teleop.max_tip_speed_mm_s * 1e-3;
   o.max_contact_force_n = config.teleop.max_contact_force_n;
   std::string out_dir = config.teleop.out, stylus_file, write_stylus;
+  bool upright = false;
   double stale_ms = o.stale_s * 1e3;
   CLI::App app{kTeleopHelp, "tactus teleop"};
   app.add_option("--stylus", stylus_file,
                  "the stylus as CSV: timestamp_s, x_mm, y_mm, z_mm (device frame), grey, white "
-                 "(0/1), times increasing (default: the built-in demonstration: three touches "
-                 "round the bottle, a 0.3 s gap)");
+                 "(0/1)[, qw, qx, qy, qz (its orientation, device frame)], times increasing "
+                 "(default: the built-in demonstration: three touches round the bottle, a 0.3 s "
+                 "gap)");
+  app.add_flag("--upright", upright,
+               "keep the tool pointing down (by default it turns as the stylus turns while the "
+               "clutch is held, up to 60 degrees)");
   app.add_option("--write-stylus", write_stylus, "writes the demonstration's stylus CSV and exits");
   app.add_option("--out", out_dir, "the output folder")->capture_default_str();
   app.add_option("--scale", o.scale, "tip metres per stylus metre")
@@ -100,6 +112,7 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
       ->check(CLI::Range(1.0, 10000.0));
   if (const int rc = cli::Parse(app, argc, argv, "teleop"); rc >= 0) return rc;
   o.stale_s = stale_ms * 1e-3;
+  o.follow_orientation = !upright;
   std::vector<hal::StylusSample> stylus;
   if (stylus_file.empty()) {
     stylus = DemoStylusScript(o);
@@ -110,11 +123,12 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   if (!write_stylus.empty()) {
     std::ostringstream csv;
     csv.precision(9);
-    csv << "timestamp_s,x_mm,y_mm,z_mm,grey,white\n";
+    csv << "timestamp_s,x_mm,y_mm,z_mm,grey,white,qw,qx,qy,qz\n";
     for (const hal::StylusSample& s : stylus) {
       csv << static_cast<double>(s.timestamp_ns) * 1e-9 << ',' << s.position.x() * 1e3 << ','
           << s.position.y() * 1e3 << ',' << s.position.z() * 1e3 << ',' << (s.grey ? 1 : 0) << ','
-          << (s.white ? 1 : 0) << '\n';
+          << (s.white ? 1 : 0) << ',' << s.orientation.w() << ',' << s.orientation.x() << ','
+          << s.orientation.y() << ',' << s.orientation.z() << '\n';
     }
     std::ofstream f(write_stylus);
     if (!(f << csv.str())) return Fail("cannot write '" + write_stylus + "'");
@@ -152,7 +166,9 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
           << ",\n  \"guard_limited_cycles\": " << r.held_steps << ",\n  \"trip\": \""
           << safety::TripName(r.trip) << "\""
           << ",\n  \"surface_error_rms_mm\": " << rms * 1e3
-          << ",\n  \"surface_error_max_mm\": " << worst * 1e3 << "\n}\n";
+          << ",\n  \"surface_error_max_mm\": " << worst * 1e3
+          << ",\n  \"max_tilt_deg\": " << r.max_tilt_rad * 180.0 / 3.14159265358979323846
+          << "\n}\n";
   const std::string written = WriteFilesAtomically(out_dir, {{"contacts.csv", contacts.str()},
                                                              {"feedback.csv", feedback.str()},
                                                              {"summary.json", summary.str()}});

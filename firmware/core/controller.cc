@@ -200,7 +200,8 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     }
   }
   if (in.link_alive) last_link_ns_ = in.now_ns;
-  if (in.teleop_new && running_ && teleop_mission_) teleop_.Offer(in.teleop_target, in.now_ns);
+  if (in.teleop_new && running_ && teleop_mission_)
+    teleop_.Offer(in.teleop_target, in.now_ns, in.teleop_tilt);
   // The arm's link reported lost (the MXT driver after its missed replies): an arm timeout;
   // anything else not ok is a refusal.
   if (running_ && in.arm_status != Status::kOk) {
@@ -224,7 +225,7 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
         if (teleop_mission_) {
           // The operator's mission re-zeroes once, the tip held still and free, before it
           // moves (the explorer re-zeroes before each plane).
-          teleop_.Start(tip_, in.now_ns);
+          teleop_.Start(tip_, in.now_ns, motion_.tilt.position);
           static_cast<void>(conditioner_.StartRezero(config_.rezero_samples));
           detector_.Reset();
           in_contact_ = false;
@@ -343,7 +344,8 @@ void Controller::ArmCycle(ControllerOutputs& out) {
     }
   } else if (teleop_mission_) {
     // The operator's target, through the same guard and motion checks as the explorer's.
-    GuardedStep(teleop_.Update(now_ns_, conditioner_.rezeroing(), motion_.tip.position),
+    GuardedStep(teleop_.Update(now_ns_, conditioner_.rezeroing(), motion_.tip.position,
+                               motion_.tilt.position),
                 rotation * fast_force_, dt, step);
     if (supervisor_.CheckMotion(ToolMotion(step.next)) != safety::Trip::kNone)
       generator_.Brake(motion_, dt, step);

@@ -110,6 +110,9 @@ struct ControllerInputs {
   // came this step (a stylus sample); without one for TeleopConfig::stale_s the tip holds.
   bool teleop_new = false;
   Vec3 teleop_target = Vec3::Zero();
+  // The tool's tilt with it: a rotation vector off the home orientation (pointing down),
+  // world frame, rad, bounded to max_tilt_rad (ExplorerOutputs::tilt).
+  Vec3 teleop_tilt = Vec3::Zero();
 };
 
 struct ControllerOutputs {

@@ -24,8 +24,9 @@ Status TeleopSkill::Configure(const TeleopConfig& config, const Vec3& workspace_
   return Status::kOk;
 }
 
-void TeleopSkill::Start(const Vec3& tip, std::uint64_t now_ns) {
+void TeleopSkill::Start(const Vec3& tip, std::uint64_t now_ns, const Vec3& tilt) {
   target_ = tip.cwiseMax(lower_).cwiseMin(upper_);
+  tilt_ = tilt.allFinite() ? tilt : Vec3(Vec3::Zero());
   last_ns_ = now_ns;
   have_target_ = false;
   stale_ = true;
@@ -34,21 +35,23 @@ void TeleopSkill::Start(const Vec3& tip, std::uint64_t now_ns) {
   clamped_ = 0;
 }
 
-void TeleopSkill::Offer(const Vec3& target, std::uint64_t now_ns) {
-  if (!target.allFinite()) {
+void TeleopSkill::Offer(const Vec3& target, std::uint64_t now_ns, const Vec3& tilt) {
+  if (!target.allFinite() || !tilt.allFinite()) {
     ++rejected_;
     return;
   }
   const Vec3 held = target.cwiseMax(lower_).cwiseMin(upper_);
   if (held != target) ++clamped_;
   target_ = held;
+  tilt_ = tilt;
   last_ns_ = now_ns;
   have_target_ = true;
 }
 
 explore::ExplorerOutputs TeleopSkill::Update(std::uint64_t now_ns, bool rezeroing,
-                                             const Vec3& commanded) {
+                                             const Vec3& commanded, const Vec3& commanded_tilt) {
   explore::ExplorerOutputs out;
+  out.tilt = commanded_tilt;  // a hold holds the tool's turn too
   if (rezeroing) return out;  // hold
   const double age_s = static_cast<double>(now_ns - last_ns_) * 1e-9;
   stale_ = !have_target_ || now_ns < last_ns_ || age_s > config_.stale_s;
@@ -62,6 +65,7 @@ explore::ExplorerOutputs TeleopSkill::Update(std::uint64_t now_ns, bool rezeroin
   if (speed > config_.max_speed) v *= config_.max_speed / speed;
   out.mode = explore::MotionMode::kVelocity;
   out.target = v.allFinite() ? v : Vec3(Vec3::Zero());
+  out.tilt = tilt_;
   return out;
 }
 

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace tactus::host {
 namespace {
 
@@ -91,6 +94,46 @@ TEST(Teleop, RefusesAHardLimitAboveTheCompiledMaximum) {
   o.force_limit_n = 25.0;
   TeleopResult r;
   EXPECT_NE(RunTeleop(o, DemoStylusScript(o), r), "");
+}
+
+TEST(Teleop, TheToolTurnsAsTheStylusTurns) {
+  // No turn: pointing down.
+  const Vec3 none = TiltFromStylus(Quat::Identity(), Quat::Identity(), Vec3(0.0, 0.2, 0.0));
+  EXPECT_NEAR((none - Vec3(0.0, 0.2, 0.0)).norm(), 0.0, 1e-12);
+  // The stylus turned 0.3 rad about the device's +z (towards the operator, the world's -x):
+  // the tool turns 0.3 rad about the world's -x.
+  const Quat turned(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  const Vec3 t = TiltFromStylus(Quat::Identity(), turned, Vec3::Zero());
+  EXPECT_NEAR((t - Vec3(-0.3, 0.0, 0.0)).norm(), 0.0, 1e-12);
+  // From where the clutch closed: the same turn from a stylus already turned.
+  const Quat anchor(Eigen::AngleAxisd(0.5, Vec3::UnitY()));
+  const Vec3 again = TiltFromStylus(anchor, turned * anchor, Vec3::Zero());
+  EXPECT_NEAR((again - t).norm(), 0.0, 1e-12);
+}
+
+TEST(Teleop, TheDemonstrationWithTheStylusTurnedLeansTheToolAndItsContactsStayRight) {
+  // The demonstration with the stylus rolled 15 degrees about the device's z (the tool leans
+  // sideways, along the bottle's side) over its first touch's approach, then held.
+  TeleopOptions o;
+  std::vector<hal::StylusSample> stylus = DemoStylusScript(o);
+  constexpr double kRoll = 15.0 * 3.14159265358979323846 / 180.0;
+  for (std::size_t i = 0; i < stylus.size(); ++i) {
+    const double share = std::min(1.0, std::max(0.0, (static_cast<double>(i) - 300.0) / 1500.0));
+    stylus[i].orientation = Quat(Eigen::AngleAxisd(share * kRoll, Vec3::UnitZ()));
+  }
+  TeleopResult r;
+  ASSERT_EQ(RunTeleop(o, stylus, r), "");
+  EXPECT_EQ(r.trip, safety::Trip::kNone);
+  EXPECT_NEAR(r.max_tilt_rad, kRoll, 0.01);
+  ASSERT_GT(r.contacts.size(), 300u);
+  for (const TeleopContact& c : r.contacts) {
+    EXPECT_LT(c.surface_error, 1.5e-3) << "at " << c.t_s << " s, " << c.normal_force << " N";
+  }
+  // Upright: the same stylus leaves the tool pointing down.
+  o.follow_orientation = false;
+  TeleopResult upright;
+  ASSERT_EQ(RunTeleop(o, stylus, upright), "");
+  EXPECT_LT(upright.max_tilt_rad, 0.01);
 }
 
 }  // namespace

@@ -88,5 +88,33 @@ TEST(TeleopSkill, RefusesBadInput) {
   EXPECT_EQ(bad.Configure(c, Vec3::Zero(), Vec3::Ones()), Status::kInvalidArgument);
 }
 
+TEST(TeleopSkill, TurnsTheToolWithTheTargetAndHoldsItsTurnWhileTheTipHolds) {
+  TeleopSkill s = Configured();
+  const Vec3 now_tilt(0.0, 0.1, 0.0);  // where the tool is turned now
+  s.Start(kAt, 0, now_tilt);
+  // Before the first target: a hold, the tool kept as it is (not turned back upright).
+  explore::ExplorerOutputs o = s.Update(1 * kMs, false, kAt, now_tilt);
+  EXPECT_TRUE(o.mode == explore::MotionMode::kHold);
+  EXPECT_NEAR((o.tilt - now_tilt).norm(), 0.0, 1e-15);
+  const Vec3 lean(0.3, 0.0, 0.0);
+  s.Offer(Vec3(0.41, 0.0, 0.2), 2 * kMs, lean);
+  o = s.Update(3 * kMs, false, kAt, now_tilt);
+  EXPECT_TRUE(o.mode == explore::MotionMode::kVelocity);
+  EXPECT_NEAR((o.tilt - lean).norm(), 0.0, 1e-15);
+  // Stale: the tip holds and so does the tool, where it is commanded.
+  o = s.Update(60 * kMs, false, kAt, Vec3(0.2, 0.0, 0.0));
+  EXPECT_TRUE(o.mode == explore::MotionMode::kHold);
+  EXPECT_NEAR((o.tilt - Vec3(0.2, 0.0, 0.0)).norm(), 0.0, 1e-15);
+  // Re-zeroing holds the turn too.
+  s.Offer(Vec3(0.41, 0.0, 0.2), 61 * kMs, lean);
+  o = s.Update(62 * kMs, true, kAt, Vec3(0.25, 0.0, 0.0));
+  EXPECT_NEAR((o.tilt - Vec3(0.25, 0.0, 0.0)).norm(), 0.0, 1e-15);
+  // A non-finite tilt is refused with its target; the last good pair stays.
+  s.Offer(Vec3(0.43, 0.0, 0.2), 63 * kMs, Vec3(std::numeric_limits<double>::infinity(), 0, 0));
+  EXPECT_EQ(s.rejected(), 1u);
+  EXPECT_NEAR(s.target().x(), 0.41, 1e-12);
+  EXPECT_NEAR((s.tilt() - lean).norm(), 0.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace tactus::teleop
