@@ -47,11 +47,12 @@ std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& 
     const std::string want =
         ": want 6 numbers (timestamp_s, x_mm, y_mm, z_mm, grey, white) or 10 (and the stylus's "
         "orientation as a quaternion qw, qx, qy, qz)";
+    std::string where = path + ":" + std::to_string(n);
     while (std::getline(ss, f, ',')) {
-      if (k >= 10 || !cli::ParseDouble(f, v[k])) return path + ":" + std::to_string(n) + want;
+      if (k >= 10 || !cli::ParseDouble(f, v[k])) return where.append(want);
       ++k;
     }
-    if (k != 6 && k != 10) return path + ":" + std::to_string(n) + want;
+    if (k != 6 && k != 10) return where.append(want);
     if (!(v[0] > last_t) || v[0] > 1e6)
       return path + ":" + std::to_string(n) + ": times must increase";
     if (std::abs(v[1]) > 1000 || std::abs(v[2]) > 1000 || std::abs(v[3]) > 1000)

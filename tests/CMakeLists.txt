@@ -225,6 +225,9 @@ else()
   # calibrate saves a configuration that explore then reads and uses.
   add_test(NAME cli.calibrate_then_explore
            COMMAND sh -c "'$<TARGET_FILE:tactus>' calibrate --save '${CMAKE_BINARY_DIR}/calibrated.toml' && grep -q '^valid = true' '${CMAKE_BINARY_DIR}/calibrated.toml' && '$<TARGET_FILE:tactus>' --config '${CMAKE_BINARY_DIR}/calibrated.toml' explore --planes 1 --quiet --out '${CMAKE_BINARY_DIR}/calibrated-run'")
+  # A stylus row whose orientation is not a unit quaternion: named by file and line, exit 2.
+  add_test(NAME cli.teleop_bad_orientation
+           COMMAND sh -c "printf 'timestamp_s,x_mm,y_mm,z_mm,grey,white,qw,qx,qy,qz\\n0.1,0,0,0,0,0,1,0,0,0\\n0.2,0,0,0,1,0,0.5,0,0,0\\n' > '${CMAKE_BINARY_DIR}/bad-stylus.csv'; out=$('$<TARGET_FILE:tactus>' teleop --stylus '${CMAKE_BINARY_DIR}/bad-stylus.csv' --out '${CMAKE_BINARY_DIR}/bad-teleop' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'bad-stylus.csv:3: the orientation is not a unit quaternion'")
   add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;--help" -DEXPECT_RC=0
            "-DEXPECT=usage: tactus .*explore.*teleop" -P ${expect})
   add_test(NAME cli.unknown_option COMMAND ${CMAKE_COMMAND}
