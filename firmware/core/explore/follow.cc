@@ -106,7 +106,6 @@ Follow::Progress Follow::Update(const ExplorerInputs& in, double stiffness, doub
     const Vec3 u = Horizontal(-in.tip_normal);
     if (u.norm() > 1e-3) {
       const Vec3 un = u.normalized();
-      last_normal_z_ = -in.tip_normal.z();
       const double turn = TurnBetween(last_normal_, un);
       turned_ += turn;
       last_normal_ = un;
@@ -131,12 +130,7 @@ Follow::Progress Follow::Update(const ExplorerInputs& in, double stiffness, doub
   if (bend > 1.0) speed /= bend;
   speed *= force_loop_.TangentShare();
   const Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
-  double vz = ForceLoop::HeightSpeed(plane_z, in.commanded.z());
-  // Pressed too hard on a face that leans (a sphere above or below its equator): holding the
-  // plane's height pushes into it, against the force loop pulling out. Not while the force
-  // is above its band.
-  if (error > config_.record_force_band * config_.gains.setpoint_n && vz * last_normal_z_ < 0.0)
-    vz = 0.0;
+  const double vz = ForceLoop::HeightSpeed(plane_z, in.commanded.z());
   velocity_ = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
 
   // Recorded once the force has stayed in its band for a while: a settling force tilts the

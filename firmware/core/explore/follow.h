@@ -101,7 +101,6 @@ class Follow {
   double bend_turn_ = 0.0;
   double bend_travel_ = 0.0;
   Vec3 last_normal_ = Vec3::UnitX();  // object outward, horizontal
-  double last_normal_z_ = 0.0;        // the last firm contact's outward normal's z
   Vec3 last_tip_ = Vec3::Zero();
   // This follow.
   int lost_cycles_ = 0;

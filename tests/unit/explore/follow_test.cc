@@ -208,36 +208,5 @@ TEST(Follow, ResumingKeepsThePlanesTurn) {
   EXPECT_NEAR(d.turned, 2.0 * kPi, 0.15);
 }
 
-// A face leaning back (a sphere above its equator: the outward normal 57 degrees up) pressed
-// at 4.1 N with the tip above the plane: holding the plane's height would push down into the
-// face against the force loop pulling out (explore_property --objects builtin --seed 108 held
-// 4.1 N for 27 s so). Above the force band the height hold does not push into the face; back
-// in the band it holds the plane again.
-TEST(Follow, PressedTooHardOnALeaningFaceTheHeightHoldDoesNotPushIntoIt) {
-  Follow f;
-  ASSERT_TRUE(f.Configure(Config()) == Status::kOk);
-  const Vec3 outward = Vec3(0.54, 0.0, 0.84).normalized();  // the object's, at the contact
-  const Vec3 tip(0.03, 0.0, 0.051);                         // 1 mm above the plane at 0.05
-  f.BeginPlane(tip);
-  f.Resume(tip, -outward, 0);
-  ExplorerInputs in;
-  in.dt = kDt;
-  in.tip = tip;
-  in.commanded = tip;
-  in.in_contact = true;
-  in.contact_status = Status::kOk;
-  in.tip_normal = -outward;
-  in.normal_force = 4.1;
-  in.force = 4.1 * outward;
-  ASSERT_TRUE(f.Update(in, 4000.0, 0.05) == Follow::Progress::kFollowing);
-  EXPECT_GE(f.velocity().z(), 0.0);  // down would be into the face
-  EXPECT_GT(f.velocity().x(), 0.0);  // out, away from it
-  // At the setpoint the plane's height is held: down, towards z = 0.05.
-  in.normal_force = 1.5;
-  in.force = 1.5 * outward;
-  ASSERT_TRUE(f.Update(in, 4000.0, 0.05) == Follow::Progress::kFollowing);
-  EXPECT_LT(f.velocity().z(), 0.0);
-}
-
 }  // namespace
 }  // namespace tactus::explore
