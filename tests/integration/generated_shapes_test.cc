@@ -140,6 +140,17 @@ TEST(GeneratedShapes, AnUndercutAtABoxsLowerEdgeBacksOffWithoutAnEscape) {
   EXPECT_GE(r.planes, 5u);
 }
 
+TEST(GeneratedShapes, AStiffObjectsPointsAreCorrectedWithItsPressesRiseNotThePrior) {
+  SKIP_SANITIZED();
+  // A built-in rounded box at 7,972 N/m: every press reaches the setpoint within 4-6 arm
+  // cycles, too few for the fit, and the points were corrected with the 2,000 N/m prior
+  // (F/2,000 instead of F/k: 0.75 mm instead of 0.19 mm at 1.5 N), worst 1.15 mm. With the
+  // presses' rise: 0.22 mm (built-in property run 20).
+  const RunRow r = RunBuiltin(20);
+  ExpectSafe(r);
+  EXPECT_LT(r.worst_error_mm, 0.4);
+}
+
 TEST(GeneratedShapes, AFaintReadingOnABoxsSideIsNotItsTop) {
   SKIP_SANITIZED();
   // A built-in rounded box, 100 mm tall: after a round of losses and re-acquires at 27 mm,

@@ -34,6 +34,7 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   if (skill != Status::kOk) return skill;
   config_ = config;
   pool_.Reset(config.default_stiffness);
+  rise_pool_.Reset(config.default_stiffness);
   state_ = State::kIdle;
   recorder_.SetDelay(config.pending_points);
   undercut_.Configure(config.undercut_cycles, config.undercut_normal_z);
@@ -54,6 +55,7 @@ void Explorer::Start(const Vec3& tip) {
   backoff_from_ = PlaneSweep::BackedOffFrom::kPlane;
   phase_ = Phase::kSides;
   pool_.Reset(config_.default_stiffness);
+  rise_pool_.Reset(config_.default_stiffness);
   escape_.Reset();
   recorder_.Clear();
   undercut_.Reset();
@@ -385,7 +387,11 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     case Press::Progress::kReached:
       break;
   }
-  if (press_.measured_stiffness() > 0.0) pool_.Add(press_.measured_stiffness());
+  if (press_.measured_stiffness() > 0.0) {
+    pool_.Add(press_.measured_stiffness());
+  } else if (press_.rise_stiffness() > 0.0) {
+    rise_pool_.Add(press_.rise_stiffness());
+  }
   if (TopTouch()) {
     dwell_.Begin(config_.top_dwell_cycles);
     Enter(State::kDwell, Reason::kForceReached, out);
@@ -450,6 +456,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
       // pool again.
       ++reading_jumps_;
       pool_.Restart();
+      rise_pool_.Restart();
       LeaveAndRezero(in, out, Reason::kReadingJumped);
       return;
     case Follow::Progress::kFaint:
@@ -519,7 +526,7 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
                         const Vec3& tip_centre, ExplorerOutputs& out) {
   const bool top = TopTouch();
   const ContactPoint c =
-      recorder_.Make(contact_point, tip_normal, normal_force, pool_.value(),
+      recorder_.Make(contact_point, tip_normal, normal_force, DeformationStiffness(),
                      top ? kTopPlane : static_cast<std::uint16_t>(sweep_.planner().count()));
   if (!top) sweep_.planner().AddContact(c.point, tip_centre);
   // A top touch goes out at once: nothing of the shaft to wait for.

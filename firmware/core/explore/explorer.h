@@ -95,6 +95,14 @@ class Explorer {
   std::uint16_t planes_given_up() const { return sweep_.given_up(); }
   std::uint16_t top_contacts() const { return top_contacts_; }
   double stiffness() const { return pool_.value(); }
+  // The stiffness the recorded points' deformation is taken out with: the presses' pooled
+  // fit; before any press has fitted one, the pooled rise of the presses too short to fit
+  // (stiff contacts: Press::rise_stiffness); before either, the prior. The force loop and the
+  // guard never plan with the rise: it is too noisy to stop on.
+  double DeformationStiffness() const {
+    if (pool_.presses() > 0 || rise_pool_.presses() == 0) return pool_.value();
+    return rise_pool_.value();
+  }
   // The stiffest single press since Start (N/m; 0 before the first).
   double stiffest() const { return pool_.stiffest(); }
   // The presses' pooled stiffness, or 0 before the first press (or after a reading jump
@@ -188,6 +196,7 @@ class Explorer {
   Dwell dwell_;
   Follow follow_;
   StiffnessPool pool_;
+  StiffnessPool rise_pool_;  // the presses too short to fit (Press::rise_stiffness)
   State state_ = State::kIdle;
   Phase phase_ = Phase::kSides;
   After after_ = After::kPlan;

@@ -37,6 +37,7 @@ void Press::Begin(const Vec3& direction, const Vec3& from, const Vec3& limit_fro
   travel_primed_ = false;
   along_sum_ = 0.0;
   measured_ = 0.0;
+  rise_ = 0.0;
 }
 
 Press::Progress Press::Update(const ExplorerInputs& in) {
@@ -73,7 +74,10 @@ Press::Progress Press::Update(const ExplorerInputs& in) {
     // Force against travel along the press is k times the cosine between the press and the
     // normal.
     const double slope = fit_.Stiffness(0.0);
-    measured_ = slope > 0.0 && along_sum_ > 0.0 ? slope / (along_sum_ / fit_.count()) : 0.0;
+    const double mean_along = fit_.count() > 0 ? along_sum_ / fit_.count() : 0.0;
+    measured_ = slope > 0.0 && mean_along > 0.0 ? slope / mean_along : 0.0;
+    const double rise = measured_ > 0.0 ? 0.0 : fit_.Stiffness(0.0, kRiseLeastSamples);
+    rise_ = rise > 0.0 && mean_along > 0.0 ? rise / mean_along : 0.0;
     return Progress::kReached;
   }
   if ((in.tip - limit_from_).dot(direction_) > limit_travel_) return Progress::kOvershot;

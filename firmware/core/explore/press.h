@@ -48,6 +48,11 @@ class Press {
   static constexpr double kFitLeastAlong = 0.2;
   static constexpr double kFitLeastForceN = 0.25;
   static constexpr double kFitMostSetpointShare = 1.05;
+  // A press on a stiff contact reaches the setpoint within a few arm cycles of the touch (4-6
+  // samples at 7,600-8,000 N/m, where the fit wants 8): from this many, the slope it has is
+  // the press's rise stiffness, too noisy for the force loop and the guard (it read 0.9-1.6
+  // times the truth) but far closer than the prior for taking the deformation out.
+  static constexpr std::uint32_t kRiseLeastSamples = 3;
 
   enum class Progress : std::uint8_t {
     kPressing,  // on at Velocity()
@@ -73,6 +78,9 @@ class Press {
   // After kReached: the stiffness along the contact normal (N/m), or 0 when the fit had too
   // few samples or too little spread to say.
   double measured_stiffness() const { return measured_; }
+  // When the press reached the setpoint too soon for the fit (measured_stiffness() 0): the
+  // slope of its few samples (N/m), or 0 with fewer than kRiseLeastSamples.
+  double rise_stiffness() const { return rise_; }
   std::uint32_t fit_samples() const { return fit_.count(); }
   // Cycles in a row on a face that looks up (a follow that begins here counts on).
   int top_face_cycles() const { return top_face_cycles_; }
@@ -92,6 +100,7 @@ class Press {
   bool travel_primed_ = false;
   double along_sum_ = 0.0;
   double measured_ = 0.0;
+  double rise_ = 0.0;
 };
 
 // The presses of a run pooled into one stiffness (a running mean over the last presses,

@@ -103,6 +103,33 @@ TEST(Press, TooFewSamplesMeasureNothing) {
   EXPECT_EQ(p.measured_stiffness(), 0.0);
 }
 
+TEST(Press, AStiffPressTooShortToFitReportsItsRise) {
+  // At a guarded move's speed on 8,000 N/m the force crosses the fit's band in 3-4 cycles
+  // (the rig's stiff objects: 4-6): no fitted stiffness, but the rise's slope, for the
+  // recorded points' deformation only.
+  Press p;
+  PressConfig c = Config();
+  c.speed = 0.015;
+  ASSERT_EQ(p.Configure(c), Status::kOk);
+  Wall wall;
+  wall.k = 8000.0;
+  Vec3 tip(0.0100001, 0.0, 0.05);
+  p.Begin(Vec3::UnitX(), tip, tip, 0.003, true);
+  EXPECT_TRUE(PressOn(p, wall, tip) == Press::Progress::kReached);
+  EXPECT_LT(p.fit_samples(), 8u);
+  EXPECT_GE(p.fit_samples(), Press::kRiseLeastSamples);
+  EXPECT_EQ(p.measured_stiffness(), 0.0);
+  EXPECT_NEAR(p.rise_stiffness(), 8000.0, 1.0);
+  // A press that fits reports no rise.
+  Press slow;
+  ASSERT_EQ(slow.Configure(Config()), Status::kOk);
+  Vec3 at(0.0100001, 0.0, 0.05);
+  slow.Begin(Vec3::UnitX(), at, at, 0.003, true);
+  EXPECT_TRUE(PressOn(slow, wall, at) == Press::Progress::kReached);
+  EXPECT_NEAR(slow.measured_stiffness(), 8000.0, 1.0);
+  EXPECT_EQ(slow.rise_stiffness(), 0.0);
+}
+
 TEST(Press, LosesTheContactAfterThreeCyclesWithout) {
   Press p;
   ASSERT_EQ(p.Configure(Config()), Status::kOk);
