@@ -45,6 +45,14 @@ inline Mat3 Skew(const Vec3& a) {
   return m;
 }
 
+// The rotation a rotation vector stands for (its direction the axis, its norm the angle, rad):
+// the identity for the zero vector.
+inline Mat3 RotationFromVector(const Vec3& v) {
+  const double angle = v.norm();
+  if (angle == 0.0) return Mat3::Identity();
+  return Eigen::AngleAxisd(angle, v / angle).toRotationMatrix();
+}
+
 // Two unit vectors that complete the unit vector n to a right-handed orthonormal basis.
 inline void TangentBasis(const Vec3& n, Vec3& e1, Vec3& e2) {
   const Vec3 helper = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();

@@ -39,10 +39,7 @@ Mat3 DeviceToWorld() {
 Vec3 TiltFromStylus(const Quat& anchor, const Quat& now, const Vec3& anchor_tilt) {
   const Mat3 to_world = DeviceToWorld();
   const Mat3 turn = to_world * (now * anchor.conjugate()).toRotationMatrix() * to_world.transpose();
-  const double a = anchor_tilt.norm();
-  const Mat3 start = a > 0.0 ? Mat3(Eigen::AngleAxisd(a, anchor_tilt / a).toRotationMatrix())
-                             : Mat3(Mat3::Identity());
-  const Eigen::AngleAxisd tilt(turn * start);
+  const Eigen::AngleAxisd tilt(turn * RotationFromVector(anchor_tilt));
   return tilt.angle() * tilt.axis();
 }
 

@@ -105,9 +105,8 @@ Result<JointVector> Controller::JointsForTip(const Vec3& tip, const JointVector&
 }
 
 Mat3 Controller::ToolOrientation(const Vec3& tilt) const {
-  const double angle = tilt.norm();
-  if (angle == 0.0) return config_.tool_orientation;
-  return Eigen::AngleAxisd(angle, tilt / angle).toRotationMatrix() * config_.tool_orientation;
+  if (tilt.norm() == 0.0) return config_.tool_orientation;
+  return RotationFromVector(tilt) * config_.tool_orientation;
 }
 
 Vec3 Controller::BoundedTilt(const Vec3& tilt) const {
