@@ -44,6 +44,10 @@ target_link_libraries(motion_minimality PRIVATE tactus_core ${GLPK_LIBRARY} tact
 add_test(NAME bench.motion_minimality
          COMMAND motion_minimality --cases 6 --intervals 200 --max-gap 0.02 --check)
 set_tests_properties(bench.motion_minimality PROPERTIES TIMEOUT 600)
+# Issue 27's starts: braking towards a target between the two stops (one pulse).
+add_test(NAME bench.motion_minimality_braking
+         COMMAND motion_minimality --braking --cases 6 --intervals 200 --max-gap 0.02 --check)
+set_tests_properties(bench.motion_minimality_braking PROPERTIES TIMEOUT 600)
 
 # Property runs: randomised explorations (issue 10). Release only: a debug exploration is
 # ~100 times slower.

@@ -1,6 +1,6 @@
 // Independent check that the one-axis profiles are time-optimal from general starts.
 //
-//   motion_minimality [--cases N] [--seed S] [--intervals K] [--max-gap G] [--check]
+//   motion_minimality [--cases N] [--seed S] [--intervals K] [--max-gap G] [--braking] [--check]
 //
 // For a random case (limits, a start inside the limits, moving or not, a target) the
 // generator's duration T is compared with a lower bound on the true minimum found without
@@ -25,6 +25,9 @@
 // of area J h^2 / 4; |G| <= (h / 2) * integral |d|; and integral |d| = +-e + 2 * (the part of d
 // of the other sign), which a(t) in [-A, A] bounds by the chord's distance from -+A. The
 // last two make a hold at the acceleration limit exact.
+//
+// --braking draws only starts braking towards a target between their two stops (issue 27's
+// case, where the generator once took up to 28% longer than the minimum).
 #include <glpk.h>
 
 #include <algorithm>
@@ -48,9 +51,12 @@ struct Options {
   int intervals = 400;
   double max_gap = 0.005;
   bool check = false;
+  bool braking = false;
 };
 
 enum class Verdict { kFeasible, kInfeasible, kUndecided };
+
+constexpr int kLpTimeLimitMs = 20000;
 
 // Whether the relaxation admits a trajectory of `duration` from `start` to rest at `target`.
 Verdict Relaxation(const State& start, double target, const Limits& l, double duration,
@@ -142,6 +148,9 @@ Verdict Relaxation(const State& start, double target, const Limits& l, double du
   parm.msg_lev = GLP_MSG_OFF;
   parm.presolve = GLP_ON;
   parm.meth = GLP_DUALP;
+  // A simplex that has not decided in this long (seen once on a braking start, GLPK cycling
+  // on a badly scaled program) gives up: the verdict is then undecided, the conservative side.
+  parm.tm_lim = kLpTimeLimitMs;
   Verdict verdict = Verdict::kFeasible;
   if (glp_simplex(lp, &parm) != 0 || glp_get_status(lp) != GLP_OPT) {
     parm.meth = GLP_PRIMAL;
@@ -168,12 +177,14 @@ bool Parse(int argc, char** argv, Options& o) {
       o.intervals = static_cast<int>(std::strtol(argv[++i], nullptr, 10));
     } else if (arg == "--max-gap" && has_value) {
       o.max_gap = std::strtod(argv[++i], nullptr);
+    } else if (arg == "--braking") {
+      o.braking = true;
     } else if (arg == "--check") {
       o.check = true;
     } else {
       std::fprintf(stderr,
                    "usage: motion_minimality [--cases N] [--seed S] [--intervals K] "
-                   "[--max-gap G] [--check]\n");
+                   "[--max-gap G] [--braking] [--check]\n");
       return false;
     }
   }
@@ -197,8 +208,9 @@ int Run(const Options& o) {
   std::vector<double> gaps;
   for (long i = 0; i < o.cases; ++i) {
     const Limits l = testing::RandomLimits(r);
-    const State start = testing::RandomFeasibleState(r, l);
-    const double target = start.position + r.Uniform(-1.0, 1.0) * 20.0 * l.velocity;
+    State start = testing::RandomFeasibleState(r, l);
+    double target = start.position + r.Uniform(-1.0, 1.0) * 20.0 * l.velocity;
+    if (o.braking && !testing::RandomBrakingCase(r, l, start, target)) continue;
     const double t = Profile::ToPosition(start, target, l).value().duration();
     if (!(t > 0.0)) continue;
     ++done;
@@ -251,11 +263,11 @@ int Run(const Options& o) {
   for (double g : gaps) mean += g;
   if (!gaps.empty()) mean /= static_cast<double>(gaps.size());
   std::printf(
-      "motion_minimality: seed %lu, %ld cases from moving starts, K = %d intervals: no duration "
+      "motion_minimality: seed %lu, %ld cases from %s starts, K = %d intervals: no duration "
       "shorter than (1 - gap) T is feasible; gap mean %.2e, median %.2e, p99 %.2e, max %.2e; "
       "%ld above %.3g, %ld inconsistent; %ld LPs undecided (taken as feasible)\n",
-      o.seed, done, o.intervals, mean, at(0.5), at(0.99), gaps.empty() ? 0.0 : gaps.back(), over,
-      o.max_gap, inconsistent, undecided);
+      o.seed, done, o.braking ? "braking" : "moving", o.intervals, mean, at(0.5), at(0.99),
+      gaps.empty() ? 0.0 : gaps.back(), over, o.max_gap, inconsistent, undecided);
   if (o.check && (over > 0 || inconsistent > 0)) return 1;
   return 0;
 }

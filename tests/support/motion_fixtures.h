@@ -41,4 +41,27 @@ inline motion::State RandomFeasibleState(Random& random, const motion::Limits& l
   return {random.Uniform(-1.0, 1.0), random.Uniform(low, high), a0};
 }
 
+// A start braking towards a target between its two stops (issue 27): braking harder at once
+// stops short of it, letting the acceleration come to zero first and then stopping goes
+// beyond. Mirrored at random. False when the drawn limits leave no such case.
+inline bool RandomBrakingCase(Random& random, const motion::Limits& l, motion::State& start,
+                              double& target) {
+  const double sign = random.Uniform() < 0.5 ? -1.0 : 1.0;
+  const double a0 = -random.Uniform(0.05, 1.0) * l.acceleration;
+  const double v_lo = a0 * a0 / (2.0 * l.jerk);  // v at a = 0 stays >= 0
+  if (v_lo >= l.velocity) return false;
+  const double v0 = random.Uniform(v_lo, l.velocity);
+  const motion::State mirrored{0.0, v0, a0};
+  const double hard = motion::Profile::ToVelocity(mirrored, 0.0, l).value().End().position;
+  const motion::State at_zero = motion::Integrate(mirrored, l.jerk, -a0 / l.jerk);
+  const double soft =
+      at_zero.position +
+      motion::Profile::ToVelocity({0.0, at_zero.velocity, 0.0}, 0.0, l).value().End().position;
+  if (!(soft > hard)) return false;
+  const double d = hard + random.Uniform(0.01, 0.99) * (soft - hard);
+  start = {random.Uniform(-1.0, 1.0), sign * v0, sign * a0};
+  target = start.position + sign * d;
+  return true;
+}
+
 }  // namespace tactus::testing

@@ -88,6 +88,46 @@ double RestToRestPeak(double distance, const Limits& limits) {
   return std::cbrt(0.25 * distance * distance * j);  // (D sqrt(j) / 2)^(2/3)
 }
 
+// A start braking (mirrored: moving forwards or not, a0 < 0) whose target lies between the
+// two stops of the family below can reach it with one pulse: release the brake (jerk +j)
+// for `release` s, then brake to rest (PlanVelocityChange to 0: harder, held at the
+// acceleration limit if need be, then off). The acceleration never passes through zero on
+// the way, so the velocity falls monotonically; the family of a velocity peak at a = 0
+// needs two pulses there and is slower (the case: 14.31 ms against 18.24 ms).
+Shape OnePulse(const State& s, double release, const Limits& limits) {
+  const State r = Integrate(s, limits.jerk, release);
+  const VelocityChange c = PlanVelocityChange(r.velocity, r.acceleration, 0.0, limits);
+  return {r.position + Distance(c, r.velocity, r.acceleration), release + c.Duration()};
+}
+
+// The fastest vp of the two-pulse family where its displacement bulges over [0, v_s] (more
+// than one root can lie there): every bracketed root is refined and the fastest kept.
+template <typename F>
+double TwoPulsePeak(F residual, const State& s, const Limits& limits, double v_s, double at_zero,
+                    double at_vs, double rounding) {
+  constexpr int kSamples = 8;
+  double best_time = 1e300, vp = 0.0;
+  double lo = 0.0, f_lo = at_zero;
+  for (int k = 1; k <= kSamples; ++k) {
+    const double hi = v_s * k / kSamples;
+    const double f_hi = k == kSamples ? at_vs : residual(hi);
+    if ((f_lo <= 0.0) != (f_hi <= 0.0)) {
+      // A root in [lo, hi]: refine it with the function oriented upwards.
+      const double sign = f_lo <= 0.0 ? 1.0 : -1.0;
+      auto oriented = [&](double v) { return sign * residual(v); };
+      const double root = IncreasingRoot(oriented, lo, hi, sign * f_lo, sign * f_hi, rounding);
+      const double time = Unpadded(s, root, limits).duration;
+      if (time < best_time) {
+        best_time = time;
+        vp = root;
+      }
+    }
+    lo = hi;
+    f_lo = f_hi;
+  }
+  return vp;
+}
+
 }  // namespace
 
 void Profile::Push(double duration, double jerk, double end_acceleration) {
@@ -155,6 +195,18 @@ Result<Profile> Profile::ToPosition(const State& start, double target, const Lim
 
 Status Profile::PlanPosition(const State& start, double target, const Limits& limits, double hint,
                              Profile& p) {
+  return Plan(start, target, limits, hint, true, p);
+}
+
+double Profile::StretchFrom(const State& start, double target, const Limits& limits,
+                            const Profile& fastest, Profile& scratch) {
+  if (!fastest.one_pulse_) return fastest.duration();
+  if (Plan(start, target, limits, kNoHint, false, scratch) != Status::kOk) return 1e300;
+  return scratch.duration();
+}
+
+Status Profile::Plan(const State& start, double target, const Limits& limits, double hint,
+                     bool one_pulse, Profile& p) {
   // Velocity and acceleration below this fraction of their limits count as rest: the end
   // pins the target, so ignoring them moves nothing by more than ~1e-9 of a second's
   // travel at the limit.
@@ -163,6 +215,7 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
   p.count_ = 0;
   p.duration_ = 0.0;
   p.cruise_velocity_ = 0.0;
+  p.one_pulse_ = false;
   if (!ValidInput(start, target, limits)) return Status::kInvalidArgument;
   // Work mirrored so that v_s, the velocity where the acceleration first reaches zero,
   // is not negative; mirror the jerks back at the end.
@@ -223,27 +276,21 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
     const Solved r = up_to_vmax([&](double w) { return -residual(-w); }, 0.0, -at_zero, -hint_m);
     vp = -r.w;
     cruise = r.cruise;
-  } else {
-    constexpr int kSamples = 8;
-    double best_time = 1e300;
-    double lo = 0.0, f_lo = at_zero;
-    for (int k = 1; k <= kSamples; ++k) {
-      const double hi = v_s * k / kSamples;
-      const double f_hi = k == kSamples ? at_vs : residual(hi);
-      if ((f_lo <= 0.0) != (f_hi <= 0.0)) {
-        // A root in [lo, hi]: refine it with the function oriented upwards.
-        const double sign = f_lo <= 0.0 ? 1.0 : -1.0;
-        auto oriented = [&](double v) { return sign * residual(v); };
-        const double root = IncreasingRoot(oriented, lo, hi, sign * f_lo, sign * f_hi, rounding);
-        const double time = Unpadded(s, root, limits).duration;
-        if (time < best_time) {
-          best_time = time;
-          vp = root;
-        }
-      }
-      lo = hi;
-      f_lo = f_hi;
+  } else if (one_pulse && s.acceleration < 0.0 && s.velocity <= vmax) {
+    // The target lies between the stop that brakes harder at once (vp = 0) and the stop
+    // from v_s: the fastest way there is one braking pulse (see OnePulse). Its distance
+    // joins those two ends continuously as the release grows from 0 to -a0 / j.
+    const double release_max = -s.acceleration / j;
+    auto f = [&](double release) { return OnePulse(s, release, limits).distance - distance; };
+    const double f_end = f(release_max);
+    if (f_end >= 0.0) {
+      const double release = IncreasingRoot(f, 0.0, release_max, at_zero, f_end, rounding);
+      p.BuildOnePulse(s, release, m, target, limits);
+      return Status::kOk;
     }
+    vp = TwoPulsePeak(residual, s, limits, v_s, at_zero, at_vs, rounding);  // rounding at the end
+  } else {
+    vp = TwoPulsePeak(residual, s, limits, v_s, at_zero, at_vs, rounding);
   }
   p.Build(PlanVelocityChange(s.velocity, s.acceleration, vp, limits), vp, cruise, m, target,
           limits);
@@ -255,14 +302,28 @@ void Profile::Build(const VelocityChange& up, double vp, double cruise, double m
   AppendChange(up, vp);
   Push(cruise, 0.0, 0.0);
   AppendVelocityChange(vp, 0.0, 0.0, limits);
+  Mirror(m);
+  PinPosition(target);
+  cruise_velocity_ = m * vp;
+}
+
+void Profile::BuildOnePulse(const State& s, double release, double m, double target,
+                            const Limits& limits) {
+  const State r = Integrate(s, limits.jerk, release);
+  Push(release, limits.jerk, r.acceleration);
+  AppendVelocityChange(r.velocity, r.acceleration, 0.0, limits);
+  Mirror(m);
+  PinPosition(target);
+  one_pulse_ = true;
+}
+
+void Profile::Mirror(double m) {
   for (int i = 0; i < count_; ++i) {
     Segment& seg = segments_[static_cast<std::size_t>(i)];
     seg.jerk *= m;
     seg.end_acceleration *= m;
     seg.end_velocity *= m;
   }
-  PinPosition(target);
-  cruise_velocity_ = m * vp;
 }
 
 Result<Profile> Profile::ToPositionIn(const State& start, double target, const Limits& limits,
@@ -287,10 +348,21 @@ Status Profile::PlanPositionIn(const State& start, double target, const Limits& 
     p = fastest;
     return Status::kOk;
   }
+  double fastest_s = fastest.duration(), vp_opt = fastest.peak_velocity_target();
+  if (fastest.one_pulse_) {
+    // A one-pulse brake has no cruise to lengthen: the longer profiles are the two-pulse
+    // family's, from its own fastest on (planned into `p`, which it is then stretched
+    // from). The durations in between are blocked.
+    if (Plan(start, target, limits, kNoHint, false, p) != Status::kOk ||
+        duration < p.duration() * (1.0 - 1e-12))
+      return Status::kInvalidArgument;
+    if (duration <= p.duration() * (1.0 + 1e-12)) return Status::kOk;
+    fastest_s = p.duration();
+    vp_opt = p.peak_velocity_target();
+  }
   const double distance = target - start.position;
   // Lower |vp| between the optimum and zero, cruising longer: total time grows from the
   // minimum towards infinity as vp -> 0 (when stopping now falls short of the target).
-  const double vp_opt = fastest.peak_velocity_target();
   if (vp_opt == 0.0) return Status::kInvalidArgument;
   auto excess = [&](double vp) {  // duration(vp) - duration, decreasing in |vp|
     const Shape s = Unpadded(start, vp, limits);
@@ -299,7 +371,7 @@ Status Profile::PlanPositionIn(const State& start, double target, const Limits& 
   auto finish = [&](double vp) { return FinishIn(start, target, limits, duration, vp, p); };
   // In u = |vp| / |vp_opt| in (0, 1], -excess is increasing.
   auto g = [&](double u) { return -excess(u * vp_opt); };
-  const double ghi = duration - fastest.duration();  // g(1): the fastest profile
+  const double ghi = duration - fastest_s;  // g(1): the fastest profile
   // The previous cycle's cruise velocity, as a fraction of this cycle's fastest: when the
   // root is next to it (the re-plan of a synchronised move) the wide bracket below is
   // never needed.
@@ -337,6 +409,7 @@ Status Profile::FinishIn(const State& start, double target, const Limits& limits
   p.start_ = start;
   p.count_ = 0;
   p.duration_ = 0.0;
+  p.one_pulse_ = false;
   p.AppendChange(up, vp);
   p.Push(std::fmax(0.0, cruise), 0.0, 0.0);
   p.AppendVelocityChange(vp, 0.0, 0.0, limits);

@@ -1,15 +1,20 @@
 // One degree of freedom of the trajectory generator: a time-optimal, jerk-limited
 // profile from any state (p, v, a) to a target position at rest, or to a target velocity.
 //
-// A time-optimal profile has jerk +-j or 0 on at most 7 segments, and its velocity peak
-// vp is reached with a = 0. It is therefore
+// A time-optimal profile has jerk +-j or 0 on at most 7 segments. Mostly its velocity peak
+// vp is reached with a = 0, and it is
 //   a velocity change (v0, a0) -> (vp, 0)   at most 3 segments: ramp, hold at +-a_max, ramp
 //   a cruise at vp                          (only when vp is the velocity limit)
 //   a velocity change (vp, 0) -> (0, 0)     3 segments
 // The displacement grows monotonically with vp, so the minimum-time vp is a root of a
-// monotone function, found by safeguarded regula falsi. A longer, prescribed duration (to
-// finish with other axes) lowers |vp| and lengthens the cruise. A state outside the
-// limits (|v| > v_max, |a| > a_max) brakes into them within the first ramp.
+// monotone function, found by safeguarded regula falsi. The one exception is a start that
+// is braking towards a target between its two stops (braking harder at once falls short,
+// letting the acceleration come to zero first overshoots): there the velocity has no peak
+// and the profile is one braking pulse (release the brake, brake harder, release to rest),
+// whose release time is the root of a monotone function instead; the family above would
+// need two pulses there. A longer, prescribed duration (to finish with other axes) lowers
+// |vp| and lengthens the cruise. A state outside the limits (|v| > v_max, |a| > a_max)
+// brakes into them within the first ramp.
 #pragma once
 
 #include <array>
@@ -77,6 +82,12 @@ class Profile {
                              Profile& out);
   static Status PlanPositionIn(const State& start, double target, const Limits& limits,
                                double duration, const Profile& fastest, double hint, Profile& out);
+  // The shortest duration that PlanPositionIn can stretch `fastest` (PlanPosition's result
+  // for the same input) to: its own duration, except for a one-pulse brake, whose longer
+  // profiles begin at the two-pulse family's fastest (1e300 when there is none), which is
+  // planned into `scratch` (not on the stack: the M7's control step has a stack bound).
+  static double StretchFrom(const State& start, double target, const Limits& limits,
+                            const Profile& fastest, Profile& scratch);
   // The time-optimal profile from `start` to `velocity` with zero acceleration.
   static Result<Profile> ToVelocity(const State& start, double velocity, const Limits& limits);
 
@@ -92,8 +103,11 @@ class Profile {
   // at the velocity extremum inside each segment).
   double PeakVelocity() const;
   double PeakAcceleration() const;
-  // The cruise velocity of a position profile (its velocity at the peak).
+  // The cruise velocity of a position profile (its velocity at the peak; 0 for a one-pulse
+  // brake, which has none).
   double peak_velocity_target() const { return cruise_velocity_; }
+  // Whether this is the one-pulse brake (no velocity peak; see the top of this file).
+  bool one_pulse() const { return one_pulse_; }
 
  private:
   void Push(double duration, double jerk, double end_acceleration);
@@ -105,6 +119,13 @@ class Profile {
   // vp, cruise, stop; mirrored back and pinned on the target.
   void Build(const VelocityChange& up, double vp, double cruise, double m, double target,
              const Limits& limits);
+  // The one-pulse brake from the mirrored start `s`: release for `release` s, then brake to
+  // rest; mirrored back and pinned on the target.
+  void BuildOnePulse(const State& s, double release, double m, double target, const Limits& limits);
+  void Mirror(double m);
+  // PlanPosition, with the one-pulse brake allowed or not (the stretch's two-pulse family).
+  static Status Plan(const State& start, double target, const Limits& limits, double hint,
+                     bool one_pulse, Profile& out);
   // The stretched profile of PlanPositionIn once its cruise velocity `vp` is known.
   static Status FinishIn(const State& start, double target, const Limits& limits, double duration,
                          double vp, Profile& out);
@@ -114,6 +135,7 @@ class Profile {
   int count_ = 0;
   double duration_ = 0.0;
   double cruise_velocity_ = 0.0;
+  bool one_pulse_ = false;
 };
 
 // Advances a state by `t` under constant jerk (exact cubic integration).

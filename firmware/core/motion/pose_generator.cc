@@ -67,8 +67,11 @@ void PoseGenerator::ToPose(const PoseState& current, const Vec3& tip, const Vec3
     const double move_s = out.remaining_s;
     if (move_s < turn.remaining_s - kSameTimeS) {
       SetTip(tip_.ToPositionIn(current.tip, tip, turn.remaining_s, dt), out);
-    } else if (turn.remaining_s < move_s - kSameTimeS) {
-      turn = tilt_.ToPositionIn(current.tilt, tilt, move_s, dt);
+    }
+    // The tip can come out longer than asked (a braking tip cannot take every longer time:
+    // jerk_profile.h); the turn then takes the tip's time.
+    if (turn.remaining_s < out.remaining_s - kSameTimeS) {
+      turn = tilt_.ToPositionIn(current.tilt, tilt, out.remaining_s, dt);
     }
     if (std::fabs(out.remaining_s - turn.remaining_s) > kSameTimeS) out.sync = Sync::kPartial;
   }

@@ -134,12 +134,19 @@ class TrajectoryGenerator {
       if (Profile::PlanPosition(start, length, line, hint_line_, fastest_[0]) == Status::kOk) {
         if (fastest_[0].duration() >= duration - 1e-9)
           return Finish(current, direction, fastest_[0], dt, Sync::kPhase);
+        if (Profile::PlanPositionIn(start, length, line, duration, fastest_[0], Profile::kNoHint,
+                                    slowed_[0]) == Status::kOk)
+          return Finish(current, direction, slowed_[0], dt, Sync::kPhase);
+        // A one-pulse brake cannot take a time between its own and its two-pulse family's
+        // fastest: it takes the end of that interval (at least `duration`, as asked).
+        const double from = Profile::StretchFrom(start, length, line, fastest_[0], slowed_[0]);
+        if (from > duration && from < 1e300 &&
+            Profile::PlanPositionIn(start, length, line, from, fastest_[0], Profile::kNoHint,
+                                    slowed_[0]) == Status::kOk)
+          return Finish(current, direction, slowed_[0], dt, Sync::kPhase);
         // A line that cannot take that long (it would first have to overshoot) keeps its
         // own minimum time, and says so.
-        if (Profile::PlanPositionIn(start, length, line, duration, fastest_[0], Profile::kNoHint,
-                                    slowed_[0]) != Status::kOk)
-          return Finish(current, direction, fastest_[0], dt, Sync::kPartial);
-        return Finish(current, direction, slowed_[0], dt, Sync::kPhase);
+        return Finish(current, direction, fastest_[0], dt, Sync::kPartial);
       }
     }
     return TimeSynced(current, target, dt, duration, false);
@@ -279,6 +286,28 @@ class TrajectoryGenerator {
     return Keep(step);
   }
 
+  // The common duration from `slowest` on that every axis can be stretched to: an axis on a
+  // one-pulse brake cannot take a time between its own and its two-pulse family's fastest,
+  // so a common time in there moves to the end of that interval (each axis moves it at
+  // most once, and only later).
+  double PastBlockedTimes(const State& current, const Vec& target, double slowest) {
+    for (int pass = 0; pass < N; ++pass) {
+      bool moved = false;
+      for (int i = 0; i < N; ++i) {
+        const Profile& fastest = fastest_[Idx(i)];
+        if (!fastest.one_pulse() || fastest.duration() >= slowest - 1e-9) continue;
+        const double from = Profile::StretchFrom(StateOf(current, i), target(i), Capped(i), fastest,
+                                                 slowed_[Idx(i)]);
+        if (from > slowest && from < 1e300) {
+          slowest = from;
+          moved = true;
+        }
+      }
+      if (!moved) break;
+    }
+    return slowest;
+  }
+
   // Every axis on its own profile, the faster ones stretched to the slowest's time (or to
   // `at_least`, if longer); `keep`: the plan is kept for the next cycles.
   Step TimeSynced(const State& current, const Vec& target, double dt, double at_least, bool keep) {
@@ -292,6 +321,7 @@ class TrajectoryGenerator {
       hint_vp_[Idx(i)] = fastest_[Idx(i)].peak_velocity_target();
       slowest = std::fmax(slowest, fastest_[Idx(i)].duration());
     }
+    slowest = PastBlockedTimes(current, target, slowest);
     step.sync = Sync::kTime;
     std::array<const Profile*, kAxes> profiles;
     for (int i = 0; i < N; ++i) {

@@ -110,6 +110,74 @@ TEST(JerkProfile, ReachesATargetVelocity) {
   }
 }
 
+// The case of issue 27, found against Ruckig: braking (v0 < 0, a0 > 0: the velocity is
+// coming up to zero) towards a target 41 um behind, between braking harder at once (short)
+// and letting the acceleration come to zero first (beyond). The minimum is one braking
+// pulse of 14.31 ms that never passes through zero acceleration; the family of a velocity
+// peak at a = 0 takes 18.24 ms with two pulses.
+TEST(JerkProfile, ABrakingStartReachesATargetBetweenItsStopsInOnePulse) {
+  const Limits l{0.08, 0.8, 100.0};
+  const State start{0.0817649, -0.0065840, 0.52567};
+  const double target = 0.0817242;
+  const Result<Profile> p = Profile::ToPosition(start, target, l);
+  ASSERT_TRUE(p.ok());
+  EXPECT_TRUE(p.value().one_pulse());
+  EXPECT_NEAR(p.value().duration(), 0.0143122, 1e-6);
+  ExpectArrives(p.value(), target, l, true);
+  // The acceleration keeps its sign (positive here) until the end; the velocity rises
+  // monotonically to zero.
+  double last_v = start.velocity;
+  for (int k = 1; k < 200; ++k) {
+    const State s = p.value().At(p.value().duration() * k / 200.0);
+    EXPECT_GT(s.acceleration, 0.0);
+    EXPECT_GE(s.velocity, last_v - 1e-15);
+    EXPECT_LE(s.velocity, 1e-15);
+    last_v = s.velocity;
+  }
+  // The two-pulse family's fastest (where a longer stretch begins) is the 18.24 ms.
+  Profile scratch;
+  EXPECT_NEAR(Profile::StretchFrom(start, target, l, p.value(), scratch), 0.01824, 1e-4);
+  EXPECT_FALSE(scratch.one_pulse());
+}
+
+// Braking starts with a target between their two stops, drawn over random limits: the
+// one-pulse brake arrives within the limits, is never slower than the two-pulse family,
+// and durations from the two-pulse family's fastest on can be taken (those between are
+// blocked, and refused, never given wrong).
+TEST(JerkProfile, EveryBrakingStartBetweenItsStopsTakesOnePulse) {
+  Random random(36);
+  int eligible = 0, one_pulse = 0, faster = 0;
+  for (int i = 0; i < kCases / 4; ++i) {
+    const Limits l = RandomLimits(random);
+    State start;
+    double target = 0.0;
+    if (!testing::RandomBrakingCase(random, l, start, target)) continue;
+    ++eligible;
+    const Result<Profile> p = Profile::ToPosition(start, target, l);
+    ASSERT_TRUE(p.ok());
+    ExpectArrives(p.value(), target, l, true);
+    if (!p.value().one_pulse()) continue;
+    ++one_pulse;
+    Profile scratch;
+    const double from = Profile::StretchFrom(start, target, l, p.value(), scratch);
+    EXPECT_GE(from, p.value().duration() * (1.0 - 1e-12));
+    if (from > p.value().duration() * (1.0 + 1e-6)) ++faster;
+    const double inside = 0.5 * (p.value().duration() + from);
+    if (from > p.value().duration() * (1.0 + 1e-6)) {
+      EXPECT_FALSE(Profile::ToPositionIn(start, target, l, inside).ok());
+    }
+    const double longer = from * 1.5;
+    const Result<Profile> stretched = Profile::ToPositionIn(start, target, l, longer);
+    if (stretched.ok()) {
+      EXPECT_NEAR(stretched.value().duration(), longer, 1e-9 * longer);
+      ExpectArrives(stretched.value(), target, l, true);
+    }
+  }
+  EXPECT_GE(eligible, kCases / 8);
+  EXPECT_EQ(one_pulse, eligible);
+  EXPECT_GE(faster, one_pulse / 2);
+}
+
 TEST(JerkProfile, RejectsBadInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Limits good;

@@ -224,9 +224,9 @@ TEST(TrajectoryGenerator, AStretchedPlanArrivesAtTheGivenTime) {
       const double left = duration - cycle * kDt;
       const Gen3::Step step = gen.ToPositionIn(state, target, left, kDt);
       EXPECT_EQ(step.status, Status::kOk);
-      // In its last ~90 ms a stretched line brakes on a profile the minimum-time family does
-      // not hold (issue 27: one braking pulse that never returns to zero acceleration), so a
-      // fresh plan from there takes up to one cycle longer than the stretched plan had left.
+      // In its last ~90 ms, while the stretched line brakes, a fresh plan from its state can
+      // come out microseconds longer than the stretched plan had left (a braking axis cannot
+      // take every longer time: jerk_profile.h, StretchFrom); bounded here by two cycles.
       if (left > 0.1) {
         EXPECT_NEAR(step.remaining_s, left, 1e-6) << "trial " << trial << " cycle " << cycle;
       } else {
@@ -246,6 +246,45 @@ TEST(TrajectoryGenerator, AStretchedPlanArrivesAtTheGivenTime) {
     EXPECT_LT(state.velocity.norm(), 1e-9);
     EXPECT_LE(worst_ratio, 1.0 + 1e-6);
   }
+}
+
+// Issue 27's braking axis (one pulse, 14.31 ms; longer profiles only from 18.24 ms) beside an
+// axis that needs 16 ms from rest: the common time cannot be 16 ms, so both take 18.24 ms
+// and arrive together (not one axis on its own time).
+TEST(TrajectoryGenerator, ACommonTimeThatABrakingAxisCannotTakeMovesPastIt) {
+  Gen3 gen;
+  std::array<Limits, 3> limits;
+  limits.fill(Limits{0.08, 0.8, 100.0});
+  ASSERT_EQ(gen.SetLimits(limits), Status::kOk);
+  Gen3::State state;
+  state.position = Vec(0.0817649, 0.0, 0.0);
+  state.velocity = Vec(-0.0065840, 0.0, 0.0);
+  state.acceleration = Vec(0.52567, 0.0, 0.0);
+  const double quarter = 0.004;  // a 16 ms rest-to-rest move: 2 j (T / 4)^3
+  const Vec target(0.0817242, 2.0 * 100.0 * quarter * quarter * quarter, 0.0);
+  const Profile braking =
+      Profile::ToPosition({state.position(0), state.velocity(0), state.acceleration(0)}, target(0),
+                          limits[0])
+          .value();
+  ASSERT_TRUE(braking.one_pulse());
+  Profile scratch;
+  const double two_pulse =
+      Profile::StretchFrom({state.position(0), state.velocity(0), state.acceleration(0)}, target(0),
+                           limits[0], braking, scratch);
+  const Gen3::Step first = gen.ToPosition(state, target, kDt);
+  EXPECT_EQ(first.sync, Sync::kTime);
+  EXPECT_NEAR(first.remaining_s, two_pulse, 1e-9);
+  // Followed to the end (the kept plan): both axes arrive at that time, not before.
+  const int cycles = static_cast<int>(std::ceil(first.remaining_s / kDt - 1e-9));
+  state = first.next;
+  for (int cycle = 1; cycle < cycles; ++cycle) {
+    if (cycle == cycles - 2) {
+      EXPECT_GT(std::fabs(state.position(1) - target(1)), 1e-12);
+    }
+    state = gen.ToPosition(state, target, kDt).next;
+  }
+  EXPECT_LT((state.position - target).norm(), 1e-9);
+  EXPECT_LT(state.velocity.norm(), 1e-9);
 }
 
 // A duration at or below the minimum is the fastest plan: ToPosition's step.
