@@ -23,6 +23,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/dwell_test.cc
   unit/explore/explorer_test.cc
   unit/explore/escape_test.cc
+  unit/explore/recovery_test.cc
   unit/explore/follow_test.cc
   unit/explore/force_loop_test.cc
   unit/explore/plane_planner_test.cc

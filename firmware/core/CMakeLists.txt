@@ -14,6 +14,7 @@ add_library(tactus_core STATIC
   controller.cc
   explore/back_off.cc
   explore/escape.cc
+  explore/recovery.cc
   explore/transit.cc
   explore/explorer.cc
   explore/explorer_config.cc

@@ -24,8 +24,7 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   const Status s = config.Validate();
   if (s != Status::kOk) return s;
   // Each skill its share; the first refusal is returned.
-  Status skill = escape_.Configure(EscapeConfigOf(config));
-  if (skill == Status::kOk) skill = backoff_.Configure(BackOffConfigOf(config));
+  Status skill = recovery_.Configure(config);
   if (skill == Status::kOk) skill = transit_.Configure(TransitConfigOf(config));
   if (skill == Status::kOk) skill = press_.Configure(PressConfigOf(config));
   if (skill == Status::kOk) skill = follow_.Configure(FollowConfigOf(config));
@@ -52,11 +51,10 @@ void Explorer::Start(const Vec3& tip) {
   reading_jumps_ = 0;
   follow_.ResetRun();
   transit_.ResetHits();
-  backoff_from_ = PlaneSweep::BackedOffFrom::kPlane;
+  recovery_.Reset();
   phase_ = Phase::kSides;
   pool_.Reset(config_.default_stiffness);
   rise_pool_.Reset(config_.default_stiffness);
-  escape_.Reset();
   recorder_.Clear();
   undercut_.Reset();
   trapped_ = false;
@@ -87,10 +85,9 @@ void Explorer::AddWaypoint(const Vec3& p) {
 
 Vec3 Explorer::Outward() const { return sweep_.Outward(commanded_); }
 
-bool Explorer::Near(const Vec3& p) const {
-  return p.z() < config_.safe_z - 1e-3 &&
-         (p.head<2>() - sweep_.centre()).norm() < config_.search_radius - 1e-3;
-}
+NearZone Explorer::Zone() const { return {sweep_.centre(), config_.search_radius, config_.safe_z}; }
+
+bool Explorer::Near(const Vec3& p) const { return Zone().Near(p); }
 
 void Explorer::PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const {
   out.mode = MotionMode::kPosition;
@@ -132,7 +129,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   // Where the tip went (an escape retraces it, so not while it does: its points are indexed
   // from the newest).
   if (state_ != State::kIdle && state_ != State::kDone && state_ != State::kEscape)
-    escape_.Remember(in.commanded);
+    recovery_.Remember(in.commanded);
   UpdateState(in, out);
   // A held contact goes out when this update recorded none.
   ContactPoint released;
@@ -194,23 +191,42 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
     case State::kEscape:
       UpdateEscape(in, out);
       break;
-    case State::kBackOff: {
-      const BackOff::Progress progress =
-          backoff_.Update(in.commanded, AtRest(in), in.in_contact, in.force.norm(), in.dt);
-      if (progress == BackOff::Progress::kWedged) {
-        BeginEscape(in, out, Reason::kUnexpectedContact);
-        break;
-      }
-      PositionTarget(backoff_.Target(), backoff_capped_, out);
-      if (progress == BackOff::Progress::kMoving) break;
-      if (progress == BackOff::Progress::kStillTouching) {
-        BeginBackOff(in.force, Vec3::Zero(), follow_.last_normal(), in.force.norm(), out,
-                     backoff_reason_);
-        break;
-      }
-      BackedOff(out);
+    case State::kBackOff:
+      Apply(recovery_.UpdateBackOff(in.commanded, AtRest(in), in.in_contact, in.force, in.dt,
+                                    follow_.last_normal(), Outward(), Zone()),
+            out);
       break;
-    }
+  }
+}
+
+void Explorer::Apply(Recovery::Step step, ExplorerOutputs& out) {
+  if (recovery_.escape_begun()) DropPending();
+  switch (step) {
+    case Recovery::Step::kBackingOff:
+      if (recovery_.entered()) Enter(State::kBackOff, recovery_.reason(), out);
+      PositionTarget(recovery_.target(), recovery_.capped(), out);
+      return;
+    case Recovery::Step::kEscaping:
+      if (recovery_.entered()) Enter(State::kEscape, recovery_.reason(), out);
+      PositionTarget(recovery_.target(), true, out);
+      return;
+    case Recovery::Step::kTrapped:
+      StopTrapped(out);
+      return;
+    case Recovery::Step::kClear:
+      PositionTarget(recovery_.target(), recovery_.capped(), out);
+      BackedOff(out);
+      return;
+    case Recovery::Step::kEscaped:
+      // Out. The place it got stuck in is left, as after any back-off there.
+      PositionTarget(recovery_.target(), true, out);
+      if (phase_ == Phase::kTop) {
+        NextTopPoint(out, Reason::kEscaped);
+        return;
+      }
+      sweep_.RiseWide();
+      GiveUpPlane(out, Reason::kEscaped);
+      return;
   }
 }
 
@@ -220,9 +236,9 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
     NextTopPoint(out, Reason::kTopContact);
     return;
   }
-  const bool out_of_reach =
-      backoff_reason_ == Reason::kShaftContact || backoff_reason_ == Reason::kUndercut;
-  switch (sweep_.BackedOff(backoff_from_, out_of_reach)) {
+  const Reason why = recovery_.backoff_reason();
+  const bool out_of_reach = why == Reason::kShaftContact || why == Reason::kUndercut;
+  switch (sweep_.BackedOff(recovery_.from(), out_of_reach)) {
     case PlaneSweep::AfterBackOff::kSearchHere:
       out.request_rezero = true;
       rezero_cycles_ = 0;
@@ -260,9 +276,9 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
   BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, in.force.norm(), out,
                Reason::kUnexpectedContact);
   if (at_plane) {
-    backoff_from_ = PlaneSweep::BackedOffFrom::kSearchHere;
+    recovery_.set_from(PlaneSweep::BackedOffFrom::kSearchHere);
   } else if (to_plane) {
-    backoff_from_ = PlaneSweep::BackedOffFrom::kWay;
+    recovery_.set_from(PlaneSweep::BackedOffFrom::kWay);
   }
 }
 
@@ -511,7 +527,7 @@ void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Re
   // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
   // and the plane's centre can be far off early in the first plane.
   BeginBackOff(Vec3::Zero(), Vec3::Zero(), follow_.last_normal(), in.force.norm(), out, reason);
-  backoff_from_ = PlaneSweep::BackedOffFrom::kSearchHere;
+  recovery_.set_from(PlaneSweep::BackedOffFrom::kSearchHere);
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {
@@ -535,16 +551,9 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
                             double force_n, ExplorerOutputs& out, Reason reason) {
-  // A fresh back-off starts clean; one after an escape without a free path keeps what the
-  // first one knew about the transit it came from.
-  if (state_ != State::kBackOff && state_ != State::kEscape)
-    backoff_from_ = PlaneSweep::BackedOffFrom::kPlane;
-  backoff_.Begin(commanded_, away, pushing, fallback, force_n, state_ == State::kBackOff);
-  backoff_reason_ = reason;
-  // Capped near the object as a transit's leg.
-  backoff_capped_ = Near(backoff_.Target()) || Near(commanded_);
-  Enter(State::kBackOff, reason, out);
-  PositionTarget(backoff_.Target(), backoff_capped_, out);
+  Apply(
+      recovery_.BeginBackOff(state_, commanded_, away, pushing, fallback, force_n, reason, Zone()),
+      out);
 }
 
 void Explorer::DropPending() { recorder_.Drop(); }
@@ -575,43 +584,13 @@ void Explorer::StopTrapped(ExplorerOutputs& out) {
 }
 
 void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
-  // A back-off that meets the object again had the tool wedged (a tip between a handle and
-  // its mug): what the follow still holds may have been measured with the shaft touching.
-  DropPending();
-  switch (escape_.Begin(commanded_, in.force.norm(), state_ == State::kEscape)) {
-    case Escape::Start::kTrapped:
-      StopTrapped(out);
-      return;
-    case Escape::Start::kNoPath:  // along the force
-      BeginBackOff(in.force, Vec3::Zero(), Outward(), in.force.norm(), out, reason);
-      return;
-    case Escape::Start::kEscaping:
-      break;
-  }
-  Enter(State::kEscape, reason, out);
-  out.mode = MotionMode::kPosition;
-  out.target = escape_.Target();
-  out.speed_cap = config_.near_transit_speed;
+  Apply(recovery_.BeginEscape(state_, commanded_, in.force, Outward(), reason, Zone()), out);
 }
 
 void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
-  const Escape::Progress progress =
-      escape_.Update(in.commanded, AtRest(in), in.in_contact, in.force.norm(), in.dt);
-  out.mode = MotionMode::kPosition;
-  out.target = escape_.Target();
-  out.speed_cap = config_.near_transit_speed;
-  if (progress == Escape::Progress::kBlocked) {
-    BeginEscape(in, out, Reason::kUnexpectedContact);
-    return;
-  }
-  if (progress == Escape::Progress::kMoving) return;
-  // Out. The place it got stuck in is left, as after any back-off there.
-  if (phase_ == Phase::kTop) {
-    NextTopPoint(out, Reason::kEscaped);
-    return;
-  }
-  sweep_.RiseWide();
-  GiveUpPlane(out, Reason::kEscaped);
+  Apply(recovery_.UpdateEscape(in.commanded, AtRest(in), in.in_contact, in.force, in.dt, Outward(),
+                               Zone()),
+        out);
 }
 
 void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
@@ -624,7 +603,7 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
 }
 
 void Explorer::PlanNext(ExplorerOutputs& out, const PlanReasons& reasons) {
-  escape_.Succeeded();
+  recovery_.Succeeded();
   recorder_.Flush();
   PlaneSweep::Waypoints way;
   if (!sweep_.Next(commanded_, way)) {

@@ -26,17 +26,16 @@
 
 #include "common/math.h"
 #include "common/status.h"
-#include "firmware/core/explore/back_off.h"
 #include "firmware/core/explore/contact_checks.h"
 #include "firmware/core/explore/contact_point.h"
 #include "firmware/core/explore/contact_recorder.h"
 #include "firmware/core/explore/dwell.h"
-#include "firmware/core/explore/escape.h"
 #include "firmware/core/explore/explorer_config.h"
 #include "firmware/core/explore/follow.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
+#include "firmware/core/explore/recovery.h"
 #include "firmware/core/explore/top_probe.h"
 #include "firmware/core/explore/transit.h"
 #include "firmware/core/explore/types.h"
@@ -87,7 +86,7 @@ class Explorer {
   // contacts dropped as possibly the shaft's, escapes along the free path.
   std::uint16_t unreachable() const { return sweep_.unreachable(); }
   std::uint32_t contacts_dropped() const { return recorder_.dropped(); }
-  std::uint32_t escapes() const { return escape_.total(); }
+  std::uint32_t escapes() const { return recovery_.escapes(); }
   const PlanePlanner& planner() const { return sweep_.planner(); }
   std::uint16_t planes_closed() const {
     return static_cast<std::uint16_t>(sweep_.planner().count());
@@ -125,6 +124,7 @@ class Explorer {
   }
   void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
   void AddWaypoint(const Vec3& p);
+  NearZone Zone() const;  // where moves run capped, round the plane's centre
   bool Near(const Vec3& p) const;
   Vec3 Outward() const;  // horizontal, from the plane's centre to the tip
   // A position move to `target`, at near_transit_speed when `capped`.
@@ -149,10 +149,8 @@ class Explorer {
   void NextTopPoint(ExplorerOutputs& out, Reason reason);
   // `counts`: towards the give-up limit, and an empty plane (not one out of reach).
   void GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts = true);
-  // Backs off (explore/back_off.h) along `away` (the measured force; zero to take
-  // `fallback`); along `fallback` when the force is too small to give a direction; and
-  // straight back against `pushing` (the direction a press pushes in; zero for none) when the
-  // direction would go on along it. `force_n`: the force on the tip now.
+  // Backs off (Recovery::BeginBackOff: along `away`, `fallback` or against `pushing`).
+  // `force_n`: the force on the tip now.
   void BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback, double force_n,
                     ExplorerOutputs& out, Reason reason);
   // A back-off ended clear: on with what it backed off from.
@@ -175,10 +173,12 @@ class Explorer {
   void DropPending();
   // Every way out it knows ran into something: stop and hold, never push harder.
   void StopTrapped(ExplorerOutputs& out);
-  // Leaves along the free path (explore/escape.h), or, without one, backs off along the
-  // force.
+  // Leaves along the free path, or, without one, backs off along the force
+  // (Recovery::BeginEscape).
   void BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason);
   void UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out);
+  // Enters the state a recovery step names and does what its end leads to.
+  void Apply(Recovery::Step step, ExplorerOutputs& out);
 
   void UpdateState(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -212,15 +212,9 @@ class Explorer {
   int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   std::uint32_t reading_jumps_ = 0;
-  // What a back-off backed off from (PlaneSweep::BackedOff decides what comes after it).
-  PlaneSweep::BackedOffFrom backoff_from_ = PlaneSweep::BackedOffFrom::kPlane;
-  Reason backoff_reason_ = Reason::kNone;
-
-  // The contacts held back, the escape along the free path.
+  // The contacts held back; the back-off and the escape along the free path.
   ContactRecorder recorder_;
-  Escape escape_;
-  explore::BackOff backoff_;
-  bool backoff_capped_ = false;  // the back-off runs at near_transit_speed
+  Recovery recovery_;
   UndercutCheck undercut_;
   bool trapped_ = false;
 
