@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -200,6 +201,13 @@ std::string ResolveObject(const std::string& name, ObjectStore& store, const sim
   if (stl) {
     problem = store.mesh.LoadStl(name);
     if (!problem.empty()) return problem;
+    // A mesh taken after a repair says so, in one line (once: a command that resolves the
+    // object again for its metrics does not repeat it).
+    static std::string said;
+    if (!store.mesh.repair_note().empty() && store.mesh.repair_note() != said) {
+      std::fprintf(stderr, "%s\n", store.mesh.repair_note().c_str());
+      said = store.mesh.repair_note();
+    }
     shape = &store.mesh;
     return "";
   }

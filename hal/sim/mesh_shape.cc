@@ -145,7 +145,154 @@ std::vector<std::uint32_t> WeldCorners(const std::vector<std::array<Vec3, 3>>& t
   return id;
 }
 
+// The repair of a refused mesh (MeshShape::SetTriangles): near-duplicate vertices welded,
+// facets with a repeated vertex dropped, zero-area facets on a line dropped by splitting
+// their neighbour across the long edge.
+constexpr std::size_t kMaxSplits = 1000;  // more zero-area facets than this: left refused
+
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) {
+    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
+  }
+  std::uint32_t Find(std::uint32_t i) {
+    while (parent[i] != i) {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  }
+  void Join(std::uint32_t a, std::uint32_t b) {  // the lower index represents the set
+    a = Find(a);
+    b = Find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// Each vertex's representative among those within `tolerance` of it (transitively): a grid
+// of cells `tolerance` wide, each vertex compared with the vertices of its 27 cells.
+std::vector<std::uint32_t> NearDuplicates(const std::vector<Vec3>& vertices, double tolerance) {
+  using Cell = std::array<std::int64_t, 3>;
+  auto cell_of = [&](const Vec3& p) {
+    return Cell{static_cast<std::int64_t>(std::floor(p.x() / tolerance)),
+                static_cast<std::int64_t>(std::floor(p.y() / tolerance)),
+                static_cast<std::int64_t>(std::floor(p.z() / tolerance))};
+  };
+  std::vector<std::pair<Cell, std::uint32_t>> cells(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    cells[i] = {cell_of(vertices[i]), static_cast<std::uint32_t>(i)};
+  std::sort(cells.begin(), cells.end());
+  UnionFind sets(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const Cell c = cell_of(vertices[i]);
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          const Cell n{c[0] + dx, c[1] + dy, c[2] + dz};
+          auto it =
+              std::lower_bound(cells.begin(), cells.end(), std::pair<Cell, std::uint32_t>(n, 0));
+          for (; it != cells.end() && it->first == n; ++it) {
+            if (it->second != i && (vertices[it->second] - vertices[i]).norm() <= tolerance)
+              sets.Join(static_cast<std::uint32_t>(i), it->second);
+          }
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> rep(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    rep[i] = sets.Find(static_cast<std::uint32_t>(i));
+  return rep;
+}
+
+bool ZeroArea(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return !((b - a).cross(c - a).norm() > 1e-18);
+}
+
 }  // namespace
+
+std::string MeshShape::RepairText(const Repairs& r) {
+  std::string text;
+  auto add = [&](std::size_t n, const char* one, const char* many) {
+    if (n == 0) return;
+    text += text.empty() ? "" : ", ";
+    text += std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  add(r.welded_vertices, "near-duplicate vertex welded", "near-duplicate vertices welded");
+  add(r.dropped_facets, "degenerate (zero-area) facet dropped",
+      "degenerate (zero-area) facets dropped");
+  add(r.split_facets, "neighbour split to drop one", "neighbours split to drop them");
+  return text;
+}
+
+std::vector<std::array<Vec3, 3>> MeshShape::Repair(
+    const std::vector<std::array<Vec3, 3>>& triangles, Repairs& done) {
+  std::vector<Vec3> vertices;
+  const std::vector<std::uint32_t> corner = WeldCorners(triangles, vertices);
+  const std::vector<std::uint32_t> rep = NearDuplicates(vertices, kWeldToleranceM);
+  for (std::size_t i = 0; i < rep.size(); ++i) {
+    if (rep[i] != i) ++done.welded_vertices;
+  }
+  // Facets by representative vertex; those with a repeated one dropped.
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  faces.reserve(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const std::array<std::uint32_t, 3> f{rep[corner[3 * t]], rep[corner[3 * t + 1]],
+                                         rep[corner[3 * t + 2]]};
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) {
+      ++done.dropped_facets;
+      continue;
+    }
+    faces.push_back(f);
+  }
+  // A zero-area facet (a, b, m) with m on its long edge ab: the facet across that edge,
+  // (b, a, d), becomes (b, m, d) and (m, a, d), which take over the zero-area facet's
+  // other two edges.
+  for (std::size_t t = 0; t < faces.size() && done.split_facets < kMaxSplits;) {
+    const std::array<std::uint32_t, 3> f = faces[t];
+    const Vec3 &p0 = vertices[f[0]], &p1 = vertices[f[1]], &p2 = vertices[f[2]];
+    if (!ZeroArea(p0, p1, p2)) {
+      ++t;
+      continue;
+    }
+    std::size_t k = 0;  // the long edge runs from f[k] to f[k + 1]
+    double longest = -1.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double l = (vertices[f[(i + 1) % 3]] - vertices[f[i]]).norm();
+      if (l > longest) {
+        longest = l;
+        k = i;
+      }
+    }
+    const std::uint32_t a = f[k], b = f[(k + 1) % 3], m = f[(k + 2) % 3];
+    std::size_t across = faces.size();
+    std::size_t at = 0;
+    for (std::size_t u = 0; u < faces.size() && across == faces.size(); ++u) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (u != t && faces[u][i] == b && faces[u][(i + 1) % 3] == a) {
+          across = u;
+          at = i;
+          break;
+        }
+      }
+    }
+    if (across == faces.size()) {
+      ++t;  // nothing to split: left for the checks to refuse
+      continue;
+    }
+    const std::uint32_t d = faces[across][(at + 2) % 3];
+    faces[across] = {b, m, d};
+    faces.push_back({m, a, d});
+    faces.erase(faces.begin() + static_cast<std::ptrdiff_t>(t));
+    ++done.dropped_facets;
+    ++done.split_facets;
+  }
+  std::vector<std::array<Vec3, 3>> out(faces.size());
+  for (std::size_t t = 0; t < faces.size(); ++t) {
+    for (std::size_t k = 0; k < 3; ++k) out[t][k] = vertices[faces[t][k]];
+  }
+  return out;
+}
 
 std::string MeshShape::LoadStl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -197,6 +344,26 @@ std::string MeshShape::SetTriangles(const std::vector<std::array<Vec3, 3>>& tria
         return name + ": triangle " + std::to_string(t) + ": a vertex beyond 100 m";
     }
   }
+  std::string problem = Assemble(triangles, name);
+  if (problem.empty()) {
+    repairs_ = {};
+    repair_note_.clear();
+    return "";
+  }
+  Repairs done;
+  const std::vector<std::array<Vec3, 3>> repaired = Repair(triangles, done);
+  if (done.welded_vertices == 0 && done.dropped_facets == 0) return problem;
+  const std::string what = RepairText(done);
+  const std::string again = Assemble(repaired, name);
+  if (!again.empty()) return again + " (after the repair: " + what + ")";
+  repairs_ = done;
+  repair_note_ = name + ": repaired: " + what;
+  return "";
+}
+
+std::string MeshShape::Assemble(const std::vector<std::array<Vec3, 3>>& triangles,
+                                const std::string& name) {
+  if (triangles.empty()) return name + ": no triangles";
   std::vector<Vec3> vertices;
   const std::vector<std::uint32_t> corner = WeldCorners(triangles, vertices);
   std::vector<Face> faces(triangles.size());

@@ -24,8 +24,24 @@ class MeshShape final : public Shape {
   // The same from the file's bytes; `name` stands for the file in messages.
   std::string ParseStl(const std::string& data, const std::string& name);
   // From triangles in metres (three vertices each, counter-clockwise seen from outside).
+  // A mesh refused as it is gets one repair first, as meshes from CAD tools, scanners and
+  // marching cubes need it (issue 26): vertices within kWeldToleranceM of each other are
+  // welded, facets left with a repeated vertex are dropped, and a zero-area facet whose
+  // three vertices lie on a line is dropped by splitting the facet across its long edge at
+  // its middle vertex. A mesh still refused after that is refused with the repair named.
   std::string SetTriangles(const std::vector<std::array<Vec3, 3>>& triangles,
                            const std::string& name);
+  static constexpr double kWeldToleranceM = 1e-6;  // 1 um: a few float ulps of a mm STL
+
+  // What the last successful load repaired (all zero for a mesh taken as it was), and one
+  // line saying so ("" when nothing was repaired).
+  struct Repairs {
+    std::size_t welded_vertices = 0;
+    std::size_t dropped_facets = 0;  // with a repeated vertex, or zero area
+    std::size_t split_facets = 0;    // neighbours split to drop a zero-area facet
+  };
+  const Repairs& repairs() const { return repairs_; }
+  const std::string& repair_note() const { return repair_note_; }
 
   SurfaceQuery Query(const Vec3& p) const override;
   Bounds Box() const override { return box_; }
@@ -52,6 +68,12 @@ class MeshShape final : public Shape {
   };
   void Build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
              const std::vector<FaceBound>& bounds);
+  // The repaired triangles of a refused mesh, and what was done.
+  static std::vector<std::array<Vec3, 3>> Repair(const std::vector<std::array<Vec3, 3>>& triangles,
+                                                 Repairs& done);
+  static std::string RepairText(const Repairs& r);
+  // The checks and the build of SetTriangles, without a repair.
+  std::string Assemble(const std::vector<std::array<Vec3, 3>>& triangles, const std::string& name);
 
   std::vector<Vec3> vertices_;
   std::vector<Vec3> vertex_normals_;
@@ -61,6 +83,8 @@ class MeshShape final : public Shape {
   std::vector<Node> nodes_;
   Bounds box_;
   double volume_ = 0.0;
+  Repairs repairs_;
+  std::string repair_note_;
 };
 
 }  // namespace tactus::sim

@@ -152,11 +152,86 @@ TEST(Mesh, BadMeshesAreRefused) {
   auto flipped = good;
   for (auto& t : flipped) std::swap(t[1], t[2]);
   EXPECT_NE(mesh.SetTriangles(flipped, "flipped").find("inside out"), std::string::npos);
+  // A facet collapsed onto an edge leaves its neighbours open: dropping it does not close
+  // the mesh, and the refusal names the repair tried.
   auto degenerate = good;
   degenerate[3][1] = degenerate[3][0];
-  EXPECT_NE(mesh.SetTriangles(degenerate, "degenerate").find("degenerate"), std::string::npos);
+  const std::string refused = mesh.SetTriangles(degenerate, "degenerate");
+  EXPECT_NE(refused.find("not closed"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("1 degenerate (zero-area) facet dropped"), std::string::npos) << refused;
   // Untouched by the failures.
   EXPECT_EQ(mesh.triangles(), good.size());
+}
+
+// Meshes as CAD tools and marching cubes write them (issue 26): an edge split at a point
+// that then lands on (or within a micrometre of) one end leaves two facets with a repeated
+// vertex; a zero-area facet that closes a T-junction has its neighbour split. Both load,
+// the same solid as before, and say what was repaired.
+TEST(Mesh, DegenerateFacetsAreDroppedAndNearDuplicateVerticesWelded) {
+  const auto good = host::RevolveProfile(Cylinder(), 16);
+  MeshShape reference;
+  ASSERT_EQ(reference.SetTriangles(good, "good"), "");
+  EXPECT_EQ(reference.repair_note(), "");
+  // Facet 20 (a, b, x) and the facet across its edge ab, (b, a, y), split at m.
+  const std::size_t t = 20;
+  const Vec3 a = good[t][0], b = good[t][1], x = good[t][2];
+  std::size_t across = good.size();
+  std::size_t at = 0;
+  for (std::size_t u = 0; u < good.size(); ++u) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (good[u][i] == b && good[u][(i + 1) % 3] == a) {
+        across = u;
+        at = i;
+      }
+    }
+  }
+  ASSERT_LT(across, good.size());
+  const Vec3 y = good[across][(at + 2) % 3];
+  // m on a: the facets (a, m, x) and (m, a, y) have a repeated vertex.
+  auto split = good;
+  split[t] = {a, a, x};
+  split.push_back({a, b, x});
+  split[across] = {b, a, y};
+  split.push_back({a, a, y});
+  MeshShape repaired;
+  ASSERT_EQ(repaired.SetTriangles(split, "split"), "");
+  EXPECT_EQ(repaired.triangles(), good.size());
+  EXPECT_EQ(repaired.repairs().dropped_facets, 2u);
+  EXPECT_EQ(repaired.repairs().welded_vertices, 0u);
+  EXPECT_NEAR(repaired.Volume(), reference.Volume(), 1e-12);
+  EXPECT_EQ(repaired.repair_note(), "split: repaired: 2 degenerate (zero-area) facets dropped");
+  // One facet writes its corner a 0.3 um off (each STL facet has its own copy of a vertex):
+  // open as it is, closed once welded.
+  auto apart = good;
+  apart[t][0] = a + Vec3(3e-7, 0.0, 0.0);
+  ASSERT_EQ(repaired.SetTriangles(apart, "apart"), "");
+  EXPECT_EQ(repaired.repairs().welded_vertices, 1u);
+  EXPECT_EQ(repaired.repairs().dropped_facets, 0u);
+  EXPECT_NEAR(repaired.Volume() / reference.Volume(), 1.0, 1e-6);
+  EXPECT_EQ(repaired.repair_note(), "apart: repaired: 1 near-duplicate vertex welded");
+  // 2 um off is not a near-duplicate: refused as open, the weld tried and failed.
+  apart[t][0] = a + Vec3(2e-6, 0.0, 0.0);
+  EXPECT_NE(repaired.SetTriangles(apart, "far").find("not closed"), std::string::npos);
+  // A T-junction closed by a zero-area facet (a, b, m), m the middle of ab: the facet across
+  // ab is split at m.
+  const Vec3 m = 0.5 * (a + b);
+  auto tee = good;
+  tee[t] = {a, m, x};
+  tee.push_back({m, b, x});
+  tee.push_back({a, b, m});
+  MeshShape mesh;
+  ASSERT_EQ(mesh.SetTriangles(tee, "tee"), "");
+  EXPECT_EQ(mesh.repairs().dropped_facets, 1u);
+  EXPECT_EQ(mesh.repairs().split_facets, 1u);
+  EXPECT_EQ(mesh.triangles(), good.size() + 2);
+  EXPECT_NEAR(mesh.Volume(), reference.Volume(), 1e-12);
+  for (const Vec3& p : {Vec3(0.05, 0.0, 0.06), Vec3(0.0, 0.03, 0.06), Vec3(0.01, 0.01, 0.13)}) {
+    EXPECT_NEAR(mesh.Query(p).distance, reference.Query(p).distance, 1e-12) << p.transpose();
+  }
+  // A good mesh loaded after a repaired one says nothing.
+  ASSERT_EQ(mesh.SetTriangles(good, "good"), "");
+  EXPECT_EQ(mesh.repair_note(), "");
+  EXPECT_EQ(mesh.repairs().dropped_facets, 0u);
 }
 
 TEST(Mesh, StlFileErrorsNameTheFile) {
