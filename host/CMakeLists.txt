@@ -3,7 +3,10 @@
 add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
             run_folder.cc shadow_filter.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_harness tactus_sim tactus_hal_linux PRIVATE tactus_build_flags)
+# Object meshes other than STL (OBJ, PLY, glTF) are read through Assimp.
+find_package(assimp REQUIRED)
+target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_harness tactus_sim tactus_hal_linux
+                      PRIVATE assimp::assimp tactus_build_flags)
 
 # The files the host reads: the TOML configuration and run folders (small, so the fuzzers
 # link them without the model).
@@ -15,7 +18,6 @@ target_link_libraries(tactus_host_files PUBLIC tactus_host_lib
 
 # The model: contours, loft, fits, metrics against the simulated truth, export (Assimp);
 # reading run folders back; the paper's verification (it fits spheres).
-find_package(assimp REQUIRED)
 add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.cc model/fit.cc
             model/implicit.cc
             model/metrics.cc model/export.cc model_files.cc verify.cc

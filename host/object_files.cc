@@ -1,5 +1,10 @@
 #include "host/object_files.h"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +15,16 @@
 
 namespace tactus::host {
 namespace {
+
+// The file name's extension, lower case ("" without one).
+std::string LowerExtension(const std::string& name) {
+  const std::size_t dot = name.find_last_of('.');
+  const std::size_t slash = name.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string e = name.substr(dot);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
 
 bool ParseNumber(const std::string& text, double& value) {
   const char* begin = text.c_str();
@@ -170,6 +185,36 @@ bool ParseGeneratedName(const std::string& name, std::uint64_t& seed, bool& has_
   return true;
 }
 
+std::string LoadMeshFile(const std::string& path, sim::MeshShape& mesh) {
+  Assimp::Importer importer;
+  // Polygons into triangles and the nodes' transforms into the vertices; nothing that
+  // changes the surface (no joining, no repair: the mesh's own checks and repair follow).
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  if (scene == nullptr) return path + ": " + importer.GetErrorString();
+  std::vector<std::array<Vec3, 3>> triangles;
+  for (unsigned int k = 0; k < scene->mNumMeshes; ++k) {
+    const aiMesh* m = scene->mMeshes[k];
+    for (unsigned int f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines bound no volume
+      std::array<Vec3, 3> t;
+      for (unsigned int c = 0; c < 3; ++c) {
+        if (face.mIndices[c] >= m->mNumVertices)
+          return path + ": a face refers to vertex " + std::to_string(face.mIndices[c]) + " of " +
+                 std::to_string(m->mNumVertices);
+        const aiVector3D& v = m->mVertices[face.mIndices[c]];
+        t[c] = Vec3(static_cast<double>(v.x), static_cast<double>(v.y),
+                    static_cast<double>(v.z)) *
+               1e-3;  // millimetres, as STL and tactus's own exports
+      }
+      triangles.push_back(t);
+    }
+  }
+  if (triangles.empty()) return path + ": no triangles";
+  return mesh.SetTriangles(triangles, path);
+}
+
 std::string ResolveObject(const std::string& name, ObjectStore& store, const sim::Shape*& shape) {
   shape = store.builtins.Find(name.c_str());
   if (shape != nullptr) return "";
@@ -194,12 +239,14 @@ std::string ResolveObject(const std::string& name, ObjectStore& store, const sim
       names += sim::BuiltinObjects::Name(i);
     }
     return "unknown object '" + name + "' (built in: " + names +
-           "; generated:[FAMILY:]SEED; or a profile CSV or STL file)";
+           "; generated:[FAMILY:]SEED; or a profile CSV, or an STL, OBJ, PLY or glTF mesh)";
   }
-  const bool stl = name.size() > 4 && (name.compare(name.size() - 4, 4, ".stl") == 0 ||
-                                       name.compare(name.size() - 4, 4, ".STL") == 0);
-  if (stl) {
-    problem = store.mesh.LoadStl(name);
+  const std::string extension = LowerExtension(name);
+  const bool stl = extension == ".stl";
+  const bool other_mesh =
+      extension == ".obj" || extension == ".ply" || extension == ".gltf" || extension == ".glb";
+  if (stl || other_mesh) {
+    problem = stl ? store.mesh.LoadStl(name) : LoadMeshFile(name, store.mesh);
     if (!problem.empty()) return problem;
     // A mesh taken after a repair says so, in one line (once: a command that resolves the
     // object again for its metrics does not repeat it).

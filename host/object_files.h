@@ -41,8 +41,14 @@ struct ObjectStore {
 bool ParseGeneratedName(const std::string& name, std::uint64_t& seed, bool& has_family,
                         sim::ShapeFamily& family, std::string& problem);
 
-// `name`: a built-in object, a generated one ("generated:[FAMILY:]SEED"), a profile CSV or an
-// STL file (by its extension). Sets `shape`
+// An OBJ, PLY or glTF (.gltf, .glb) mesh through Assimp into `mesh`: every mesh of the file,
+// its nodes' transforms applied, polygons triangulated, points and lines left out; in
+// millimetres, z up, as an STL (and as `tactus export` writes them); then the mesh's own
+// checks and repair (sim::MeshShape::SetTriangles). "" or one message naming the file.
+std::string LoadMeshFile(const std::string& path, sim::MeshShape& mesh);
+
+// `name`: a built-in object, a generated one ("generated:[FAMILY:]SEED"), a profile CSV or a
+// mesh file (STL, OBJ, PLY, glTF: by its extension). Sets `shape`
 // (into `store`); "" or one message (an unknown name lists the built-in ones).
 std::string ResolveObject(const std::string& name, ObjectStore& store, const sim::Shape*& shape);
 

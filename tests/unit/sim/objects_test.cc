@@ -234,6 +234,60 @@ TEST(Mesh, DegenerateFacetsAreDroppedAndNearDuplicateVerticesWelded) {
   EXPECT_EQ(mesh.repairs().dropped_facets, 0u);
 }
 
+// The same solid as OBJ and PLY (millimetres, as an STL), read through Assimp into the
+// same checks: the same volume; an OBJ with its quads split and a repeated-vertex facet is
+// repaired and says so; an unknown or broken file is one message naming it (issue 26).
+TEST(Mesh, ObjAndPlyObjectsLoadThroughTheSameChecks) {
+  const auto good = host::RevolveProfile(Cylinder(), 24);
+  MeshShape reference;
+  ASSERT_EQ(reference.SetTriangles(good, "good"), "");
+  std::string obj, ply_vertices, ply_faces;
+  for (const auto& t : good) {
+    for (const Vec3& p : t) {
+      const std::string xyz = std::to_string(p.x() * 1e3) + " " + std::to_string(p.y() * 1e3) +
+                              " " + std::to_string(p.z() * 1e3) + "\n";
+      obj += "v " + xyz;
+      ply_vertices += xyz;
+    }
+  }
+  for (std::size_t t = 0; t < good.size(); ++t) {
+    obj += "f " + std::to_string(3 * t + 1) + " " + std::to_string(3 * t + 2) + " " +
+           std::to_string(3 * t + 3) + "\n";
+    ply_faces += "3 " + std::to_string(3 * t) + " " + std::to_string(3 * t + 1) + " " +
+                 std::to_string(3 * t + 2) + "\n";
+  }
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex " + std::to_string(3 * good.size()) +
+      "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+      std::to_string(good.size()) + "\nproperty list uchar int vertex_indices\nend_header\n" +
+      ply_vertices + ply_faces;
+  for (const auto& [file, text] :
+       {std::pair<std::string, std::string>{"cylinder.obj", obj}, {"cylinder.PLY", ply}}) {
+    host::ObjectStore store;
+    const sim::Shape* shape = nullptr;
+    ASSERT_EQ(host::ResolveObject(WriteFile(file, text), store, shape), "") << file;
+    ASSERT_EQ(shape, &store.mesh);
+    EXPECT_EQ(store.mesh.triangles(), good.size()) << file;
+    // %f keeps 1e-6 mm: the volume to 1e-6.
+    EXPECT_NEAR(store.mesh.Volume() / reference.Volume(), 1.0, 1e-6) << file;
+    EXPECT_EQ(store.mesh.repair_note(), "") << file;
+  }
+  // A facet with a repeated vertex: dropped, and said.
+  const std::string with_degenerate = WriteFile("degenerate.obj", obj + "f 1 1 2\n");
+  host::ObjectStore store;
+  const sim::Shape* shape = nullptr;
+  ASSERT_EQ(host::ResolveObject(with_degenerate, store, shape), "");
+  EXPECT_EQ(store.mesh.repair_note(),
+            with_degenerate + ": repaired: 1 degenerate (zero-area) facet dropped");
+  // Open: refused with its reason, naming the file.
+  std::string open_obj = obj.substr(0, obj.rfind("f "));
+  const std::string open_file = WriteFile("open.obj", open_obj);
+  const std::string refused = host::ResolveObject(open_file, store, shape);
+  EXPECT_EQ(refused.rfind(open_file + ": not closed", 0), 0u) << refused;
+  const std::string junk = WriteFile("junk.ply", "this is not a mesh\n");
+  EXPECT_EQ(host::ResolveObject(junk, store, shape).rfind(junk + ": ", 0), 0u);
+}
+
 TEST(Mesh, StlFileErrorsNameTheFile) {
   MeshShape mesh;
   const std::string empty = WriteFile("empty.stl", "");
