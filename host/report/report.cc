@@ -153,15 +153,17 @@ std::string ForceState(const Table& log, const Table& events) {
   const int t = log.Column("timestamp_s"), fx = log.Column("Fx_N"), fy = log.Column("Fy_N"),
             fz = log.Column("Fz_N");
   Series norm{"|F|", "#2c3e50", {}, {}, false, 1.0};
-  const std::size_t step = std::max<std::size_t>(1, log.rows.size() / 3000);
-  for (std::size_t i = 0; i < log.rows.size(); i += step) {
+  std::vector<double> time(log.rows.size()), magnitude(log.rows.size());
+  for (std::size_t i = 0; i < log.rows.size(); ++i) {
     const auto& r = log.rows[i];
     const double x = Number(r[static_cast<std::size_t>(fx)]),
                  y = Number(r[static_cast<std::size_t>(fy)]),
                  z = Number(r[static_cast<std::size_t>(fz)]);
-    norm.x.push_back(Number(r[static_cast<std::size_t>(t)]));
-    norm.y.push_back(std::sqrt(x * x + y * y + z * z));
+    time[i] = Number(r[static_cast<std::size_t>(t)]);
+    magnitude[i] = std::sqrt(x * x + y * y + z * z);
   }
+  // About 3,000 points drawn, each bin's lowest and highest: the largest force is drawn.
+  MinMaxDecimate(time, magnitude, 1500, norm.x, norm.y);
   const int et = events.Column("timestamp_s"), es = events.Column("state");
   const double end = norm.x.empty() ? 0.0 : norm.x.back();
   for (std::size_t i = 0; i < events.rows.size(); ++i) {

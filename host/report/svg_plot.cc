@@ -47,6 +47,34 @@ std::string Escape(const std::string& text) {
   return out;
 }
 
+void MinMaxDecimate(const std::vector<double>& x, const std::vector<double>& y, std::size_t bins,
+                    std::vector<double>& out_x, std::vector<double>& out_y) {
+  out_x.clear();
+  out_y.clear();
+  const std::size_t n = std::min(x.size(), y.size());
+  if (bins == 0 || n <= 2 * bins) {
+    out_x.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+    out_y.assign(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
+    return;
+  }
+  const std::size_t per = (n + bins - 1) / bins;
+  for (std::size_t begin = 0; begin < n; begin += per) {
+    const std::size_t end = std::min(n, begin + per);
+    std::size_t lo = begin, hi = begin;
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      if (y[i] < y[lo]) lo = i;
+      if (y[i] > y[hi]) hi = i;
+    }
+    const std::size_t first = std::min(lo, hi), second = std::max(lo, hi);
+    out_x.push_back(x[first]);
+    out_y.push_back(y[first]);
+    if (second != first) {
+      out_x.push_back(x[second]);
+      out_y.push_back(y[second]);
+    }
+  }
+}
+
 std::vector<double> NiceTicks(double lo, double hi, int count) {
   std::vector<double> ticks;
   if (!(hi > lo) || count < 1) return ticks;

@@ -38,6 +38,12 @@ class SvgPlot {
   std::vector<Band> bands_;
 };
 
+// A long series cut down to about `bins` x 2 points for drawing, keeping each bin's lowest
+// and highest sample (in their order): the peak drawn is the true peak, which taking every
+// n-th sample misses (issue 26). Series of at most 2 x `bins` points are kept whole.
+void MinMaxDecimate(const std::vector<double>& x, const std::vector<double>& y, std::size_t bins,
+                    std::vector<double>& out_x, std::vector<double>& out_y);
+
 // Ticks at 1, 2 or 5 times a power of ten covering [lo, hi], about `count` of them.
 std::vector<double> NiceTicks(double lo, double hi, int count);
 
