@@ -8,6 +8,7 @@
 // re-planned every cycle: arrival at the first plan's end time, limits every cycle.
 // Time: mean, p99 and max nanoseconds per update (1, 3, 6 DoF, this machine).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +30,7 @@ struct Figures {
   long cases = 0, failures = 0, rest_cases = 0;
   double worst_position = 0, worst_velocity = 0, worst_acceleration = 0, worst_limit = 0,
          worst_analytic = 0;
-  long moves = 0, move_failures = 0;
+  long moves = 0, move_failures = 0, sync_plans = 0, partial_syncs = 0;
   double worst_move_error = 0, worst_move_limit = 0;
 };
 
@@ -93,6 +94,30 @@ void ThreeDofMoves(long n, Random& r, Figures& f) {
     f.worst_move_error = std::fmax(f.worst_move_error, error);
     f.worst_move_limit = std::fmax(f.worst_move_limit, limit);
     if (error > 1e-8 || limit > 1e-9) ++f.move_failures;
+  }
+}
+
+// Fresh 3-DoF plans from random moving starts (each axis inside its limits, not on a common
+// line: time synchronisation): how many leave an axis on its own time (Sync::kPartial),
+// because no profile of its family takes the slowest axis's time (issue 27, item 3).
+void SyncCounts(long n, Random& r, Figures& f) {
+  using Gen = TrajectoryGenerator<3>;
+  const std::array<Limits, 3> limits{Limits{0.10, 0.5, 5.0}, Limits{0.08, 0.4, 4.0},
+                                     Limits{0.05, 0.3, 3.0}};
+  Gen gen;
+  static_cast<void>(gen.SetLimits(limits));
+  for (long m = 0; m < n; ++m) {
+    Gen::State s;
+    for (int i = 0; i < 3; ++i) {
+      const State a = RandomFeasibleState(r, limits[static_cast<std::size_t>(i)]);
+      s.position(i) = 0.1 * a.position;
+      s.velocity(i) = a.velocity;
+      s.acceleration(i) = a.acceleration;
+    }
+    const Gen::Vec target(r.Uniform(-0.1, 0.1), r.Uniform(-0.1, 0.1), r.Uniform(-0.1, 0.1));
+    const Gen::Step step = gen.ToPosition(s, target, 0.001);
+    ++f.sync_plans;
+    if (step.sync == Sync::kPartial) ++f.partial_syncs;
   }
 }
 
@@ -166,6 +191,7 @@ int main(int argc, char** argv) {
   Figures f;
   OneDof(cases, random, f);
   ThreeDofMoves(std::max(1L, cases / 1000), random, f);
+  SyncCounts(std::max(1L, cases / 10), random, f);
   // Closed loop (the plan kept), then re-planned every update (the state one ulp off).
   const Timing timings[] = {
       TimeUpdates<1>(random, 20000, false), TimeUpdates<3>(random, 20000, false),
@@ -176,10 +202,11 @@ int main(int argc, char** argv) {
         "{\"cases\": %ld, \"failures\": %ld, \"worst_position\": %.3g, \"worst_velocity\": %.3g, "
         "\"worst_acceleration\": %.3g, \"worst_limit_excess\": %.3g, \"rest_cases\": %ld, "
         "\"worst_analytic_time\": %.3g, \"moves\": %ld, \"move_failures\": %ld, "
-        "\"worst_move_error\": %.3g, \"worst_move_limit_excess\": %.3g, \"timing\": [",
+        "\"worst_move_error\": %.3g, \"worst_move_limit_excess\": %.3g, \"sync_plans\": %ld, "
+        "\"partial_syncs\": %ld, \"timing\": [",
         f.cases, f.failures, f.worst_position, f.worst_velocity, f.worst_acceleration,
         f.worst_limit, f.rest_cases, f.worst_analytic, f.moves, f.move_failures, f.worst_move_error,
-        f.worst_move_limit);
+        f.worst_move_limit, f.sync_plans, f.partial_syncs);
     for (int i = 0; i < 6; ++i) {
       std::printf(
           "%s{\"dof\": %d, \"replan\": %s, \"mean_ns\": %.0f, \"p99_ns\": %.0f, \"max_ns\": %.0f}",
@@ -201,6 +228,10 @@ int main(int argc, char** argv) {
         "3 DoF, %ld closed-loop moves at 1 kHz: %ld failures; worst final error %.2e, worst limit "
         "excess %.2e\n",
         f.moves, f.move_failures, f.worst_move_error, f.worst_move_limit);
+    std::printf(
+        "3 DoF, %ld fresh plans from random moving starts: %ld left an axis on its own time "
+        "(Sync::kPartial)\n",
+        f.sync_plans, f.partial_syncs);
     std::printf("| DoF | update | mean ns | p99 | max |\n|---|---|---|---|---|\n");
     for (int i = 0; i < 6; ++i) {
       const Timing& t = timings[i];
