@@ -17,7 +17,7 @@ std::int16_t GetI16(const std::uint8_t* p) { return static_cast<std::int16_t>(Ge
 
 Status AtiNetCanConfig::Validate() const {
   if (base > 0x7F || calibration > 15 || reply_timeout_ns == 0 || retries == 0 ||
-      offline_after_missed_polls == 0) {
+      offline_after_missed_polls == 0 || max_resets_in_row == 0 || max_resets_in_row > 16) {
     return Status::kInvalidArgument;
   }
   return Status::kOk;
@@ -85,8 +85,34 @@ Status AtiDecodeGauges(const AtiNetCanInfo& info, std::uint8_t base, const CanFr
   return v.allFinite() ? Status::kOk : Status::kNotFinite;
 }
 
+const char* AtiOfflineReasonName(AtiOfflineReason r) {
+  switch (r) {
+    case AtiOfflineReason::kNone:
+      return "none";
+    case AtiOfflineReason::kNoAnswer:
+      return "no_answer";
+    case AtiOfflineReason::kUnusableCalibration:
+      return "unusable_calibration";
+    case AtiOfflineReason::kPollsLost:
+      return "polls_lost";
+    case AtiOfflineReason::kCanErrors:
+      return "can_errors";
+  }
+  return "none";
+}
+
+Status AtiNetCan::GoOffline(AtiOfflineReason reason) {
+  stage_ = Stage::kOffline;
+  offline_reason_ = reason;
+  outstanding_ = false;
+  return Status::kOffline;
+}
+
 Status AtiNetCan::Start(std::uint64_t now_ns) {
   if (config_.Validate() != Status::kOk) return Status::kInvalidArgument;
+  // A start from outside (not the restart after a reset) forgets the resets in a row.
+  if (stage_ != Stage::kSettling) resets_in_row_ = 0;
+  offline_reason_ = AtiOfflineReason::kNone;
   info_ = AtiNetCanInfo{};
   stage_ = Stage::kStartup;
   step_ = 0;
@@ -205,7 +231,7 @@ Status AtiNetCan::StepStartup(std::uint64_t now_ns) {
                           info_.counts_per_force != 0 && info_.counts_per_torque != 0 &&
                           info_.matrix.allFinite() && info_.matrix.lpNorm<Eigen::Infinity>() > 0.0;
       if (!usable) {
-        stage_ = Stage::kOffline;
+        GoOffline(AtiOfflineReason::kUnusableCalibration);
         return Status::kInvalidArgument;
       }
       stage_ = Stage::kRunning;
@@ -219,17 +245,20 @@ Status AtiNetCan::StepStartup(std::uint64_t now_ns) {
     SendStartupRequest(now_ns);
   }
   if (outstanding_ && now_ns - sent_ns_ >= config_.reply_timeout_ns) {
-    if (attempts_ >= config_.retries) {
-      stage_ = Stage::kOffline;
-      return Status::kOffline;
-    }
+    if (attempts_ >= config_.retries) return GoOffline(AtiOfflineReason::kNoAnswer);
     SendStartupRequest(now_ns);
   }
   return Status::kBusy;
 }
 
 void AtiNetCan::Reset(std::uint64_t now_ns) {
+  if (resets_in_row_ >= config_.max_resets_in_row) {
+    GoOffline(AtiOfflineReason::kCanErrors);
+    return;
+  }
+  ++resets_in_row_;
   ++counters_.resets;
+  settle_ns_ = config_.reset_settle_ns << (resets_in_row_ - 1);  // 1, 2, 4 ... times
   SendRequest(kOpReset, nullptr, 0);
   stage_ = Stage::kSettling;
   sent_ns_ = now_ns;
@@ -257,10 +286,8 @@ Status AtiNetCan::StepRunning(std::uint64_t now_ns, FtSample& out) {
   if (!complete) {
     if (outstanding_ && now_ns - sent_ns_ >= config_.reply_timeout_ns) {
       ++counters_.missed_polls;
-      if (++missed_in_row_ >= config_.offline_after_missed_polls) {
-        stage_ = Stage::kOffline;
-        return Status::kOffline;
-      }
+      if (++missed_in_row_ >= config_.offline_after_missed_polls)
+        return GoOffline(AtiOfflineReason::kPollsLost);
       parts_ = 0;
       sent_ns_ = now_ns;
       SendRequest(kOpGauges, nullptr, 0);
@@ -281,10 +308,14 @@ Status AtiNetCan::StepRunning(std::uint64_t now_ns, FtSample& out) {
     return Status::kBusy;
   }
   missed_in_row_ = 0;
+  last_status_ = status;
   if ((status & kAtiCriticalBits) == 0 && (status & kAtiCanErrorBit) != 0) {
     Reset(now_ns);
-    return Status::kBusy;
+    return offline() ? Status::kOffline : Status::kBusy;
   }
+  if ((status & kAtiCanErrorBit) == 0) resets_in_row_ = 0;
+  if ((status & kAtiWatchdogBit) != 0) ++counters_.watchdog;
+  if ((status & kAtiInvalidConfigBit) != 0) ++counters_.invalid_config;
   out.timestamp_ns = now_ns;
   out.raw = w;
   out.device_status = (status & kAtiCriticalBits) != 0 ? status : std::uint16_t{0};
@@ -302,7 +333,7 @@ Status AtiNetCan::DoRead(std::uint64_t now_ns, FtSample& out) {
     case Stage::kRunning:
       return StepRunning(now_ns, out);
     case Stage::kSettling:
-      if (now_ns - sent_ns_ >= config_.reset_settle_ns) {
+      if (now_ns - sent_ns_ >= settle_ns_) {
         CanFrame drain;
         while (bus_.Receive(drain) == Status::kOk) {
         }

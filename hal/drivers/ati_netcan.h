@@ -15,7 +15,12 @@
 // Status word: bits 1-7, 11, 12 are critical (ADC, ground, supply, calibration, EEPROM,
 // temperature). A sample with any of them is returned with that word in device_status,
 // which the controller's supervisor latches as a sensor fault. Bit 14 (CAN bus error)
-// alone discards the sample, resets the board (0xC) and runs the start-up again.
+// alone discards the sample, resets the board (0xC) and runs the start-up again, each
+// reset in a row waiting twice as long before it (100, 200, 400 ms); past
+// max_resets_in_row without a clean sample between (a bus that stays noisy) the driver goes
+// offline with its own reason instead of resetting without end. Bits 0 (the board's
+// watchdog reset it: the manual says to replace the board) and 8 (an invalid configuration)
+// are not critical: counted, and kept in last_status().
 #pragma once
 
 #include <array>
@@ -36,6 +41,7 @@ struct AtiNetCanConfig {
   std::uint32_t retries = 3;                      // start-up requests, each
   std::uint32_t offline_after_missed_polls = 10;  // consecutive unanswered polls
   std::uint64_t reset_settle_ns = 100'000'000;    // after a reset, before start-up again
+  std::uint32_t max_resets_in_row = 3;            // CAN-error resets without a clean sample
   Status Validate() const;
 };
 
@@ -51,17 +57,31 @@ struct AtiNetCanInfo {
 
 struct AtiNetCanCounters {
   std::uint32_t samples = 0;
-  std::uint32_t missed_polls = 0;  // polls without both replies within the timeout
-  std::uint32_t malformed = 0;     // frames on our IDs with a wrong length or content
-  std::uint32_t resets = 0;        // after a CAN-bus-error status
-  std::uint32_t critical = 0;      // samples carrying critical status bits
-  std::uint32_t send_busy = 0;     // requests the bus refused (queue full)
+  std::uint32_t missed_polls = 0;    // polls without both replies within the timeout
+  std::uint32_t malformed = 0;       // frames on our IDs with a wrong length or content
+  std::uint32_t resets = 0;          // after a CAN-bus-error status
+  std::uint32_t critical = 0;        // samples carrying critical status bits
+  std::uint32_t send_busy = 0;       // requests the bus refused (queue full)
+  std::uint32_t watchdog = 0;        // samples with status bit 0 (a watchdog reset)
+  std::uint32_t invalid_config = 0;  // samples with status bit 8
 };
 
+// Why the driver went offline.
+enum class AtiOfflineReason : std::uint8_t {
+  kNone,
+  kNoAnswer,             // a start-up request unanswered after its retries
+  kUnusableCalibration,  // zero counts, an unknown unit, or an empty matrix
+  kPollsLost,            // offline_after_missed_polls polls in a row unanswered
+  kCanErrors,            // status bit 14 past max_resets_in_row resets in a row
+};
+const char* AtiOfflineReasonName(AtiOfflineReason r);
+
 // Status word bits (ATI manual).
-inline constexpr std::uint16_t kAtiCriticalBits = 0x18FE;  // bits 1-7, 11, 12
-inline constexpr std::uint16_t kAtiCanErrorBit = 0x4000;   // bit 14
-inline constexpr std::uint16_t kAtiAnyErrorBit = 0x8000;   // bit 15
+inline constexpr std::uint16_t kAtiCriticalBits = 0x18FE;      // bits 1-7, 11, 12
+inline constexpr std::uint16_t kAtiCanErrorBit = 0x4000;       // bit 14
+inline constexpr std::uint16_t kAtiWatchdogBit = 0x0001;       // bit 0: reset by its watchdog
+inline constexpr std::uint16_t kAtiInvalidConfigBit = 0x0100;  // bit 8
+inline constexpr std::uint16_t kAtiAnyErrorBit = 0x8000;       // bit 15
 
 // SI factor of a unit code (force: 1 lbf, 2 N, 3 klbf, 4 kN, 5 kgf, 6 gf; torque: 1 lbf-in,
 // 2 lbf-ft, 3 N*m, 4 N*mm, 5 kgf-cm, 6 kN*m); 0 for an unknown code.
@@ -82,6 +102,9 @@ class AtiNetCan final : public FtSensor {
   Status Start(std::uint64_t now_ns);
   bool ready() const { return stage_ == Stage::kRunning; }
   bool offline() const { return stage_ == Stage::kOffline; }
+  AtiOfflineReason offline_reason() const { return offline_reason_; }
+  // The status word of the last gauge reply (every bit, critical or not).
+  std::uint16_t last_status() const { return last_status_; }
   const AtiNetCanInfo& info() const { return info_; }
   const AtiNetCanCounters& counters() const { return counters_; }
 
@@ -96,6 +119,7 @@ class AtiNetCan final : public FtSensor {
   void SendStartupRequest(std::uint64_t now_ns);
   bool TakeStartupReply(const CanFrame& f);
   void Reset(std::uint64_t now_ns);
+  Status GoOffline(AtiOfflineReason reason);
 
   CanBus& bus_;
   AtiNetCanConfig config_;
@@ -108,6 +132,10 @@ class AtiNetCan final : public FtSensor {
   std::uint64_t sent_ns_ = 0;  // when the outstanding request went out
   bool outstanding_ = false;
   std::uint32_t missed_in_row_ = 0;
+  std::uint32_t resets_in_row_ = 0;  // CAN-error resets since the last clean sample
+  std::uint64_t settle_ns_ = 0;      // this reset's wait
+  AtiOfflineReason offline_reason_ = AtiOfflineReason::kNone;
+  std::uint16_t last_status_ = 0;
   CanFrame gauge_a_, gauge_b_;
 };
 

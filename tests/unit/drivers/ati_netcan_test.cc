@@ -164,6 +164,94 @@ TEST(AtiNetCan, CriticalStatusReachesTheSupervisorAndCanErrorResets) {
   EXPECT_EQ(s.device_status, 0u);
 }
 
+// A bus that stays noisy (bit 14 on every reply): three resets, each waiting twice as long
+// as the one before (100, 200, 400 ms), then offline with its own reason, never resetting
+// without end; a clean sample between two resets starts the count again (issue 25).
+TEST(AtiNetCan, ACanErrorThatStaysIsResetBoundedAndSpacedThenOffline) {
+  Started r;
+  ASSERT_TRUE(r.Start());
+  AtiNetCan& ft = r.ft;
+  std::uint64_t& now = r.now;
+  FtSample& s = r.s;
+  // One reset, then a clean sample: the count in a row starts again.
+  r.board.SetWrench(Wrench{}, kAtiCanErrorBit);
+  ASSERT_EQ(ReadUntilSample(ft, now, s), Status::kOk);  // the poll already answered
+  now += kMs;
+  EXPECT_EQ(ft.Read(now, s), Status::kBusy);  // the reset
+  EXPECT_EQ(ft.counters().resets, 1u);
+  r.board.SetWrench(Wrench{}, 0);
+  ASSERT_EQ(ReadUntilSample(ft, now, s, 400), Status::kOk);
+  // Now it stays.
+  r.board.SetWrench(Wrench{}, kAtiCanErrorBit);
+  std::uint64_t reset_at[4] = {0, 0, 0, 0};
+  std::uint32_t seen = ft.counters().resets;
+  Status st = Status::kOk;
+  for (int ms = 0; ms < 5000 && st != Status::kOffline; ++ms) {
+    now += kMs;
+    st = ft.Read(now, s);
+    if (ft.counters().resets != seen) {
+      seen = ft.counters().resets;
+      if (seen - 1 < 4) reset_at[seen - 1] = now;
+    }
+  }
+  EXPECT_EQ(st, Status::kOffline);
+  EXPECT_TRUE(ft.offline());
+  EXPECT_EQ(ft.offline_reason(), AtiOfflineReason::kCanErrors);
+  EXPECT_STREQ(AtiOfflineReasonName(ft.offline_reason()), "can_errors");
+  EXPECT_EQ(ft.counters().resets, 4u);  // the first (cleared) and three in a row
+  // Each reset in a row waits twice as long before the start-up: 100, 200, 400 ms (plus
+  // the start-up's few milliseconds each time).
+  EXPECT_GE(reset_at[2] - reset_at[1], 100 * kMs);
+  EXPECT_LT(reset_at[2] - reset_at[1], 150 * kMs);
+  EXPECT_GE(reset_at[3] - reset_at[2], 200 * kMs);
+  EXPECT_LT(reset_at[3] - reset_at[2], 250 * kMs);
+  EXPECT_GE(now - reset_at[3], 400 * kMs);
+  EXPECT_LT(now - reset_at[3], 450 * kMs);
+  // Offline stays offline; a start from outside starts afresh.
+  now += kMs;
+  EXPECT_EQ(ft.Read(now, s), Status::kOffline);
+  r.board.SetWrench(Wrench{}, 0);
+  ASSERT_EQ(ft.Start(now), Status::kOk);
+  EXPECT_EQ(ft.offline_reason(), AtiOfflineReason::kNone);
+  EXPECT_EQ(ReadUntilSample(ft, now, s, 400), Status::kOk);
+}
+
+// Bits 0 (the board's watchdog reset it) and 8 (an invalid configuration) are not critical:
+// the sample comes through, counted, the word kept.
+TEST(AtiNetCan, WatchdogAndInvalidConfigurationBitsAreCountedNotCritical) {
+  Started r;
+  ASSERT_TRUE(r.Start());
+  r.board.SetWrench(Wrench{}, kAtiWatchdogBit | kAtiInvalidConfigBit);
+  ASSERT_EQ(ReadUntilSample(r.ft, r.now, r.s), Status::kOk);
+  ASSERT_EQ(ReadUntilSample(r.ft, r.now, r.s), Status::kOk);
+  EXPECT_EQ(r.s.device_status, 0u);
+  EXPECT_EQ(r.ft.last_status() & (kAtiWatchdogBit | kAtiInvalidConfigBit),
+            kAtiWatchdogBit | kAtiInvalidConfigBit);
+  EXPECT_EQ(r.ft.counters().watchdog, 1u);
+  EXPECT_EQ(r.ft.counters().invalid_config, 1u);
+  EXPECT_EQ(r.ft.counters().critical, 0u);
+}
+
+// Each of the other ways offline names its reason.
+TEST(AtiNetCan, EachWayOfflineNamesItsReason) {
+  sim::AtiNetCanSim board;
+  sim::AtiCanBus bus(board);
+  bus.drop_replies = true;
+  AtiNetCan ft(bus, AtiNetCanConfig{});
+  std::uint64_t now = 0;
+  ASSERT_EQ(ft.Start(now), Status::kOk);
+  FtSample s;
+  EXPECT_EQ(ft.offline_reason(), AtiOfflineReason::kNone);
+  EXPECT_EQ(ReadUntilSample(ft, now, s), Status::kOffline);
+  EXPECT_EQ(ft.offline_reason(), AtiOfflineReason::kNoAnswer);
+  Started r;
+  ASSERT_TRUE(r.Start());
+  r.bus.drop_replies = true;
+  ASSERT_EQ(ReadUntilSample(r.ft, r.now, r.s), Status::kOk);
+  EXPECT_EQ(ReadUntilSample(r.ft, r.now, r.s, 400), Status::kOffline);
+  EXPECT_EQ(r.ft.offline_reason(), AtiOfflineReason::kPollsLost);
+}
+
 TEST(AtiNetCan, ASilentBoardGoesOfflineAfterItsRetries) {
   sim::AtiNetCanSim board;
   sim::AtiCanBus bus(board);
