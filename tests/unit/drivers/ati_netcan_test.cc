@@ -3,6 +3,8 @@
 // the board's failures: critical status, CAN-error reset, silence, garbled frames.
 #include "hal/drivers/ati_netcan.h"
 
+#include <cstring>
+
 #include "hal/sim/ati_can_bus.h"
 #include "tests/support/test.h"
 
@@ -197,7 +199,7 @@ TEST(AtiNetCan, ACanErrorThatStaysIsResetBoundedAndSpacedThenOffline) {
   EXPECT_EQ(st, Status::kOffline);
   EXPECT_TRUE(ft.offline());
   EXPECT_EQ(ft.offline_reason(), AtiOfflineReason::kCanErrors);
-  EXPECT_STREQ(AtiOfflineReasonName(ft.offline_reason()), "can_errors");
+  EXPECT_EQ(std::strcmp(AtiOfflineReasonName(ft.offline_reason()), "can_errors"), 0);
   EXPECT_EQ(ft.counters().resets, 4u);  // the first (cleared) and three in a row
   // Each reset in a row waits twice as long before the start-up: 100, 200, 400 ms (plus
   // the start-up's few milliseconds each time).
