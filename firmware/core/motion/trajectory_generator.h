@@ -314,14 +314,16 @@ class TrajectoryGenerator {
     Step step;
     // Each cycle's roots start next to the previous cycle's (warm start).
     double slowest = at_least;
+    bool any_one_pulse = false;
     for (int i = 0; i < N; ++i) {
       static_cast<void>(Profile::PlanPosition(StateOf(current, i), target(i), Capped(i),
                                               Extrapolated(i), fastest_[Idx(i)]));
       prev_vp_[Idx(i)] = hint_vp_[Idx(i)];
       hint_vp_[Idx(i)] = fastest_[Idx(i)].peak_velocity_target();
       slowest = std::fmax(slowest, fastest_[Idx(i)].duration());
+      any_one_pulse = any_one_pulse || fastest_[Idx(i)].one_pulse();
     }
-    slowest = PastBlockedTimes(current, target, slowest);
+    if (any_one_pulse) slowest = PastBlockedTimes(current, target, slowest);
     step.sync = Sync::kTime;
     std::array<const Profile*, kAxes> profiles;
     for (int i = 0; i < N; ++i) {
