@@ -30,6 +30,7 @@ add_library(tactus_core STATIC
   kinematics/forward.cc
   kinematics/inverse.cc
   motion/jerk_profile.cc
+  motion/profile_eval.cc
   motion/pose_generator.cc
   safety/force_guard.cc
   safety/supervisor.cc
