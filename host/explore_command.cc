@@ -227,7 +227,9 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     const model::Metrics& m = model.metrics;
     std::cerr << "tactus explore: model " << (m.watertight ? "watertight" : "NOT WATERTIGHT")
               << ", chamfer " << m.chamfer_mm << " mm, hausdorff " << m.hausdorff_mm << " mm, p95 "
-              << m.p95_mm << " mm, volume error " << m.volume_error_pct << " %\n";
+              << m.p95_mm << " mm, volume error " << m.volume_error_pct << " %, F-score at 1 mm "
+              << m.fscore_1mm << ", IoU " << m.iou << ", genus " << m.model_genus << " (true "
+              << m.true_genus << ")\n";
   }
   std::cerr << "tactus explore: " << (result.complete ? "complete" : "INCOMPLETE") << ", "
             << result.planes << " planes, " << result.contacts.size() << " contacts, "

@@ -101,6 +101,7 @@ std::vector<model::SurfacePoint> ModelPoints(const ExploreResult& result) {
 std::string MetricsJson(const model::Metrics& m, const model::Metrics* surface) {
   std::ostringstream o;
   auto known = [](double v) { return v >= 0.0 ? Number(v) : std::string("null"); };
+  auto genus = [](long g) { return g >= 0 ? std::to_string(g) : std::string("null"); };
   o << "{\n"
     << "  \"chamfer_mm\": " << Number(m.chamfer_mm) << ",\n"
     << "  \"hausdorff_mm\": " << Number(m.hausdorff_mm) << ",\n"
@@ -116,13 +117,22 @@ std::string MetricsJson(const model::Metrics& m, const model::Metrics* surface) 
     << "  \"radius_profile_rms_mm\": " << known(m.radius_profile_rms_mm) << ",\n"
     << "  \"radius_profile_max_mm\": " << known(m.radius_profile_max_mm) << ",\n"
     << "  \"contours\": " << m.contours << ",\n"
-    << "  \"samples_each_way\": " << m.samples;
+    << "  \"samples_each_way\": " << m.samples << ",\n"
+    << "  \"fscore_1mm\": " << Number(m.fscore_1mm) << ",\n"
+    << "  \"fscore_5mm\": " << Number(m.fscore_5mm) << ",\n"
+    << "  \"iou\": " << known(m.iou) << ",\n"
+    << "  \"model_genus\": " << genus(m.model_genus) << ",\n"
+    << "  \"true_genus\": " << genus(m.true_genus);
   if (surface != nullptr) {  // the unordered-cloud reconstruction, surface.stl
     o << ",\n  \"surface_chamfer_mm\": " << Number(surface->chamfer_mm)
       << ",\n  \"surface_hausdorff_mm\": " << Number(surface->hausdorff_mm)
       << ",\n  \"surface_p95_mm\": " << Number(surface->p95_mm)
       << ",\n  \"surface_volume_error_pct\": " << Number(surface->volume_error_pct)
-      << ",\n  \"surface_watertight\": " << (surface->watertight ? "true" : "false");
+      << ",\n  \"surface_watertight\": " << (surface->watertight ? "true" : "false")
+      << ",\n  \"surface_fscore_1mm\": " << Number(surface->fscore_1mm)
+      << ",\n  \"surface_fscore_5mm\": " << Number(surface->fscore_5mm)
+      << ",\n  \"surface_iou\": " << known(surface->iou)
+      << ",\n  \"surface_genus\": " << genus(surface->model_genus);
   }
   o << "\n}\n";
   return o.str();
@@ -154,12 +164,17 @@ std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const
   out.files.emplace_back("contours.csv", Contours(out.model));
   out.files.emplace_back("primitives.json", Primitives(points, out.model));
   if (truth != nullptr) {
-    problem = model::ComputeMetrics(out.model, *truth, options.metrics, out.metrics);
+    model::TruthSurface surface_of_truth;  // once for both meshes
+    problem = model::ContourTruth(*truth, 0.001, surface_of_truth);
+    if (!problem.empty()) return "the true surface: " + problem;
+    problem =
+        model::ComputeMetrics(out.model, *truth, options.metrics, out.metrics, &surface_of_truth);
     if (!problem.empty()) return problem;
     out.has_metrics = true;
     model::Model surface;
     surface.mesh = out.surface;
-    problem = model::ComputeMetrics(surface, *truth, options.metrics, out.surface_metrics);
+    problem = model::ComputeMetrics(surface, *truth, options.metrics, out.surface_metrics,
+                                    &surface_of_truth);
     if (!problem.empty()) return problem;
     out.files.emplace_back("metrics.json", MetricsJson(out.metrics, &out.surface_metrics));
   }

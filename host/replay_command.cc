@@ -103,7 +103,9 @@ int ReplayCommand(int argc, char** argv, const HostConfig& config) {
     const model::Metrics& m = model.metrics;
     std::cerr << "; " << (m.watertight ? "watertight" : "NOT WATERTIGHT") << ", chamfer "
               << m.chamfer_mm << " mm, hausdorff " << m.hausdorff_mm << " mm, p95 " << m.p95_mm
-              << " mm, volume error " << m.volume_error_pct << " %";
+              << " mm, volume error " << m.volume_error_pct << " %, F-score at 1 mm "
+              << m.fscore_1mm << ", IoU " << m.iou << ", genus " << m.model_genus << " (true "
+              << m.true_genus << ")";
   }
   std::cerr << "; written to " << out_dir << "/\n";
   return 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <unordered_map>
 
 namespace tactus::sim {
@@ -99,6 +100,41 @@ void ContourGrid(const GridSpec& grid, const std::vector<double>& f, std::vector
   }
 }
 
+void MeshSampled(const GridSpec& grid, const std::function<double(const Vec3&)>& distance,
+                 int block, IndexedMesh& mesh, std::vector<double>* values) {
+  std::vector<double> f(grid.size(), 0.0);
+  // A value that is exactly zero (or nearly) would put a vertex on a grid point and give
+  // zero-area triangles: it is moved off by a ten-thousandth of a cell.
+  const double floor = 1e-4 * grid.cell;
+  auto sample = [&](long i, long j, long k) {
+    double v = distance(grid.Position(i, j, k));
+    if (std::abs(v) < floor) v = v < 0.0 ? -floor : floor;
+    return v;
+  };
+  const long b = std::max(1, block);
+  const double reach = (0.5 * std::sqrt(3.0) * static_cast<double>(b) + std::sqrt(3.0)) * grid.cell;
+  for (long k0 = 0; k0 < grid.nz; k0 += b) {
+    for (long j0 = 0; j0 < grid.ny; j0 += b) {
+      for (long i0 = 0; i0 < grid.nx; i0 += b) {
+        const long i1 = std::min(i0 + b, grid.nx), j1 = std::min(j0 + b, grid.ny),
+                   k1 = std::min(k0 + b, grid.nz);
+        const Vec3 centre =
+            0.5 * (grid.Position(i0, j0, k0) + grid.Position(i1 - 1, j1 - 1, k1 - 1));
+        const double fc = distance(centre);
+        // Every point of a skipped block is more than a cube's diagonal from the surface, so
+        // no tetrahedron edge from it crosses and its value is never interpolated.
+        const bool skip = std::abs(fc) > reach;
+        for (long k = k0; k < k1; ++k)
+          for (long j = j0; j < j1; ++j)
+            for (long i = i0; i < i1; ++i)
+              f[grid.Index(i, j, k)] = skip ? (fc < 0.0 ? -reach : reach) : sample(i, j, k);
+      }
+    }
+  }
+  ContourGrid(grid, f, mesh.vertices, mesh.faces);
+  if (values != nullptr) *values = std::move(f);
+}
+
 std::string MeshSolid(const CsgSolid& solid, const SolidMeshOptions& o, IndexedMesh& mesh) {
   mesh = IndexedMesh{};
   if (solid.status() != Status::kOk) return "the solid is not valid (a refused primitive)";
@@ -120,37 +156,8 @@ std::string MeshSolid(const CsgSolid& solid, const SolidMeshOptions& o, IndexedM
   grid.nz = n(2);
   if (grid.nx * grid.ny * grid.nz > o.max_points)
     return "the grid would have over " + std::to_string(o.max_points) + " points";
-  std::vector<double> f(grid.size(), 0.0);
-  // A value that is exactly zero (or nearly) would put a vertex on a grid point and give
-  // zero-area triangles: it is moved off by a ten-thousandth of a cell.
-  const double floor = 1e-4 * o.cell;
-  auto sample = [&](long i, long j, long k) {
-    double v = solid.Evaluate(grid.Position(i, j, k));
-    if (std::abs(v) < floor) v = v < 0.0 ? -floor : floor;
-    return v;
-  };
-  const long b = o.block;
-  const double reach = (0.5 * std::sqrt(3.0) * static_cast<double>(b) + std::sqrt(3.0)) * o.cell;
-  for (long k0 = 0; k0 < grid.nz; k0 += b) {
-    for (long j0 = 0; j0 < grid.ny; j0 += b) {
-      for (long i0 = 0; i0 < grid.nx; i0 += b) {
-        const long i1 = std::min(i0 + b, grid.nx), j1 = std::min(j0 + b, grid.ny),
-                   k1 = std::min(k0 + b, grid.nz);
-        const Vec3 centre =
-            0.5 * (grid.Position(i0, j0, k0) + grid.Position(i1 - 1, j1 - 1, k1 - 1));
-        const double fc = solid.Evaluate(centre);
-        // Every point of a skipped block is more than a cube's diagonal from the surface, so
-        // no tetrahedron edge from it crosses and its value is never interpolated.
-        const bool skip = std::abs(fc) > reach;
-        for (long k = k0; k < k1; ++k)
-          for (long j = j0; j < j1; ++j)
-            for (long i = i0; i < i1; ++i)
-              f[grid.Index(i, j, k)] = skip ? (fc < 0.0 ? -reach : reach) : sample(i, j, k);
-      }
-    }
-  }
-  // The grid's boundary is outside (two cells beyond the box; below the table).
-  ContourGrid(grid, f, mesh.vertices, mesh.faces);
+  MeshSampled(
+      grid, [&](const Vec3& p) { return solid.Evaluate(p); }, o.block, mesh);
   if (mesh.faces.empty()) return "the solid encloses nothing at this cell size";
   return "";
 }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,14 @@ struct SolidMeshOptions {
   int block = 4;
   long max_points = 60'000'000;
 };
+
+// Contours the zero level of a 1-Lipschitz signed distance (negative inside) sampled on
+// `grid` into `mesh` (appended), evaluating it only in blocks of `block` cells that may hold
+// the surface (as SolidMeshOptions says). The caller keeps the grid's boundary outside.
+// `values`, when given, receives the grid's values (those of skipped blocks carry only their
+// sign).
+void MeshSampled(const GridSpec& grid, const std::function<double(const Vec3&)>& distance,
+                 int block, IndexedMesh& mesh, std::vector<double>* values = nullptr);
 
 // The solid's closed mesh (its frame, metres). "" or why not (an invalid solid, an empty
 // one, a grid beyond max_points).
