@@ -5,7 +5,7 @@
 
 #include "host/model/export.h"
 #include "host/model/fit.h"
-#include "host/model/implicit.h"
+#include "host/model/surface_model.h"
 
 namespace tactus::host {
 namespace {
@@ -151,9 +151,11 @@ std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const
     out.files.emplace_back(std::string("model") + model::Extension(f), std::move(bytes));
   }
   // The general reconstruction, from the points alone (no planes, no order).
-  model::ImplicitOptions implicit;
-  implicit.table_z = options.loft.table_z;
-  problem = model::ReconstructImplicit(points, implicit, out.surface);
+  model::SurfaceModelOptions surface_options;
+  surface_options.table_z = options.loft.table_z;
+  model::SurfaceModel surface_model(surface_options);
+  for (const model::SurfacePoint& p : points) surface_model.Add(p);
+  problem = surface_model.Mesh(model::kSurfaceCell, model::kSurfaceMargin, out.surface);
   if (!problem.empty()) return "the surface reconstruction: " + problem;
   {
     std::string bytes;

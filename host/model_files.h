@@ -27,7 +27,7 @@ struct ModelOutputs {
   model::Model model;
   model::Metrics metrics;
   bool has_metrics = false;
-  model::TriMesh surface;          // the unordered-cloud reconstruction (implicit.h)
+  model::TriMesh surface;          // the unordered-cloud reconstruction (surface_model.h)
   model::Metrics surface_metrics;  // its metrics (with a truth)
   std::vector<NamedFile> files;    // model.{stl,obj,ply,glb}, contours.csv, primitives.json,
                                    // metrics.json (with a truth)

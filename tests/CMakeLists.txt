@@ -155,7 +155,7 @@ else()
                  unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/config_test.cc
                  unit/host/calibrate_test.cc unit/host/teleop_test.cc unit/host/run_journal_test.cc
                  unit/host/shadow_filter_test.cc unit/host/svg_plot_test.cc
-                 unit/host/model_topology_test.cc)
+                 unit/host/model_topology_test.cc unit/host/surface_model_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model tactus_report GTest::gtest_main
                         tactus_build_flags)

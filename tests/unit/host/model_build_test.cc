@@ -10,7 +10,6 @@
 #include "hal/sim/objects.h"
 #include "host/model/export.h"
 #include "host/model/fit.h"
-#include "host/model/implicit.h"
 #include "host/model/loft.h"
 #include "host/model/metrics.h"
 #include "host/object_files.h"
@@ -123,29 +122,6 @@ TEST(ModelBuild, RefusesFewerThanTwoPlanesAndBadOptions) {
   LoftOptions bad;
   bad.segments = 2;
   EXPECT_NE(BuildModel(one, bad, model).find("segments"), std::string::npos);
-}
-
-TEST(ModelImplicit, AnUnorderedCloudBecomesAClosedSurfaceNearTheTruth) {
-  std::mt19937_64 rng(6);
-  std::vector<SurfacePoint> cloud = CylinderContacts(rng);
-  std::shuffle(cloud.begin(), cloud.end(), rng);  // no order, and the planes are not used
-  for (SurfacePoint& p : cloud) p.plane = 0;
-  TriMesh mesh;
-  ASSERT_EQ(ReconstructImplicit(cloud, ImplicitOptions{}, mesh), "");
-  const MeshCheck check = CheckMesh(mesh);
-  EXPECT_TRUE(check.watertight) << check.boundary_edges << " " << check.non_manifold_edges << " "
-                                << check.misoriented_edges << " " << check.degenerate_faces;
-  EXPECT_GT(mesh.Volume(), 0.0);
-  const sim::BuiltinObjects objects;
-  Model m;
-  m.mesh = mesh;
-  Metrics metrics;
-  ASSERT_EQ(ComputeMetrics(m, CylinderScene(objects), FewSamples(), metrics), "");
-  // Coarse next to the loft (nearest tangent planes across 15 mm between planes, a 2 mm
-  // grid; measured 1.29 mm and -5.0 % here): the general fallback, not the model.
-  EXPECT_LT(metrics.chamfer_mm, 1.5);
-  EXPECT_LT(std::abs(metrics.volume_error_pct), 6.0);
-  EXPECT_NE(ReconstructImplicit({}, ImplicitOptions{}, mesh), "");
 }
 
 TEST(ModelMetrics, TheTrueMeshScoresNearZeroAndAShiftedOneItsShift) {
