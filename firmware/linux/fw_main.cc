@@ -248,6 +248,17 @@ int Run(int argc, char** argv) {
         "sensor %u missed polls, %u malformed\n",
         n.ticks, n.samples, n.arm_cycles, n.arm_replies, a.missed, a.late, a.refused_jumps,
         n.commands, n.rejected, n.telemetry, n.telemetry_busy, s.missed_polls, s.malformed);
+    const tactus::hal::AtiNetCanInfo& board = sensor.info();
+    std::printf(
+        "tactus-fw: F/T board %s firmware %u.%u build %u%s; %u resets on CAN errors, %u samples "
+        "after a watchdog reset (status bit 0: the manual says replace the board), %u with an "
+        "invalid configuration (bit 8)%s%s\n",
+        board.serial[0] != '\0' ? board.serial.data() : "(no identity)",
+        unsigned{board.firmware_major}, unsigned{board.firmware_minor},
+        unsigned{board.firmware_build},
+        board.legacy ? " (before 3.7: 1,000,000 counts per unit, the configured units)" : "",
+        s.resets, s.watchdog, s.invalid_config, sensor.offline() ? "; offline: " : "",
+        sensor.offline() ? tactus::hal::AtiOfflineReasonName(sensor.offline_reason()) : "");
     std::fflush(stdout);
   }
   return sensor.ready() && arm.ready() ? 0 : 1;

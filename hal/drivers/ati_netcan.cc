@@ -9,7 +9,7 @@ constexpr std::uint8_t kOpGauges = 0x0, kOpGaugesB = 0x1, kOpMatrix = 0x2, kOpSe
                        kOpCalibration = 0x6, kOpCounts = 0x7, kOpUnits = 0x8, kOpReset = 0xC,
                        kOpFirmware = 0xF;
 // Start-up steps: 0 calibration, 1 serial, 2 firmware, 3 units, 4 counts, 5..10 matrix rows.
-constexpr std::uint8_t kStepMatrix = 5, kSteps = 11;
+constexpr std::uint8_t kStepUnits = 3, kStepMatrix = 5, kSteps = 11;
 
 std::int16_t GetI16(const std::uint8_t* p) { return static_cast<std::int16_t>(GetU16(p)); }
 
@@ -17,7 +17,9 @@ std::int16_t GetI16(const std::uint8_t* p) { return static_cast<std::int16_t>(Ge
 
 Status AtiNetCanConfig::Validate() const {
   if (base > 0x7F || calibration > 15 || reply_timeout_ns == 0 || retries == 0 ||
-      offline_after_missed_polls == 0 || max_resets_in_row == 0 || max_resets_in_row > 16) {
+      offline_after_missed_polls == 0 || max_resets_in_row == 0 || max_resets_in_row > 16 ||
+      AtiForceUnitToNewton(legacy_force_unit) == 0.0 ||
+      AtiTorqueUnitToNewtonMetre(legacy_torque_unit) == 0.0) {
     return Status::kInvalidArgument;
   }
   return Status::kOk;
@@ -193,6 +195,14 @@ bool AtiNetCan::TakeStartupReply(const CanFrame& f) {
       info_.firmware_major = d[0];
       info_.firmware_minor = d[1];
       info_.firmware_build = GetU16(d + 2);
+      info_.legacy = d[0] < kAtiCountsFirmwareMajor ||
+                     (d[0] == kAtiCountsFirmwareMajor && d[1] < kAtiCountsFirmwareMinor);
+      if (info_.legacy) {
+        info_.force_unit = config_.legacy_force_unit;
+        info_.torque_unit = config_.legacy_torque_unit;
+        info_.counts_per_force = kAtiLegacyCounts;
+        info_.counts_per_torque = kAtiLegacyCounts;
+      }
       return true;
     case 3:
       if (op != kOpUnits) return false;
@@ -225,7 +235,9 @@ Status AtiNetCan::StepStartup(std::uint64_t now_ns) {
     if (!TakeStartupReply(f)) continue;
     outstanding_ = false;
     attempts_ = 0;
-    if (++step_ == kSteps) {
+    ++step_;
+    if (step_ == kStepUnits && info_.legacy) step_ = kStepMatrix;  // it cannot answer them
+    if (step_ == kSteps) {
       const bool usable = AtiForceUnitToNewton(info_.force_unit) != 0.0 &&
                           AtiTorqueUnitToNewtonMetre(info_.torque_unit) != 0.0 &&
                           info_.counts_per_force != 0 && info_.counts_per_torque != 0 &&

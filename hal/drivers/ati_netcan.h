@@ -6,7 +6,10 @@
 // (0x6, echoed), then read the serial number (0x5), firmware version (0xF), unit codes
 // (0x8), counts per unit (0x7) and the six calibration-matrix rows (0x2, three replies
 // each). Each request is retried `retries` times after `reply_timeout_ns`; a board that
-// never answers leaves the driver kOffline.
+// never answers leaves the driver kOffline. Firmware before 3.7 answers neither 0x7 nor 0x8
+// (the manual): for such a board the driver asks for neither and takes 1,000,000 counts per
+// unit and the configuration's units (legacy_force_unit, legacy_torque_unit), and says so in
+// info().legacy.
 //
 // Running: each Read collects the two strain-gauge replies (ID|0x0 status, sg0, sg2, sg4;
 // ID|0x1 sg1, sg3, sg5) to the previous poll and sends the next poll (request 0x0, DLC 0),
@@ -42,6 +45,10 @@ struct AtiNetCanConfig {
   std::uint32_t offline_after_missed_polls = 10;  // consecutive unanswered polls
   std::uint64_t reset_settle_ns = 100'000'000;    // after a reset, before start-up again
   std::uint32_t max_resets_in_row = 3;            // CAN-error resets without a clean sample
+  // A board with firmware before 3.7 cannot report its units: the ones its calibration
+  // was made in (the sensor's calibration sheet), codes as for opcode 0x8.
+  std::uint8_t legacy_force_unit = 2;   // N
+  std::uint8_t legacy_torque_unit = 3;  // N*m
   Status Validate() const;
 };
 
@@ -53,7 +60,13 @@ struct AtiNetCanInfo {
   std::uint8_t force_unit = 0, torque_unit = 0;  // the board's codes (2 N, 3 N*m, ...)
   std::uint32_t counts_per_force = 0, counts_per_torque = 0;
   Mat6 matrix = Mat6::Zero();  // row per axis (Fx..Tz), column per gauge
+  // Firmware before 3.7: units from the configuration, kAtiLegacyCounts counts per unit.
+  bool legacy = false;
 };
+
+// Firmware before this answers neither 0x7 nor 0x8; its counts per unit (the manual).
+inline constexpr std::uint8_t kAtiCountsFirmwareMajor = 3, kAtiCountsFirmwareMinor = 7;
+inline constexpr std::uint32_t kAtiLegacyCounts = 1'000'000;
 
 struct AtiNetCanCounters {
   std::uint32_t samples = 0;

@@ -102,11 +102,13 @@ int AtiNetCanSim::Handle(const CanFrame& request) {
       Queue(0x6, d, 1);
       break;
     case 0x7:
+      if (Legacy()) return 0;
       PutU32(d, config_.counts_per_force);
       PutU32(d + 4, config_.counts_per_torque);
       Queue(0x7, d, 8);
       break;
     case 0x8:
+      if (Legacy()) return 0;
       d[0] = 2;  // N
       d[1] = 3;  // N*m
       Queue(0x8, d, 2);

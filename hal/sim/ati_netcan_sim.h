@@ -9,7 +9,8 @@
 //       float32 (the row's SG0/1, SG2/3, SG4/5 entries)
 //   0x5 serial number (8 ASCII), 0x6 set active calibration (0..15, echoed), 0x7 counts per
 //   unit (u32 force, u32 torque), 0x8 unit codes (force 2 = N, torque 3 = N*m), 0xC reset (no
-//   reply), 0xF firmware version (u8 major, u8 minor, u16 build)
+//   reply), 0xF firmware version (u8 major, u8 minor, u16 build). Firmware before 3.7 does
+//   not know 0x7 and 0x8 and ignores them, as the manual says.
 //
 // The wrench is M * SG / counts_per_unit. Here M = S (I + C): S scales each axis's range to
 // 32000 gauge counts, C is a fixed few-percent cross-talk, so a driver that ignores the matrix
@@ -33,7 +34,7 @@ struct AtiNetCanConfig {
   std::uint32_t counts_per_force = 1'000'000;                              // counts per N
   std::uint32_t counts_per_torque = 1'000'000;                             // counts per N*m
   const char* serial = "FT-SIM01";                                         // 8 characters
-  std::uint8_t firmware_major = 1, firmware_minor = 0;
+  std::uint8_t firmware_major = 3, firmware_minor = 7;
   std::uint16_t firmware_build = 7;
 };
 
@@ -59,6 +60,11 @@ class AtiNetCanSim {
 
  private:
   void Queue(std::uint8_t opcode, const std::uint8_t* data, std::uint8_t len);
+  // Firmware before 3.7: no counts per unit (0x7), no units (0x8).
+  bool Legacy() const {
+    return config_.firmware_major < 3 ||
+           (config_.firmware_major == 3 && config_.firmware_minor < 7);
+  }
 
   AtiNetCanConfig config_;
   Mat6 matrix_;

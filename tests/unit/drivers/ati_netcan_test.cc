@@ -317,6 +317,56 @@ TEST(AtiNetCan, RefusesABadConfiguration) {
   FtSample s;
   EXPECT_EQ(ft.Read(1, s), Status::kBusy);
   EXPECT_FALSE(ft.ready());
+  AtiNetCanConfig unit;
+  unit.legacy_torque_unit = 7;  // no such code
+  AtiNetCan ft2(bus, unit);
+  EXPECT_EQ(ft2.Start(0), Status::kInvalidArgument);
+}
+
+// Firmware before 3.7 answers neither 0x7 nor 0x8 (the board ignores them): the driver does
+// not wait for them, takes 1,000,000 counts per unit and the configured units, and reads
+// the wrench; the units it was told are the ones it uses.
+TEST(AtiNetCan, ABoardBeforeFirmware37StartsOnTheManualsCountsAndTheConfiguredUnits) {
+  sim::AtiNetCanConfig old_board;
+  old_board.firmware_major = 3;
+  old_board.firmware_minor = 6;
+  const Wrench truth{Vec3(1.5, -2.25, 7.0), Vec3(0.05, -0.02, 0.01)};
+  for (const std::uint8_t force_unit : {std::uint8_t{2}, std::uint8_t{1}}) {
+    sim::AtiNetCanSim board(old_board);
+    sim::AtiCanBus bus(board);
+    AtiNetCanConfig config;
+    config.legacy_force_unit = force_unit;
+    AtiNetCan ft(bus, config);
+    std::uint64_t now = 0;
+    ASSERT_EQ(ft.Start(now), Status::kOk);
+    board.SetWrench(truth);
+    FtSample s;
+    // Well within one request's timeout per step: nothing waited on the two it cannot answer.
+    ASSERT_EQ(ReadUntilSample(ft, now, s, 20), Status::kOk) << int(force_unit);
+    EXPECT_TRUE(ft.info().legacy);
+    EXPECT_EQ(ft.info().firmware_minor, 6u);
+    EXPECT_EQ(ft.info().counts_per_force, kAtiLegacyCounts);
+    EXPECT_EQ(ft.info().counts_per_torque, kAtiLegacyCounts);
+    EXPECT_EQ(ft.info().force_unit, force_unit);
+    EXPECT_EQ(ft.info().torque_unit, 3u);
+    EXPECT_EQ(ft.counters().missed_polls, 0u);
+    const double scale = AtiForceUnitToNewton(force_unit);
+    EXPECT_NEAR(s.raw.force.x(), scale * truth.force.x(), 0.01 * scale);
+    EXPECT_NEAR(s.raw.force.z(), scale * truth.force.z(), 0.02 * scale);
+    EXPECT_NEAR(s.raw.torque.y(), truth.torque.y(), 5e-4);
+  }
+  // From 3.7 on the board's own answers count.
+  sim::AtiNetCanSim board;
+  sim::AtiCanBus bus(board);
+  AtiNetCanConfig config;
+  config.legacy_force_unit = 1;
+  AtiNetCan ft(bus, config);
+  std::uint64_t now = 0;
+  ASSERT_EQ(ft.Start(now), Status::kOk);
+  FtSample s;
+  ASSERT_EQ(ReadUntilSample(ft, now, s), Status::kOk);
+  EXPECT_FALSE(ft.info().legacy);
+  EXPECT_EQ(ft.info().force_unit, 2u);
 }
 
 }  // namespace

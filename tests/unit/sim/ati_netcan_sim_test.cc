@@ -92,8 +92,17 @@ TEST(AtiNetCanSim, IdentityAndConfigurationFrames) {
   EXPECT_EQ(board.active_calibration(), 3);
   const auto fw = Ask(board, 0x20F);
   ASSERT_EQ(fw.size(), 1u);
-  EXPECT_EQ(fw[0].data[0], 1);
+  EXPECT_EQ(fw[0].data[0], 3);
+  EXPECT_EQ(fw[0].data[1], 7);
   EXPECT_EQ(GetU16(fw[0].data.data() + 2), 7u);
+  EXPECT_EQ(Ask(board, 0x207).size(), 1u);  // counts per unit: from firmware 3.7 on
+  EXPECT_EQ(Ask(board, 0x208).size(), 1u);  // units
+  AtiNetCanConfig old_firmware;
+  old_firmware.firmware_minor = 6;
+  AtiNetCanSim old_board(old_firmware);
+  EXPECT_TRUE(Ask(old_board, 0x207).empty());  // before 3.7: neither (the manual)
+  EXPECT_TRUE(Ask(old_board, 0x208).empty());
+  EXPECT_EQ(Ask(old_board, 0x20F).size(), 1u);
   EXPECT_TRUE(Ask(board, 0x20C).empty());  // reset: no reply
   EXPECT_EQ(board.active_calibration(), 0);
   // Ignored: another board's ID, an unknown opcode, a bad length or axis.
