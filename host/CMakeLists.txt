@@ -19,7 +19,7 @@ target_link_libraries(tactus_host_files PUBLIC tactus_host_lib
 # The model: contours, loft, fits, metrics against the simulated truth, export (Assimp);
 # reading run folders back; the paper's verification (it fits spheres).
 add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.cc model/fit.cc
-            model/surface_model.cc
+            model/surface_model.cc model/coverage.cc
             model/metrics.cc model/topology.cc model/mesh_inside.cc model/export.cc model_files.cc verify.cc
             mcap_writer.cc run_mcap.cc calibrate.cc teleop.cc)
 target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -215,6 +215,25 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     std::cerr << "tactus explore: no model: " << no_model << "\n";
     model.files.clear();
   }
+  if (model.has_coverage) {
+    const model::Coverage& c = model.coverage;
+    ExploreResult::Coverage summary;
+    summary.known_pct = c.known_pct;
+    summary.area_cm2 = c.area_cm2;
+    summary.unknown_cm2 = c.unknown_cm2;
+    summary.unreachable_cm2 = c.unreachable_cm2;
+    summary.unknown_centroid = c.unknown_centroid;
+    summary.unknown_z_min = c.unknown_z_min;
+    summary.unknown_z_max = c.unknown_z_max;
+    summary.lowest_contact_z = c.lowest_contact_z;
+    summary.reach_z = model::CoverageOptions{}.reach_height;
+    ApplyCoverage(options, summary, result);
+    std::cerr << "tactus explore: the contacts know " << c.known_pct << " % of the surface ("
+              << c.unknown_cm2 << " cm^2 unknown";
+    if (c.unknown_cm2 > 0.0)
+      std::cerr << ", at z " << c.unknown_z_min * 1e3 << " to " << c.unknown_z_max * 1e3 << " mm";
+    std::cerr << "; " << c.unreachable_cm2 << " cm^2 along the table, out of the tip's reach)\n";
+  }
   model.files.emplace_back("run.mcap",
                            RunMcap(result, controller.tool_orientation, rig.tool.tip_centre));
   const std::string written = WriteRunFolder(out_dir, info, result, model.files);

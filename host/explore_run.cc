@@ -72,6 +72,16 @@ void SetComplete(const ExploreOptions& options, ExploreResult& result) {
   result.complete = result.complete_within_reach && result.unreachable == 0;
 }
 
+void ApplyCoverage(const ExploreOptions& options, const ExploreResult::Coverage& coverage,
+                   ExploreResult& result) {
+  result.coverage = coverage;
+  result.has_coverage = true;
+  if (options.max_planes == 0 && coverage.known_pct < kCompleteKnownPct) {
+    result.complete_within_reach = false;
+    result.complete = false;
+  }
+}
+
 namespace {
 
 // The Controller in this process.

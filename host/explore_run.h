@@ -102,6 +102,18 @@ struct ExploreResult {
   std::uint32_t contacts_dropped = 0;
   std::uint32_t escapes = 0;
   bool finished = false;
+  // How much of the surface the contacts know (host/model/coverage.h, from the surface
+  // model after the run; has_coverage false until then or where it could not be measured).
+  struct Coverage {
+    double known_pct = 0.0;
+    double area_cm2 = 0.0, unknown_cm2 = 0.0, unreachable_cm2 = 0.0;
+    Vec3 unknown_centroid = Vec3::Zero();             // m, world
+    double unknown_z_min = 0.0, unknown_z_max = 0.0;  // m, world
+    double lowest_contact_z = 0.0;                    // m, world
+    double reach_z = 0.0;  // m, world: below it a vertical wall is out of the tip's reach
+  };
+  Coverage coverage;
+  bool has_coverage = false;
   // Everything the tool could reach explored (planes out of its reach aside), and everything.
   bool complete_within_reach = false;
   bool complete = false;
@@ -137,6 +149,15 @@ void ApplySummary(const link::PilSummary& s, ExploreResult& result);
 // trip or a plane given up; else the exploration finished with its top found and no trip. And
 // result.complete: that, with no plane left out of reach (unreachable).
 void SetComplete(const ExploreOptions& options, ExploreResult& result);
+// A complete run's surface must be known over kCompleteKnownPct of its reachable area: with
+// the coverage measured, complete_within_reach and complete also need that (not with
+// options.max_planes: a run asked for N planes is complete when they closed). 90 %, not more,
+// for now: the top probe's five touches leave 6-7 % of a wide flat top (the built-in
+// cylinder's and rounded box's) unknown; every run measured below 90 % has a region the
+// sweep never came near (a ring's hole, a bowl's inside, an egg's underside: docs/model.md).
+inline constexpr double kCompleteKnownPct = 90.0;
+void ApplyCoverage(const ExploreOptions& options, const ExploreResult::Coverage& coverage,
+                   ExploreResult& result);
 
 // Runs the exploration of `scene` with the given rig and controller configuration. Returns
 // an empty string, or why it could not start (bad configuration, the start unreachable).

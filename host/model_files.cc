@@ -141,6 +141,20 @@ std::string MetricsJson(const model::Metrics& m, const model::Metrics* surface) 
 std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const sim::Scene* truth,
                            const ModelFileOptions& options, ModelOutputs& out) {
   out = ModelOutputs{};
+  // The surface model and what it knows first: from the points alone (no planes, no order),
+  // so a run too short for the loft still says how much of the object it knows.
+  model::SurfaceModelOptions surface_options;
+  surface_options.table_z = options.loft.table_z;
+  model::SurfaceModel surface_model(surface_options);
+  for (const model::SurfacePoint& p : points) surface_model.Add(p);
+  const std::string no_surface =
+      surface_model.Mesh(model::kSurfaceCell, model::kSurfaceMargin, out.surface);
+  if (no_surface.empty()) {
+    model::CoverageOptions coverage;
+    coverage.table_z = options.loft.table_z;
+    out.has_coverage =
+        model::MeasureCoverage(surface_model, out.surface, points, coverage, out.coverage).empty();
+  }
   std::string problem = model::BuildModel(points, options.loft, out.model);
   if (!problem.empty()) return problem;
   for (model::MeshFormat f : {model::MeshFormat::kStl, model::MeshFormat::kObj,
@@ -150,13 +164,7 @@ std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const
     if (!problem.empty()) return problem;
     out.files.emplace_back(std::string("model") + model::Extension(f), std::move(bytes));
   }
-  // The general reconstruction, from the points alone (no planes, no order).
-  model::SurfaceModelOptions surface_options;
-  surface_options.table_z = options.loft.table_z;
-  model::SurfaceModel surface_model(surface_options);
-  for (const model::SurfacePoint& p : points) surface_model.Add(p);
-  problem = surface_model.Mesh(model::kSurfaceCell, model::kSurfaceMargin, out.surface);
-  if (!problem.empty()) return "the surface reconstruction: " + problem;
+  if (!no_surface.empty()) return "the surface reconstruction: " + no_surface;
   {
     std::string bytes;
     problem = model::ExportMesh(out.surface, model::MeshFormat::kStl, bytes);

@@ -9,6 +9,7 @@
 #include "hal/sim/objects.h"
 #include "host/config.h"
 #include "host/explore_run.h"
+#include "host/model/coverage.h"
 #include "host/model/loft.h"
 #include "host/model/metrics.h"
 
@@ -27,7 +28,9 @@ struct ModelOutputs {
   model::Model model;
   model::Metrics metrics;
   bool has_metrics = false;
-  model::TriMesh surface;          // the unordered-cloud reconstruction (surface_model.h)
+  model::TriMesh surface;    // the unordered-cloud reconstruction (surface_model.h)
+  model::Coverage coverage;  // of the surface: made even when the loft cannot be
+  bool has_coverage = false;
   model::Metrics surface_metrics;  // its metrics (with a truth)
   std::vector<NamedFile> files;    // model.{stl,obj,ply,glb}, contours.csv, primitives.json,
                                    // metrics.json (with a truth)

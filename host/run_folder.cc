@@ -125,6 +125,26 @@ std::string UnreachableJson(const ExploreResult& r) {
   return o.str();
 }
 
+// How much of the surface model the contacts know, and where they do not (null before it
+// is measured, or for a run with no surface).
+std::string CoverageJson(const ExploreResult& r) {
+  if (!r.has_coverage) return "null";
+  const ExploreResult::Coverage& c = r.coverage;
+  std::ostringstream o;
+  o.precision(6);
+  o << "{\"coverage_pct\": " << c.known_pct << ", \"surface_cm2\": " << c.area_cm2
+    << ", \"unknown_cm2\": " << c.unknown_cm2;
+  if (c.unknown_cm2 > 0.0) {
+    o << ", \"unknown_centroid_mm\": [" << c.unknown_centroid.x() * 1e3 << ", "
+      << c.unknown_centroid.y() * 1e3 << ", " << c.unknown_centroid.z() * 1e3
+      << "], \"unknown_z_mm\": [" << c.unknown_z_min * 1e3 << ", " << c.unknown_z_max * 1e3 << "]";
+  }
+  o << ", \"unreachable_cm2\": " << c.unreachable_cm2
+    << ", \"unreachable_below_z_mm\": " << c.reach_z * 1e3
+    << ", \"lowest_contact_z_mm\": " << c.lowest_contact_z * 1e3 << "}";
+  return o.str();
+}
+
 std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
   std::ostringstream o;
   o.precision(6);
@@ -157,6 +177,7 @@ std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
     << "  \"guard_limited_cycles\": " << r.guard_limited_cycles << ",\n"
     << "  \"surface_error_rms_mm\": " << r.SurfaceErrorRms() * 1e3 << ",\n"
     << "  \"surface_error_max_mm\": " << r.SurfaceErrorMax() * 1e3 << ",\n"
+    << "  \"coverage\": " << CoverageJson(r) << ",\n"
     << "  \"complete_within_reach\": " << (r.complete_within_reach ? "true" : "false") << ",\n"
     << "  \"complete\": " << (r.complete ? "true" : "false") << "\n"
     << "}\n";

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include "host/explore_run.h"
+#include "host/model/coverage.h"
 #include "host/model/topology.h"
 
 namespace tactus::host::model {
@@ -152,6 +154,81 @@ TEST(SurfaceModel, TooFewContactsOrABadCellIsAnError) {
   EXPECT_NE(m.Mesh(0.0, kSurfaceMargin, mesh), "");
   EXPECT_NE(m.Mesh(kSurfaceCell, -1.0, mesh), "");
   EXPECT_TRUE(mesh.faces.empty());
+}
+
+// The sphere swept whole is known but for the band between its last plane and its top
+// touches and the skirt its lowest plane's tangent planes guess down to the table; with only
+// its upper planes, the lower part is unknown too, and reported where it is.
+TEST(Coverage, ASweptSphereIsKnownAndAHalfSweptOneSaysWhereNot) {
+  const std::vector<SurfacePoint> all = SphereSweep(0.015);
+  const SurfaceModel whole = Model(all);
+  TriMesh mesh;
+  ASSERT_EQ(whole.Mesh(kSurfaceCell, kSurfaceMargin, mesh), "");
+  Coverage c;
+  ASSERT_EQ(MeasureCoverage(whole, mesh, all, CoverageOptions{}, c), "");
+  EXPECT_GT(c.known_pct, 85.0);
+  const double whole_pct = c.known_pct;
+
+  std::vector<SurfacePoint> upper;
+  for (const SurfacePoint& p : all)
+    if (p.point.z() > kCentre.z()) upper.push_back(p);
+  const SurfaceModel half = Model(upper);
+  ASSERT_EQ(half.Mesh(kSurfaceCell, kSurfaceMargin, mesh), "");
+  ASSERT_EQ(MeasureCoverage(half, mesh, upper, CoverageOptions{}, c), "");
+  EXPECT_LT(c.known_pct, whole_pct - 20.0);
+  EXPECT_GT(c.unknown_cm2, 5.0);
+  EXPECT_LT(c.unknown_centroid.z(), kCentre.z());
+
+  // A run that finished with its top found but knows less than kCompleteKnownPct of the
+  // surface is not complete.
+  // A run asked for N planes is complete when they closed, whatever it knows.
+  ExploreResult r;
+  r.complete_within_reach = r.complete = true;
+  ExploreResult::Coverage measured;
+  measured.known_pct = c.known_pct;
+  ExploreOptions options;
+  ApplyCoverage(options, measured, r);
+  EXPECT_TRUE(r.has_coverage);
+  EXPECT_FALSE(r.complete);
+  EXPECT_FALSE(r.complete_within_reach);
+  measured.known_pct = 99.0;
+  r.complete_within_reach = r.complete = true;
+  ApplyCoverage(options, measured, r);
+  EXPECT_TRUE(r.complete);
+  options.max_planes = 2;
+  measured.known_pct = 50.0;
+  ApplyCoverage(options, measured, r);
+  EXPECT_TRUE(r.complete);
+  EXPECT_NE(MeasureCoverage(half, TriMesh{}, upper, CoverageOptions{}, c), "");
+  EXPECT_NE(MeasureCoverage(half, mesh, {}, CoverageOptions{}, c), "");
+}
+
+// What stands on the table: its base is left out, and the strip under reach_height is out
+// of reach, not unknown.
+TEST(Coverage, TheBaseIsLeftOutAndTheStripAlongTheTableIsOutOfReach) {
+  SurfaceModel m;
+  std::vector<SurfacePoint> points;
+  const double r = 0.03;
+  for (double z = 0.012; z <= 0.0601; z += 0.006) {
+    for (int i = 0; i < 94; ++i) {
+      const double a = 2 * kPi * i / 94;
+      const Vec3 n(std::cos(a), std::sin(a), 0.0);
+      points.push_back({Vec3(0.45, 0.0, z) + r * n, n, 0});
+    }
+  }
+  for (double x = -0.024; x <= 0.0241; x += 0.006)
+    for (double y = -0.024; y <= 0.0241; y += 0.006)
+      if (std::hypot(x, y) < 0.027) points.push_back({Vec3(0.45 + x, y, 0.066), Vec3::UnitZ(), 1});
+  for (const SurfacePoint& p : points) m.Add(p);
+  TriMesh mesh;
+  ASSERT_EQ(m.Mesh(kSurfaceCell, kSurfaceMargin, mesh), "");
+  Coverage c;
+  ASSERT_EQ(MeasureCoverage(m, mesh, points, CoverageOptions{}, c), "");
+  // The side from 11 mm up and the top: about 2 pi r (66 - 11) mm + pi r^2.
+  const double reachable = (2 * kPi * r * 0.055 + kPi * r * r) * 1e4;
+  EXPECT_NEAR(c.area_cm2 - c.unreachable_cm2, reachable, 0.08 * reachable);
+  EXPECT_NEAR(c.unreachable_cm2, 2 * kPi * r * 0.011 * 1e4, 0.3 * 2 * kPi * r * 0.011 * 1e4);
+  EXPECT_GT(c.known_pct, 99.0);
 }
 
 }  // namespace
