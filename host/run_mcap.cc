@@ -93,11 +93,11 @@ std::string Transform(double t, const char* parent, const char* child, const Vec
          ", \"rotation\": " + Rotation(rotation) + "}";
 }
 
-// Every contact up to `count`: x, y, z, nx, ny, nz as float32, 24 bytes a point.
-std::string Cloud(double t, const ExploreResult& r, std::size_t count) {
+// The contacts [from, to): x, y, z, nx, ny, nz as float32, 24 bytes a point.
+std::string Cloud(double t, const ExploreResult& r, std::size_t from, std::size_t to) {
   std::string bytes;
-  bytes.reserve(count * 24);
-  for (std::size_t i = 0; i < count; ++i) {
+  bytes.reserve((to - from) * 24);
+  for (std::size_t i = from; i < to; ++i) {
     const Vec3& p = r.contacts[i].contact.point;
     const Vec3& n = r.contacts[i].contact.normal;
     for (double v : {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()}) {
@@ -130,14 +130,16 @@ std::string RunMcap(const ExploreResult& r, const Mat3& sensor_rotation, const V
       w.AddSchema("foxglove.FrameTransform", "jsonschema", FrameTransformSchema()), "/tf", "json");
   const std::uint16_t wrench =
       w.AddChannel(w.AddSchema("tactus.Wrench", "jsonschema", WrenchSchema()), "/wrench", "json");
-  const std::uint16_t cloud = w.AddChannel(
-      w.AddSchema("foxglove.PointCloud", "jsonschema", PointCloudSchema()), "/contacts", "json");
+  const std::uint16_t cloud_schema =
+      w.AddSchema("foxglove.PointCloud", "jsonschema", PointCloudSchema());
+  const std::uint16_t cloud = w.AddChannel(cloud_schema, "/contacts", "json");
+  const std::uint16_t all = w.AddChannel(cloud_schema, "/contacts/all", "json");
   const std::uint16_t state =
       w.AddChannel(w.AddSchema("tactus.State", "jsonschema", StateSchema()), "/state", "json");
   const Quat q(sensor_rotation);
   w.AddMessage(tf, 0, 0, Transform(0.0, "sensor", "tip", tip_centre, Quat::Identity()));
-  // Merged in time order: log rows, events and a cloud each robot second.
-  std::size_t e = 0, contacts = 0;
+  // Merged in time order: log rows, events and, each robot second, the contacts recorded in it.
+  std::size_t e = 0, contacts = 0, sent = 0;
   double next_cloud = 1.0;
   auto flush_until = [&](double t) {
     while (e < r.events.size() && r.events[e].t_s <= t) {
@@ -150,8 +152,11 @@ std::string RunMcap(const ExploreResult& r, const Mat3& sensor_rotation, const V
     }
     while (next_cloud <= t) {
       while (contacts < r.contacts.size() && r.contacts[contacts].t_s <= next_cloud) ++contacts;
-      w.AddMessage(cloud, Nanoseconds(next_cloud), Nanoseconds(next_cloud),
-                   Cloud(next_cloud, r, contacts));
+      if (contacts > sent) {
+        w.AddMessage(cloud, Nanoseconds(next_cloud), Nanoseconds(next_cloud),
+                     Cloud(next_cloud, r, sent, contacts));
+        sent = contacts;
+      }
       next_cloud += 1.0;
     }
   };
@@ -165,9 +170,12 @@ std::string RunMcap(const ExploreResult& r, const Mat3& sensor_rotation, const V
                      ", \"torque_nm\": " + Vector(row.wrench.torque) + "}");
   }
   flush_until(r.robot_time_s);
-  // The final cloud: every contact.
-  w.AddMessage(cloud, Nanoseconds(r.robot_time_s), Nanoseconds(r.robot_time_s),
-               Cloud(r.robot_time_s, r, r.contacts.size()));
+  // The last second's, then every contact once, on its own channel.
+  if (r.contacts.size() > sent)
+    w.AddMessage(cloud, Nanoseconds(r.robot_time_s), Nanoseconds(r.robot_time_s),
+                 Cloud(r.robot_time_s, r, sent, r.contacts.size()));
+  w.AddMessage(all, Nanoseconds(r.robot_time_s), Nanoseconds(r.robot_time_s),
+               Cloud(r.robot_time_s, r, 0, r.contacts.size()));
   return w.Finish();
 }
 

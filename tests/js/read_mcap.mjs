@@ -4,9 +4,11 @@
 // - the file parses record by record to the footer and the trailing magic;
 // - the data end's CRC-32 equals one computed here over the data section (@foxglove/crc);
 // - the schemas foxglove.FrameTransform, foxglove.PointCloud, tactus.Wrench, tactus.State
-//   on /tf, /contacts, /wrench, /state, every message valid JSON, times non-decreasing;
-// - the last /contacts cloud holds every row of contacts.csv, its first point equal to the
-//   CSV's within 1e-6 m; /wrench has one message per row of log.csv.
+//   on /tf, /contacts, /contacts/all, /wrench, /state, every message valid JSON, times
+//   non-decreasing;
+// - the /contacts clouds (the new points of each second) add up to the rows of contacts.csv;
+//   the /contacts/all cloud holds every row, its first point equal to the CSV's within
+//   1e-6 m; /wrench has one message per row of log.csv.
 // Prints a summary line; exits 1 on the first failure.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -31,6 +33,7 @@ const channels = new Map();
 const counts = new Map();
 const lastTime = new Map();
 let lastCloud = null;
+let newPoints = 0;
 let footer = false;
 let dataEnd = null;
 for (let record; (record = reader.nextRecord());) {
@@ -54,7 +57,8 @@ for (let record; (record = reader.nextRecord());) {
       } catch (e) {
         fail(`${topic}: message ${counts.get(topic)} is not JSON: ${e.message}`);
       }
-      if (topic === '/contacts') lastCloud = message;
+      if (topic === '/contacts') newPoints += Buffer.from(message.data, 'base64').length / message.point_stride;
+      if (topic === '/contacts/all') lastCloud = message;
       if (topic === '/tf' && !(message.translation && message.rotation && message.child_frame_id))
         fail('/tf: not a FrameTransform');
       break;
@@ -80,6 +84,7 @@ if (crc !== dataEnd.dataSectionCrc) fail(`data CRC ${dataEnd.dataSectionCrc} != 
 const want = {
   '/tf': 'foxglove.FrameTransform',
   '/contacts': 'foxglove.PointCloud',
+  '/contacts/all': 'foxglove.PointCloud',
   '/wrench': 'tactus.Wrench',
   '/state': 'tactus.State',
 };
@@ -98,7 +103,8 @@ const csv = readFileSync(join(dir, 'contacts.csv'), 'utf8').trim().split('\n');
 const rows = csv.length - 1;
 const cloud = Buffer.from(lastCloud.data, 'base64');
 const points = cloud.length / lastCloud.point_stride;
-if (points !== rows) fail(`the last cloud has ${points} points, contacts.csv ${rows}`);
+if (points !== rows) fail(`/contacts/all has ${points} points, contacts.csv ${rows}`);
+if (newPoints !== rows) fail(`/contacts sent ${newPoints} new points in all, contacts.csv has ${rows}`);
 const first = csv[1].split(',').slice(1, 4).map((v) => Number(v) / 1000);
 const view = new DataView(cloud.buffer, cloud.byteOffset, cloud.byteLength);
 for (let k = 0; k < 3; ++k) {
