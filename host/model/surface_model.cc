@@ -18,11 +18,18 @@ SurfaceModel::Key SurfaceModel::KeyOf(long i, long j, long k) const {
          (static_cast<Key>(k) & 0x1FFFFF);
 }
 
-void SurfaceModel::Add(const SurfacePoint& contact) {
+bool SurfaceModel::Add(const SurfacePoint& contact) {
   const Vec3& p = contact.point;
+  // A point beyond any robot's reach, or not a number, would overflow the buckets' keys.
+  if (!p.allFinite() || !contact.normal.allFinite() || p.cwiseAbs().maxCoeff() > kFarthest ||
+      !(contact.normal.norm() > 0.5)) {
+    ++refused_;
+    return false;
+  }
   buckets_[KeyOf(CellOf(p.x()), CellOf(p.y()), CellOf(p.z()))].push_back(
       static_cast<std::uint32_t>(points_.size()));
   points_.push_back(contact);
+  return true;
 }
 
 SurfaceModel::Sums SurfaceModel::Accumulate(const Vec3& x, double bandwidth) const {
@@ -57,6 +64,11 @@ SurfaceModel::Sums SurfaceModel::Accumulate(const Vec3& x, double bandwidth) con
 
 SurfaceEstimate SurfaceModel::Query(const Vec3& x) const {
   SurfaceEstimate e;
+  if (!x.allFinite() || x.cwiseAbs().maxCoeff() > kFarthest) {  // nothing is known out there
+    e.distance = std::numeric_limits<double>::infinity();
+    e.sigma = options_.prior;
+    return e;
+  }
   const Sums sums = Accumulate(x, options_.bandwidth);
   e.weight = sums.w;
   const double noise2 = options_.noise * options_.noise;
@@ -128,11 +140,12 @@ std::string SurfaceModel::Mesh(double cell, double margin, TriMesh& mesh) const 
   sim::GridSpec grid;
   grid.origin = lo;
   grid.cell = cell;
-  const auto n = [&](int k) { return static_cast<long>(std::ceil((hi(k) - lo(k)) / cell)) + 1; };
-  grid.nx = n(0);
-  grid.ny = n(1);
-  grid.nz = n(2);
-  if (grid.nx * grid.ny * grid.nz > 40'000'000) return "the grid would have over 40 million points";
+  constexpr double kMaxPoints = 40e6;
+  const auto n = [&](int k) { return std::ceil((hi(k) - lo(k)) / cell) + 1.0; };
+  if (!(n(0) * n(1) * n(2) <= kMaxPoints)) return "the grid would have over 40 million points";
+  grid.nx = static_cast<long>(n(0));
+  grid.ny = static_cast<long>(n(1));
+  grid.nz = static_cast<long>(n(2));
   std::vector<double> f(grid.size());
   for (long k = 0; k < grid.nz; ++k) {
     for (long j = 0; j < grid.ny; ++j) {

@@ -54,12 +54,19 @@ struct SurfaceEstimate {
 
 class SurfaceModel {
  public:
+  // m: no contact is further from the world's origin than this (a kilometre).
+  static constexpr double kFarthest = 1000.0;
+
   explicit SurfaceModel(const SurfaceModelOptions& options = SurfaceModelOptions{});
-  void Add(const SurfacePoint& contact);
+  // False (and counted, not kept) for a point that is not finite or beyond kFarthest, or a
+  // normal that is not a unit vector.
+  bool Add(const SurfacePoint& contact);
   std::size_t size() const { return points_.size(); }
+  std::size_t refused() const { return refused_; }
   SurfaceEstimate Query(const Vec3& x) const;
   // The zero level on a grid of `cell` over the contacts' box and `margin` round it (not
-  // below the table). "" or why not (too few contacts, a grid beyond 40 million points).
+  // below the table). `SurfaceEstimate::distance` is infinite for x not finite or beyond
+  // kFarthest. "" or why not (too few contacts, a grid beyond 40 million points).
   std::string Mesh(double cell, double margin, TriMesh& mesh) const;
 
  private:
@@ -78,6 +85,7 @@ class SurfaceModel {
   SurfaceModelOptions options_;
   double radius_;  // the support, m: also the buckets' size
   std::vector<SurfacePoint> points_;
+  std::size_t refused_ = 0;
   std::unordered_map<Key, std::vector<std::uint32_t>> buckets_;
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "host/explore_run.h"
@@ -154,6 +155,20 @@ TEST(SurfaceModel, TooFewContactsOrABadCellIsAnError) {
   EXPECT_NE(m.Mesh(0.0, kSurfaceMargin, mesh), "");
   EXPECT_NE(m.Mesh(kSurfaceCell, -1.0, mesh), "");
   EXPECT_TRUE(mesh.faces.empty());
+  // Not numbers, or beyond any robot's reach: refused, and the model unchanged.
+  const std::size_t before = m.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(m.Add({Vec3(nan, 0, 0), Vec3::UnitX(), 0}));
+  EXPECT_FALSE(m.Add({Vec3(1e300, 0, 0), Vec3::UnitX(), 0}));
+  EXPECT_FALSE(m.Add({Vec3(0.4, 0, 0.1), Vec3::Zero(), 0}));
+  EXPECT_EQ(m.size(), before);
+  EXPECT_EQ(m.refused(), 3u);
+  EXPECT_TRUE(std::isinf(m.Query(Vec3(nan, 0, 0)).distance));
+  EXPECT_TRUE(std::isinf(m.Query(Vec3(0, 1e300, 0)).distance));
+  // Two far-apart contacts make a box too big for the grid: an error, not an allocation.
+  SurfaceModel wide;
+  for (int i = 0; i < 10; ++i) wide.Add({Vec3(900.0 * (i % 2), 0.01 * i, 0.05), Vec3::UnitX(), 0});
+  EXPECT_NE(wide.Mesh(kSurfaceCell, kSurfaceMargin, mesh).find("40 million"), std::string::npos);
 }
 
 // The sphere swept whole is known but for the band between its last plane and its top
