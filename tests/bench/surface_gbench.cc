@@ -74,11 +74,12 @@ void BM_LocalUpdate(benchmark::State& state) {
   const double cell = tactus::host::model::kSurfaceCell;
   for (auto _ : state) {
     m.Add(extra);
+    const int steps = static_cast<int>(reach / cell);
     double sum = 0.0;
-    for (double dz = -reach; dz <= reach; dz += cell)
-      for (double dy = -reach; dy <= reach; dy += cell)
-        for (double dx = -reach; dx <= reach; dx += cell)
-          sum += m.Query(extra.point + Vec3(dx, dy, dz)).distance;
+    for (int k = -steps; k <= steps; ++k)
+      for (int j = -steps; j <= steps; ++j)
+        for (int i = -steps; i <= steps; ++i)
+          sum += m.Query(extra.point + cell * Vec3(i, j, k)).distance;
     benchmark::DoNotOptimize(sum);
   }
 }

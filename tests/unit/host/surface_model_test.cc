@@ -23,8 +23,9 @@ constexpr double kRadius = 0.04;
 // along each, on a sphere of kRadius about kCentre, and five on its top.
 std::vector<SurfacePoint> SphereSweep(double gap) {
   std::vector<SurfacePoint> out;
-  int plane = 0;
-  for (double z = -kRadius + 0.008; z < kRadius - 0.004; z += gap, ++plane) {
+  const int planes = static_cast<int>(std::ceil((2.0 * kRadius - 0.012) / gap));
+  for (int plane = 0; plane < planes; ++plane) {
+    const double z = -kRadius + 0.008 + gap * plane;
     const double r = std::sqrt(kRadius * kRadius - z * z);
     const int n = static_cast<int>(2 * kPi * r / 0.002);
     for (int i = 0; i < n; ++i) {
@@ -130,7 +131,8 @@ TEST(SurfaceModel, ItsMeshIsClosedNearTheSphereAndKeepsATorussHole) {
   const double a = 0.03, b = 0.01;
   const Vec3 c(0.45, 0.0, 0.02);
   SurfaceModel ring;
-  for (double z = -b + 0.002; z < b - 0.001; z += 0.004) {
+  for (int k = 0; k < 5; ++k) {  // z = -8, -4, 0, 4, 8 mm from the tube's centre
+    const double z = -b + 0.002 + 0.004 * k;
     for (double side : {-1.0, 1.0}) {
       const double r = a + side * std::sqrt(b * b - z * z);
       const int n = static_cast<int>(2 * kPi * r / 0.002);
@@ -224,16 +226,20 @@ TEST(Coverage, TheBaseIsLeftOutAndTheStripAlongTheTableIsOutOfReach) {
   SurfaceModel m;
   std::vector<SurfacePoint> points;
   const double r = 0.03;
-  for (double z = 0.012; z <= 0.0601; z += 0.006) {
+  for (int k = 0; k <= 8; ++k) {  // z = 12 to 60 mm
+    const double z = 0.012 + 0.006 * k;
     for (int i = 0; i < 94; ++i) {
       const double a = 2 * kPi * i / 94;
       const Vec3 n(std::cos(a), std::sin(a), 0.0);
       points.push_back({Vec3(0.45, 0.0, z) + r * n, n, 0});
     }
   }
-  for (double x = -0.024; x <= 0.0241; x += 0.006)
-    for (double y = -0.024; y <= 0.0241; y += 0.006)
+  for (int i = -4; i <= 4; ++i) {
+    for (int j = -4; j <= 4; ++j) {
+      const double x = 0.006 * i, y = 0.006 * j;
       if (std::hypot(x, y) < 0.027) points.push_back({Vec3(0.45 + x, y, 0.066), Vec3::UnitZ(), 1});
+    }
+  }
   for (const SurfacePoint& p : points) m.Add(p);
   TriMesh mesh;
   ASSERT_EQ(m.Mesh(kSurfaceCell, kSurfaceMargin, mesh), "");
