@@ -434,6 +434,17 @@ std::string MeshShape::Assemble(const std::vector<std::array<Vec3, 3>>& triangle
     }
     volume += vertices[f.v[0]].dot(vertices[f.v[1]].cross(vertices[f.v[2]])) / 6.0;
   }
+  // A closed surface of so little volume for its area is flat or doubled (two facets back to
+  // back: every edge twice, once each way, and the volumes cancel): no solid to touch.
+  double area = 0.0;
+  for (const Face& f : faces) {
+    area += 0.5 *
+            (vertices[f.v[1]] - vertices[f.v[0]]).cross(vertices[f.v[2]] - vertices[f.v[0]]).norm();
+  }
+  constexpr double kLeastVolumeShare = 1e-6;  // of area^(3/2); a sphere's is 0.094
+  if (faces.size() < 4 || !(std::abs(volume) > kLeastVolumeShare * area * std::sqrt(area)))
+    return name + ": encloses no volume (" + std::to_string(faces.size()) +
+           " triangles; a flat or doubled surface)";
   if (!(volume > 0.0)) return name + ": the mesh is inside out (its normals point inwards)";
 
   vertices_ = std::move(vertices);

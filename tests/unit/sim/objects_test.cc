@@ -159,6 +159,12 @@ TEST(Mesh, BadMeshesAreRefused) {
   const std::string refused = mesh.SetTriangles(degenerate, "degenerate");
   EXPECT_NE(refused.find("not closed"), std::string::npos) << refused;
   EXPECT_NE(refused.find("1 degenerate (zero-area) facet dropped"), std::string::npos) << refused;
+  // Two facets back to back: every edge twice, once each way, and no volume (the STL fuzzer
+  // found one left after a repair: tests/fuzz/corpus/stl/back_to_back.stl).
+  const std::array<Vec3, 3> t{Vec3(0, 0, 0), Vec3(0.01, 0, 0), Vec3(0, 0.01, 0)};
+  const std::vector<std::array<Vec3, 3>> pillow{t, {t[0], t[2], t[1]}};
+  const std::string flat = mesh.SetTriangles(pillow, "pillow");
+  EXPECT_NE(flat.find("encloses no volume"), std::string::npos) << flat;
   // Untouched by the failures.
   EXPECT_EQ(mesh.triangles(), good.size());
 }
