@@ -26,6 +26,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/recovery_test.cc
   unit/explore/follow_test.cc
   unit/explore/force_loop_test.cc
+  unit/explore/lean_test.cc
   unit/explore/plane_planner_test.cc
   unit/explore/plane_sweep_test.cc
   unit/explore/press_test.cc

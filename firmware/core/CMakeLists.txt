@@ -16,6 +16,7 @@ add_library(tactus_core STATIC
   explore/escape.cc
   explore/recovery.cc
   explore/transit.cc
+  explore/lean.cc
   explore/explorer.cc
   explore/explorer_config.cc
   explore/skill_configs.cc

@@ -64,6 +64,10 @@ Status Controller::Configure(const ControllerConfig& config) {
   config_.explorer.tip_radius = config.solver.tool.tip_radius;
   // The explorer's floor is the guard's: one table.
   config_.explorer.floor_z = config.guard.floor_z;
+  // A leaned follow's lean stops turning near the wrist's limits (explore/lean.h).
+  const kinematics::Joint& j4 = config.arm.joints[3];
+  const kinematics::Joint& j6 = config.arm.joints[5];
+  config_.explorer.wrist_limits << j4.lower, j4.upper, j6.lower, j6.upper;
   // y += alpha (x - y) each sample is a first-order lag of time constant -T / ln(1 - alpha).
   const double alpha = config.conditioner.lowpass_alpha;
   config_.explorer.force_filter_time_constant_s =
@@ -274,6 +278,9 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   ei.tip = tip_;
   ei.commanded = motion_.tip.position;
   ei.commanded_velocity = motion_.tip.velocity;
+  ei.commanded_tilt = motion_.tilt.position;
+  ei.commanded_tilt_velocity = motion_.tilt.velocity;
+  ei.wrist = {commanded_(3), commanded_(5)};
   ei.in_contact = in_contact_;
   ei.rezeroing = conditioner_.rezeroing();
   ei.force = rotation * wrench_.force;

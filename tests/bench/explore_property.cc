@@ -5,7 +5,7 @@
 //   explore_property [--runs N] [--seed S] [--objects builtin|generated|all] [--planes P]
 //                    [--shard K/N] [--table FILE] [--families]
 //                    [--check] [--check-force] [--check-peak NEWTONS]
-//                    [--verbose] [--around T] [--jump-settle S]
+//                    [--verbose] [--around T] [--jump-settle S] [--lean DEG]
 //   explore_property --merge TABLE... [--families] [--check] [--check-force] [--check-peak N]
 //
 // Run i of seed S is run 0 of seed S + i: `--seed 18 --runs 1 --verbose` replays run 17
@@ -52,7 +52,7 @@ struct Options {
 const char* const kUsage =
     "usage: explore_property [--runs N] [--seed S] [--objects builtin|generated|all] "
     "[--planes P] [--shard K/N] [--table FILE] [--families] [--check] [--check-force] "
-    "[--check-peak N] [--verbose] [--around T] [--jump-settle S]\n"
+    "[--check-peak N] [--verbose] [--around T] [--jump-settle S] [--lean DEG]\n"
     "       explore_property --merge TABLE... [--families] [--check] [--check-force] "
     "[--check-peak N]\n";
 
@@ -115,6 +115,10 @@ bool Parse(int argc, char** argv, Options& o) {
       o.run.verbose = true;
     } else if (arg == "--all-points") {
       o.run.all_points = true;
+    } else if (arg == "--lean" && has_value) {
+      if (!ParseNumber(argv[++i], number) || number > 60.0)
+        return Bad("--lean takes degrees, 0 to 60");
+      o.run.lean_deg = number;
     } else if ((arg == "--around" || arg == "--jump-settle") && has_value) {
       if (!ParseNumber(argv[++i], number)) return Bad(arg + " takes a time in s, >= 0");
       (arg == "--around" ? o.run.around_s : o.run.jump_settle_s) = number;

@@ -2,8 +2,9 @@
 // simulated rig as the property runs draw them (tests/bench/property): a mug whose handle the
 // tip gets between, bottles whose necks end in a lip a little wider than the neck, a ring
 // whose hole the top probe goes down to the table, a bottle whose shoulder overhangs its
-// elliptic body. Each must end, without a trip and with no shaft contact recorded; the peak
-// true contact force at or under the nominal 4 N (the overhang's back-offs: under 5 N).
+// elliptic body; eggs on their narrow end followed with the tool leaning out. Each must end,
+// without a trip and with no shaft contact recorded; the peak true contact force at or under
+// the nominal 4 N (the overhang's back-offs: under 5 N).
 #include <gtest/gtest.h>
 
 #include "tests/bench/property/table.h"
@@ -182,6 +183,27 @@ TEST(GeneratedShapes, OneContactAtTheStiffestAllowedStopsUnderTheNominalPeak) {
     EXPECT_LE(r.max_force_n, kNominalPeakN) << object << " in " << r.max_force_state;
     EXPECT_GT(r.max_force_n, 2.0) << object;         // it did press and stop at that stiffness
     EXPECT_LT(r.max_force_shaft_n, 0.02) << object;  // the tip alone
+  }
+}
+
+TEST(GeneratedShapes, EggsOnTheirNarrowEndAreFollowedBelowTheirWidestSectionLeaningOut) {
+  SKIP_SANITIZED();
+  // Under an egg's widest section the surface faces down: the upright tool's shaft meets what
+  // leans over the tip, and those planes are left out of reach (no egg of the 400 generated
+  // property runs complete). With the shaft leaning out by 45 degrees (--lean 45,
+  // explore/lean.h) they are followed, and the run is complete.
+  for (const std::uint64_t seed : {1u, 17u, 21u}) {
+    const RunRow upright = RunGenerated(seed, "egg");
+    ExpectSafe(upright);
+    EXPECT_FALSE(upright.complete) << upright.object;
+    EXPECT_GE(upright.unreachable, 1u) << upright.object;
+    RunOptions o;
+    o.lean_deg = 45.0;
+    const RunRow leaned = property::Run(Draw(seed, ObjectSet::kGenerated), o);
+    ExpectSafe(leaned);
+    EXPECT_TRUE(leaned.complete) << leaned.object;
+    EXPECT_EQ(leaned.unreachable, 0u) << leaned.object;
+    EXPECT_GT(leaned.planes, upright.planes) << leaned.object;
   }
 }
 

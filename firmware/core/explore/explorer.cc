@@ -11,7 +11,13 @@ namespace {
 // of ~1e-17 m/s left). The step before a jerk-limited stop still moves at ~6e-4 m/s, so
 // any threshold between those picks the same step on every platform (the host/target
 // equivalence rests on it); 1e-11 m/s is also below the generator's rest (1e-9 of 0.08).
-bool AtRest(const ExplorerInputs& in) { return in.commanded_velocity.norm() < 1e-11; }
+bool AtRest(const ExplorerInputs& in) {
+  return in.commanded_velocity.norm() < 1e-11 && in.commanded_tilt_velocity.norm() < 1e-11;
+}
+
+// A leaned plane whose follow read this many cycles of undercut (a tip normal an upright tool
+// could not follow) is followed by a leaned plane.
+constexpr int kLeanOnCycles = 20;
 
 // A guarded move down ends this far above the floor: the force guard slows a motion towards
 // the floor in proportion to what is left of it, so the floor itself is reached only after
@@ -30,6 +36,7 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   if (skill == Status::kOk) skill = follow_.Configure(FollowConfigOf(config));
   if (skill == Status::kOk) skill = top_probe_.Configure(TopProbeConfigOf(config));
   if (skill == Status::kOk) skill = sweep_.Configure(SweepConfigOf(config));
+  if (skill == Status::kOk) skill = lean_.Configure(LeanConfigOf(config));
   if (skill != Status::kOk) return skill;
   config_ = config;
   pool_.Reset(config.default_stiffness);
@@ -57,6 +64,7 @@ void Explorer::Start(const Vec3& tip) {
   rise_pool_.Reset(config_.default_stiffness);
   recorder_.Clear();
   undercut_.Reset();
+  lean_.Reset();
   trapped_ = false;
   top_contacts_ = 0;
   after_rezero_ = AfterRezero::kSearch;  // a run stopped during a top touch starts afresh
@@ -76,11 +84,34 @@ void Explorer::Stop() {
   Enter(State::kIdle, Reason::kStopped, ignored);
 }
 
-void Explorer::AddWaypoint(const Vec3& p) {
+void Explorer::AddWaypoint(const Vec3& p, const Vec3& tilt, double azimuth) {
   if (transit_.count() >= Transit::kMaxWaypoints) return;
   // The leg from the previous waypoint (the tip's position for the first).
   const Vec3& from = transit_.count() > 0 ? transit_.Last() : commanded_;
-  transit_.Add(p, Near(p) || (Near(from) && p.z() < config_.safe_z - 1e-3));
+  way_azimuth_[static_cast<std::size_t>(transit_.count())] = azimuth;
+  transit_.Add(p, Near(p) || (Near(from) && p.z() < config_.safe_z - 1e-3), tilt);
+}
+
+void Explorer::AddWaypoints(const Lean::Ways& ways, int n) {
+  for (int i = 0; i < n; ++i) {
+    const Waypoint& w = ways[static_cast<std::size_t>(i)];
+    AddWaypoint(w.position, w.tilt, w.azimuth);
+  }
+}
+
+Vec3 Explorer::UprightWay() {
+  transit_.Clear();
+  Lean::Ways ways;
+  const int n = lean_.ToUpright(commanded_, sweep_.centre(), ways);
+  AddWaypoints(ways, n);
+  return n > 0 ? ways[static_cast<std::size_t>(n - 1)].position : commanded_;
+}
+
+void Explorer::LeanedWay() {
+  transit_.Clear();
+  Lean::Ways ways;
+  AddWaypoints(ways, lean_.ToLeanedPlane(commanded_, sweep_.centre(), sweep_.planner().current_z(),
+                                         sweep_.r_in(), wrist_, ways));
 }
 
 Vec3 Explorer::Outward() const { return sweep_.Outward(commanded_); }
@@ -125,12 +156,25 @@ void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out, Reason re
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   ExplorerOutputs out;
   commanded_ = in.commanded;
+  wrist_ = in.wrist;
   recorder_.Stamp(in.now_ns, in.point_sigma);
   // Where the tip went (an escape retraces it, so not while it does: its points are indexed
   // from the newest).
   if (state_ != State::kIdle && state_ != State::kDone && state_ != State::kEscape)
     recovery_.Remember(in.commanded);
+  const State before = state_;
   UpdateState(in, out);
+  // The tool turns only on a transit (to its waypoint's tilt, whose state the wrist's then is)
+  // and on a leaned follow (with the tip); anywhere else it stays turned as it was when the
+  // state began: a back-off or an escape from a transit cut short does not turn the shaft on
+  // into what it met.
+  if (state_ == State::kTransit) {
+    if (transit_.count() > 0)
+      lean_.Adopt(transit_.TargetTilt(), way_azimuth_[static_cast<std::size_t>(transit_.leg())]);
+  } else if (state_ != State::kFollow && state_ != before) {
+    lean_.Hold(in.commanded_tilt);
+  }
+  out.tilt = lean_.tilt();
   // A held contact goes out when this update recorded none.
   ContactPoint released;
   if (!out.record && recorder_.Release(released)) {
@@ -253,6 +297,10 @@ void Explorer::BackedOff(ExplorerOutputs& out) {
     case PlaneSweep::AfterBackOff::kGiveUp:
       GiveUpPlane(out, Reason::kBackedOff);
       return;
+    case PlaneSweep::AfterBackOff::kLeanOut:
+      LeanedWay();
+      BeginTransit(After::kRezeroThenSearch, out, Reason::kLeanOut);
+      return;
   }
 }
 
@@ -287,7 +335,8 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
     ClosePlane(out);
     return;
   }
-  switch (transit_.Update(in.commanded, AtRest(in), in.in_contact, in.force.norm())) {
+  switch (transit_.Update(in.commanded, in.commanded_tilt, AtRest(in), in.in_contact,
+                          in.force.norm())) {
     case Transit::Progress::kHit:
       TransitHit(in, out);
       return;
@@ -417,7 +466,8 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   Enter(State::kFollow, Reason::kForceReached, out);
   if (!sweep_.follow_started()) {
     sweep_.StartFollow();
-    follow_.BeginPlane(in.tip);
+    follow_.BeginPlane(in.tip, lean_.leaned() ? lean_.sense() : 1);
+    follow_.SetPlaneLimits(lean_.undercut_normal_z(), 0.0);
   }
   follow_.Resume(in.tip, in.tip_normal, press_.top_face_cycles());
 }
@@ -458,6 +508,11 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   if (Undercut(in, out)) return;
+  if (lean_.leaned()) {
+    const Eigen::Vector2d centre = sweep_.SearchCentre();
+    lean_.Track(in.tip, centre, in.wrist);
+    follow_.SetPlaneLimits(lean_.undercut_normal_z(), lean_.SpeedCap(in.tip, centre));
+  }
   const Follow::Progress progress = follow_.Update(in, pool_.value(), sweep_.planner().current_z());
   out.target = follow_.velocity();
   switch (progress) {
@@ -505,6 +560,7 @@ void Explorer::ClosePlane(ExplorerOutputs& out) {
     return;
   }
   recorder_.Flush();
+  if (lean_.leaned() && follow_.leaning_cycles() >= kLeanOnCycles) sweep_.LeanNext();
   // Still the transit the plane closed into: only the top found is news.
   PlanNext(out, {Reason::kNone, Reason::kTopFound, Reason::kNoObject});
 }
@@ -567,6 +623,7 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   const bool judged = phase_ == Phase::kSides && !TopTouch() && in.in_contact &&
                       in.contact_status == Status::kOk &&
                       in.normal_force >= 0.5 * config_.force_setpoint_n;
+  undercut_.Configure(config_.undercut_cycles, lean_.undercut_normal_z());
   if (!undercut_.Update(judged, in.tip_normal.z(), settled)) return false;
   DropPending();
   // Out, away from the surface (the reading's direction is the surface's), never up into
@@ -605,14 +662,31 @@ void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
 void Explorer::PlanNext(ExplorerOutputs& out, const PlanReasons& reasons) {
   recovery_.Succeeded();
   recorder_.Flush();
-  PlaneSweep::Waypoints way;
-  if (!sweep_.Next(commanded_, way)) {
+  const Eigen::Vector2d centre_before = sweep_.centre();
+  if (!sweep_.NextPlane()) {
     StartTopProbe(out, reasons.top, reasons.no_top);
     return;
   }
   after_rezero_ = AfterRezero::kSearch;
-  transit_.Clear();
-  for (const Vec3& p : way) AddWaypoint(p);
+  if (sweep_.leaned()) {
+    LeanedWay();
+  } else {
+    // A leaned tool turns upright round the plane it leaves.
+    transit_.Clear();
+    Lean::Ways ways;
+    const int n = lean_.ToUpright(commanded_, centre_before, ways);
+    AddWaypoints(ways, n);
+    Vec3 from = commanded_;
+    if (n > 0) {  // upright on the arm's side: on over safe_z to the far side (explore/lean.h)
+      const Vec3& at = ways[static_cast<std::size_t>(n - 1)].position;
+      AddWaypoint({at.x(), at.y(), config_.safe_z});
+      from = lean_.FarSide(centre_before, config_.safe_z);
+      AddWaypoint(from);
+    }
+    PlaneSweep::Waypoints way;
+    sweep_.WayFrom(from, way);
+    for (const Vec3& p : way) AddWaypoint(p);
+  }
   BeginTransit(After::kRezeroThenSearch, out, reasons.plane);
 }
 
@@ -622,8 +696,8 @@ void Explorer::StartTopProbe(ExplorerOutputs& out, Reason found, Reason none) {
   const Vec3 tip = commanded_;
   const PlanePlanner& planner = sweep_.planner();
   if (planner.count() == 0) {
-    transit_.Clear();
-    AddWaypoint({tip.x(), tip.y(), config_.safe_z});
+    const Vec3 from = UprightWay();
+    AddWaypoint({from.x(), from.y(), config_.safe_z});
     BeginTransit(After::kFinish, out, none);
     return;
   }
@@ -632,9 +706,8 @@ void Explorer::StartTopProbe(ExplorerOutputs& out, Reason found, Reason none) {
 }
 
 void Explorer::NextTopPoint(ExplorerOutputs& out, Reason reason) {
-  const Vec3 tip = commanded_;
   after_rezero_ = AfterRezero::kSearch;
-  transit_.Clear();
+  const Vec3 tip = UprightWay();
   AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), top_probe_.z())});
   Eigen::Vector2d xy;
   if (!top_probe_.Next(xy)) {

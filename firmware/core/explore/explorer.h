@@ -22,6 +22,7 @@
 // this class keeps the transitions and what each one leads to.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "common/math.h"
@@ -32,6 +33,7 @@
 #include "firmware/core/explore/dwell.h"
 #include "firmware/core/explore/explorer_config.h"
 #include "firmware/core/explore/follow.h"
+#include "firmware/core/explore/lean.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
@@ -123,7 +125,14 @@ class Explorer {
     return state_ == State::kTopMove || state_ == State::kTopPress || state_ == State::kDwell;
   }
   void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
-  void AddWaypoint(const Vec3& p);
+  // A waypoint with the tool's tilt there and the lean's azimuth it stands for (upright: 0).
+  void AddWaypoint(const Vec3& p, const Vec3& tilt = Vec3::Zero(), double azimuth = 0.0);
+  void AddWaypoints(const Lean::Ways& ways, int n);
+  // The transit cleared, and a leaned tool's way upright added (explore/lean.h): returns where
+  // the way goes on from.
+  Vec3 UprightWay();
+  // The way onto the current plane with the tool leaning out.
+  void LeanedWay();
   NearZone Zone() const;  // where moves run capped, round the plane's centre
   bool Near(const Vec3& p) const;
   Vec3 Outward() const;  // horizontal, from the plane's centre to the tip
@@ -211,12 +220,17 @@ class Explorer {
   OffTipCheck off_tip_;
   int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
+  Wrist wrist_;                    // and the wrist's joints
   std::uint32_t reading_jumps_ = 0;
   // The contacts held back; the back-off and the escape along the free path.
   ContactRecorder recorder_;
   Recovery recovery_;
   UndercutCheck undercut_;
   bool trapped_ = false;
+
+  // The wrist's plan for planes followed leaning out, and each waypoint's lean azimuth.
+  Lean lean_;
+  std::array<double, Transit::kMaxWaypoints> way_azimuth_{};
 
   // Top probe.
   TopProbe top_probe_;

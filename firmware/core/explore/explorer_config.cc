@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/core/explore/pending_contacts.h"
+#include "firmware/core/explore/skill_configs.h"
 
 namespace tactus::explore {
 
@@ -49,7 +50,7 @@ Status ExplorerConfig::Validate() const {
       max_transit_replans < 0 || undercut_cycles < 1 || pending_points < 0 ||
       pending_points > PendingContacts::kCapacity || max_escapes < 1 || floor_z >= safe_z)
     return Status::kInvalidArgument;
-  return Status::kOk;
+  return LeanConfigOf(*this).Validate();
 }
 
 }  // namespace tactus::explore

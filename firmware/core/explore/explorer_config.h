@@ -106,6 +106,19 @@ struct ExplorerConfig {
   double escape_distance = 0.020;  // m
   int max_escapes = 3;
   double path_spacing = 0.002;  // m between the free path's points
+  // A plane left out of reach (an undercut, a shaft contact) is tried again with the tool's
+  // shaft leaning out from the object by this (rad, up to 60 degrees; explore/lean.h), and the
+  // plane after a leaned one that met an undercut starts leaned. 0: never (the tool upright).
+  double undercut_lean = 0.0;
+  // rad/s: a leaned follow's lean turns with the tip, no faster than this (the controller's
+  // angular limit is 0.5 rad/s a component): the follow slows to turn_rate * radius / lean.
+  double lean_turn_rate = 0.35;
+  // m, world: the arm's base, whose side of the object the wrist's plan keeps in mind
+  // (explore/lean.h).
+  Eigen::Vector2d base_xy{0.0, 0.0};
+  // rad: J4's and J6's limits (lower, upper, lower, upper), near which a leaned follow's lean
+  // stops turning (the controller sets them from its arm; zero: not known).
+  Eigen::Vector4d wrist_limits = Eigen::Vector4d::Zero();
   Status Validate() const;
 };
 

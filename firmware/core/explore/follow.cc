@@ -7,19 +7,6 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
-// The signed angle from horizontal unit a to b. A follow's normal turns by hundredths of a
-// radian a cycle: there the series of asin on the cross product (error below 1e-13 rad at
-// 0.05 rad) spares the M7's software atan2 every cycle.
-double TurnBetween(const Vec3& a, const Vec3& b) {
-  const double s = a.x() * b.y() - a.y() * b.x();
-  const double c = a.x() * b.x() + a.y() * b.y();
-  if (c > 0.0 && std::abs(s) < 0.05) {
-    const double s2 = s * s;
-    return s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0))));
-  }
-  return std::atan2(s, c);
-}
-
 }  // namespace
 
 Status FollowConfig::Validate() const {
@@ -45,11 +32,15 @@ Status Follow::Configure(const FollowConfig& config) {
   const Status s = config.Validate();
   if (s != Status::kOk) return s;
   config_ = config;
+  undercut_normal_z_ = config.undercut_normal_z;
+  speed_cap_ = 0.0;
   force_loop_.set_gains(config.gains);
   return Status::kOk;
 }
 
-void Follow::BeginPlane(const Vec3& tip) {
+void Follow::BeginPlane(const Vec3& tip, int sense) {
+  sense_ = sense < 0 ? -1 : 1;
+  leaning_cycles_ = 0;
   first_follow_ = tip;
   turned_ = 0.0;
   travel_since_record_ = config_.record_spacing;
@@ -103,6 +94,7 @@ Follow::Progress Follow::Update(const ExplorerInputs& in, double stiffness, doub
   // one (explore_property --seed 1200, a stiff rounded box: 9.82 N when the follow turned
   // to the noise after a near loss of contact, 3.81 N with this).
   if (solved && fn >= config_.weak_contact_n) {
+    if (in.tip_normal.z() > config_.undercut_normal_z) ++leaning_cycles_;
     const Vec3 u = Horizontal(-in.tip_normal);
     if (u.norm() > 1e-3) {
       const Vec3 un = u.normalized();
@@ -129,7 +121,9 @@ Follow::Progress Follow::Update(const ExplorerInputs& in, double stiffness, doub
   const double bend = curvature_ * config_.curvature_radius_ref;
   if (bend > 1.0) speed /= bend;
   speed *= force_loop_.TangentShare();
-  const Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
+  if (speed_cap_ > 0.0) speed = std::fmin(speed, speed_cap_);
+  Vec3 tangent = Vec3::UnitZ().cross(last_normal_);
+  if (sense_ < 0) tangent = -tangent;
   const double vz = ForceLoop::HeightSpeed(plane_z, in.commanded.z());
   velocity_ = speed * tangent + vn * last_normal_ + vz * Vec3::UnitZ();
 
@@ -137,7 +131,7 @@ Follow::Progress Follow::Update(const ExplorerInputs& in, double stiffness, doub
   // normal estimate (friction changing between stick and slip).
   const bool in_band = solved &&
                        std::abs(error) < config_.record_force_band * config_.gains.setpoint_n &&
-                       in.tip_normal.z() <= config_.undercut_normal_z;
+                       in.tip_normal.z() <= undercut_normal_z_;
   settled_cycles_ = in_band ? settled_cycles_ + 1 : 0;
   if (in_band && settled_cycles_ >= config_.record_settle_cycles &&
       travel_since_record_ >= config_.record_spacing) {
@@ -145,8 +139,9 @@ Follow::Progress Follow::Update(const ExplorerInputs& in, double stiffness, doub
     travel_since_record_ = 0.0;
   }
   const double home = Horizontal(in.tip - first_follow_).norm();
-  if ((turned_ >= kTwoPi - kCloseTurnShort && home < config_.close_distance) ||
-      turned_ >= kTwoPi + kCloseTurnOver)
+  const double turned = sense_ * turned_;
+  if ((turned >= kTwoPi - kCloseTurnShort && home < config_.close_distance) ||
+      turned >= kTwoPi + kCloseTurnOver)
     return Progress::kRound;
   return Progress::kFollowing;
 }

@@ -70,7 +70,15 @@ class Follow {
   void ResetRun() { largest_step_fraction_ = 0.0; }
 
   // A plane's first follow begins at `tip`: the turn, the curvature and the force loop start.
-  void BeginPlane(const Vec3& tip);
+  // `sense`: +1 anticlockwise seen from above (the upright tool's), -1 clockwise (a leaned
+  // plane's, explore/lean.h). `undercut_normal_z`: the tip normal's z above which nothing is
+  // recorded (the configuration's for an upright tool; higher for a leaned one). `speed_cap`:
+  // m/s, the tangent speed's bound (0: none).
+  void BeginPlane(const Vec3& tip, int sense = 1);
+  void SetPlaneLimits(double undercut_normal_z, double speed_cap) {
+    undercut_normal_z_ = undercut_normal_z;
+    speed_cap_ = speed_cap;
+  }
   // A follow begins (the plane's first, or on after a re-acquire) at `tip`, the press's last
   // tip normal `tip_normal`, and `top_face_cycles` (the press's count on a face that looks up,
   // which counts on).
@@ -83,6 +91,9 @@ class Follow {
   // The last firm contact's outward normal, horizontal (a back-off's way out).
   const Vec3& last_normal() const { return last_normal_; }
   double elapsed_s() const { return follow_s_; }  // since Resume, in contact
+  // Cycles of this plane (since BeginPlane) whose contact an upright tool could not follow:
+  // its tip normal's z above the configuration's undercut_normal_z.
+  int leaning_cycles() const { return leaning_cycles_; }
   // The largest one-sample step of the reading as a fraction of its threshold, this run.
   double largest_step_fraction() const { return largest_step_fraction_; }
 
@@ -94,6 +105,10 @@ class Follow {
   Vec3 velocity_ = Vec3::Zero();
   bool record_ = false;
   // The plane's circle.
+  int sense_ = 1;
+  double undercut_normal_z_ = 0.10;
+  double speed_cap_ = 0.0;
+  int leaning_cycles_ = 0;
   Vec3 first_follow_ = Vec3::Zero();
   double turned_ = 0.0;
   double travel_since_record_ = 0.0;

@@ -31,21 +31,38 @@ void PlaneSweep::Start() {
   replans_ = 0;
   wide_rise_ = false;
   follow_started_ = false;
+  leaned_ = false;
+  lean_next_ = false;
+  r_in_ = config_.search_radius;
   given_up_ = 0;
   unreachable_ = 0;
 }
 
-bool PlaneSweep::Next(const Vec3& tip, Waypoints& way) {
+bool PlaneSweep::NextPlane() {
   losses_ = 0;
   plane_s_ = 0.0;
+  leaned_ = lean_next_ && config_.lean;
+  lean_next_ = false;
   double z = 0.0;
   if (planner_.NextZ(z) != NextPlane::kPlane) return false;
   planner_.Begin(z);
   follow_started_ = false;
   const bool have = planner_.count() > 0;
   centre_ = have ? planner_.Nearest(z).centroid : config_.centre_guess;
-  const double r_out =
-      have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
+  r_in_ = have ? planner_.BracketTipRadius(z) + config_.clearance : config_.search_radius;
+  return true;
+}
+
+void PlaneSweep::Again() {
+  losses_ = 0;
+  plane_s_ = 0.0;
+  follow_started_ = false;
+  leaned_ = true;
+}
+
+void PlaneSweep::WayFrom(const Vec3& tip, Waypoints& way) {
+  const double z = planner_.current_z();
+  const double r_out = r_in_;
   const Eigen::Vector2d from = tip.head<2>() - centre_;
   // Out from the centre towards the tip: its direction as a unit vector, not as an azimuth
   // through atan2, cos and sin (about 2,000 instructions of the M7's software libm on the step
@@ -58,7 +75,6 @@ bool PlaneSweep::Next(const Vec3& tip, Waypoints& way) {
   way[0] = At(centre_ + r_here * out_dir, tip.z());
   way[1] = At(centre_ + r_here * out_dir, z);
   way[2] = At(centre_ + r_out * out_dir, z);
-  return true;
 }
 
 bool PlaneSweep::Tick(double dt) {
@@ -94,6 +110,10 @@ PlaneSweep::AfterBackOff PlaneSweep::BackedOff(BackedOffFrom from, bool out_of_r
   // Marking a plane empty when only its way met the object put the top too low; marking an
   // out-of-reach plane empty put it below a bowl's rim.
   if (from == BackedOffFrom::kWay && Replan()) return AfterBackOff::kReplan;
+  if (out_of_reach && config_.lean && !leaned_) {
+    Again();
+    return AfterBackOff::kLeanOut;
+  }
   if (out_of_reach) {
     MarkUnreachable();
     return AfterBackOff::kUnreachable;

@@ -24,6 +24,7 @@ struct SweepConfig {
   double max_plane_s = 120.0;
   int max_losses_per_plane = 200;
   int max_transit_replans = 2;
+  bool lean = false;  // a plane out of reach upright is tried again leaning out
   Status Validate() const;
 };
 
@@ -47,7 +48,23 @@ class PlaneSweep {
   // The next plane and the way there from `tip`: out from the plane's centre at the tip's
   // height, down (or up) to the plane, in to the contour's clearance. False when the sides
   // are done (the top comes next). The plane's time and losses start again either way.
-  bool Next(const Vec3& tip, Waypoints& way);
+  bool Next(const Vec3& tip, Waypoints& way) {
+    if (!NextPlane()) return false;
+    WayFrom(tip, way);
+    return true;
+  }
+  // The same in two steps: the next plane (false when the sides are done), then the upright
+  // way to it from `tip`.
+  bool NextPlane();
+  void WayFrom(const Vec3& tip, Waypoints& way);
+  // The plane is tried again with the tool leaning out (explore/lean.h): its time, losses and
+  // follow start again, its contacts are kept.
+  void Again();
+  // The current plane is followed with the tool leaning out; the next one will be.
+  bool leaned() const { return leaned_; }
+  void LeanNext() { lean_next_ = true; }
+  // The distance from the centre a way to the plane ends at (the contour's clearance).
+  double r_in() const { return r_in_; }
   // Robot time on the plane (searching, pressing, following): true once past max_plane_s.
   bool Tick(double dt);
   // A loss of the surface on this plane: true past max_losses_per_plane.
@@ -75,6 +92,7 @@ class PlaneSweep {
     kReplan,       // the plane planned again
     kUnreachable,  // the plane left as out of reach (not empty; the run goes on above it)
     kGiveUp,       // the plane given up
+    kLeanOut,      // the plane tried again with the tool leaning out (SweepConfig::lean)
   };
   // A back-off on the sides ended clear: what comes next. `out_of_reach`: it backed off from
   // a shaft contact or an undercut. Anything but a search from here means something sticks
@@ -111,6 +129,9 @@ class PlaneSweep {
   int replans_ = 0;
   bool wide_rise_ = false;
   bool follow_started_ = false;
+  bool leaned_ = false;
+  bool lean_next_ = false;
+  double r_in_ = 0.0;
   std::uint16_t given_up_ = 0;
   std::uint16_t unreachable_ = 0;
 };

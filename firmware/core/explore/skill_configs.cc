@@ -41,8 +41,20 @@ TopProbeConfig TopProbeConfigOf(const ExplorerConfig& c) {
 }
 
 SweepConfig SweepConfigOf(const ExplorerConfig& c) {
-  return {c.planes,    c.centre_guess, c.search_radius,        c.start_azimuth,
-          c.clearance, c.max_plane_s,  c.max_losses_per_plane, c.max_transit_replans};
+  return {c.planes,
+          c.centre_guess,
+          c.search_radius,
+          c.start_azimuth,
+          c.clearance,
+          c.max_plane_s,
+          c.max_losses_per_plane,
+          c.max_transit_replans,
+          c.undercut_lean > 0.0};
+}
+
+LeanConfig LeanConfigOf(const ExplorerConfig& c) {
+  return {c.undercut_lean, c.lean_turn_rate,    c.base_xy,     c.search_radius,
+          c.safe_z,        c.undercut_normal_z, c.wrist_limits};
 }
 
 }  // namespace tactus::explore

@@ -7,6 +7,7 @@
 #include "firmware/core/explore/escape.h"
 #include "firmware/core/explore/explorer_config.h"
 #include "firmware/core/explore/follow.h"
+#include "firmware/core/explore/lean.h"
 #include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
 #include "firmware/core/explore/top_probe.h"
@@ -21,5 +22,6 @@ PressConfig PressConfigOf(const ExplorerConfig& c);
 FollowConfig FollowConfigOf(const ExplorerConfig& c);
 TopProbeConfig TopProbeConfigOf(const ExplorerConfig& c);
 SweepConfig SweepConfigOf(const ExplorerConfig& c);
+LeanConfig LeanConfigOf(const ExplorerConfig& c);
 
 }  // namespace tactus::explore

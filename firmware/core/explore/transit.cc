@@ -17,10 +17,11 @@ Status Transit::Configure(const TransitConfig& config) {
   return s;
 }
 
-void Transit::Add(const Vec3& p, bool capped) {
+void Transit::Add(const Vec3& p, bool capped, const Vec3& tilt) {
   if (count_ >= kMaxWaypoints) return;
   capped_[static_cast<std::size_t>(count_)] = capped;
   points_[static_cast<std::size_t>(count_)] = p;
+  tilts_[static_cast<std::size_t>(count_)] = tilt;
   ++count_;
 }
 
@@ -31,8 +32,8 @@ void Transit::Begin(bool arrive_free) {
   from_rest_ = false;
 }
 
-Transit::Progress Transit::Update(const Vec3& commanded, bool at_rest, bool in_contact,
-                                  double force_n) {
+Transit::Progress Transit::Update(const Vec3& commanded, const Vec3& commanded_tilt, bool at_rest,
+                                  bool in_contact, double force_n) {
   if (!in_contact) armed_ = true;
   // A contact where none is expected; or, while still leaving a contact, a force that grows.
   if (in_contact && (armed_ || force_n > 2.0 * config_.force_setpoint_n)) return Progress::kHit;
@@ -46,7 +47,9 @@ Transit::Progress Transit::Update(const Vec3& commanded, bool at_rest, bool in_c
   if (count_ == 0) return Progress::kArrived;
   // Arrived at rest (a position plan ends pinned at v = a = 0), so the next waypoint's plan
   // starts from rest too.
-  if ((commanded - Target()).norm() > 1e-6 || !at_rest) return Progress::kMoving;
+  if ((commanded - Target()).norm() > 1e-6 || (commanded_tilt - TargetTilt()).norm() > 1e-6 ||
+      !at_rest)
+    return Progress::kMoving;
   // Arrived still touching where a re-zero comes next (a transit that began in contact as a
   // plane closed and dragged the tip along the surface down to the next plane, 1.5 N growing
   // to 2.5 N, none of it a new contact): re-zeroing there took 2.5 N into the bias, and a

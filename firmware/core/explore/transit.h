@@ -26,7 +26,7 @@ struct TransitConfig {
 
 class Transit {
  public:
-  static constexpr int kMaxWaypoints = 4;
+  static constexpr int kMaxWaypoints = 16;
   // Transits that meet the object again before one arrives (the way up from under a bottle's
   // wide top blocked, each back-off pushed down and the next transit up into it again: a run
   // that went on 850 s): past this many it escapes along the free path; past twice as many it
@@ -53,10 +53,11 @@ class Transit {
   // A transit arrived (or a run begins): the count starts again.
   void ResetHits() { hits_ = 0; }
 
-  // The waypoints, in order; `capped`: the leg to this one runs at the near-object speed. A
-  // waypoint past kMaxWaypoints is ignored.
+  // The waypoints, in order; `capped`: the leg to this one runs at the near-object speed;
+  // `tilt`: the tool's there (a rotation vector, explore/lean.h). A waypoint past
+  // kMaxWaypoints is ignored.
   void Clear() { count_ = 0; }
-  void Add(const Vec3& p, bool capped);
+  void Add(const Vec3& p, bool capped, const Vec3& tilt = Vec3::Zero());
   int count() const { return count_; }
   const Vec3& Last() const {
     return points_[static_cast<std::size_t>(count_ > 0 ? count_ - 1 : 0)];
@@ -64,15 +65,18 @@ class Transit {
 
   // Begins at the first waypoint; `arrive_free`: arriving still touching is a hit.
   void Begin(bool arrive_free);
-  // One cycle: `commanded` the generator's position and `at_rest` whether it has stopped; the
-  // contact detector's `in_contact` and the force on the tip.
-  Progress Update(const Vec3& commanded, bool at_rest, bool in_contact, double force_n);
+  // One cycle: `commanded` the generator's position and `commanded_tilt` its tilt, `at_rest`
+  // whether both have stopped; the contact detector's `in_contact` and the force on the tip.
+  Progress Update(const Vec3& commanded, const Vec3& commanded_tilt, bool at_rest, bool in_contact,
+                  double force_n);
 
   // The waypoint the transit heads for (the last once arrived), whether its leg is capped,
   // and its index.
   const Vec3& Target() const { return points_[static_cast<std::size_t>(Leg())]; }
+  const Vec3& TargetTilt() const { return tilts_[static_cast<std::size_t>(Leg())]; }
   bool capped() const { return capped_[static_cast<std::size_t>(Leg())]; }
   int index() const { return index_; }
+  int leg() const { return Leg(); }  // the waypoint headed for (the last once arrived)
   bool last_leg() const { return index_ == count_ - 1; }
 
  private:
@@ -81,6 +85,7 @@ class Transit {
   TransitConfig config_;
   std::array<Vec3, kMaxWaypoints> points_{};
   std::array<bool, kMaxWaypoints> capped_{};
+  std::array<Vec3, kMaxWaypoints> tilts_{};
   int count_ = 0;
   int index_ = 0;
   bool arrive_free_ = false;

@@ -86,6 +86,8 @@ const char* ReasonName(Reason r) {
       return "escaped";
     case Reason::kTrapped:
       return "trapped";
+    case Reason::kLeanOut:
+      return "lean_out";
   }
   return "unknown";
 }

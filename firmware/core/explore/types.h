@@ -16,6 +16,18 @@ inline Vec3 Horizontal(const Vec3& v) { return {v.x(), v.y(), 0.0}; }
 // A point of the plane at height z over `xy`, and the horizontal unit vector at an azimuth.
 inline Vec3 At(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 inline Eigen::Vector2d Dir(double azimuth) { return {std::cos(azimuth), std::sin(azimuth)}; }
+// The signed angle from horizontal unit a to b (anticlockwise positive). A follow's normal
+// turns by hundredths of a radian a cycle: there the series of asin on the cross product
+// (error below 1e-13 rad at 0.05 rad) spares the M7's software atan2 every cycle.
+inline double TurnBetween(const Vec3& a, const Vec3& b) {
+  const double s = a.x() * b.y() - a.y() * b.x();
+  const double c = a.x() * b.x() + a.y() * b.y();
+  if (c > 0.0 && std::abs(s) < 0.05) {
+    const double s2 = s * s;
+    return s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0))));
+  }
+  return std::atan2(s, c);
+}
 
 enum class State : std::uint8_t {
   kIdle,
@@ -59,6 +71,7 @@ enum class Reason : std::uint8_t {
   kUndercut,       // the surface faces down here: the shaft may touch what is above it
   kEscaped,        // back out along the free path; the place is left
   kTrapped,        // every escape ran into something: stopped, never pushing harder
+  kLeanOut,        // out of reach upright: the plane tried again with the shaft leaning out
 };
 
 const char* StateName(State s);
@@ -66,15 +79,25 @@ const char* ReasonName(Reason r);
 
 enum class Phase : std::uint8_t { kSides, kTop };
 
+// The wrist's two joints that a lean round a circle turns, as commanded (rad; explore/lean.h).
+struct Wrist {
+  double j4 = 0.0;
+  double j6 = 0.0;
+};
+
 struct ExplorerInputs {
   double dt = 0.0035;                      // s since the last update (the arm cycle)
   std::uint64_t now_ns = 0;                // the controller's clock (recorded contacts carry it)
   Vec3 tip = Vec3::Zero();                 // measured tip centre, world
   Vec3 commanded = Vec3::Zero();           // the generator's position, world
   Vec3 commanded_velocity = Vec3::Zero();  // world
-  bool in_contact = false;                 // the contact detector
-  bool rezeroing = false;                  // the conditioner is still re-zeroing
-  Vec3 force = Vec3::Zero();               // conditioned force on the tip, world
+  // The generator's tilt of the tool and its rate (explore/lean.h), rad and rad/s.
+  Vec3 commanded_tilt = Vec3::Zero();
+  Vec3 commanded_tilt_velocity = Vec3::Zero();
+  Wrist wrist;
+  bool in_contact = false;    // the contact detector
+  bool rezeroing = false;     // the conditioner is still re-zeroing
+  Vec3 force = Vec3::Zero();  // conditioned force on the tip, world
   // The contact solver's result this cycle (valid when in_contact), world frame.
   Status contact_status = Status::kForceTooSmall;
   Vec3 contact_point = Vec3::Zero();  // on the tip sphere

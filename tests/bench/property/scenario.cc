@@ -158,6 +158,7 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
   ControllerConfig controller = harness::DefaultControllerConfig(rig, scene);
   controller.explorer.centre_guess = told.head<2>();  // where the user said it stands
   if (o.jump_settle_s >= 0.0) controller.explorer.jump_settle_s = o.jump_settle_s;
+  controller.explorer.undercut_lean = o.lean_deg * 3.14159265358979323846 / 180.0;
   row.force_limit_n = controller.limits.force_limit_n;
   host::ExploreResult result;
   problem = host::RunExplore(rig, controller, scene, options, nullptr, result, nullptr);

@@ -39,6 +39,7 @@ Scenario Draw(std::uint64_t run_seed, ObjectSet set);
 struct RunOptions {
   std::uint32_t planes = 0;     // stop after this many planes (0: the whole object)
   double jump_settle_s = -1.0;  // < 0: the explorer's default
+  double lean_deg = 0.0;        // ExplorerConfig::undercut_lean, degrees
   bool verbose = false;
   double around_s = -1.0;   // with verbose: the record round this robot time (< 0: the peak)
   bool all_points = false;  // with verbose: every recorded point, not only shaft points
