@@ -148,6 +148,10 @@ std::vector<Key> Keys(HostConfig& c) {
           86400.0),
       UInt("explore.planes", "stop once this many planes have closed (0: all)", c.explore.planes, 0,
            96),
+      Num("explore.lean_deg",
+          "a plane out of reach upright is tried again with the shaft leaning out by this, "
+          "degrees (0: never)",
+          c.explore.lean_deg, 0.0, 60.0),
       Str("explore.out", "the run folder", c.explore.out),
       Str("explore.rig", "sim (the core in this process) or qemu (on the M7 in QEMU)",
           c.explore.rig),

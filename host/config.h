@@ -19,6 +19,7 @@ struct HostConfig {
     double yaw_deg = 0.0;
     double max_time_s = 900.0;
     std::uint64_t planes = 0;
+    double lean_deg = 0.0;
     std::string out = "tactus-run";
     std::string rig = "sim";
     std::string image = "build/m7/firmware/pil_explore_m7.elf";

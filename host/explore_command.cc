@@ -77,6 +77,12 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
       ->capture_default_str();
   app.add_option("--planes", planes_text,
                  "stops once N planes (1 to 96) have closed: complete when they did");
+  double lean_deg = config.explore.lean_deg;
+  app.add_option("--lean", lean_deg,
+                 "DEG: a plane out of reach with the tool upright (an undercut, a shaft contact) "
+                 "is tried again with the shaft leaning out from the object by DEG, 0 to 60 "
+                 "(0: never)")
+      ->capture_default_str();
   app.add_option("--rig", rig_kind,
                  "sim: the core runs in this process; qemu: on the Cortex-M7 in QEMU "
                  "(processor in the loop), each step over the emulated UART, about 1 s of wall "
@@ -107,6 +113,7 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
       return Fail("--planes wants an integer from 1 to 96, not '" + planes_text + "'");
     options.max_planes = static_cast<std::uint32_t>(n);
   }
+  if (!(lean_deg >= 0.0 && lean_deg <= 60.0)) return Fail("--lean wants degrees from 0 to 60");
   if (!(options.max_robot_time_s > 0.0) || !std::isfinite(options.max_robot_time_s))
     return Fail("--max-time wants a positive number of seconds");
   if (rig_kind != "sim" && rig_kind != "qemu" && rig_kind != "loopback")
@@ -128,6 +135,7 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   rig.material.static_friction = config.rig.static_friction;
   rig.material.stiffness_n_per_m = config.rig.stiffness_n_per_m;
   ControllerConfig controller = harness::DefaultControllerConfig(rig, scene);
+  controller.explorer.undercut_lean = lean_deg * 3.14159265358979323846 / 180.0;
   if (config.calibration.valid) {  // the tool as `tactus calibrate` found it
     const HostConfig::Calibration& c = config.calibration;
     contact::ToolGravity& g = controller.conditioner.gravity;
