@@ -13,9 +13,10 @@
 //   a contact off the tip (the shaft) -> back off along the force, give up the plane
 //   a contact where none is expected (moving between planes) -> back off, re-plan
 //
-// It runs once per arm cycle, in Cartesian space (the tip centre, world frame, the tool
-// upright), and asks for motion as a position or velocity target for the trajectory
-// generator, with the tool's tilt (ExplorerOutputs::tilt; zero here). Every transition carries its
+// It runs once per arm cycle, in Cartesian space (the tip centre, world frame), and asks for
+// motion as a position or velocity target for the trajectory generator, with the tool's tilt
+// (ExplorerOutputs::tilt: upright, unless a plane out of reach upright is followed leaning out,
+// ExplorerConfig::undercut_lean and explore/lean.h). Every transition carries its
 // reason. The skills (press, follow, dwell, back-off, transit, escape) are classes of their own
 // that report their progress; the plane sweep's bookkeeping (the next plane and the way there,
 // the plane's time and losses, the give-up counts) is PlaneSweep's (explore/plane_sweep.h);
@@ -52,7 +53,7 @@ struct ExplorerOutputs {
   double speed_cap = 0.0;      // m/s along a kPosition move; 0: the generator's limits
   // The tool's tilt off its home orientation (pointing down): a rotation vector, world frame,
   // rad. The tool turns about the tip centre to it, synchronised with a kPosition move. The
-  // plane sweep keeps it upright (zero).
+  // plane sweep keeps it upright (zero) but on leaned planes (explore/lean.h).
   Vec3 tilt = Vec3::Zero();
   bool request_rezero = false;
   bool record = false;
