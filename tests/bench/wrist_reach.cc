@@ -22,6 +22,7 @@
 #include "firmware/config/robot.h"
 #include "firmware/core/controller.h"
 #include "firmware/core/explore/lean.h"
+#include "tests/support/arm_legs.h"
 
 namespace {
 
@@ -31,26 +32,6 @@ bool Number(const char* text, double& v) {
   char* end = nullptr;
   v = std::strtod(text, &end);
   return end != text && *end == '\0' && std::isfinite(v);
-}
-
-// One leg to `w` in arm cycles; the largest joint step of a cycle.
-double Leg(tactus::Controller& c, tactus::JointVector& q, tactus::Vec3& at, tactus::Vec3& tilt,
-           const tactus::explore::Waypoint& w) {
-  const double s =
-      std::fmax((w.position - at).norm() / 0.025, (w.tilt - tilt).cwiseAbs().maxCoeff() / 0.5);
-  const int cycles = static_cast<int>(s / 0.0035) + 1;
-  double worst = 0.0;
-  for (int i = 1; i <= cycles; ++i) {
-    const double f = static_cast<double>(i) / cycles;
-    const tactus::Result<tactus::JointVector> next =
-        c.JointsForPose(at + f * (w.position - at), tilt + f * (w.tilt - tilt), q);
-    if (!next.ok()) return 1e9;
-    worst = std::fmax(worst, (next.value() - q).cwiseAbs().maxCoeff());
-    q = next.value();
-  }
-  at = w.position;
-  tilt = w.tilt;
-  return worst;
 }
 
 void PrintJoints(const char* what, const tactus::JointVector& q, double worst) {
@@ -89,14 +70,14 @@ int Plan(const tactus::Vec3& centre, double lean_deg) {
   std::printf("waypoint,j4_deg,j5_deg,j6_deg,largest_step_rad\n");
   const double z0 = 0.012;
   PrintJoints("first approach", q,
-              Leg(c, q, at, tilt, {Vec3(at.x(), at.y(), z0), Vec3::Zero(), 0.0}));
+              testing::ArmLeg(c, q, at, tilt, {Vec3(at.x(), at.y(), z0), Vec3::Zero(), 0.0}));
   explore::Lean::Ways ways;
   double largest = 0.0;
   for (int plane = 0; plane < 2; ++plane) {
     const double z = z0 + 0.015 * plane;
     const int n = lean.ToLeanedPlane(at, xy, z, 0.045, {q(3), q(5)}, ways);
     for (int i = 0; i < n; ++i) {
-      const double worst = Leg(c, q, at, tilt, ways[static_cast<std::size_t>(i)]);
+      const double worst = testing::ArmLeg(c, q, at, tilt, ways[static_cast<std::size_t>(i)]);
       largest = std::fmax(largest, worst);
       char what[48];
       std::snprintf(what, sizeof what, "plane %d way %d", plane + 1, i + 1);
@@ -110,7 +91,7 @@ int Plan(const tactus::Vec3& centre, double lean_deg) {
       const double a = start + lean.sense() * k * (2.0 * kPi + 0.3) / 720.0;
       const Vec3 tip(xy.x() + 0.045 * std::cos(a), xy.y() + 0.045 * std::sin(a), z);
       lean.Track(tip, xy, {q(3), q(5)});
-      worst = std::fmax(worst, Leg(c, q, at, tilt, {tip, lean.tilt(), lean.azimuth()}));
+      worst = std::fmax(worst, testing::ArmLeg(c, q, at, tilt, {tip, lean.tilt(), lean.azimuth()}));
     }
     largest = std::fmax(largest, worst);
     char what[48];
@@ -119,7 +100,7 @@ int Plan(const tactus::Vec3& centre, double lean_deg) {
   }
   const int n = lean.ToUpright(at, xy, ways);
   for (int i = 0; i < n; ++i) {
-    const double worst = Leg(c, q, at, tilt, ways[static_cast<std::size_t>(i)]);
+    const double worst = testing::ArmLeg(c, q, at, tilt, ways[static_cast<std::size_t>(i)]);
     largest = std::fmax(largest, worst);
     char what[48];
     std::snprintf(what, sizeof what, "upright way %d", i + 1);

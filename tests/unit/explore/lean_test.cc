@@ -8,6 +8,7 @@
 
 #include "firmware/config/robot.h"
 #include "firmware/core/controller.h"
+#include "tests/support/arm_legs.h"
 #include "tests/support/test.h"
 
 namespace tactus::explore {
@@ -224,27 +225,8 @@ TEST(Lean, TheFollowsSpeedAndTheUndercutThresholdFollowTheLean) {
   EXPECT_NEAR(lean.undercut_normal_z(), std::sin(std::asin(0.10) + kLean), 1e-12);
 }
 
-// The plan through the default arm's inverse kinematics (Controller::JointsForPose), each
-// leg cut into arm cycles at 25 mm/s and 0.5 rad/s of tilt: no joint steps further in a cycle
-// than its speed allows (the controller refuses such a step: `unreachable`).
-double WorstJointStep(Controller& c, JointVector& q, Vec3& at, Vec3& tilt, const Waypoint& w) {
-  const double s =
-      std::fmax((w.position - at).norm() / 0.025, (w.tilt - tilt).cwiseAbs().maxCoeff() / 0.5);
-  const int cycles = static_cast<int>(s / 0.0035) + 1;
-  double worst = 0.0;
-  for (int i = 1; i <= cycles; ++i) {
-    const double f = static_cast<double>(i) / cycles;
-    const Result<JointVector> next =
-        c.JointsForPose(at + f * (w.position - at), tilt + f * (w.tilt - tilt), q);
-    if (!next.ok()) return 1e9;
-    worst = std::fmax(worst, (next.value() - q).cwiseAbs().maxCoeff());
-    q = next.value();
-  }
-  at = w.position;
-  tilt = w.tilt;
-  return worst;
-}
-
+// The plan through the default arm's inverse kinematics (testing::ArmLeg): no joint steps
+// further in a cycle than its speed allows (the controller refuses such a step: `unreachable`).
 TEST(Lean, TheDefaultArmFollowsThePlanRoundTwoPlanesAndBackUpright) {
   static Controller c;
   const config::Robot robot;
@@ -255,7 +237,7 @@ TEST(Lean, TheDefaultArmFollowsThePlanRoundTwoPlanesAndBackUpright) {
   seed << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
   Vec3 at(0.36, 0.0, 0.30), tilt = Vec3::Zero();
   JointVector q = c.JointsForTip(at, seed).value();
-  EXPECT_LT(WorstJointStep(c, q, at, tilt, {Vec3(0.36, 0.0, kZ), Vec3::Zero(), 0.0}), max_step);
+  EXPECT_LT(testing::ArmLeg(c, q, at, tilt, {Vec3(0.36, 0.0, kZ), Vec3::Zero(), 0.0}), max_step);
   LeanConfig lc = Config();
   const kinematics::ArmModel& arm = c.config().arm;
   lc.wrist_limits << arm.joints[3].lower, arm.joints[3].upper, arm.joints[5].lower,
@@ -268,7 +250,7 @@ TEST(Lean, TheDefaultArmFollowsThePlanRoundTwoPlanesAndBackUpright) {
     const double z = kZ + 0.015 * plane;
     const int n = lean.ToLeanedPlane(at, kCentre, z, r, {q(3), q(5)}, ways);
     for (int i = 0; i < n; ++i)
-      EXPECT_LT(WorstJointStep(c, q, at, tilt, ways[static_cast<std::size_t>(i)]), max_step)
+      EXPECT_LT(testing::ArmLeg(c, q, at, tilt, ways[static_cast<std::size_t>(i)]), max_step)
           << "plane " << plane << ", waypoint " << i;
     // The follow: once round and more from where the way ended, in its sense, the lean with
     // the tip.
@@ -277,13 +259,13 @@ TEST(Lean, TheDefaultArmFollowsThePlanRoundTwoPlanesAndBackUpright) {
       const double a = start + lean.sense() * k * (2.0 * kPi + 0.3) / 720.0;
       const Vec3 tip(kCentre.x() + r * std::cos(a), kCentre.y() + r * std::sin(a), z);
       lean.Track(tip, kCentre, {q(3), q(5)});
-      EXPECT_LT(WorstJointStep(c, q, at, tilt, {tip, lean.tilt(), lean.azimuth()}), max_step)
+      EXPECT_LT(testing::ArmLeg(c, q, at, tilt, {tip, lean.tilt(), lean.azimuth()}), max_step)
           << "plane " << plane << ", follow at " << a;
     }
   }
   const int n = lean.ToUpright(at, kCentre, ways);
   for (int i = 0; i < n; ++i)
-    EXPECT_LT(WorstJointStep(c, q, at, tilt, ways[static_cast<std::size_t>(i)]), max_step)
+    EXPECT_LT(testing::ArmLeg(c, q, at, tilt, ways[static_cast<std::size_t>(i)]), max_step)
         << "upright, waypoint " << i;
   EXPECT_TRUE(tilt == Vec3::Zero());
 }
