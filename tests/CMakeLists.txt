@@ -29,6 +29,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/lean_test.cc
   unit/explore/plane_planner_test.cc
   unit/explore/plane_sweep_test.cc
+  unit/explore/route_test.cc
   unit/explore/press_test.cc
   unit/explore/skill_configs_test.cc
   unit/explore/top_probe_test.cc

@@ -17,6 +17,7 @@ add_library(tactus_core STATIC
   explore/recovery.cc
   explore/transit.cc
   explore/lean.cc
+  explore/route.cc
   explore/explorer.cc
   explore/explorer_config.cc
   explore/skill_configs.cc

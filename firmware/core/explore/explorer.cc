@@ -36,7 +36,7 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   if (skill == Status::kOk) skill = follow_.Configure(FollowConfigOf(config));
   if (skill == Status::kOk) skill = top_probe_.Configure(TopProbeConfigOf(config));
   if (skill == Status::kOk) skill = sweep_.Configure(SweepConfigOf(config));
-  if (skill == Status::kOk) skill = lean_.Configure(LeanConfigOf(config));
+  if (skill == Status::kOk) skill = route_.Configure({config.safe_z, LeanConfigOf(config)});
   if (skill != Status::kOk) return skill;
   config_ = config;
   pool_.Reset(config.default_stiffness);
@@ -64,7 +64,7 @@ void Explorer::Start(const Vec3& tip) {
   rise_pool_.Reset(config_.default_stiffness);
   recorder_.Clear();
   undercut_.Reset();
-  lean_.Reset();
+  route_.Reset();
   trapped_ = false;
   top_contacts_ = 0;
   after_rezero_ = AfterRezero::kSearch;  // a run stopped during a top touch starts afresh
@@ -72,10 +72,7 @@ void Explorer::Start(const Vec3& tip) {
       config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
   ExplorerOutputs ignored;
   commanded_ = tip;
-  transit_.Clear();
-  AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), config_.safe_z)});
-  AddWaypoint(At(start, config_.safe_z));
-  AddWaypoint(At(start, config_.planes.first_z));
+  route_.FirstApproach(tip, start, config_.planes.first_z, Zone(), transit_);
   BeginTransit(After::kRezeroThenSearch, ignored, Reason::kStarted);
 }
 
@@ -84,41 +81,11 @@ void Explorer::Stop() {
   Enter(State::kIdle, Reason::kStopped, ignored);
 }
 
-void Explorer::AddWaypoint(const Vec3& p, const Vec3& tilt, double azimuth) {
-  if (transit_.count() >= Transit::kMaxWaypoints) return;
-  // The leg from the previous waypoint (the tip's position for the first).
-  const Vec3& from = transit_.count() > 0 ? transit_.Last() : commanded_;
-  way_azimuth_[static_cast<std::size_t>(transit_.count())] = azimuth;
-  transit_.Add(p, Near(p) || (Near(from) && p.z() < config_.safe_z - 1e-3), tilt);
-}
-
-void Explorer::AddWaypoints(const Lean::Ways& ways, int n) {
-  for (int i = 0; i < n; ++i) {
-    const Waypoint& w = ways[static_cast<std::size_t>(i)];
-    AddWaypoint(w.position, w.tilt, w.azimuth);
-  }
-}
-
-Vec3 Explorer::UprightWay() {
-  transit_.Clear();
-  Lean::Ways ways;
-  const int n = lean_.ToUpright(commanded_, sweep_.centre(), ways);
-  AddWaypoints(ways, n);
-  return n > 0 ? ways[static_cast<std::size_t>(n - 1)].position : commanded_;
-}
-
-void Explorer::LeanedWay() {
-  transit_.Clear();
-  Lean::Ways ways;
-  AddWaypoints(ways, lean_.ToLeanedPlane(commanded_, sweep_.centre(), sweep_.planner().current_z(),
-                                         sweep_.r_in(), wrist_, ways));
-}
+void Explorer::LeanedWay() { route_.ToLeanedPlane(commanded_, sweep_, wrist_, Zone(), transit_); }
 
 Vec3 Explorer::Outward() const { return sweep_.Outward(commanded_); }
 
 NearZone Explorer::Zone() const { return {sweep_.centre(), config_.search_radius, config_.safe_z}; }
-
-bool Explorer::Near(const Vec3& p) const { return Zone().Near(p); }
 
 void Explorer::PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const {
   out.mode = MotionMode::kPosition;
@@ -169,12 +136,11 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   // state began: a back-off or an escape from a transit cut short does not turn the shaft on
   // into what it met.
   if (state_ == State::kTransit) {
-    if (transit_.count() > 0)
-      lean_.Adopt(transit_.TargetTilt(), way_azimuth_[static_cast<std::size_t>(transit_.leg())]);
+    route_.Adopt(transit_);
   } else if (state_ != State::kFollow && state_ != before) {
-    lean_.Hold(in.commanded_tilt);
+    lean().Hold(in.commanded_tilt);
   }
-  out.tilt = lean_.tilt();
+  out.tilt = lean().tilt();
   // A held contact goes out when this update recorded none.
   ContactPoint released;
   if (!out.record && recorder_.Release(released)) {
@@ -466,8 +432,8 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   Enter(State::kFollow, Reason::kForceReached, out);
   if (!sweep_.follow_started()) {
     sweep_.StartFollow();
-    follow_.BeginPlane(in.tip, lean_.leaned() ? lean_.sense() : 1);
-    follow_.SetPlaneLimits(lean_.undercut_normal_z(), 0.0);
+    follow_.BeginPlane(in.tip, lean().leaned() ? lean().sense() : 1);
+    follow_.SetPlaneLimits(lean().undercut_normal_z(), 0.0);
   }
   follow_.Resume(in.tip, in.tip_normal, press_.top_face_cycles());
 }
@@ -508,10 +474,10 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   if (Undercut(in, out)) return;
-  if (lean_.leaned()) {
+  if (lean().leaned()) {
     const Eigen::Vector2d centre = sweep_.SearchCentre();
-    lean_.Track(in.tip, centre, in.wrist);
-    follow_.SetPlaneLimits(lean_.undercut_normal_z(), lean_.SpeedCap(in.tip, centre));
+    lean().Track(in.tip, centre, in.wrist);
+    follow_.SetPlaneLimits(lean().undercut_normal_z(), lean().SpeedCap(in.tip, centre));
   }
   const Follow::Progress progress = follow_.Update(in, pool_.value(), sweep_.planner().current_z());
   out.target = follow_.velocity();
@@ -560,7 +526,7 @@ void Explorer::ClosePlane(ExplorerOutputs& out) {
     return;
   }
   recorder_.Flush();
-  if (lean_.leaned() && follow_.leaning_cycles() >= kLeanOnCycles) sweep_.LeanNext();
+  if (lean().leaned() && follow_.leaning_cycles() >= kLeanOnCycles) sweep_.LeanNext();
   // Still the transit the plane closed into: only the top found is news.
   PlanNext(out, {Reason::kNone, Reason::kTopFound, Reason::kNoObject});
 }
@@ -623,7 +589,7 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   const bool judged = phase_ == Phase::kSides && !TopTouch() && in.in_contact &&
                       in.contact_status == Status::kOk &&
                       in.normal_force >= 0.5 * config_.force_setpoint_n;
-  undercut_.Configure(config_.undercut_cycles, lean_.undercut_normal_z());
+  undercut_.Configure(config_.undercut_cycles, lean().undercut_normal_z());
   if (!undercut_.Update(judged, in.tip_normal.z(), settled)) return false;
   DropPending();
   // Out, away from the surface (the reading's direction is the surface's), never up into
@@ -668,25 +634,7 @@ void Explorer::PlanNext(ExplorerOutputs& out, const PlanReasons& reasons) {
     return;
   }
   after_rezero_ = AfterRezero::kSearch;
-  if (sweep_.leaned()) {
-    LeanedWay();
-  } else {
-    // A leaned tool turns upright round the plane it leaves.
-    transit_.Clear();
-    Lean::Ways ways;
-    const int n = lean_.ToUpright(commanded_, centre_before, ways);
-    AddWaypoints(ways, n);
-    Vec3 from = commanded_;
-    if (n > 0) {  // upright on the arm's side: on over safe_z to the far side (explore/lean.h)
-      const Vec3& at = ways[static_cast<std::size_t>(n - 1)].position;
-      AddWaypoint({at.x(), at.y(), config_.safe_z});
-      from = lean_.FarSide(centre_before, config_.safe_z);
-      AddWaypoint(from);
-    }
-    PlaneSweep::Waypoints way;
-    sweep_.WayFrom(from, way);
-    for (const Vec3& p : way) AddWaypoint(p);
-  }
+  route_.ToPlane(commanded_, centre_before, sweep_, wrist_, Zone(), transit_);
   BeginTransit(After::kRezeroThenSearch, out, reasons.plane);
 }
 
@@ -696,8 +644,7 @@ void Explorer::StartTopProbe(ExplorerOutputs& out, Reason found, Reason none) {
   const Vec3 tip = commanded_;
   const PlanePlanner& planner = sweep_.planner();
   if (planner.count() == 0) {
-    const Vec3 from = UprightWay();
-    AddWaypoint({from.x(), from.y(), config_.safe_z});
+    route_.Up(commanded_, sweep_.centre(), Zone(), transit_);
     BeginTransit(After::kFinish, out, none);
     return;
   }
@@ -707,16 +654,8 @@ void Explorer::StartTopProbe(ExplorerOutputs& out, Reason found, Reason none) {
 
 void Explorer::NextTopPoint(ExplorerOutputs& out, Reason reason) {
   after_rezero_ = AfterRezero::kSearch;
-  const Vec3 tip = UprightWay();
-  AddWaypoint({tip.x(), tip.y(), std::fmax(tip.z(), top_probe_.z())});
-  Eigen::Vector2d xy;
-  if (!top_probe_.Next(xy)) {
-    AddWaypoint({tip.x(), tip.y(), config_.safe_z});
-    BeginTransit(After::kFinish, out, reason);
-    return;
-  }
-  AddWaypoint(At(xy, top_probe_.z()));
-  BeginTransit(After::kTopProbe, out, reason);
+  const bool more = route_.ToTopPoint(commanded_, sweep_.centre(), top_probe_, Zone(), transit_);
+  BeginTransit(more ? After::kTopProbe : After::kFinish, out, reason);
 }
 
 }  // namespace tactus::explore

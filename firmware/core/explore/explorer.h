@@ -39,6 +39,7 @@
 #include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
 #include "firmware/core/explore/recovery.h"
+#include "firmware/core/explore/route.h"
 #include "firmware/core/explore/top_probe.h"
 #include "firmware/core/explore/transit.h"
 #include "firmware/core/explore/types.h"
@@ -126,17 +127,11 @@ class Explorer {
     return state_ == State::kTopMove || state_ == State::kTopPress || state_ == State::kDwell;
   }
   void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
-  // A waypoint with the tool's tilt there and the lean's azimuth it stands for (upright: 0).
-  void AddWaypoint(const Vec3& p, const Vec3& tilt = Vec3::Zero(), double azimuth = 0.0);
-  void AddWaypoints(const Lean::Ways& ways, int n);
-  // The transit cleared, and a leaned tool's way upright added (explore/lean.h): returns where
-  // the way goes on from.
-  Vec3 UprightWay();
   // The way onto the current plane with the tool leaning out.
   void LeanedWay();
+  Lean& lean() { return route_.lean(); }
   NearZone Zone() const;  // where moves run capped, round the plane's centre
-  bool Near(const Vec3& p) const;
-  Vec3 Outward() const;  // horizontal, from the plane's centre to the tip
+  Vec3 Outward() const;   // horizontal, from the plane's centre to the tip
   // A position move to `target`, at near_transit_speed when `capped`.
   void PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const;
   void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
@@ -229,9 +224,8 @@ class Explorer {
   UndercutCheck undercut_;
   bool trapped_ = false;
 
-  // The wrist's plan for planes followed leaning out, and each waypoint's lean azimuth.
-  Lean lean_;
-  std::array<double, Transit::kMaxWaypoints> way_azimuth_{};
+  // The waypoints of each way, with the wrist's plan for planes followed leaning out.
+  Route route_;
 
   // Top probe.
   TopProbe top_probe_;

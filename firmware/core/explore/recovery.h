@@ -25,17 +25,6 @@
 
 namespace tactus::explore {
 
-// Where moves near the object run at near-transit speed: below the safe height and inside
-// the search circle round the plane's centre.
-struct NearZone {
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double radius = 0.0;  // m
-  double safe_z = 0.0;  // m
-  bool Near(const Vec3& p) const {
-    return p.z() < safe_z - 1e-3 && (p.head<2>() - centre).norm() < radius - 1e-3;
-  }
-};
-
 class Recovery {
  public:
   // Where the tool is after a Begin or an Update.
