@@ -22,7 +22,7 @@ void Escape::Reset() {
   total_ = 0;
 }
 
-Escape::Start Escape::Begin(const Vec3& commanded, double force_n, bool again) {
+Escape::Start Escape::Begin(const Waypoint& commanded, double force_n, bool again) {
   if (path_.size() == 0) {
     return ++failed_ > config_.max_escapes ? Start::kTrapped : Start::kNoPath;
   }
@@ -34,22 +34,24 @@ Escape::Start Escape::Begin(const Vec3& commanded, double force_n, bool again) {
   }
   leg_s_ = 0.0;
   force_ = force_n;
-  last_ = commanded;
+  last_ = commanded.position;
   return Start::kEscaping;
 }
 
-int Escape::NextPoint(int from, const Vec3& commanded) const {
+int Escape::NextPoint(int from, const Waypoint& commanded) const {
   const int n = path_.size();
   if (from + 1 >= n) return n - 1;
-  const Vec3 start = from < 0 ? commanded : path_.Newest(from);
+  const Waypoint& first = from < 0 ? commanded : path_.Newest(from);
+  const Vec3 start = first.position;
   int best = from + 1;
   for (int j = from + 2; j < n; ++j) {
-    const Vec3 end = path_.Newest(j);
+    if ((path_.Newest(j).tilt - first.tilt).norm() > kTiltStraightness) break;
+    const Vec3 end = path_.Newest(j).position;
     const Vec3 d = end - start;
     const double len = d.norm();
     bool straight = true;
     for (int k = from + 1; k < j && straight; ++k) {
-      const Vec3 p = path_.Newest(k) - start;
+      const Vec3 p = path_.Newest(k).position - start;
       const double along = len > 0.0 ? p.dot(d) / len : 0.0;
       straight = (p - (len > 0.0 ? along / len : 0.0) * d).norm() <= kStraightness;
     }
@@ -59,10 +61,10 @@ int Escape::NextPoint(int from, const Vec3& commanded) const {
   return best;
 }
 
-Escape::Progress Escape::Update(const Vec3& commanded, bool at_rest, bool in_contact,
+Escape::Progress Escape::Update(const Waypoint& commanded, bool at_rest, bool in_contact,
                                 double force_n, double dt) {
-  travel_ += (commanded - last_).norm();
-  last_ = commanded;
+  travel_ += (commanded.position - last_).norm();
+  last_ = commanded.position;
   // Into something again, on a path that was free: another escape, further back.
   if (in_contact &&
       force_n > std::fmax(2.0 * config_.force_setpoint_n, force_ + config_.force_setpoint_n)) {
@@ -70,7 +72,9 @@ Escape::Progress Escape::Update(const Vec3& commanded, bool at_rest, bool in_con
   }
   leg_s_ += dt;
   if (leg_s_ > kLegTimeoutS) return Progress::kBlocked;  // held back on a free path
-  if ((commanded - Target()).norm() > 1e-6 || !at_rest) return Progress::kMoving;
+  if ((commanded.position - Target()).norm() > 1e-6 ||
+      (commanded.tilt - TargetPose().tilt).norm() > 1e-6 || !at_rest)
+    return Progress::kMoving;
   const bool last = point_ >= path_.size() - 1;
   if ((travel_ < config_.distance || in_contact) && !last) {
     point_ = NextPoint(point_, commanded);

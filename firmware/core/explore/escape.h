@@ -1,8 +1,9 @@
 // The way out of a place a back-off ran into (issue 22): back along the free path the tip
-// came by (explore/path_memory.h), which is known to be empty, newest point first, its points
-// merged into straight legs. A leg that runs into something again, or that the force guard
-// holds back, makes the escape start again from where the tip stands, further back along the
-// path; after max_escapes of those the explorer stops trapped rather than push harder.
+// came by (explore/path_memory.h), which is known to be empty, newest point first, the tool
+// turned at each as it was there, its points merged into straight legs. A leg that runs into
+// something again, or that the force guard holds back, makes the escape start again from where the
+// tip stands, further back along the path; after max_escapes of those the explorer stops trapped
+// rather than push harder.
 //
 // The explorer owns the state machine (entering kEscape, what comes after): this class
 // keeps the free path, the escape's leg and its counts, and says what happened each cycle.
@@ -31,6 +32,9 @@ class Escape {
   // An escape merges path points that lie this close to one straight leg: round a convex
   // corner a chord cuts in by no more than this (0.2 mm at 8,000 N/m: 1.6 N).
   static constexpr double kStraightness = 0.0002;  // m
+  // Nor does a leg merge points whose tilts differ from its start's by more than this: the
+  // tool turns along a leg from one end's tilt to the other's.
+  static constexpr double kTiltStraightness = 0.1;  // rad
   // A leg the guard holds back this long (pressed where the path was free) has failed.
   static constexpr double kLegTimeoutS = 3.0;
 
@@ -48,27 +52,31 @@ class Escape {
   Status Configure(const EscapeConfig& config);
   // On the explorer's Start: no path, no escapes.
   void Reset();
-  // Where the tip went this cycle (not while escaping: the path's points are indexed from
+  // Where the tool went this cycle (not while escaping: the path's points are indexed from
   // the newest).
-  void Remember(const Vec3& commanded) { path_.Add(commanded); }
+  void Remember(const Waypoint& commanded) { path_.Add(commanded); }
   // The failed escapes count from zero again (out, or on to a new plane).
   void Succeeded() { failed_ = 0; }
 
-  // Begins an escape from `commanded` (the generator's position) with `force_n` on the tip;
+  // Begins an escape from `commanded` (the generator's pose) with `force_n` on the tip;
   // `again`: the explorer is escaping already and that escape failed.
-  Start Begin(const Vec3& commanded, double force_n, bool again);
-  // One cycle of an escape: `commanded` the generator's position and `at_rest` whether it
-  // has stopped; the contact detector's `in_contact` and the force on the tip.
-  Progress Update(const Vec3& commanded, bool at_rest, bool in_contact, double force_n, double dt);
+  Start Begin(const Waypoint& commanded, double force_n, bool again);
+  // One cycle of an escape: `commanded` the generator's pose and `at_rest` whether it has
+  // stopped; the contact detector's `in_contact` and the force on the tip. A point is reached
+  // once the tool has turned to its tilt too.
+  Progress Update(const Waypoint& commanded, bool at_rest, bool in_contact, double force_n,
+                  double dt);
 
-  const Vec3& Target() const { return path_.Newest(point_); }
+  // The point headed for: its position, and the tool's tilt and lean azimuth there.
+  const Vec3& Target() const { return path_.Newest(point_).position; }
+  const Waypoint& TargetPose() const { return path_.Newest(point_); }
   // Escapes begun since Reset (the retries of one escape count once).
   std::uint32_t total() const { return total_; }
 
  private:
   // The next point to head for from point `from` (-1: from `commanded`): the oldest that the
   // straight line from there passes within kStraightness of every point between.
-  int NextPoint(int from, const Vec3& commanded) const;
+  int NextPoint(int from, const Waypoint& commanded) const;
 
   EscapeConfig config_;
   PathMemory path_;

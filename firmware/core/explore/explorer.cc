@@ -128,7 +128,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   // Where the tip went (an escape retraces it, so not while it does: its points are indexed
   // from the newest).
   if (state_ != State::kIdle && state_ != State::kDone && state_ != State::kEscape)
-    recovery_.Remember(in.commanded);
+    recovery_.Remember(Pose(in));
   const State before = state_;
   UpdateState(in, out);
   // The tool turns only on a transit (to its waypoint's tilt, whose state the wrist's then is)
@@ -137,6 +137,8 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   // into what it met.
   if (state_ == State::kTransit) {
     route_.Adopt(transit_);
+  } else if (state_ == State::kEscape) {  // turned back as it was on the path it retraces
+    lean().Adopt(recovery_.escape_target().tilt, recovery_.escape_target().azimuth);
   } else if (state_ != State::kFollow && state_ != before) {
     lean().Hold(in.commanded_tilt);
   }
@@ -202,7 +204,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       UpdateEscape(in, out);
       break;
     case State::kBackOff:
-      Apply(recovery_.UpdateBackOff(in.commanded, AtRest(in), in.in_contact, in.force, in.dt,
+      Apply(recovery_.UpdateBackOff(Pose(in), AtRest(in), in.in_contact, in.force, in.dt,
                                     follow_.last_normal(), Outward(), Zone()),
             out);
       break;
@@ -607,11 +609,11 @@ void Explorer::StopTrapped(ExplorerOutputs& out) {
 }
 
 void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
-  Apply(recovery_.BeginEscape(state_, commanded_, in.force, Outward(), reason, Zone()), out);
+  Apply(recovery_.BeginEscape(state_, Pose(in), in.force, Outward(), reason, Zone()), out);
 }
 
 void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
-  Apply(recovery_.UpdateEscape(in.commanded, AtRest(in), in.in_contact, in.force, in.dt, Outward(),
+  Apply(recovery_.UpdateEscape(Pose(in), AtRest(in), in.in_contact, in.force, in.dt, Outward(),
                                Zone()),
         out);
 }

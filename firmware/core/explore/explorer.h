@@ -130,6 +130,10 @@ class Explorer {
   // The way onto the current plane with the tool leaning out.
   void LeanedWay();
   Lean& lean() { return route_.lean(); }
+  // The generator's pose this update, with the lean's azimuth (the path an escape retraces).
+  Waypoint Pose(const ExplorerInputs& in) const {
+    return {in.commanded, in.commanded_tilt, route_.lean().azimuth()};
+  }
   NearZone Zone() const;  // where moves run capped, round the plane's centre
   Vec3 Outward() const;   // horizontal, from the plane's centre to the tip
   // A position move to `target`, at near_transit_speed when `capped`.

@@ -47,14 +47,6 @@ struct LeanConfig {
   Status Validate() const;
 };
 
-// A waypoint of a transit: the tip centre, the tool's tilt there, and the lean's unwrapped
-// azimuth it stands for (Lean::Adopt takes it back as the transit heads there).
-struct Waypoint {
-  Vec3 position = Vec3::Zero();
-  Vec3 tilt = Vec3::Zero();
-  double azimuth = 0.0;
-};
-
 class Lean {
  public:
   static constexpr double kMaxLean = 1.0471975511965976;  // rad, 60 degrees: the tool's bound

@@ -31,7 +31,7 @@ Recovery::Step Recovery::BeginBackOff(State state, const Vec3& commanded, const 
   return BackOffFrom(state, commanded, away, pushing, fallback, force_n, reason, zone);
 }
 
-Recovery::Step Recovery::BeginEscape(State state, const Vec3& commanded, const Vec3& force,
+Recovery::Step Recovery::BeginEscape(State state, const Waypoint& commanded, const Vec3& force,
                                      const Vec3& outward, Reason reason, const NearZone& zone) {
   NewStep();
   return EscapeFrom(state, commanded, force, outward, reason, zone);
@@ -54,7 +54,7 @@ Recovery::Step Recovery::BackOffFrom(State state, const Vec3& commanded, const V
   return Step::kBackingOff;
 }
 
-Recovery::Step Recovery::EscapeFrom(State state, const Vec3& commanded, const Vec3& force,
+Recovery::Step Recovery::EscapeFrom(State state, const Waypoint& commanded, const Vec3& force,
                                     const Vec3& outward, Reason reason, const NearZone& zone) {
   // A back-off that meets the object again had the tool wedged (a tip between a handle and
   // its mug): what the follow still holds may have been measured with the shaft touching.
@@ -63,8 +63,8 @@ Recovery::Step Recovery::EscapeFrom(State state, const Vec3& commanded, const Ve
     case Escape::Start::kTrapped:
       return Step::kTrapped;
     case Escape::Start::kNoPath:  // along the force
-      return BackOffFrom(state, commanded, force, Vec3::Zero(), outward, force.norm(), reason,
-                         zone);
+      return BackOffFrom(state, commanded.position, force, Vec3::Zero(), outward, force.norm(),
+                         reason, zone);
     case Escape::Start::kEscaping:
       break;
   }
@@ -74,26 +74,26 @@ Recovery::Step Recovery::EscapeFrom(State state, const Vec3& commanded, const Ve
   return Step::kEscaping;
 }
 
-Recovery::Step Recovery::UpdateBackOff(const Vec3& commanded, bool at_rest, bool in_contact,
+Recovery::Step Recovery::UpdateBackOff(const Waypoint& commanded, bool at_rest, bool in_contact,
                                        const Vec3& force, double dt, const Vec3& last_normal,
                                        const Vec3& outward, const NearZone& zone) {
   NewStep();
-  switch (backoff_.Update(commanded, at_rest, in_contact, force.norm(), dt)) {
+  switch (backoff_.Update(commanded.position, at_rest, in_contact, force.norm(), dt)) {
     case BackOff::Progress::kWedged:
       return EscapeFrom(State::kBackOff, commanded, force, outward, Reason::kUnexpectedContact,
                         zone);
     case BackOff::Progress::kMoving:
       return Step::kBackingOff;
     case BackOff::Progress::kStillTouching:
-      return BackOffFrom(State::kBackOff, commanded, force, Vec3::Zero(), last_normal, force.norm(),
-                         backoff_reason_, zone);
+      return BackOffFrom(State::kBackOff, commanded.position, force, Vec3::Zero(), last_normal,
+                         force.norm(), backoff_reason_, zone);
     case BackOff::Progress::kClear:
       break;
   }
   return Step::kClear;
 }
 
-Recovery::Step Recovery::UpdateEscape(const Vec3& commanded, bool at_rest, bool in_contact,
+Recovery::Step Recovery::UpdateEscape(const Waypoint& commanded, bool at_rest, bool in_contact,
                                       const Vec3& force, double dt, const Vec3& outward,
                                       const NearZone& zone) {
   NewStep();

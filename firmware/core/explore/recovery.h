@@ -41,9 +41,9 @@ class Recovery {
   Status Configure(const ExplorerConfig& config);
   // A new run: no failed escapes, no path, nothing backed off from.
   void Reset();
-  // The tip's path, for an escape to retrace (not while escaping: its points are indexed
+  // The tool's path, for an escape to retrace (not while escaping: its points are indexed
   // from the newest).
-  void Remember(const Vec3& commanded) { escape_.Remember(commanded); }
+  void Remember(const Waypoint& commanded) { escape_.Remember(commanded); }
   // The next plane was planned: the failed escapes start again from zero.
   void Succeeded() { escape_.Succeeded(); }
 
@@ -58,14 +58,15 @@ class Recovery {
   // horizontal away from the plane's centre, when it is too small); trapped past
   // max_escapes. The points held back may have been the shaft's: escape_begun() says to
   // drop them.
-  Step BeginEscape(State state, const Vec3& commanded, const Vec3& force, const Vec3& outward,
+  // `commanded`: the generator's pose (the tip centre and the tool's tilt).
+  Step BeginEscape(State state, const Waypoint& commanded, const Vec3& force, const Vec3& outward,
                    Reason reason, const NearZone& zone);
   // One update in State::kBackOff: `last_normal` is the follow's last firm normal, the
-  // fallback of a back-off that is still touching.
-  Step UpdateBackOff(const Vec3& commanded, bool at_rest, bool in_contact, const Vec3& force,
+  // fallback of a back-off that is still touching. The back-off keeps the tool's tilt.
+  Step UpdateBackOff(const Waypoint& commanded, bool at_rest, bool in_contact, const Vec3& force,
                      double dt, const Vec3& last_normal, const Vec3& outward, const NearZone& zone);
   // One update in State::kEscape.
-  Step UpdateEscape(const Vec3& commanded, bool at_rest, bool in_contact, const Vec3& force,
+  Step UpdateEscape(const Waypoint& commanded, bool at_rest, bool in_contact, const Vec3& force,
                     double dt, const Vec3& outward, const NearZone& zone);
 
   // Of the last step: whether it entered its state (with reason()) rather than going on in
@@ -77,6 +78,9 @@ class Recovery {
   // object; an escape always is).
   const Vec3& target() const;
   bool capped() const { return escaping_ || capped_; }
+  // An escape's point headed for, with the tool's tilt and lean azimuth there (the escape
+  // turns the tool back as it was; a back-off keeps the tilt it began with).
+  const Waypoint& escape_target() const { return escape_.TargetPose(); }
 
   // What the back-off backed off from (PlaneSweep::BackedOff decides what comes after it):
   // a plane unless the caller says otherwise after BeginBackOff.
@@ -92,7 +96,7 @@ class Recovery {
   void NewStep();  // clears what the last step entered and began
   Step BackOffFrom(State state, const Vec3& commanded, const Vec3& away, const Vec3& pushing,
                    const Vec3& fallback, double force_n, Reason reason, const NearZone& zone);
-  Step EscapeFrom(State state, const Vec3& commanded, const Vec3& force, const Vec3& outward,
+  Step EscapeFrom(State state, const Waypoint& commanded, const Vec3& force, const Vec3& outward,
                   Reason reason, const NearZone& zone);
 
   BackOff backoff_;

@@ -110,6 +110,15 @@ struct ExplorerInputs {
   double force_step_s = 0.001;
 };
 
+// The tool's pose on a transit's waypoint or on the path it came by: the tip centre, the tool's
+// tilt there (a rotation vector, world; zero upright), and the lean's unwrapped azimuth it
+// stands for (explore/lean.h; Lean::Adopt takes it back as the tool heads there).
+struct Waypoint {
+  Vec3 position = Vec3::Zero();
+  Vec3 tilt = Vec3::Zero();
+  double azimuth = 0.0;
+};
+
 // Where moves near the object run at near-transit speed: below the safe height and inside
 // the search circle round the plane's centre.
 struct NearZone {

@@ -26,7 +26,7 @@ const Vec3 kAt(0.45, 0.030, 0.05);
 
 // The tip came 30 mm along +y to kAt, its path remembered every millimetre.
 void WalkIn(Recovery& r) {
-  for (int i = 0; i <= 30; ++i) r.Remember(Vec3(0.45, 0.001 * i, 0.05));
+  for (int i = 0; i <= 30; ++i) r.Remember({Vec3(0.45, 0.001 * i, 0.05)});
 }
 
 TEST(Recovery, RefusesABadConfiguration) {
@@ -55,12 +55,12 @@ TEST(Recovery, AWedgedBackOffEscapesAlongThePathItCame) {
   EXPECT_EQ(r.from(), PlaneSweep::BackedOffFrom::kPlane);
   // On the way: the same state, not entered again.
   EXPECT_EQ(
-      r.UpdateBackOff(kAt, false, false, Vec3::Zero(), kDt, Vec3::UnitX(), Vec3::UnitX(), kZone),
+      r.UpdateBackOff({kAt}, false, false, Vec3::Zero(), kDt, Vec3::UnitX(), Vec3::UnitX(), kZone),
       Recovery::Step::kBackingOff);
   EXPECT_FALSE(r.entered());
   // Into something again (5 N, above twice the setpoint and above what it began with plus
   // the setpoint): an escape back along the path, -y, and the held contacts are to go.
-  EXPECT_EQ(r.UpdateBackOff(kAt, false, true, Vec3(0.0, 5.0, 0.0), kDt, Vec3::UnitX(),
+  EXPECT_EQ(r.UpdateBackOff({kAt}, false, true, Vec3(0.0, 5.0, 0.0), kDt, Vec3::UnitX(),
                             Vec3::UnitX(), kZone),
             Recovery::Step::kEscaping);
   EXPECT_TRUE(r.entered());
@@ -75,7 +75,7 @@ TEST(Recovery, AWedgedBackOffEscapesAlongThePathItCame) {
   Vec3 at = kAt;
   for (int i = 0; i < 20 && step == Recovery::Step::kEscaping; ++i) {
     at = r.target();
-    step = r.UpdateEscape(at, true, false, Vec3::Zero(), kDt, Vec3::UnitX(), kZone);
+    step = r.UpdateEscape({at}, true, false, Vec3::Zero(), kDt, Vec3::UnitX(), kZone);
   }
   EXPECT_EQ(step, Recovery::Step::kEscaped);
   EXPECT_LE(at.y(), kAt.y() - 0.020 + 1e-9);
@@ -89,7 +89,7 @@ TEST(Recovery, StillTouchingRepeatsWithItsReasonAndKeepsWhatItBackedOffFrom) {
   r.set_from(PlaneSweep::BackedOffFrom::kWay);
   // Arrived, at rest, still pressed at 1 N: again, along the force, with the first reason.
   const Vec3 there = r.target();
-  EXPECT_EQ(r.UpdateBackOff(there, true, true, Vec3(-1.0, 0.0, 0.0), kDt, Vec3::UnitY(),
+  EXPECT_EQ(r.UpdateBackOff({there}, true, true, Vec3(-1.0, 0.0, 0.0), kDt, Vec3::UnitY(),
                             Vec3::UnitX(), kZone),
             Recovery::Step::kBackingOff);
   EXPECT_TRUE(r.entered());
@@ -98,7 +98,7 @@ TEST(Recovery, StillTouchingRepeatsWithItsReasonAndKeepsWhatItBackedOffFrom) {
   EXPECT_EQ(r.from(), PlaneSweep::BackedOffFrom::kWay);
   EXPECT_NEAR((r.target() - (there + Vec3(-0.010, 0.0, 0.0))).norm(), 0.0, 1e-12);
   // Arrived free: clear, on with what it backed off from.
-  EXPECT_EQ(r.UpdateBackOff(r.target(), true, false, Vec3::Zero(), kDt, Vec3::UnitY(),
+  EXPECT_EQ(r.UpdateBackOff({r.target()}, true, false, Vec3::Zero(), kDt, Vec3::UnitY(),
                             Vec3::UnitX(), kZone),
             Recovery::Step::kClear);
   EXPECT_EQ(r.from(), PlaneSweep::BackedOffFrom::kWay);
@@ -113,19 +113,19 @@ TEST(Recovery, WithoutAPathItBacksOffAlongTheForceUntilTrapped) {
   // No path remembered: each escape is a back-off along the force (here too faint to trust,
   // so outward), and the fourth way out is none: trapped.
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(r.BeginEscape(State::kTransit, kAt, Vec3(0.0, 0.0, -0.2), Vec3::UnitX(),
+    EXPECT_EQ(r.BeginEscape(State::kTransit, {kAt}, Vec3(0.0, 0.0, -0.2), Vec3::UnitX(),
                             Reason::kUnexpectedContact, kZone),
               Recovery::Step::kBackingOff);
     EXPECT_TRUE(r.escape_begun());
     EXPECT_NEAR((r.target() - (kAt + Vec3(0.010, 0.0, 0.0))).norm(), 0.0, 1e-12);
   }
-  EXPECT_EQ(r.BeginEscape(State::kBackOff, kAt, Vec3(0.0, 0.0, -0.2), Vec3::UnitX(),
+  EXPECT_EQ(r.BeginEscape(State::kBackOff, {kAt}, Vec3(0.0, 0.0, -0.2), Vec3::UnitX(),
                           Reason::kUnexpectedContact, kZone),
             Recovery::Step::kTrapped);
   EXPECT_EQ(r.escapes(), 0u);
   // A new plane planned: the failures start again.
   r.Succeeded();
-  EXPECT_EQ(r.BeginEscape(State::kTransit, kAt, Vec3::Zero(), Vec3::UnitX(),
+  EXPECT_EQ(r.BeginEscape(State::kTransit, {kAt}, Vec3::Zero(), Vec3::UnitX(),
                           Reason::kUnexpectedContact, kZone),
             Recovery::Step::kBackingOff);
 }
