@@ -39,16 +39,17 @@ SweepConfig Sweep(bool lean) {
 NearZone Zone() { return {kCentre, 0.090, kSafeZ}; }
 
 // Runs the transit through its waypoints as the explorer does (every one reached at rest,
-// the tool turned), the route handing each waypoint's lean back to the wrist's plan.
-void Arrive(Route& route, Transit& transit) {
+// the tool turned), the route handing each waypoint's lean back to the wrist's plan: true
+// once it arrives.
+bool Arrive(Route& route, Transit& transit) {
   transit.Begin(false);
   for (int i = 0; i < 4 * Transit::kMaxWaypoints; ++i) {
     route.Adopt(transit);
     if (transit.Update(transit.Target(), transit.TargetTilt(), true, false, 0.0) ==
         Transit::Progress::kArrived)
-      return;
+      return true;
   }
-  FAIL() << "the transit did not arrive";
+  return false;
 }
 
 // The waypoint i of `transit` (Transit keeps them in order; Target() is the current one).
@@ -134,7 +135,7 @@ TEST(Route, ALeanedToolTurnsUprightRoundThePlaneItLeavesThenGoesOverSafeZToTheFa
   // The plane tried again leaning out, from the arm's side where the upright tool backed off.
   route.ToLeanedPlane(Vec3(0.37, 0.0, kZ), sweep, kWrist, Zone(), transit);
   ASSERT_GE(transit.count(), 4);
-  Arrive(route, transit);
+  ASSERT_TRUE(Arrive(route, transit));
   ASSERT_TRUE(route.lean().leaned());
   // The lean's azimuth is the last waypoint's: the far side less kFarBack.
   EXPECT_NEAR(std::abs(route.lean().azimuth()), kPi - Lean::kFarBack, 1e-12);
@@ -168,7 +169,7 @@ TEST(Route, ALeanedToolTurnsUprightRoundThePlaneItLeavesThenGoesOverSafeZToTheFa
     EXPECT_TRUE(leg.position == way[static_cast<std::size_t>(i)]) << "waypoint " << i;
     EXPECT_TRUE(leg.tilt == Vec3::Zero()) << "waypoint " << i;
   }
-  Arrive(route, transit);
+  ASSERT_TRUE(Arrive(route, transit));
   EXPECT_FALSE(route.lean().leaned());
   EXPECT_TRUE(route.lean().tilt() == Vec3::Zero());
 }
