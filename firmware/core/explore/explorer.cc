@@ -131,10 +131,10 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
     recovery_.Remember(Pose(in));
   const State before = state_;
   UpdateState(in, out);
-  // The tool turns only on a transit (to its waypoint's tilt, whose state the wrist's then is)
-  // and on a leaned follow (with the tip); anywhere else it stays turned as it was when the
-  // state began: a back-off or an escape from a transit cut short does not turn the shaft on
-  // into what it met.
+  // The tool turns only on a transit (to its waypoint's tilt, whose state the wrist's then is),
+  // on a leaned follow (with the tip) and on an escape (back as it was at each point of the
+  // path it retraces); anywhere else it stays turned as it was when the state began: a
+  // back-off from a transit cut short does not turn the shaft on into what it met.
   if (state_ == State::kTransit) {
     route_.Adopt(transit_);
   } else if (state_ == State::kEscape) {  // turned back as it was on the path it retraces

@@ -19,8 +19,9 @@
 // ExplorerConfig::undercut_lean and explore/lean.h). Every transition carries its
 // reason. The skills (press, follow, dwell, back-off, transit, escape) are classes of their own
 // that report their progress; the plane sweep's bookkeeping (the next plane and the way there,
-// the plane's time and losses, the give-up counts) is PlaneSweep's (explore/plane_sweep.h);
-// this class keeps the transitions and what each one leads to.
+// the plane's time and losses, the give-up counts) is PlaneSweep's (explore/plane_sweep.h), and
+// the waypoints of each way with the tool's tilt at each are Route's (explore/route.h); this
+// class keeps the transitions and what each one leads to.
 #pragma once
 
 #include <array>
