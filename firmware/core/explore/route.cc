@@ -10,11 +10,13 @@ Status RouteConfig::Validate() const {
 }
 
 Status Route::Configure(const RouteConfig& config) {
-  const Status s = config.Validate();
+  RouteConfig c = config;
+  c.lean.safe_z = c.safe_z;
+  const Status s = c.Validate();
   if (s != Status::kOk) return s;
-  const Status l = lean_.Configure(config.lean);
+  const Status l = lean_.Configure(c.lean);
   if (l != Status::kOk) return l;
-  config_ = config;
+  config_ = c;
   return Status::kOk;
 }
 

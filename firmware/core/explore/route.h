@@ -25,7 +25,7 @@ namespace tactus::explore {
 struct RouteConfig {
   double safe_z = 0.30;  // m: over the object (the way up at the end, the upright tool's way
                          // from the lean side after a leaned plane)
-  LeanConfig lean;
+  LeanConfig lean;       // its safe_z is taken from the route's: one height over the object
   Status Validate() const;
 };
 
