@@ -1,12 +1,15 @@
 # The host app: the `tactus` command line. It uses the core only through its public API.
 # The rig side of the host (runs, logs, objects): also what the tests and fuzzers link.
 add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
-            run_folder.cc shadow_filter.cc)
+            run_folder.cc shadow_filter.cc mcap_writer.cc ros2_messages.cc run_mcap.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
 # Object meshes other than STL (OBJ, PLY, glTF) are read through Assimp.
 find_package(assimp REQUIRED)
+# run.mcap's chunks are zstd-compressed (Debian's libzstd-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET GLOBAL libzstd)
 target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_harness tactus_sim tactus_hal_linux
-                      PRIVATE assimp::assimp tactus_build_flags)
+                      PRIVATE assimp::assimp PkgConfig::ZSTD tactus_build_flags)
 
 # The files the host reads: the TOML configuration and run folders (small, so the fuzzers
 # link them without the model).
@@ -21,7 +24,7 @@ target_link_libraries(tactus_host_files PUBLIC tactus_host_lib
 add_library(tactus_model STATIC model/mesh.cc model/mesh_distance.cc model/loft.cc model/fit.cc
             model/surface_model.cc model/coverage.cc
             model/metrics.cc model/topology.cc model/mesh_inside.cc model/export.cc model_files.cc verify.cc
-            mcap_writer.cc run_mcap.cc calibrate.cc teleop.cc)
+            calibrate.cc teleop.cc)
 target_include_directories(tactus_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_model PUBLIC tactus_host_lib tactus_host_files tactus_harness tactus_sim
                       PRIVATE assimp::assimp tactus_build_flags)

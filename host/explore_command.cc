@@ -97,8 +97,13 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
                  "lose-can (the F/T sensor's replies lost)");
   app.add_option("--image", image, "the processor-in-the-loop image (the m7 preset builds it)")
       ->capture_default_str();
+  app.add_flag("--realtime", options.realtime,
+               "--rig sim: robot time paced to the wall clock, as on a real rig (run.mcap and "
+               "the journal are then written as a real run writes them)");
   app.add_flag("--quiet", quiet, "no progress line");
   if (const int rc = cli::Parse(app, argc, argv, "explore"); rc >= 0) return rc;
+  if (options.realtime && rig_kind != "sim")
+    return Fail("--realtime is for --rig sim (qemu and loopback run at their own pace)");
   if (!at_text.empty()) {
     std::vector<double> values;
     if (!cli::ParseDoubles(at_text, values) || (values.size() != 2 && values.size() != 3))
@@ -180,6 +185,12 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   const std::string journal_problem = journal.Open(out_dir, info);
   if (!journal_problem.empty()) return Fail(journal_problem);
   options.journal = &journal;
+  // run.mcap too, chunk by chunk (a crash leaves it readable up to its last chunk).
+  RunMcap mcap;
+  const std::string mcap_problem =
+      mcap.Open(out_dir + "/run.mcap", {controller.tool_orientation, rig.tool.tip_centre});
+  if (!mcap_problem.empty()) return Fail(mcap_problem);
+  journal.AttachMcap(&mcap);
   if (rig_kind == "loopback") {
     if (config.calibration.valid)
       std::cerr << "tactus explore: --rig loopback: tactus-fw runs the nominal tool, not the "
@@ -242,8 +253,13 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
       std::cerr << ", at z " << c.unknown_z_min * 1e3 << " to " << c.unknown_z_max * 1e3 << " mm";
     std::cerr << "; " << c.unreachable_cm2 << " cm^2 along the table, out of the tip's reach)\n";
   }
-  model.files.emplace_back("run.mcap",
-                           RunMcap(result, controller.tool_orientation, rig.tool.tip_centre));
+  journal.AttachMcap(nullptr);
+  std::vector<Vec3> triangles;
+  if (no_model.empty())
+    for (std::size_t f = 0; f < model.model.mesh.faces.size(); ++f)
+      for (const Vec3& v : model.model.mesh.Triangle(f)) triangles.push_back(v);
+  const std::string mcap_written = mcap.Finish(result, triangles);
+  if (!mcap_written.empty()) return Fail(mcap_written);
   const std::string written = WriteRunFolder(out_dir, info, result, model.files);
   if (!written.empty()) return Fail(written);
   if (no_model.empty()) {

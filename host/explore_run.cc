@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <thread>
 
 #include "hal/harness/exploration_scene.h"
 #include "host/run_journal.h"
@@ -208,8 +209,11 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
       if (c.shaft_touching) ++result.shaft_contacts_recorded;
       result.contacts.push_back(c);
     }
+    if (log_row && options.realtime)
+      std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(rig.now_ns()));
     if (log_row) {
-      result.log.push_back({t, out.world_from_sensor.translation(), out.wrench});
+      result.log.push_back({t, out.world_from_sensor.translation(), out.wrench, true,
+                            Quat(out.world_from_sensor.rotation()), rig.arm().position()});
       if (options.journal != nullptr) options.journal->Update(result);
     }
     if (progress && (step & 1023) == 0) {

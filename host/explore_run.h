@@ -23,6 +23,9 @@ struct ExploreOptions {
   Iso3 world_from_object = Iso3(Eigen::Translation3d(0.45, 0.0, 0.0));
   std::uint32_t max_planes = 0;   // stop once this many planes have closed (0: explore all)
   RunJournal* journal = nullptr;  // the run folder written as the run goes (crash-safe)
+  // Paced to the wall clock (robot time never ahead of it), as a real rig runs; otherwise
+  // as fast as it computes.
+  bool realtime = false;
 };
 
 struct RecordedContact {
@@ -45,6 +48,11 @@ struct LogRow {  // the paper's record
   double t_s;
   Vec3 sensor_origin;  // m, world
   Wrench wrench;       // conditioned, sensor frame
+  // Beyond the paper's record, for run.mcap: the sensor's orientation in the world and the
+  // arm's joints (rad), where the rig has them (the loopback's wire carries neither).
+  bool has_pose = false;
+  Quat sensor_rotation = Quat::Identity();
+  kinematics::JointVector joints = kinematics::JointVector::Zero();
 };
 
 struct Event {

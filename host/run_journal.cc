@@ -70,6 +70,7 @@ void RunJournal::Update(const ExploreResult& r) {
     std::fputs(LogLine(r.log[log_written_]).c_str(), log_);
   for (; events_written_ < r.events.size(); ++events_written_)
     std::fputs(EventLine(r.events[events_written_]).c_str(), events_);
+  if (mcap_ != nullptr) mcap_->Update(r);
   if (std::chrono::steady_clock::now() - last_flush_ >= flush_period_) Flush();
 }
 
@@ -77,6 +78,7 @@ void RunJournal::Flush() {
   Sync(contacts_);
   Sync(log_);
   Sync(events_);
+  if (mcap_ != nullptr) mcap_->Sync();
   last_flush_ = std::chrono::steady_clock::now();
   ++flushes_;
 }

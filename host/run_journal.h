@@ -15,6 +15,7 @@
 
 #include "host/explore_run.h"
 #include "host/run_folder.h"
+#include "host/run_mcap.h"
 
 namespace tactus::host {
 
@@ -32,6 +33,9 @@ class RunJournal {
   void Update(const ExploreResult& result);
   // Writes and syncs everything appended so far.
   void Flush();
+  // Feeds `mcap` (opened by the caller, which finishes it) on each update and syncs it on
+  // each flush; nullptr for none.
+  void AttachMcap(RunMcap* mcap) { mcap_ = mcap; }
   bool is_open() const { return contacts_ != nullptr; }
   std::size_t flushes() const { return flushes_; }
 
@@ -43,6 +47,7 @@ class RunJournal {
   std::FILE* contacts_ = nullptr;
   std::FILE* log_ = nullptr;
   std::FILE* events_ = nullptr;
+  RunMcap* mcap_ = nullptr;
   std::size_t contacts_written_ = 0, log_written_ = 0, events_written_ = 0;
   std::size_t flushes_ = 0;
 };

@@ -3,55 +3,20 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <utility>
 
-#include "host/mcap_writer.h"
+#include "host/ros2_messages.h"
 
 namespace tactus::host {
 namespace {
 
-// JSON Schemas of the messages (Foxglove's for the two it draws, ours for the rest).
+// The state's JSON Schema (no ROS 2 type fits it).
 constexpr const char* kTimeSchema =
     R"({"type": "object", "properties": {"sec": {"type": "integer", "minimum": 0}, )"
     R"("nsec": {"type": "integer", "minimum": 0, "maximum": 999999999}}})";
 constexpr const char* kVector3Schema =
     R"({"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"}, )"
     R"("z": {"type": "number"}}})";
-constexpr const char* kQuaternionSchema =
-    R"({"type": "object", "properties": {"x": {"type": "number"}, "y": {"type": "number"}, )"
-    R"("z": {"type": "number"}, "w": {"type": "number"}}})";
-
-std::string FrameTransformSchema() {
-  std::ostringstream o;
-  o << R"({"title": "foxglove.FrameTransform", "type": "object", "properties": {)"
-    << R"("timestamp": )" << kTimeSchema << R"(, "parent_frame_id": {"type": "string"}, )"
-    << R"("child_frame_id": {"type": "string"}, "translation": )" << kVector3Schema
-    << R"(, "rotation": )" << kQuaternionSchema << "}}";
-  return o.str();
-}
-
-std::string PointCloudSchema() {
-  std::ostringstream o;
-  o << R"({"title": "foxglove.PointCloud", "type": "object", "properties": {)"
-    << R"("timestamp": )" << kTimeSchema << R"(, "frame_id": {"type": "string"}, )"
-    << R"("pose": {"type": "object", "properties": {"position": )" << kVector3Schema
-    << R"(, "orientation": )" << kQuaternionSchema << "}}, "
-    << R"("point_stride": {"type": "integer", "minimum": 0}, )"
-    << R"("fields": {"type": "array", "items": {"type": "object", "properties": {)"
-    << R"("name": {"type": "string"}, "offset": {"type": "integer", "minimum": 0}, )"
-    << R"("type": {"type": "integer", "description": "foxglove.NumericType: 7 FLOAT32"}}}}, )"
-    << R"("data": {"type": "string", "contentEncoding": "base64"}}})";
-  return o.str();
-}
-
-std::string WrenchSchema() {
-  std::ostringstream o;
-  o << R"({"title": "tactus.Wrench", "description": "conditioned F/T reading, sensor frame", )"
-    << R"("type": "object", "properties": {"timestamp": )" << kTimeSchema
-    << R"(, "frame_id": {"type": "string"}, "force_n": )" << kVector3Schema << R"(, "torque_nm": )"
-    << kVector3Schema << "}}";
-  return o.str();
-}
-
 std::string StateSchema() {
   std::ostringstream o;
   o << R"({"title": "tactus.State", "description": "an explorer transition", )"
@@ -59,6 +24,29 @@ std::string StateSchema() {
     << R"(, "state": {"type": "string"}, "reason": {"type": "string"}, )"
     << R"("trip": {"type": "string"}, "tip_m": )" << kVector3Schema << "}}";
   return o.str();
+}
+
+// /tf_static as ROS 2 offers it: reliable, transient local (a late subscriber gets it).
+constexpr const char* kTransientLocalQos =
+    "- history: 3\n  depth: 0\n  reliability: 1\n  durability: 1\n"
+    "  deadline:\n    sec: 2147483647\n    nsec: 4294967295\n"
+    "  lifespan:\n    sec: 2147483647\n    nsec: 4294967295\n  liveliness: 1\n"
+    "  liveliness_lease_duration:\n    sec: 2147483647\n    nsec: 4294967295\n"
+    "  avoid_ros_namespace_conventions: false\n";
+
+// Values on a binary grid, so that the low bytes of each float64 are zero and the chunks
+// compress (the sensor's noise fills them otherwise): force to 2^-20 N (1e-6 N), torque
+// to 2^-24 N m, positions to 2^-26 m (15 nm), joints and unit quaternions to 2^-30.
+// Each is far below what the instruments resolve (the Mini45 counts 1/80 N).
+constexpr int kForceBits = 14, kTorqueBits = 18, kPositionBits = 23, kAngleBits = 24;
+
+double Grid(double v, int bits) { return std::ldexp(std::nearbyint(std::ldexp(v, bits)), -bits); }
+Vec3 Grid(const Vec3& v, int bits) {
+  return {Grid(v.x(), bits), Grid(v.y(), bits), Grid(v.z(), bits)};
+}
+Quat Grid(const Quat& q) {
+  return {Grid(q.w(), kAngleBits), Grid(q.x(), kAngleBits), Grid(q.y(), kAngleBits),
+          Grid(q.z(), kAngleBits)};
 }
 
 std::uint64_t Nanoseconds(double t_s) {
@@ -78,105 +66,151 @@ std::string Vector(const Vec3& v) {
   return o.str();
 }
 
-std::string Rotation(const Quat& q) {
-  std::ostringstream o;
-  o.precision(12);
-  o << "{\"x\": " << q.x() << ", \"y\": " << q.y() << ", \"z\": " << q.z() << ", \"w\": " << q.w()
-    << "}";
-  return o.str();
+void AppendPoint(std::string& bytes, const float (&values)[6]) {
+  for (float f : values) {
+    char b[4];
+    std::memcpy(b, &f, 4);  // little-endian host (x86-64)
+    bytes.append(b, 4);
+  }
 }
 
-std::string Transform(double t, const char* parent, const char* child, const Vec3& translation,
-                      const Quat& rotation) {
-  return "{\"timestamp\": " + Time(t) + ", \"parent_frame_id\": \"" + parent +
-         "\", \"child_frame_id\": \"" + child + "\", \"translation\": " + Vector(translation) +
-         ", \"rotation\": " + Rotation(rotation) + "}";
-}
-
-// The contacts [from, to): x, y, z, nx, ny, nz as float32, 24 bytes a point.
-std::string Cloud(double t, const ExploreResult& r, std::size_t from, std::size_t to) {
-  std::string bytes;
-  bytes.reserve((to - from) * 24);
-  for (std::size_t i = from; i < to; ++i) {
-    const Vec3& p = r.contacts[i].contact.point;
-    const Vec3& n = r.contacts[i].contact.normal;
-    for (double v : {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()}) {
-      const auto f = static_cast<float>(v);
-      char b[4];
-      std::memcpy(b, &f, 4);  // little-endian host (x86-64, Cortex-M)
-      bytes.append(b, 4);
-    }
-  }
-  std::string fields;
-  const char* names[] = {"x", "y", "z", "nx", "ny", "nz"};
-  for (int k = 0; k < 6; ++k) {
-    fields += (k ? ", " : "");
-    fields += "{\"name\": \"";
-    fields += names[k];
-    fields += "\", \"offset\": " + std::to_string(4 * k) + ", \"type\": 7}";
-  }
-  return "{\"timestamp\": " + Time(t) +
-         ", \"frame_id\": \"world\", \"pose\": {\"position\": {\"x\": 0, \"y\": 0, \"z\": 0}, "
-         "\"orientation\": {\"x\": 0, \"y\": 0, \"z\": 0, \"w\": 1}}, \"point_stride\": 24, "
-         "\"fields\": [" +
-         fields + "], \"data\": \"" + Base64(bytes) + "\"}";
+void PointValues(const RecordedContact& c, float (&values)[6]) {
+  const Vec3& p = c.contact.point;
+  const Vec3& n = c.contact.normal;
+  const double v[6] = {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()};
+  for (int k = 0; k < 6; ++k) values[k] = static_cast<float>(v[k]);
 }
 
 }  // namespace
 
-std::string RunMcap(const ExploreResult& r, const Mat3& sensor_rotation, const Vec3& tip_centre) {
-  McapWriter w("", "tactus");
-  const std::uint16_t tf = w.AddChannel(
-      w.AddSchema("foxglove.FrameTransform", "jsonschema", FrameTransformSchema()), "/tf", "json");
-  const std::uint16_t wrench =
-      w.AddChannel(w.AddSchema("tactus.Wrench", "jsonschema", WrenchSchema()), "/wrench", "json");
-  const std::uint16_t cloud_schema =
-      w.AddSchema("foxglove.PointCloud", "jsonschema", PointCloudSchema());
-  const std::uint16_t cloud = w.AddChannel(cloud_schema, "/contacts", "json");
-  const std::uint16_t all = w.AddChannel(cloud_schema, "/contacts/all", "json");
-  const std::uint16_t state =
-      w.AddChannel(w.AddSchema("tactus.State", "jsonschema", StateSchema()), "/state", "json");
-  const Quat q(sensor_rotation);
-  w.AddMessage(tf, 0, 0, Transform(0.0, "sensor", "tip", tip_centre, Quat::Identity()));
-  // Merged in time order: log rows, events and, each robot second, the contacts recorded in it.
-  std::size_t e = 0, contacts = 0, sent = 0;
-  double next_cloud = 1.0;
-  auto flush_until = [&](double t) {
-    while (e < r.events.size() && r.events[e].t_s <= t) {
-      const Event& ev = r.events[e++];
-      std::string m = "{\"timestamp\": " + Time(ev.t_s) + ", \"state\": \"" +
-                      explore::StateName(ev.state) + "\", \"reason\": \"" +
-                      explore::ReasonName(ev.reason) + "\", \"trip\": \"" +
-                      safety::TripName(ev.trip) + "\", \"tip_m\": " + Vector(ev.tip) + "}";
-      w.AddMessage(state, Nanoseconds(ev.t_s), Nanoseconds(ev.t_s), m);
-    }
-    while (next_cloud <= t) {
-      while (contacts < r.contacts.size() && r.contacts[contacts].t_s <= next_cloud) ++contacts;
-      if (contacts > sent) {
-        w.AddMessage(cloud, Nanoseconds(next_cloud), Nanoseconds(next_cloud),
-                     Cloud(next_cloud, r, sent, contacts));
-        sent = contacts;
-      }
-      next_cloud += 1.0;
-    }
-  };
-  for (const LogRow& row : r.log) {
-    flush_until(row.t_s);
-    const std::uint64_t ns = Nanoseconds(row.t_s);
-    w.AddMessage(tf, ns, ns, Transform(row.t_s, "world", "sensor", row.sensor_origin, q));
-    w.AddMessage(wrench, ns, ns,
-                 "{\"timestamp\": " + Time(row.t_s) +
-                     ", \"frame_id\": \"sensor\", \"force_n\": " + Vector(row.wrench.force) +
-                     ", \"torque_nm\": " + Vector(row.wrench.torque) + "}");
+std::string RunMcap::Open(const std::string& path, const RunMcapTool& tool) {
+  std::string problem = file_.Open(path);
+  if (!problem.empty()) return problem;
+  Start(file_, tool);
+  return "";
+}
+
+void RunMcap::Start(McapSink& sink, const RunMcapTool& tool) {
+  sink_ = &sink;
+  tool_ = tool;
+  McapOptions options;
+  options.profile = "ros2";
+  options.zstd_level = kZstdLevel;
+  writer_ = std::make_unique<McapWriter>(options, sink);
+  McapWriter& w = *writer_;
+  auto schema = [&w](const ros2::Schema& s) { return w.AddSchema(s.name, "ros2msg", s.text); };
+  const std::uint16_t tf_schema = schema(ros2::TfMessageSchema());
+  tf_ = w.AddChannel(tf_schema, "/tf", "cdr");
+  tf_static_ =
+      w.AddChannel(tf_schema, "/tf_static", "cdr", {{"offered_qos_profiles", kTransientLocalQos}});
+  wrench_ = w.AddChannel(schema(ros2::WrenchStampedSchema()), "/wrench", "cdr");
+  joints_ = w.AddChannel(schema(ros2::JointStateSchema()), "/joint_states", "cdr");
+  const std::uint16_t cloud_schema = schema(ros2::PointCloud2Schema());
+  cloud_ = w.AddChannel(cloud_schema, "/contacts", "cdr");
+  all_ = w.AddChannel(cloud_schema, "/contacts/all", "cdr");
+  model_ = w.AddChannel(schema(ros2::MarkerSchema()), "/model", "cdr");
+  state_ = w.AddChannel(w.AddSchema("tactus.State", "jsonschema", StateSchema()), "/state", "json");
+  rows_ = events_ = contacts_ = 0;
+  pending_.clear();
+  next_cloud_s_ = kCloudPeriodS;
+  chunk_from_s_ = 0.0;
+  Add(tf_static_, 0.0, ros2::TfMessage(0.0, "sensor", "tip", tool.tip_centre, Quat::Identity()));
+}
+
+void RunMcap::Add(std::uint16_t channel, double t_s, const std::string& data) {
+  if (writer_->pending_messages() == 0) chunk_from_s_ = t_s;
+  if (t_s - chunk_from_s_ >= kChunkSpanS) {
+    writer_->CloseChunk();
+    chunk_from_s_ = t_s;
   }
-  flush_until(r.robot_time_s);
-  // The last second's, then every contact once, on its own channel.
-  if (r.contacts.size() > sent)
-    w.AddMessage(cloud, Nanoseconds(r.robot_time_s), Nanoseconds(r.robot_time_s),
-                 Cloud(r.robot_time_s, r, sent, r.contacts.size()));
-  w.AddMessage(all, Nanoseconds(r.robot_time_s), Nanoseconds(r.robot_time_s),
-               Cloud(r.robot_time_s, r, 0, r.contacts.size()));
-  return w.Finish();
+  writer_->AddMessage(channel, Nanoseconds(t_s), Nanoseconds(t_s), data);
+}
+
+void RunMcap::Until(const ExploreResult& r, double t_s) {
+  for (; events_ < r.events.size() && r.events[events_].t_s <= t_s; ++events_) {
+    const Event& ev = r.events[events_];
+    Add(state_, ev.t_s,
+        "{\"timestamp\": " + Time(ev.t_s) + ", \"state\": \"" + explore::StateName(ev.state) +
+            "\", \"reason\": \"" + explore::ReasonName(ev.reason) + "\", \"trip\": \"" +
+            safety::TripName(ev.trip) + "\", \"tip_m\": " + Vector(ev.tip) + "}");
+  }
+  while (next_cloud_s_ <= t_s) {
+    std::size_t n = 0;
+    std::string bytes;
+    for (; n < pending_.size() && pending_[n].t_s <= next_cloud_s_; ++n)
+      AppendPoint(bytes, pending_[n].values);
+    if (n > 0) {
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+      Add(cloud_, next_cloud_s_, ros2::PointCloud2(next_cloud_s_, "world", bytes));
+    }
+    next_cloud_s_ += kCloudPeriodS;
+  }
+}
+
+void RunMcap::Update(const ExploreResult& r) {
+  if (!writer_) return;
+  for (; contacts_ < r.contacts.size(); ++contacts_) {
+    Pending p{r.contacts[contacts_].t_s, {}};
+    PointValues(r.contacts[contacts_], p.values);
+    pending_.push_back(p);
+  }
+  const Quat held(tool_.sensor_rotation);
+  for (; rows_ < r.log.size(); ++rows_) {
+    const LogRow& row = r.log[rows_];
+    Until(r, row.t_s);
+    Add(tf_, row.t_s,
+        ros2::TfMessage(row.t_s, "world", "sensor", Grid(row.sensor_origin, kPositionBits),
+                        Grid(row.has_pose ? row.sensor_rotation : held)));
+    const Wrench w{Grid(row.wrench.force, kForceBits), Grid(row.wrench.torque, kTorqueBits)};
+    Add(wrench_, row.t_s, ros2::WrenchStamped(row.t_s, "sensor", w));
+    if (row.has_pose && rows_ % kJointRowsEvery == 0) {
+      kinematics::JointVector q;
+      for (int i = 0; i < q.size(); ++i) q(i) = Grid(row.joints(i), kAngleBits);
+      Add(joints_, row.t_s, ros2::JointState(row.t_s, q));
+    }
+  }
+}
+
+void RunMcap::Sync() {
+  if (file_.is_open()) file_.Sync();
+}
+
+std::string RunMcap::Finish(const ExploreResult& r, const std::vector<Vec3>& model_triangles) {
+  if (!writer_) return "run.mcap was not opened";
+  Update(r);
+  const double end = std::fmax(r.robot_time_s, r.log.empty() ? 0.0 : r.log.back().t_s);
+  Until(r, end);
+  std::string bytes;
+  for (const Pending& p : pending_) AppendPoint(bytes, p.values);
+  if (!pending_.empty()) Add(cloud_, end, ros2::PointCloud2(end, "world", bytes));
+  pending_.clear();
+  bytes.clear();
+  for (const RecordedContact& c : r.contacts) {
+    float values[6];
+    PointValues(c, values);
+    AppendPoint(bytes, values);
+  }
+  Add(all_, end, ros2::PointCloud2(end, "world", bytes));
+  if (!model_triangles.empty()) {
+    std::vector<Vec3> corners(model_triangles.size());
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      corners[i] = Grid(model_triangles[i], kPositionBits);
+    Add(model_, end, ros2::TriangleMarker(end, "world", "model", corners));
+  }
+  const bool ok = writer_->Finish();
+  writer_.reset();
+  file_.Sync();
+  file_.Close();
+  return ok ? "" : "cannot write run.mcap (the disk is full?)";
+}
+
+std::string RunMcapBytes(const ExploreResult& r, const RunMcapTool& tool) {
+  StringSink sink;
+  RunMcap mcap;
+  mcap.Start(sink, tool);
+  mcap.Update(r);
+  mcap.Finish(r, {});
+  return sink.Take();
 }
 
 }  // namespace tactus::host

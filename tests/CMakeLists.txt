@@ -154,12 +154,12 @@ else()
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
-                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/config_test.cc
+                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/config_test.cc
                  unit/host/calibrate_test.cc unit/host/teleop_test.cc unit/host/run_journal_test.cc
                  unit/host/shadow_filter_test.cc unit/host/svg_plot_test.cc
                  unit/host/model_topology_test.cc unit/host/surface_model_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model tactus_report GTest::gtest_main
+  target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model tactus_report PkgConfig::ZSTD GTest::gtest_main
                         tactus_build_flags)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
   set(expect ${PROJECT_SOURCE_DIR}/cmake/ExpectCommand.cmake)
@@ -255,6 +255,10 @@ else()
   add_test(NAME model.bottle_mcap COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/read_mcap.mjs
                                           ${CMAKE_BINARY_DIR}/model-run)
   set_tests_properties(model.bottle_mcap PROPERTIES FIXTURES_REQUIRED bottle_run)
+  # A run killed mid-way (SIGKILL) leaves an MCAP that reads to within 1 s of the kill.
+  add_test(NAME model.mcap_after_sigkill
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/integration/check_mcap_cut.sh
+                   $<TARGET_FILE:tactus> ${CMAKE_BINARY_DIR}/killed-run ${PROJECT_SOURCE_DIR}/tests/js)
   # The HTML report draws its 3-D view in headless Chromium, offline.
   add_test(NAME model.bottle_report COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/check_report.py
                                             ${CMAKE_BINARY_DIR}/model-run)
@@ -300,10 +304,12 @@ else()
                -P ${expect})
     endforeach()
     # Crash-safe logs (issue 10): the host killed with SIGKILL mid-run loses at most the
-    # last 100 ms of records, its processes end with it, and replay reads the folder.
+    # last 100 ms of records, its processes end with it, and replay reads the folder;
+    # run.mcap reads to within 1 s of the kill (issue 26).
     add_test(NAME loopback.sigkill_replay
              COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/crash_safe.py
-                     $<TARGET_FILE:tactus> ${CMAKE_BINARY_DIR}/loopback-killed)
+                     $<TARGET_FILE:tactus> ${CMAKE_BINARY_DIR}/loopback-killed
+                     ${PROJECT_SOURCE_DIR}/tests/js)
     set_tests_properties(loopback.two_planes loopback.lose-mxt_holds loopback.late-mxt_holds
                          loopback.lose-can_holds loopback.sigkill_replay
                          PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)

@@ -7,9 +7,11 @@ watches log.csv grow, kills tactus with SIGKILL once the run is 26 s in (two pla
     the robot time at the kill is the wall time of the kill less the smallest lag seen
     between a record's time and the moment it was first seen on disk;
   - tactus-fw and tactus peer end with it (they get SIGTERM when their parent dies);
-  - `tactus replay` rebuilds a model from the folder, reading up to the last complete record.
+  - `tactus replay` rebuilds a model from the folder, reading up to the last complete record;
+  - with JS_DIR: run.mcap, cut by the kill, reads with Foxglove's stream reader to within
+    1 s of the kill (tests/js/read_mcap.mjs --cut).
 Prints the figures. Exit 0 when all hold.
-  crash_safe.py TACTUS OUT_DIR
+  crash_safe.py TACTUS OUT_DIR [JS_DIR]
 """
 import os
 import signal
@@ -95,6 +97,11 @@ def main():
         ok = False
     else:
         print(f"crash_safe: tactus-fw and tactus peer ({len(kids)} processes) ended with the host")
+    if len(sys.argv) > 3:
+        mcap = subprocess.run(["node", os.path.join(sys.argv[3], "read_mcap.mjs"), "--cut", out,
+                               f"{killed_at - lag:.3f}"], capture_output=True, text=True)
+        print("crash_safe:", (mcap.stdout + mcap.stderr).strip())
+        ok = ok and mcap.returncode == 0
     replay = subprocess.run([tactus, "replay", out], capture_output=True, text=True)
     print("crash_safe: replay:", replay.stderr.strip().replace("\n", " | "))
     if replay.returncode != 0 or "did not finish" not in replay.stderr:
