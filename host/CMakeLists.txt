@@ -1,15 +1,24 @@
 # The host app: the `tactus` command line. It uses the core only through its public API.
 # The rig side of the host (runs, logs, objects): also what the tests and fuzzers link.
 add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
-            run_folder.cc shadow_filter.cc mcap_writer.cc ros2_messages.cc run_mcap.cc)
+            run_folder.cc shadow_filter.cc mcap_writer.cc ros2_messages.cc run_mcap.cc live_view.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
 # Object meshes other than STL (OBJ, PLY, glTF) are read through Assimp.
 find_package(assimp REQUIRED)
-# run.mcap's chunks are zstd-compressed (Debian's libzstd-dev).
+# run.mcap's chunks are zstd-compressed (Debian's libzstd-dev); the live view is a WebSocket
+# server on Boost.Asio and Boost.Beast (header-only, Debian's libboost-dev), its messages
+# JSON (nlohmann).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET GLOBAL libzstd)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+# GCC 12 at -O3 reports -Wnull-dereference inside Asio's scheduler and nlohmann's accessors
+# once they are inlined into live_view.cc (their headers', not ours): off for that file only.
+set_source_files_properties(live_view.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_harness tactus_sim tactus_hal_linux
-                      PRIVATE assimp::assimp PkgConfig::ZSTD tactus_build_flags)
+                      PRIVATE assimp::assimp PkgConfig::ZSTD Boost::headers nlohmann_json::nlohmann_json
+                              Threads::Threads tactus_build_flags)
 
 # The files the host reads: the TOML configuration and run folders (small, so the fuzzers
 # link them without the model).

@@ -97,19 +97,35 @@ void RunMcap::Start(McapSink& sink, const RunMcapTool& tool) {
   options.profile = "ros2";
   options.zstd_level = kZstdLevel;
   writer_ = std::make_unique<McapWriter>(options, sink);
-  McapWriter& w = *writer_;
-  auto schema = [&w](const ros2::Schema& s) { return w.AddSchema(s.name, "ros2msg", s.text); };
-  const std::uint16_t tf_schema = schema(ros2::TfMessageSchema());
-  tf_ = w.AddChannel(tf_schema, "/tf", "cdr");
+  // Each channel into the file and, with a live view, advertised on it.
+  // A transient-local channel (/tf_static) is latched on the live view: a viewer that
+  // subscribes late gets its last message.
+  auto channel = [this](const std::string& name, const char* schema_encoding,
+                        const std::string& text, const char* topic, const char* encoding,
+                        const std::map<std::string, std::string>& metadata = {}) {
+    const bool latched = metadata.count("offered_qos_profiles") > 0 &&
+                         metadata.at("offered_qos_profiles") == kTransientLocalQos;
+    auto [it, added] = schema_ids_.try_emplace(name, 0);
+    if (added) it->second = writer_->AddSchema(name, schema_encoding, text);
+    const std::uint16_t id = writer_->AddChannel(it->second, topic, encoding, metadata);
+    if (live_ != nullptr)
+      live_->Advertise({id, topic, encoding, name, schema_encoding, text, latched});
+    return id;
+  };
+  auto ros2 = [&channel](const ros2::Schema& s, const char* topic,
+                         const std::map<std::string, std::string>& metadata = {}) {
+    return channel(s.name, "ros2msg", s.text, topic, "cdr", metadata);
+  };
+  schema_ids_.clear();
+  tf_ = ros2(ros2::TfMessageSchema(), "/tf");
   tf_static_ =
-      w.AddChannel(tf_schema, "/tf_static", "cdr", {{"offered_qos_profiles", kTransientLocalQos}});
-  wrench_ = w.AddChannel(schema(ros2::WrenchStampedSchema()), "/wrench", "cdr");
-  joints_ = w.AddChannel(schema(ros2::JointStateSchema()), "/joint_states", "cdr");
-  const std::uint16_t cloud_schema = schema(ros2::PointCloud2Schema());
-  cloud_ = w.AddChannel(cloud_schema, "/contacts", "cdr");
-  all_ = w.AddChannel(cloud_schema, "/contacts/all", "cdr");
-  model_ = w.AddChannel(schema(ros2::MarkerSchema()), "/model", "cdr");
-  state_ = w.AddChannel(w.AddSchema("tactus.State", "jsonschema", StateSchema()), "/state", "json");
+      ros2(ros2::TfMessageSchema(), "/tf_static", {{"offered_qos_profiles", kTransientLocalQos}});
+  wrench_ = ros2(ros2::WrenchStampedSchema(), "/wrench");
+  joints_ = ros2(ros2::JointStateSchema(), "/joint_states");
+  cloud_ = ros2(ros2::PointCloud2Schema(), "/contacts");
+  all_ = ros2(ros2::PointCloud2Schema(), "/contacts/all");
+  model_ = ros2(ros2::MarkerSchema(), "/model");
+  state_ = channel("tactus.State", "jsonschema", StateSchema(), "/state", "json");
   rows_ = events_ = contacts_ = 0;
   pending_.clear();
   next_cloud_s_ = kCloudPeriodS;
@@ -124,6 +140,7 @@ void RunMcap::Add(std::uint16_t channel, double t_s, const std::string& data) {
     chunk_from_s_ = t_s;
   }
   writer_->AddMessage(channel, Nanoseconds(t_s), Nanoseconds(t_s), data);
+  if (live_ != nullptr) live_->Publish(channel, Nanoseconds(t_s), data);
 }
 
 void RunMcap::Until(const ExploreResult& r, double t_s) {

@@ -15,11 +15,13 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "host/explore_run.h"
+#include "host/live_view.h"
 #include "host/mcap_writer.h"
 
 namespace tactus::host {
@@ -45,6 +47,9 @@ class RunMcap {
   RunMcap(const RunMcap&) = delete;
   RunMcap& operator=(const RunMcap&) = delete;
 
+  // Every channel and message also on `live` (host/live_view.h), from Open or Start on;
+  // nullptr for none. The live view must outlive this.
+  void AttachLive(LiveView* live) { live_ = live; }
   // Creates the file and writes its header, schemas, channels and the tip's transform.
   // "" or the problem.
   std::string Open(const std::string& path, const RunMcapTool& tool);
@@ -72,6 +77,8 @@ class RunMcap {
 
   FileSink file_;
   McapSink* sink_ = nullptr;
+  LiveView* live_ = nullptr;
+  std::map<std::string, std::uint16_t> schema_ids_;  // by type name
   std::unique_ptr<McapWriter> writer_;
   RunMcapTool tool_;
   std::uint16_t tf_ = 0, tf_static_ = 0, wrench_ = 0, joints_ = 0, cloud_ = 0, all_ = 0, model_ = 0,

@@ -154,13 +154,16 @@ else()
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
-                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/config_test.cc
+                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/live_view_test.cc unit/host/config_test.cc
                  unit/host/calibrate_test.cc unit/host/teleop_test.cc unit/host/run_journal_test.cc
                  unit/host/shadow_filter_test.cc unit/host/svg_plot_test.cc
                  unit/host/model_topology_test.cc unit/host/surface_model_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model tactus_report PkgConfig::ZSTD GTest::gtest_main
-                        tactus_build_flags)
+  target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model tactus_report PkgConfig::ZSTD Boost::headers
+                        GTest::gtest_main tactus_build_flags)
+  # The live view's test talks to it with Boost.Beast's client (see host/CMakeLists.txt).
+  find_package(Boost 1.74 REQUIRED)
+  set_source_files_properties(unit/host/live_view_test.cc PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
   gtest_discover_tests(host_tests TEST_PREFIX "host." DISCOVERY_TIMEOUT 60)
   set(expect ${PROJECT_SOURCE_DIR}/cmake/ExpectCommand.cmake)
   add_test(NAME cli.missing_log COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;contact;no-such.csv"
@@ -255,6 +258,13 @@ else()
   add_test(NAME model.bottle_mcap COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/read_mcap.mjs
                                           ${CMAKE_BINARY_DIR}/model-run)
   set_tests_properties(model.bottle_mcap PROPERTIES FIXTURES_REQUIRED bottle_run)
+  # The live view (issue 26): Foxglove's WebSocket client subscribed to a 60 s run in real
+  # time gets the first wrench within 100 ms and no gap over 50 ms. Serial: it runs against
+  # the wall clock.
+  add_test(NAME model.live_view
+           COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/live_view.mjs $<TARGET_FILE:tactus>
+                   ${CMAKE_BINARY_DIR}/live-run 60)
+  set_tests_properties(model.live_view PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
   # A run killed mid-way (SIGKILL) leaves an MCAP that reads to within 1 s of the kill.
   add_test(NAME model.mcap_after_sigkill
            COMMAND sh ${PROJECT_SOURCE_DIR}/tests/integration/check_mcap_cut.sh
