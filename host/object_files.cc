@@ -1,9 +1,5 @@
 #include "host/object_files.h"
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
-#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -12,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include "host/mesh_import.h"
 
 namespace tactus::host {
 namespace {
@@ -186,33 +184,9 @@ bool ParseGeneratedName(const std::string& name, std::uint64_t& seed, bool& has_
 }
 
 std::string LoadMeshFile(const std::string& path, sim::MeshShape& mesh) {
-  Assimp::Importer importer;
-  // Polygons into triangles and the nodes' transforms into the vertices; nothing that
-  // changes the surface (no joining, no repair: the mesh's own checks and repair follow).
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
-  if (scene == nullptr) return path + ": " + importer.GetErrorString();
   std::vector<std::array<Vec3, 3>> triangles;
-  for (unsigned int k = 0; k < scene->mNumMeshes; ++k) {
-    const aiMesh* m = scene->mMeshes[k];
-    for (unsigned int f = 0; f < m->mNumFaces; ++f) {
-      const aiFace& face = m->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines bound no volume
-      std::array<Vec3, 3> t;
-      for (unsigned int c = 0; c < 3; ++c) {
-        if (face.mIndices[c] >= m->mNumVertices)
-          return path + ": a face refers to vertex " + std::to_string(face.mIndices[c]) + " of " +
-                 std::to_string(m->mNumVertices);
-        const aiVector3D& v = m->mVertices[face.mIndices[c]];
-        t[c] = Vec3(static_cast<double>(v.x), static_cast<double>(v.y),
-                    static_cast<double>(v.z)) *
-               1e-3;  // millimetres, as STL and tactus's own exports
-      }
-      triangles.push_back(t);
-    }
-  }
-  if (triangles.empty()) return path + ": no triangles";
-  return mesh.SetTriangles(triangles, path);
+  const std::string problem = ImportMesh({path, "", ""}, path, triangles);
+  return problem.empty() ? mesh.SetTriangles(triangles, path) : problem;
 }
 
 std::string ResolveObject(const std::string& name, ObjectStore& store, const sim::Shape*& shape) {

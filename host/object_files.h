@@ -44,7 +44,8 @@ bool ParseGeneratedName(const std::string& name, std::uint64_t& seed, bool& has_
 // An OBJ, PLY or glTF (.gltf, .glb) mesh through Assimp into `mesh`: every mesh of the file,
 // its nodes' transforms applied, polygons triangulated, points and lines left out; in
 // millimetres, z up, as an STL (and as `tactus export` writes them); then the mesh's own
-// checks and repair (sim::MeshShape::SetTriangles). "" or one message naming the file.
+// checks and repair (sim::MeshShape::SetTriangles); read in a child process that is killed
+// if it hangs (host/mesh_import.h). "" or one message naming the file.
 std::string LoadMeshFile(const std::string& path, sim::MeshShape& mesh);
 
 // `name`: a built-in object, a generated one ("generated:[FAMILY:]SEED"), a profile CSV or a

@@ -154,7 +154,7 @@ else()
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
-                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/live_view_test.cc unit/host/config_test.cc
+                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/live_view_test.cc unit/host/mesh_import_test.cc unit/host/config_test.cc
                  unit/host/calibrate_test.cc unit/host/teleop_test.cc unit/host/run_journal_test.cc
                  unit/host/shadow_filter_test.cc unit/host/svg_plot_test.cc
                  unit/host/model_topology_test.cc unit/host/surface_model_test.cc)
