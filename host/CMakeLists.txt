@@ -59,7 +59,7 @@ target_include_directories(tactus_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_report PUBLIC tactus_model PRIVATE tactus_build_flags)
 
 # The commands.
-add_executable(tactus main.cc cli_args.cc explore_command.cc object_command.cc replay_command.cc
+add_executable(tactus main.cc cli_args.cc live_option.cc explore_command.cc object_command.cc replay_command.cc
                verify_command.cc report_command.cc calibrate_command.cc teleop_command.cc
                export_command.cc peer_command.cc)
 target_link_libraries(tactus PRIVATE tactus_host_lib tactus_model tactus_report tactus_build_flags)

@@ -15,7 +15,7 @@
 #include "host/cli_args.h"
 #include "host/commands.h"
 #include "host/explore_run.h"
-#include "host/live_view.h"
+#include "host/live_option.h"
 #include "host/loopback_rig.h"
 #include "host/model_files.h"
 #include "host/object_files.h"
@@ -102,24 +102,11 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   app.add_flag("--realtime", options.realtime,
                "--rig sim: robot time paced to the wall clock, as on a real rig (run.mcap and "
                "the journal are then written as a real run writes them)");
-  std::string live_text;
-  double live_wait_s = 0.0;
-  app.add_option("--live", live_text,
-                 "[ADDRESS:]PORT: serves the run's channels live over the Foxglove WebSocket "
-                 "protocol (address 127.0.0.1 unless given; port 0: any free one, printed)");
-  app.add_option("--live-wait", live_wait_s,
-                 "S: with --live, waits up to S seconds for a viewer to subscribe before the "
-                 "run starts")
-      ->capture_default_str();
+  LiveOption live_option;
+  AddLiveOptions(app, live_option);
   app.add_flag("--quiet", quiet, "no progress line");
   if (const int rc = cli::Parse(app, argc, argv, "explore"); rc >= 0) return rc;
-  std::string live_address;
-  std::uint16_t live_port = 0;
-  if (!live_text.empty()) {
-    const std::string bad = ParseLiveAddress(live_text, live_address, live_port);
-    if (!bad.empty()) return Fail(bad);
-  }
-  if (!(live_wait_s >= 0.0 && live_wait_s <= 3600.0))
+  if (!(live_option.wait_s >= 0.0 && live_option.wait_s <= 3600.0))
     return Fail("--live-wait wants seconds from 0 to 3600");
   if (options.realtime && rig_kind != "sim")
     return Fail("--realtime is for --rig sim (qemu and loopback run at their own pace)");
@@ -208,26 +195,14 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   // with --live its channels on the live view as they are written.
   LiveView live;
   RunMcap mcap;
-  if (!live_text.empty()) {
-    const std::string bad = live.Start(live_address, live_port);
-    if (!bad.empty()) return Fail(bad);
-    std::cerr << "tactus explore: live view on ws://" << live_address << ":" << live.port()
-              << " (Foxglove: Open connection, Foxglove WebSocket)" << std::endl;
-    mcap.AttachLive(&live);
-  }
+  const std::string live_problem = StartLive(live_option, "explore", live);
+  if (!live_problem.empty()) return Fail(live_problem);
+  if (live_option.enabled()) mcap.AttachLive(&live);
   const std::string mcap_problem =
       mcap.Open(out_dir + "/run.mcap", {controller.tool_orientation, rig.tool.tip_centre});
   if (!mcap_problem.empty()) return Fail(mcap_problem);
   journal.AttachMcap(&mcap);
-  if (!live_text.empty() && live_wait_s > 0.0) {
-    std::cerr << "tactus explore: waiting up to " << live_wait_s << " s for a live viewer"
-              << std::endl;
-    const bool viewer = live.WaitForSubscriber(
-        std::chrono::milliseconds(static_cast<long long>(live_wait_s * 1e3)));
-    std::cerr << "tactus explore: " << (viewer ? "a viewer subscribed" : "no viewer came")
-              << "; the run starts" << std::endl;
-  }
-  if (!live_text.empty()) live.Status("run started");
+  WaitForViewer(live_option, "explore", live);
   if (rig_kind == "loopback") {
     if (config.calibration.valid)
       std::cerr << "tactus explore: --rig loopback: tactus-fw runs the nominal tool, not the "
@@ -297,11 +272,7 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
       for (const Vec3& v : model.model.mesh.Triangle(f)) triangles.push_back(v);
   const std::string mcap_written = mcap.Finish(result, triangles);
   if (!mcap_written.empty()) return Fail(mcap_written);
-  if (!live_text.empty()) {
-    live.Stop();
-    std::cerr << "tactus explore: live view: " << live.sent() << " messages sent, "
-              << live.dropped() << " dropped (a viewer too slow)\n";
-  }
+  StopLive(live_option, "explore", live);
   const std::string written = WriteRunFolder(out_dir, info, result, model.files);
   if (!written.empty()) return Fail(written);
   if (no_model.empty()) {

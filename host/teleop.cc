@@ -1,8 +1,10 @@
 #include "host/teleop.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
+#include <thread>
 
 #include "firmware/core/contact/fusion_solver.h"
 #include "firmware/core/controller.h"
@@ -11,6 +13,7 @@
 #include "hal/sim/rig.h"
 #include "hal/sim/scene_check.h"
 #include "host/object_files.h"
+#include "host/run_mcap.h"
 
 namespace tactus::host {
 namespace {
@@ -149,6 +152,8 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   Status arm_status = Status::kOk;
   double last_record = -1.0, next_feedback_row = 0.0;
   ControllerOutputs out;
+  const auto wall_start = std::chrono::steady_clock::now();
+  safety::Trip last_trip = safety::Trip::kNone;
   while (rig.now_ns() < end_ns) {
     ControllerInputs in = harness::StepRig(rig, first, arm_status);
     if (first) in.command = Command::kStartTeleop;
@@ -198,9 +203,20 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
     const double rendered = omni.rendered().force.norm();
     result.max_feedback = std::max(result.max_feedback, rendered);
     if (out.teleop_stale) result.stale_max_rendered = std::max(result.stale_max_rendered, rendered);
+    if (out.transitioned || out.trip != last_trip) {
+      result.record.events.push_back({t, out.state, out.reason, out.trip, out.tip});
+      last_trip = out.trip;
+    }
     if (t >= next_feedback_row) {
       result.feedback.push_back({t, feedback, omni.rendered().force, out.teleop_stale, clutch});
       next_feedback_row += 0.01;
+      if (o.mcap != nullptr) {
+        result.record.log.push_back({t, out.world_from_sensor.translation(), out.wrench, true,
+                                     Quat(out.world_from_sensor.rotation()), rig.arm().position()});
+        o.mcap->Update(result.record);
+      }
+      if (o.realtime)
+        std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds(rig.now_ns()));
     }
     // Contacts, as in exploration: the fusion solver on the core's conditioned wrench.
     if (out.in_contact && force_world.norm() > o.contact_threshold_n &&
@@ -214,6 +230,13 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
         c.normal_force = e.normal_force;
         c.surface_error = std::abs(scene.QueryObject(c.point).distance);
         result.contacts.push_back(c);
+        RecordedContact recorded;
+        recorded.t_s = t;
+        recorded.contact.point = c.point;
+        recorded.contact.normal = c.normal;
+        recorded.contact.normal_force = c.normal_force;
+        recorded.surface_error_m = c.surface_error;
+        result.record.contacts.push_back(recorded);
         last_record = t;
       }
     }
@@ -221,6 +244,7 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   result.held_steps = controller.guard_limited_cycles();
   result.trip = out.trip;
   result.robot_time_s = static_cast<double>(rig.now_ns()) * 1e-9;
+  result.record.robot_time_s = result.robot_time_s;
   return "";
 }
 

@@ -14,8 +14,11 @@
 #include "common/math.h"
 #include "firmware/core/safety/supervisor.h"
 #include "hal/haptic_device.h"
+#include "host/explore_run.h"
 
 namespace tactus::host {
+
+class RunMcap;  // host/run_mcap.h
 
 struct TeleopOptions {
   std::uint64_t seed = 1;
@@ -36,6 +39,11 @@ struct TeleopOptions {
   // The tool turns as the stylus turns (with the clutch held, from where the clutch closed,
   // 1:1, the core bounding the tilt to 60 degrees); false keeps it pointing down.
   bool follow_orientation = true;
+  // Paced to the wall clock (as with a real Omni); otherwise as fast as it computes.
+  bool realtime = false;
+  // The run's log rows (100 Hz), contacts and the core's transitions go to `mcap` as they
+  // come (run.mcap and, with one attached, the live view: host/run_mcap.h); nullptr: none.
+  RunMcap* mcap = nullptr;
 };
 
 struct TeleopContact {
@@ -65,6 +73,7 @@ struct TeleopResult {
   std::uint64_t held_steps = 0;             // arm cycles the core's force guard slowed the tip
   safety::Trip trip = safety::Trip::kNone;  // the supervisor's latched stop, if any
   double max_tilt_rad = 0.0;                // the tool's largest tilt off pointing down, measured
+  ExploreResult record;  // what went to `mcap` (rows, contacts, events), for its Finish
 };
 
 // The stylus's script for the default demonstration: three touches on the default bottle's

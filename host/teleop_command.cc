@@ -3,14 +3,18 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 
+#include "hal/harness/rig_loop.h"
 #include "host/cli_args.h"
 #include "host/commands.h"
+#include "host/live_option.h"
 #include "host/run_folder.h"
+#include "host/run_mcap.h"
 #include "host/teleop.h"
 
 namespace tactus::host {
@@ -22,8 +26,9 @@ const char* const kTeleopHelp =
     "(up to 60 degrees; --upright keeps it pointing down); the contact force comes back to the "
     "stylus, scaled, clipped to 3.3 N, and off as soon as the stream is stale. The motion "
     "runs through the core's Controller: its force guard, hard limit, watchdogs and latched "
-    "stop. Contacts are recorded as in exploration. Writes contacts.csv, feedback.csv and "
-    "summary.json. Exit: 0 done, 1 stopped by the supervisor, 2 bad usage or input (one line "
+    "stop. Contacts are recorded as in exploration. Writes contacts.csv, feedback.csv, "
+    "summary.json and run.mcap (as the run goes; --live serves it live). Exit: 0 done, 1 stopped "
+    "by the supervisor, 2 bad usage or input (one line "
     "naming the file and line).";
 
 namespace {
@@ -111,6 +116,10 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   app.add_option("--stale-ms", stale_ms, "no stylus sample for this long: feedback off, tip holds")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 10000.0));
+  app.add_flag("--realtime", o.realtime,
+               "paced to the wall clock, as with a real Omni (otherwise as fast as it computes)");
+  LiveOption live_option;
+  AddLiveOptions(app, live_option);
   if (const int rc = cli::Parse(app, argc, argv, "teleop"); rc >= 0) return rc;
   o.stale_s = stale_ms * 1e-3;
   o.follow_orientation = !upright;
@@ -135,9 +144,26 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
     if (!(f << csv.str())) return Fail("cannot write '" + write_stylus + "'");
     return 0;
   }
+  // run.mcap as the run goes (host/run_mcap.h) and, with --live, the live view.
+  LiveView live;
+  const std::string live_problem = StartLive(live_option, "teleop", live);
+  if (!live_problem.empty()) return Fail(live_problem);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return Fail("cannot create '" + out_dir + "': " + ec.message());
+  RunMcap mcap;
+  if (live_option.enabled()) mcap.AttachLive(&live);
+  const std::string opened = mcap.Open(
+      out_dir + "/run.mcap", {Mat3::Identity(), harness::DefaultRigConfig(o.seed).tool.tip_centre});
+  if (!opened.empty()) return Fail(opened);
+  o.mcap = &mcap;
+  WaitForViewer(live_option, "teleop", live);
   TeleopResult r;
   const std::string problem = RunTeleop(o, stylus, r);
   if (!problem.empty()) return Fail(problem);
+  const std::string mcap_written = mcap.Finish(r.record, {});
+  if (!mcap_written.empty()) return Fail(mcap_written);
+  StopLive(live_option, "teleop", live);
   std::ostringstream contacts, feedback, summary;
   contacts.precision(9);
   feedback.precision(6);

@@ -264,7 +264,10 @@ else()
   add_test(NAME model.live_view
            COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/live_view.mjs $<TARGET_FILE:tactus>
                    ${CMAKE_BINARY_DIR}/live-run 60)
-  set_tests_properties(model.live_view PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+  add_test(NAME model.teleop_live
+           COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/live_view.mjs $<TARGET_FILE:tactus>
+                   ${CMAKE_BINARY_DIR}/teleop-live 0 teleop)
+  set_tests_properties(model.live_view model.teleop_live PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
   # A run killed mid-way (SIGKILL) leaves an MCAP that reads to within 1 s of the kill.
   add_test(NAME model.mcap_after_sigkill
            COMMAND sh ${PROJECT_SOURCE_DIR}/tests/integration/check_mcap_cut.sh

@@ -1,15 +1,16 @@
 // The live view (host/live_view.h) as a Foxglove user sees it, with Foxglove's own client
 // (@foxglove/ws-protocol over the `ws` WebSocket):
-//   node live_view.mjs TACTUS OUT_DIR [SECONDS]
+//   node live_view.mjs TACTUS OUT_DIR [SECONDS] [explore|teleop]
 // Starts `tactus explore --realtime --live 127.0.0.1:0 --live-wait 20 --max-time SECONDS`
-// (default 60: robot time paced to the wall clock, as a real rig runs), connects to the port
-// it prints, subscribes to every channel it advertises and checks:
+// (default 60: robot time paced to the wall clock, as a real rig runs), or `tactus teleop
+// --realtime --live ...` (the demonstration's stylus script, SECONDS unused), connects to the
+// port it prints, subscribes to every channel it advertises and checks:
 // - every channel of run.mcap is advertised with its schema (ros2msg or jsonschema), and
 //   every message decodes (@foxglove/rosmsg2-serialization for CDR, JSON.parse for JSON);
-// - the first /wrench arrives within 100 ms of the subscription (the run starts once a
-//   viewer has subscribed, so this bounds the delay from the run's start);
+// - the first /wrench arrives within 100 ms of the run's start (the status message "run
+//   started", sent once the viewer's subscriptions are in);
 // - no gap between two /wrench messages is longer than 50 ms, over the whole run;
-// - /wrench carried every row of log.csv (nothing dropped).
+// - /wrench carried every row of log.csv (teleop: of feedback.csv), nothing dropped.
 // Prints the figures; exits 1 on the first failure.
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -21,9 +22,9 @@ import WebSocket from 'ws';
 
 const { FoxgloveClient } = wsProtocol; // a CommonJS module
 
-const [tactus, out, secondsText] = process.argv.slice(2);
-if (!tactus || !out) {
-  console.error('usage: node live_view.mjs TACTUS OUT_DIR [SECONDS]');
+const [tactus, out, secondsText, command = 'explore'] = process.argv.slice(2);
+if (!tactus || !out || (command !== 'explore' && command !== 'teleop')) {
+  console.error('usage: node live_view.mjs TACTUS OUT_DIR [SECONDS] [explore|teleop]');
   process.exit(2);
 }
 const seconds = Number(secondsText ?? 60);
@@ -35,8 +36,10 @@ function fail(message) {
   process.exit(1);
 }
 
-const child = spawn(tactus, ['explore', '--realtime', '--live', '127.0.0.1:0', '--live-wait', '20',
-                             '--max-time', String(seconds), '--out', out, '--quiet'],
+const args = ['--realtime', '--live', '127.0.0.1:0', '--live-wait', '20', '--out', out];
+const child = spawn(tactus, command === 'explore'
+                      ? ['explore', ...args, '--max-time', String(seconds), '--quiet']
+                      : ['teleop', ...args],
                     { stdio: ['ignore', 'ignore', 'pipe'] });
 let stderr = '';
 const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
@@ -52,10 +55,11 @@ if (!port) fail(`tactus printed no live view port: ${stderr}`);
 
 const expected = ['/tf', '/tf_static', '/wrench', '/joint_states', '/contacts', '/contacts/all',
                   '/model', '/state'];
+const rowsFile = command === 'explore' ? 'log.csv' : 'feedback.csv';
 const channels = new Map(); // channel id -> { topic, decode }
 const bySubscription = new Map(); // subscription id -> channel id
 const counts = new Map();
-let subscribedAt = null;
+let startedAt = null;
 const wrenchArrivals = [];
 const client = new FoxgloveClient({
   ws: new WebSocket(`ws://127.0.0.1:${port}`, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]),
@@ -74,9 +78,11 @@ client.on('advertise', (advertised) => {
       fail(`${c.topic}: encoding ${c.encoding}, schema ${c.schemaEncoding}`);
     }
     channels.set(c.id, { topic: c.topic, decode });
-    subscribedAt ??= performance.now();
     bySubscription.set(client.subscribe(c.id), c.id);
   }
+});
+client.on('status', ({ message }) => {
+  if (message === 'run started') startedAt ??= performance.now();
 });
 client.on('message', ({ subscriptionId, data }) => {
   const now = performance.now();
@@ -99,7 +105,8 @@ if (code !== 0 && code !== 1) fail(`tactus explore exited with ${code}: ${stderr
 for (const topic of expected)
   if (![...channels.values()].some((c) => c.topic === topic)) fail(`${topic} was not advertised`);
 if (wrenchArrivals.length === 0) fail('no /wrench message arrived');
-const first = wrenchArrivals[0] - subscribedAt;
+if (startedAt === null) fail('no "run started" status came');
+const first = wrenchArrivals[0] - startedAt;
 let gap = 0;
 let gapAt = 0;
 for (let i = 1; i < wrenchArrivals.length; ++i) {
@@ -109,12 +116,13 @@ for (let i = 1; i < wrenchArrivals.length; ++i) {
     gapAt = i;
   }
 }
-const rows = readFileSync(join(out, 'log.csv'), 'utf8').trim().split('\n').length - 1;
+const rows = readFileSync(join(out, rowsFile), 'utf8').trim().split('\n').length - 1;
 const summary = expected.map((t) => `${t} ${counts.get(t) ?? 0}`).join(', ');
-console.log(`live_view: port ${port}; first /wrench ${first.toFixed(1)} ms after subscribing; ` +
+console.log(`live_view: port ${port}; first /wrench ${first.toFixed(1)} ms after the run's start; ` +
             `longest gap ${gap.toFixed(1)} ms (before /wrench ${gapAt} of ${wrenchArrivals.length}); ` +
-            `log.csv ${rows} rows; ${summary}`);
-if (first > 100) fail(`the first /wrench came ${first.toFixed(1)} ms after subscribing (bound 100 ms)`);
+            `${rowsFile} ${rows} rows; ${summary}`);
+if (first > 100) fail(`the first /wrench came ${first.toFixed(1)} ms after the run's start (bound 100 ms)`);
 if (gap > 50) fail(`a gap of ${gap.toFixed(1)} ms between two /wrench messages (bound 50 ms)`);
-if (wrenchArrivals.length !== rows) fail(`/wrench ${wrenchArrivals.length} messages live, log.csv ${rows} rows`);
+if (wrenchArrivals.length !== rows)
+  fail(`/wrench ${wrenchArrivals.length} messages live, ${rowsFile} ${rows} rows`);
 console.log('live_view: ok');
