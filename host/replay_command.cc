@@ -2,13 +2,19 @@
 // the rig (docs/host.md).
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <thread>
 
 #include "host/cli_args.h"
 #include "host/commands.h"
+#include "host/live_option.h"
+#include "host/mcap_reader.h"
 #include "host/model_files.h"
 #include "host/object_files.h"
 #include "host/report/report.h"
@@ -21,11 +27,55 @@ const char* const kReplayHelp =
     "summary.json, without the rig: model.{stl,obj,ply,glb}, contours.csv, primitives.json, "
     "metrics.json against the simulated object summary.json names, and the report. All are "
     "written, or none. Defaults from the configuration's [model] (tactus config --dump). "
-    "Exit: 0 written, 2 bad usage or input (one line naming the file and problem).";
+    "With --live, instead: plays the folder's run.mcap over the live view at its recorded "
+    "pace (--speed times faster), then exits. "
+    "Exit: 0 written (or played), 2 bad usage or input (one line naming the file and problem).";
 
 namespace {
 
 int Fail(const std::string& message) { return cli::Fail("replay", message); }
+
+// run.mcap over the live view, each message at its log time from the first (divided by
+// `speed`), in the file's order. A file cut by a crash plays up to its last whole chunk.
+int PlayLive(const std::string& run_dir, const LiveOption& option, double speed) {
+  const std::string path = run_dir + "/run.mcap";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Fail("cannot read '" + path + "'");
+  std::ostringstream read;
+  read << in.rdbuf();
+  const std::string bytes = read.str();
+  McapContents mcap;
+  const std::string problem = ReadMcap(bytes, path, mcap);
+  if (!problem.empty()) return Fail(problem);
+  if (mcap.messages.empty()) return Fail(path + ": no messages");
+  if (!mcap.complete)
+    std::cerr << "tactus replay: " << path
+              << " was cut short (a run that did not finish): playing what it holds\n";
+  LiveView live;
+  const std::string started = StartLive(option, "replay", live);
+  if (!started.empty()) return Fail(started);
+  for (const auto& [id, c] : mcap.channels) {
+    const auto schema = mcap.schemas.find(c.schema_id);
+    if (schema == mcap.schemas.end()) continue;  // a channel without a schema: not offered
+    const auto qos = c.metadata.find("offered_qos_profiles");
+    const bool latched =
+        qos != c.metadata.end() && qos->second.find("durability: 1") != std::string::npos;
+    live.Advertise({id, c.topic, c.message_encoding, schema->second.name, schema->second.encoding,
+                    schema->second.data, latched});
+  }
+  WaitForViewer(option, "replay", live);
+  const std::uint64_t first = mcap.messages.front().log_time_ns;
+  const auto start = std::chrono::steady_clock::now();
+  for (const McapContents::Message& m : mcap.messages) {
+    const double after_s =
+        static_cast<double>(m.log_time_ns > first ? m.log_time_ns - first : 0) * 1e-9 / speed;
+    std::this_thread::sleep_until(start + std::chrono::duration<double>(after_s));
+    live.Publish(m.channel_id, m.log_time_ns, m.data);
+  }
+  std::cerr << "tactus replay: played " << mcap.messages.size() << " messages of " << path << "\n";
+  StopLive(option, "replay", live);
+  return 0;
+}
 
 }  // namespace
 
@@ -54,7 +104,14 @@ int ReplayCommand(int argc, char** argv, const HostConfig& config) {
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{100}, std::size_t{10000000}));
   app.add_flag("--no-metrics", no_metrics, "no metrics.json (a run from a real rig has no truth)");
+  LiveOption live;
+  AddLiveOptions(app, live);
+  double speed = 1.0;
+  app.add_option("--speed", speed, "with --live: this many times the recorded pace")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1000.0));
   if (const int rc = cli::Parse(app, argc, argv, "replay"); rc >= 0) return rc;
+  if (live.enabled()) return PlayLive(run_dir, live, speed);
   options.loft.segments = segments;
   options.loft.subdivisions = subdivisions;
   options.loft.base_chamfer = chamfer_mm * 1e-3;

@@ -267,7 +267,13 @@ else()
   add_test(NAME model.teleop_live
            COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/live_view.mjs $<TARGET_FILE:tactus>
                    ${CMAKE_BINARY_DIR}/teleop-live 0 teleop)
-  set_tests_properties(model.live_view model.teleop_live PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+  # replay --live plays the default run's run.mcap, 20 times its pace (11 s).
+  add_test(NAME model.replay_live
+           COMMAND node ${PROJECT_SOURCE_DIR}/tests/js/live_view.mjs $<TARGET_FILE:tactus>
+                   ${CMAKE_BINARY_DIR}/model-run 20 replay)
+  set_tests_properties(model.replay_live PROPERTIES FIXTURES_REQUIRED bottle_run)
+  set_tests_properties(model.live_view model.teleop_live model.replay_live
+                       PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
   # A run killed mid-way (SIGKILL) leaves an MCAP that reads to within 1 s of the kill.
   add_test(NAME model.mcap_after_sigkill
            COMMAND sh ${PROJECT_SOURCE_DIR}/tests/integration/check_mcap_cut.sh

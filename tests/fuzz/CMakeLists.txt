@@ -26,6 +26,7 @@ tactus_fuzzer(fuzz_profile_csv SOURCES fuzz_profile_csv.cc LIBRARIES tactus_host
               CORPUS profile_csv)
 tactus_fuzzer(fuzz_stl SOURCES fuzz_stl.cc LIBRARIES tactus_sim CORPUS stl)
 tactus_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cc LIBRARIES tactus_host_lib CORPUS mesh)
+tactus_fuzzer(fuzz_mcap SOURCES fuzz_mcap.cc LIBRARIES tactus_host_lib CORPUS mcap)
 tactus_fuzzer(fuzz_contact_log SOURCES fuzz_contact_log.cc LIBRARIES tactus_host_lib
               CORPUS contact_log)
 tactus_fuzzer(fuzz_ati SOURCES fuzz_ati.cc LIBRARIES tactus_drivers CORPUS ati)

@@ -1,10 +1,11 @@
 // The live view (host/live_view.h) as a Foxglove user sees it, with Foxglove's own client
 // (@foxglove/ws-protocol over the `ws` WebSocket):
-//   node live_view.mjs TACTUS OUT_DIR [SECONDS] [explore|teleop]
-// Starts `tactus explore --realtime --live 127.0.0.1:0 --live-wait 20 --max-time SECONDS`
-// (default 60: robot time paced to the wall clock, as a real rig runs), or `tactus teleop
-// --realtime --live ...` (the demonstration's stylus script, SECONDS unused), connects to the
-// port it prints, subscribes to every channel it advertises and checks:
+//   node live_view.mjs TACTUS DIR [N] [explore|teleop|replay]
+// Starts `tactus explore --realtime --live 127.0.0.1:0 --live-wait 20 --max-time N --out DIR`
+// (default 60: robot time paced to the wall clock, as a real rig runs), `tactus teleop
+// --realtime --live ... --out DIR` (the demonstration's stylus script, N unused) or `tactus
+// replay DIR --live ... --speed N` (a finished run's run.mcap played N times faster),
+// connects to the port it prints, subscribes to every channel it advertises and checks:
 // - every channel of run.mcap is advertised with its schema (ros2msg or jsonschema), and
 //   every message decodes (@foxglove/rosmsg2-serialization for CDR, JSON.parse for JSON);
 // - the first /wrench arrives within 100 ms of the run's start (the status message "run
@@ -23,8 +24,8 @@ import WebSocket from 'ws';
 const { FoxgloveClient } = wsProtocol; // a CommonJS module
 
 const [tactus, out, secondsText, command = 'explore'] = process.argv.slice(2);
-if (!tactus || !out || (command !== 'explore' && command !== 'teleop')) {
-  console.error('usage: node live_view.mjs TACTUS OUT_DIR [SECONDS] [explore|teleop]');
+if (!tactus || !out || !['explore', 'teleop', 'replay'].includes(command)) {
+  console.error('usage: node live_view.mjs TACTUS DIR [N] [explore|teleop|replay]');
   process.exit(2);
 }
 const seconds = Number(secondsText ?? 60);
@@ -36,11 +37,13 @@ function fail(message) {
   process.exit(1);
 }
 
-const args = ['--realtime', '--live', '127.0.0.1:0', '--live-wait', '20', '--out', out];
-const child = spawn(tactus, command === 'explore'
-                      ? ['explore', ...args, '--max-time', String(seconds), '--quiet']
-                      : ['teleop', ...args],
-                    { stdio: ['ignore', 'ignore', 'pipe'] });
+const live = ['--live', '127.0.0.1:0', '--live-wait', '20'];
+const commands = {
+  explore: ['explore', '--realtime', ...live, '--out', out, '--max-time', String(seconds), '--quiet'],
+  teleop: ['teleop', '--realtime', ...live, '--out', out],
+  replay: ['replay', out, ...live, '--speed', String(seconds)],
+};
+const child = spawn(tactus, commands[command], { stdio: ['ignore', 'ignore', 'pipe'] });
 let stderr = '';
 const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
 const port = await new Promise((resolve) => {
@@ -55,7 +58,7 @@ if (!port) fail(`tactus printed no live view port: ${stderr}`);
 
 const expected = ['/tf', '/tf_static', '/wrench', '/joint_states', '/contacts', '/contacts/all',
                   '/model', '/state'];
-const rowsFile = command === 'explore' ? 'log.csv' : 'feedback.csv';
+const rowsFile = command === 'teleop' ? 'feedback.csv' : 'log.csv';
 const channels = new Map(); // channel id -> { topic, decode }
 const bySubscription = new Map(); // subscription id -> channel id
 const counts = new Map();

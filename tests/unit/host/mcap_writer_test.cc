@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "host/mcap_reader.h"
+
 namespace tactus::host {
 namespace {
 
@@ -167,6 +169,36 @@ TEST(McapWriter, ChunksAreZstdAndCloseAtTheirSizeSoACutFileKeepsThem) {
   }
   EXPECT_EQ(chunks, 3u);
   EXPECT_EQ(messages, 24u);
+}
+
+TEST(McapReader, ReadsBackWhatTheWriterWroteAndACutFileUpToItsLastChunk) {
+  StringSink sink;
+  McapOptions o;
+  o.profile = "ros2";
+  o.chunk_bytes = 500;
+  McapWriter w(o, sink);
+  const std::uint16_t a = w.AddChannel(w.AddSchema("s", "ros2msg", "int32 x\n"), "/a", "cdr",
+                                       {{"offered_qos_profiles", "q"}});
+  for (std::uint64_t t = 0; t < 20; ++t) w.AddMessage(a, 100 * t, 100 * t, std::string(50, 'm'));
+  const std::string cut = sink.bytes();  // 20 records of 81 bytes: 2 chunks of 7 closed
+  ASSERT_TRUE(w.Finish());
+  McapContents whole;
+  ASSERT_EQ(ReadMcap(sink.bytes(), "f.mcap", whole), "");
+  EXPECT_TRUE(whole.complete);
+  EXPECT_EQ(whole.profile, "ros2");
+  ASSERT_EQ(whole.channels.size(), 1u);
+  EXPECT_EQ(whole.channels.at(a).topic, "/a");
+  EXPECT_EQ(whole.channels.at(a).metadata.at("offered_qos_profiles"), "q");
+  EXPECT_EQ(whole.schemas.at(whole.channels.at(a).schema_id).data, "int32 x\n");
+  ASSERT_EQ(whole.messages.size(), 20u);
+  EXPECT_EQ(whole.messages[19].log_time_ns, 1900u);
+  EXPECT_EQ(whole.messages[19].data, std::string(50, 'm'));
+  McapContents part;
+  ASSERT_EQ(ReadMcap(cut.substr(0, cut.size() - 3), "cut.mcap", part), "");
+  EXPECT_FALSE(part.complete);
+  EXPECT_EQ(part.messages.size(), 14u);  // the two chunks (the last index record cut)
+  EXPECT_NE(ReadMcap("not mcap", "x.mcap", part).find("x.mcap: not an MCAP file"),
+            std::string::npos);
 }
 
 }  // namespace
