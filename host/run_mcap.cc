@@ -35,9 +35,10 @@ constexpr const char* kTransientLocalQos =
     "  avoid_ros_namespace_conventions: false\n";
 
 // Values on a binary grid, so that the low bytes of each float64 are zero and the chunks
-// compress (the sensor's noise fills them otherwise): force to 2^-20 N (1e-6 N), torque
-// to 2^-24 N m, positions to 2^-26 m (15 nm), joints and unit quaternions to 2^-30.
-// Each is far below what the instruments resolve (the Mini45 counts 1/80 N).
+// compress (the sensor's noise fills them otherwise): force to 2^-14 N (6e-5 N), torque to
+// 2^-18 N m (4e-6 N m), positions to 2^-23 m (0.12 um), joints and unit quaternions to
+// 2^-24 (6e-8). Each is far below what the instruments resolve (the Mini45 counts 1/80 N,
+// its noise is 0.02 N) and below the 1e-4 and 1e-6 m read_mcap.mjs checks against the CSVs.
 constexpr int kForceBits = 14, kTorqueBits = 18, kPositionBits = 23, kAngleBits = 24;
 
 double Grid(double v, int bits) { return std::ldexp(std::nearbyint(std::ldexp(v, bits)), -bits); }
@@ -91,7 +92,6 @@ std::string RunMcap::Open(const std::string& path, const RunMcapTool& tool) {
 }
 
 void RunMcap::Start(McapSink& sink, const RunMcapTool& tool) {
-  sink_ = &sink;
   tool_ = tool;
   McapOptions options;
   options.profile = "ros2";

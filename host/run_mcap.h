@@ -76,7 +76,6 @@ class RunMcap {
   void Add(std::uint16_t channel, double t_s, const std::string& data);
 
   FileSink file_;
-  McapSink* sink_ = nullptr;
   LiveView* live_ = nullptr;
   std::map<std::string, std::uint16_t> schema_ids_;  // by type name
   std::unique_ptr<McapWriter> writer_;
