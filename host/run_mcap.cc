@@ -221,13 +221,4 @@ std::string RunMcap::Finish(const ExploreResult& r, const std::vector<Vec3>& mod
   return ok ? "" : "cannot write run.mcap (the disk is full?)";
 }
 
-std::string RunMcapBytes(const ExploreResult& r, const RunMcapTool& tool) {
-  StringSink sink;
-  RunMcap mcap;
-  mcap.Start(sink, tool);
-  mcap.Update(r);
-  mcap.Finish(r, {});
-  return sink.Take();
-}
-
 }  // namespace tactus::host

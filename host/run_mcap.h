@@ -88,7 +88,4 @@ class RunMcap {
   double chunk_from_s_ = 0.0;
 };
 
-// A whole run's file in memory, without a model (tests).
-std::string RunMcapBytes(const ExploreResult& r, const RunMcapTool& tool);
-
 }  // namespace tactus::host
