@@ -25,6 +25,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/escape_test.cc
   unit/explore/recovery_test.cc
   unit/explore/follow_test.cc
+  unit/explore/guarded_move_test.cc
   unit/explore/force_loop_test.cc
   unit/explore/lean_test.cc
   unit/explore/plane_planner_test.cc
@@ -34,6 +35,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/skill_configs_test.cc
   unit/explore/top_probe_test.cc
   unit/explore/transit_test.cc
+  unit/explore/transitions_test.cc
   unit/kinematics/kinematics_test.cc
   unit/node/fw_node_test.cc
   unit/motion/jerk_profile_test.cc

@@ -19,6 +19,7 @@ add_library(tactus_core STATIC
   explore/lean.cc
   explore/route.cc
   explore/explorer.cc
+  explore/transitions.cc
   explore/explorer_config.cc
   explore/skill_configs.cc
   explore/contact_recorder.cc

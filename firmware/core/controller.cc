@@ -357,7 +357,11 @@ void Controller::ArmCycle(ControllerOutputs& out) {
       generator_.Brake(motion_, dt, step);
   } else {
     const explore::ExplorerOutputs eo = explorer_.Update(ei);
-    if (explorer_.trapped()) supervisor_.Latch(safety::Trip::kTrapped);
+    if (explorer_.unlisted() > 0) {
+      supervisor_.Latch(safety::Trip::kNoTransition);
+    } else if (explorer_.trapped()) {
+      supervisor_.Latch(safety::Trip::kTrapped);
+    }
     out.transitioned = eo.transitioned;
     out.reason = eo.reason;
     if (eo.record) {

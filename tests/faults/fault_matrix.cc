@@ -173,7 +173,7 @@ bool RunToPhase(NodeBench& b, PhaseId phase) {
         break;
       case PhaseId::kZStep:
         if (b.planes > 0) plane_closed = true;
-        now = plane_closed && s == explore::State::kTransit;
+        now = plane_closed && (s == explore::State::kClosePlane || s == explore::State::kTransit);
         settle = 20;
         break;
       case PhaseId::kTop:

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/core/explore/skill_configs.h"
+#include "firmware/core/explore/transitions.h"
 
 namespace tactus::explore {
 namespace {
@@ -18,11 +19,6 @@ bool AtRest(const ExplorerInputs& in) {
 // A leaned plane whose follow read this many cycles of undercut (a tip normal an upright tool
 // could not follow) is followed by a leaned plane.
 constexpr int kLeanOnCycles = 20;
-
-// A guarded move down ends this far above the floor: the force guard slows a motion towards
-// the floor in proportion to what is left of it, so the floor itself is reached only after
-// ever more time (a ring's hole took the top probe 400 s to the table).
-constexpr double kFloorArrival = 0.0005;  // m
 
 }  // namespace
 
@@ -47,10 +43,20 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   return Status::kOk;
 }
 
-void Explorer::Enter(State s, Reason r, ExplorerOutputs& out) {
-  state_ = s;
-  out.transitioned = r != Reason::kNone;
-  out.reason = r;
+void Explorer::Fire(Event event, State to, ExplorerOutputs& out) {
+  const Transition* t = FindTransition(state_, event, to);
+  if (t == nullptr) {
+    // Not a transition the table knows: a defect. Stop and hold as a trapped tool does.
+    ++unlisted_;
+    trapped_ = true;
+    state_ = State::kDone;
+    out.transitioned = true;
+    out.reason = Reason::kNoTransition;
+    return;
+  }
+  state_ = to;
+  out.transitioned = t->reason != Reason::kNone;
+  out.reason = t->reason;
 }
 
 void Explorer::Start(const Vec3& tip) {
@@ -66,19 +72,19 @@ void Explorer::Start(const Vec3& tip) {
   undercut_.Reset();
   route_.Reset();
   trapped_ = false;
+  unlisted_ = 0;
   top_contacts_ = 0;
-  after_rezero_ = AfterRezero::kSearch;  // a run stopped during a top touch starts afresh
   const Eigen::Vector2d start =
       config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
   ExplorerOutputs ignored;
   commanded_ = tip;
   route_.FirstApproach(tip, start, config_.planes.first_z, Zone(), transit_);
-  BeginTransit(After::kRezeroThenSearch, ignored, Reason::kStarted);
+  BeginTransit(State::kTransit, Event::kStart, ignored);
 }
 
 void Explorer::Stop() {
   ExplorerOutputs ignored;
-  Enter(State::kIdle, Reason::kStopped, ignored);
+  Fire(Event::kStop, State::kIdle, ignored);
 }
 
 void Explorer::LeanedWay() { route_.ToLeanedPlane(commanded_, sweep_, wrist_, Zone(), transit_); }
@@ -93,31 +99,32 @@ void Explorer::PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& 
   out.speed_cap = capped ? config_.near_transit_speed : 0.0;
 }
 
-void Explorer::BeginTransit(After after, ExplorerOutputs& out, Reason reason) {
-  after_ = after;
+void Explorer::BeginTransit(State to, Event event, ExplorerOutputs& out) {
   // Where a re-zero comes next, the tip must arrive free.
-  transit_.Begin(after == After::kRezeroThenSearch || after == After::kTopProbe);
-  Enter(State::kTransit, reason, out);
+  transit_.Begin(to == State::kTransit || to == State::kTopTransit);
+  Fire(event, to, out);
 }
 
 void Explorer::BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
-                            ExplorerOutputs& out, Reason reason) {
-  direction_ = direction.normalized();
-  move_start_ = from;
-  max_travel_ = travel;
-  if (direction_.z() < 0.0)
-    max_travel_ = std::fmin(travel, (from.z() - config_.floor_z - kFloorArrival) / -direction_.z());
-  Enter(s, reason, out);
+                            Event event, ExplorerOutputs& out) {
+  guarded_.Begin(direction, travel, from, config_.guarded_speed, config_.floor_z);
+  Fire(event, s, out);
 }
 
-void Explorer::BeginPress(const Vec3& direction, ExplorerOutputs& out, Reason reason) {
+void Explorer::BeginPress(const Vec3& direction, Event event, ExplorerOutputs& out) {
   // A top touch presses on a face that looks up; a side press that meets one is above the
   // sides.
   const bool top = state_ == State::kTopMove;
-  press_.Begin(direction, commanded_, move_start_, max_travel_ + config_.max_press_travel, !top);
-  direction_ = press_.direction();
+  press_.Begin(direction, commanded_, guarded_.start(),
+               guarded_.travel() + config_.max_press_travel, !top);
   off_tip_.Reset();
-  Enter(top ? State::kTopPress : State::kPress, reason, out);
+  Fire(event, top ? State::kTopPress : State::kPress, out);
+}
+
+void Explorer::BeginRezero(State s, Event event, ExplorerOutputs& out) {
+  out.request_rezero = true;
+  rezero_.Begin();
+  Fire(event, s, out);
 }
 
 ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
@@ -135,7 +142,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   // on a leaned follow (with the tip) and on an escape (back as it was at each point of the
   // path it retraces); anywhere else it stays turned as it was when the state began: a
   // back-off from a transit cut short does not turn the shaft on into what it met.
-  if (state_ == State::kTransit) {
+  if (InTransit()) {
     route_.Adopt(transit_);
   } else if (state_ == State::kEscape) {  // turned back as it was on the path it retraces
     lean().Adopt(recovery_.escape_target().tilt, recovery_.escape_target().azimuth);
@@ -143,6 +150,10 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
     lean().Hold(in.commanded_tilt);
   }
   out.tilt = lean().tilt();
+  if (unlisted_ > 0 && state_ == State::kDone) {  // stopped on a defect: hold from here
+    out.mode = MotionMode::kHold;
+    out.target = Vec3::Zero();
+  }
   // A held contact goes out when this update recorded none.
   ContactPoint released;
   if (!out.record && recorder_.Release(released)) {
@@ -160,7 +171,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
     // A plane that goes on for longer than this is not closing (a follow round a sphere's
     // underside whose normal never turned went on for 340 s in the property runs).
     if (sweep_.Tick(in.dt)) {
-      GiveUpPlane(out, Reason::kPlaneGivenUp);
+      GiveUpPlane(out, Event::kPlaneGivenUp);
       return;
     }
   }
@@ -170,19 +181,14 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       out.mode = MotionMode::kHold;
       break;
     case State::kTransit:
+    case State::kTopTransit:
+    case State::kRetract:
+    case State::kClosePlane:
       UpdateTransit(in, out);
       break;
     case State::kRezero:
-      out.mode = MotionMode::kVelocity;
-      out.target = Vec3::Zero();
-      if (++rezero_cycles_ > 2 && !in.rezeroing && after_rezero_ == AfterRezero::kTopTouch) {
-        BeginGuarded(State::kTopMove, -Vec3::UnitZ(), top_probe_.travel(), in.tip, out,
-                     Reason::kRezeroed);
-      } else if (rezero_cycles_ > 2 && !in.rezeroing) {
-        const Eigen::Vector2d to = sweep_.centre() - in.tip.head<2>();
-        BeginGuarded(State::kGuardedMove, At(to, 0.0), to.norm() + 0.002, in.tip, out,
-                     Reason::kRezeroed);
-      }
+    case State::kTopRezero:
+      UpdateRezero(in, out);
       break;
     case State::kGuardedMove:
     case State::kTopMove:
@@ -215,11 +221,11 @@ void Explorer::Apply(Recovery::Step step, ExplorerOutputs& out) {
   if (recovery_.escape_begun()) DropPending();
   switch (step) {
     case Recovery::Step::kBackingOff:
-      if (recovery_.entered()) Enter(State::kBackOff, recovery_.reason(), out);
+      if (recovery_.entered()) Fire(recovery_.event(), State::kBackOff, out);
       PositionTarget(recovery_.target(), recovery_.capped(), out);
       return;
     case Recovery::Step::kEscaping:
-      if (recovery_.entered()) Enter(State::kEscape, recovery_.reason(), out);
+      if (recovery_.entered()) Fire(recovery_.event(), State::kEscape, out);
       PositionTarget(recovery_.target(), true, out);
       return;
     case Recovery::Step::kTrapped:
@@ -233,11 +239,11 @@ void Explorer::Apply(Recovery::Step step, ExplorerOutputs& out) {
       // Out. The place it got stuck in is left, as after any back-off there.
       PositionTarget(recovery_.target(), true, out);
       if (phase_ == Phase::kTop) {
-        NextTopPoint(out, Reason::kEscaped);
+        NextTopPoint(Event::kEscaped, out);
         return;
       }
       sweep_.RiseWide();
-      GiveUpPlane(out, Reason::kEscaped);
+      GiveUpPlane(out, Event::kEscaped);
       return;
   }
 }
@@ -245,35 +251,33 @@ void Explorer::Apply(Recovery::Step step, ExplorerOutputs& out) {
 // A back-off ended clear: what comes after it, from what it backed off from.
 void Explorer::BackedOff(ExplorerOutputs& out) {
   if (phase_ == Phase::kTop) {
-    NextTopPoint(out, Reason::kTopContact);
+    NextTopPoint(Event::kBackedOff, out);
     return;
   }
-  const Reason why = recovery_.backoff_reason();
-  const bool out_of_reach = why == Reason::kShaftContact || why == Reason::kUndercut;
+  const Event why = recovery_.backoff_cause();
+  const bool out_of_reach = why == Event::kShaftContact || why == Event::kUndercut;
   switch (sweep_.BackedOff(recovery_.from(), out_of_reach)) {
     case PlaneSweep::AfterBackOff::kSearchHere:
-      out.request_rezero = true;
-      rezero_cycles_ = 0;
-      Enter(State::kRezero, Reason::kBackedOff, out);
+      BeginRezero(State::kRezero, Event::kBackedOff, out);
       return;
     case PlaneSweep::AfterBackOff::kReplan:
-      PlanNext(out, {Reason::kBackedOff, Reason::kBackedOff, Reason::kBackedOff});
+      PlanNext(out, Event::kBackedOff);
       return;
     case PlaneSweep::AfterBackOff::kUnreachable:
-      GiveUpPlane(out, Reason::kBackedOff, false);
+      GiveUpPlane(out, Event::kBackedOff, false);
       return;
     case PlaneSweep::AfterBackOff::kGiveUp:
-      GiveUpPlane(out, Reason::kBackedOff);
+      GiveUpPlane(out, Event::kBackedOff);
       return;
     case PlaneSweep::AfterBackOff::kLeanOut:
       LeanedWay();
-      BeginTransit(After::kRezeroThenSearch, out, Reason::kLeanOut);
+      BeginTransit(State::kTransit, Event::kLeanOut, out);
       return;
   }
 }
 
 void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
-  const bool to_plane = after_ == After::kRezeroThenSearch && phase_ == Phase::kSides;
+  const bool to_plane = state_ == State::kTransit && phase_ == Phase::kSides;
   // The last leg of a move to a plane runs in at the plane's z (the first approach's last
   // leg is its descent).
   const bool at_plane =
@@ -283,14 +287,14 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
       StopTrapped(out);
       return;
     case Transit::AfterHit::kEscape:
-      BeginEscape(in, out, Reason::kUnexpectedContact);
+      BeginEscape(in, out, Event::kUnexpectedContact);
       return;
     case Transit::AfterHit::kBackOff:
       break;
   }
   // (Not against the motion: leaving a touch, the surface pushes along it.)
   BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, in.force.norm(), out,
-               Reason::kUnexpectedContact);
+               Event::kUnexpectedContact);
   if (at_plane) {
     recovery_.set_from(PlaneSweep::BackedOffFrom::kSearchHere);
   } else if (to_plane) {
@@ -299,7 +303,7 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
 }
 
 void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
-  if (after_ == After::kClosePlane) {
+  if (state_ == State::kClosePlane) {
     ClosePlane(out);
     return;
   }
@@ -325,97 +329,95 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
       break;
   }
   transit_.ResetHits();
-  switch (after_) {
-    case After::kRezeroThenSearch:
-      sweep_.Arrived();
-      after_rezero_ = AfterRezero::kSearch;
-      out.request_rezero = true;
-      rezero_cycles_ = 0;
-      Enter(State::kRezero, Reason::kArrived, out);
-      break;
-    case After::kTopProbe:
-      // Re-zeroed before each touch: an axial contact's position rests on the torque alone,
-      // and the torque drifts (about 1.2 mN*m per minute).
-      after_rezero_ = AfterRezero::kTopTouch;
-      out.request_rezero = true;
-      rezero_cycles_ = 0;
-      Enter(State::kRezero, Reason::kArrived, out);
-      break;
-    case After::kPlan:
-      PlanNext(out, {Reason::kPlaneClosed, Reason::kTopFound, Reason::kNoObject});
-      break;
-    case After::kFinish:
-      Enter(State::kDone, Reason::kFinished, out);
-      break;
-    case After::kClosePlane:  // handled as the transit begins
-      break;
+  if (state_ == State::kTransit) {
+    sweep_.Arrived();
+    BeginRezero(State::kRezero, Event::kArrived, out);
+  } else if (state_ == State::kTopTransit) {
+    // Re-zeroed before each touch: an axial contact's position rests on the torque alone,
+    // and the torque drifts (about 1.2 mN*m per minute).
+    BeginRezero(State::kTopRezero, Event::kArrived, out);
+  } else {
+    Fire(Event::kArrived, State::kDone, out);
   }
+}
+
+void Explorer::UpdateRezero(const ExplorerInputs& in, ExplorerOutputs& out) {
+  out.mode = MotionMode::kVelocity;
+  out.target = Vec3::Zero();
+  if (rezero_.Update(in.rezeroing) != Rezero::Progress::kDone) return;
+  if (state_ == State::kTopRezero) {
+    BeginGuarded(State::kTopMove, -Vec3::UnitZ(), top_probe_.travel(), in.tip, Event::kRezeroed,
+                 out);
+    return;
+  }
+  const Eigen::Vector2d to = sweep_.centre() - in.tip.head<2>();
+  BeginGuarded(State::kGuardedMove, At(to, 0.0), to.norm() + 0.002, in.tip, Event::kRezeroed, out);
 }
 
 void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
-  out.target = config_.guarded_speed * direction_;
-  if (in.in_contact) {
-    BeginPress(direction_, out,
-               !TopTouch() && sweep_.follow_started() ? Reason::kReacquired : Reason::kContact);
-    return;
+  out.target = guarded_.Velocity();
+  switch (guarded_.Update(in.tip, in.in_contact)) {
+    case GuardedMove::Progress::kMoving:
+      return;
+    case GuardedMove::Progress::kContact:
+      BeginPress(guarded_.direction(),
+                 !TopTouch() && sweep_.follow_started() ? Event::kContactAgain : Event::kContact,
+                 out);
+      return;
+    case GuardedMove::Progress::kMaxTravel:
+      break;
   }
-  const double travel = (in.tip - move_start_).dot(direction_);
-  if (travel < max_travel_) return;
   if (TopTouch()) {
-    NextTopPoint(out, Reason::kTopMissed);
+    NextTopPoint(Event::kTopMissed, out);
     return;
   }
   if (state_ == State::kReacquire) {
     const Eigen::Vector2d to = sweep_.SearchCentre() - in.tip.head<2>();
-    BeginGuarded(State::kSearch, At(to, 0.0), to.norm() + 0.002, in.tip, out, Reason::kMaxTravel);
+    BeginGuarded(State::kSearch, At(to, 0.0), to.norm() + 0.002, in.tip, Event::kMaxTravel, out);
     return;
   }
   if (state_ == State::kSearch || sweep_.planner().current_contacts() > 0) {
-    GiveUpPlane(out, Reason::kMaxTravel);
+    GiveUpPlane(out, Event::kMaxTravel);
     return;
   }
   sweep_.planner().MarkEmpty();
-  PlanNext(out, {Reason::kNoObject, Reason::kTopFound, Reason::kNoObject});
+  PlanNext(out, Event::kPlaneEmpty);
 }
 
 void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   out.target = press_.Velocity();
+  const Vec3& direction = press_.direction();
   if (OffTip(in)) {
     DropPending();
-    BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kShaftContact);
+    BeginBackOff(in.force, direction, -direction, in.force.norm(), out, Event::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
-  switch (press_.Update(in)) {
+  const Press::Progress progress = press_.Update(in);
+  if (progress == Press::Progress::kPressing) return;
+  if (TopTouch() && progress != Press::Progress::kReached) {
+    // A top touch that lost its contact, was held short or went too far: missed.
+    NextTopPoint(Event::kTopMissed, out);
+    return;
+  }
+  switch (progress) {
     case Press::Progress::kPressing:
       return;
     case Press::Progress::kLost:
-      if (TopTouch()) {
-        NextTopPoint(out, Reason::kTopMissed);
-        return;
-      }
-      BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
-                   Reason::kContactLost);
+    case Press::Progress::kOvershot:
+      BeginGuarded(State::kReacquire, direction, config_.reacquire_travel, in.tip,
+                   Event::kContactLost, out);
       return;
-    case Press::Progress::kHeld:
-      // A touch that missed.
-      if (TopTouch()) {
-        NextTopPoint(out, Reason::kTopMissed);
-      } else {
-        BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kContactLost);
-      }
+    case Press::Progress::kHeld:  // a touch that missed
+      BeginBackOff(in.force, direction, -direction, in.force.norm(), out, Event::kContactLost);
       return;
     case Press::Progress::kTopFace:
       // Touching a face that looks up (or down), not a side: this z is above the object's
       // sides here. The plane counts as empty; the top is probed from above.
       sweep_.planner().MarkEmpty();
-      PlanNext(out, {Reason::kNoObject, Reason::kNoObject, Reason::kNoObject});
-      return;
-    case Press::Progress::kOvershot:
-      BeginGuarded(State::kReacquire, direction_, config_.reacquire_travel, in.tip, out,
-                   Reason::kContactLost);
+      PlanNext(out, Event::kTopFace);
       return;
     case Press::Progress::kReached:
       break;
@@ -427,11 +429,11 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   }
   if (TopTouch()) {
     dwell_.Begin(config_.top_dwell_cycles);
-    Enter(State::kDwell, Reason::kForceReached, out);
+    Fire(Event::kForceReached, State::kDwell, out);
     UpdateDwell(in, out);
     return;
   }
-  Enter(State::kFollow, Reason::kForceReached, out);
+  Fire(Event::kForceReached, State::kFollow, out);
   if (!sweep_.follow_started()) {
     sweep_.StartFollow();
     follow_.BeginPlane(in.tip, lean().leaned() ? lean().sense() : 1);
@@ -445,7 +447,8 @@ void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = Vec3::Zero();
   if (OffTip(in)) {
     DropPending();
-    BeginBackOff(in.force, direction_, -direction_, in.force.norm(), out, Reason::kShaftContact);
+    BeginBackOff(in.force, press_.direction(), -press_.direction(), in.force.norm(), out,
+                 Event::kShaftContact);
     return;
   }
   switch (dwell_.Update(in)) {
@@ -456,7 +459,7 @@ void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
       out.target = press_.Velocity();
       return;
     case Dwell::Progress::kLost:
-      NextTopPoint(out, Reason::kTopMissed);
+      NextTopPoint(Event::kTopMissed, out);
       return;
     case Dwell::Progress::kDone:
       break;
@@ -465,14 +468,14 @@ void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
     RecordAt(dwell_.point(), dwell_.normal(), dwell_.force(), in.tip, out);
     ++top_contacts_;
   }
-  NextTopPoint(out, Reason::kTopContact);
+  NextTopPoint(Event::kTopContact, out);
 }
 
 void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   if (OffTip(in)) {
     DropPending();
-    BeginBackOff(in.force, Vec3::Zero(), Outward(), in.force.norm(), out, Reason::kShaftContact);
+    BeginBackOff(in.force, Vec3::Zero(), Outward(), in.force.norm(), out, Event::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
@@ -496,16 +499,16 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
       ++reading_jumps_;
       pool_.Restart();
       rise_pool_.Restart();
-      LeaveAndRezero(in, out, Reason::kReadingJumped);
+      LeaveAndRezero(in, out, Event::kReadingJumped);
       return;
     case Follow::Progress::kFaint:
       // The detector still reads a contact, so a re-acquire would take the drift for the
       // surface again: back off, re-zero, and search for the surface from there.
-      LeaveAndRezero(in, out, Reason::kContactLost);
+      LeaveAndRezero(in, out, Event::kFaint);
       return;
     case Follow::Progress::kTopFace:
       sweep_.planner().MarkEmpty();
-      PlanNext(out, {Reason::kNoObject, Reason::kNoObject, Reason::kNoObject});
+      PlanNext(out, Event::kTopFace);
       return;
     case Follow::Progress::kRound:
       break;
@@ -516,7 +519,7 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   // M7: docs/target.md).
   out.mode = MotionMode::kHold;
   out.target = Vec3::Zero();
-  BeginTransit(After::kClosePlane, out, Reason::kPlaneClosed);
+  BeginTransit(State::kClosePlane, Event::kPlaneClosed, out);
   transit_.Clear();
 }
 
@@ -524,33 +527,32 @@ void Explorer::ClosePlane(ExplorerOutputs& out) {
   out.mode = MotionMode::kHold;
   out.target = Vec3::Zero();
   if (sweep_.planner().Close() != Status::kOk) {
-    GiveUpPlane(out, Reason::kPlaneGivenUp);
+    GiveUpPlane(out, Event::kPlaneGivenUp);
     return;
   }
   recorder_.Flush();
   if (lean().leaned() && follow_.leaning_cycles() >= kLeanOnCycles) sweep_.LeanNext();
-  // Still the transit the plane closed into: only the top found is news.
-  PlanNext(out, {Reason::kNone, Reason::kTopFound, Reason::kNoObject});
+  PlanNext(out, Event::kPlanned);
 }
 
 bool Explorer::CountLoss(ExplorerOutputs& out) {
   if (!sweep_.CountLoss()) return false;
-  GiveUpPlane(out, Reason::kPlaneGivenUp);
+  GiveUpPlane(out, Event::kPlaneGivenUp);
   return true;
 }
 
 void Explorer::LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (CountLoss(out)) return;
-  BeginGuarded(State::kReacquire, -follow_.last_normal(), config_.reacquire_travel, in.tip, out,
-               Reason::kContactLost);
+  BeginGuarded(State::kReacquire, -follow_.last_normal(), config_.reacquire_travel, in.tip,
+               Event::kContactLost, out);
 }
 
-void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
+void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Event cause) {
   if (CountLoss(out)) return;
   // Out along the last firm contact's normal (the follow keeps it under a faint force), not
   // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
   // and the plane's centre can be far off early in the first plane.
-  BeginBackOff(Vec3::Zero(), Vec3::Zero(), follow_.last_normal(), in.force.norm(), out, reason);
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), follow_.last_normal(), in.force.norm(), out, cause);
   recovery_.set_from(PlaneSweep::BackedOffFrom::kSearchHere);
 }
 
@@ -574,10 +576,9 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
 }
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
-                            double force_n, ExplorerOutputs& out, Reason reason) {
-  Apply(
-      recovery_.BeginBackOff(state_, commanded_, away, pushing, fallback, force_n, reason, Zone()),
-      out);
+                            double force_n, ExplorerOutputs& out, Event cause) {
+  Apply(recovery_.BeginBackOff(state_, commanded_, away, pushing, fallback, force_n, cause, Zone()),
+        out);
 }
 
 void Explorer::DropPending() { recorder_.Drop(); }
@@ -598,18 +599,18 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // what leans over the tip.
   const Vec3 away = Horizontal(-in.tip_normal);
   BeginBackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : Outward(), in.force.norm(),
-               out, Reason::kUndercut);
+               out, Event::kUndercut);
   return true;
 }
 
 void Explorer::StopTrapped(ExplorerOutputs& out) {
   trapped_ = true;
-  Enter(State::kDone, Reason::kTrapped, out);
+  Fire(Event::kTrapped, State::kDone, out);
   out.mode = MotionMode::kHold;
 }
 
-void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason) {
-  Apply(recovery_.BeginEscape(state_, Pose(in), in.force, Outward(), reason, Zone()), out);
+void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Event cause) {
+  Apply(recovery_.BeginEscape(state_, Pose(in), in.force, Outward(), cause, Zone()), out);
 }
 
 void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -618,46 +619,44 @@ void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
         out);
 }
 
-void Explorer::GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts) {
+void Explorer::GiveUpPlane(ExplorerOutputs& out, Event event, bool counts) {
   recorder_.Flush();
   if (sweep_.GiveUp(counts)) {
-    StartTopProbe(out, reason, reason);
+    StartTopProbe(event, out);
   } else {
-    PlanNext(out, {reason, reason, reason});
+    PlanNext(out, event);
   }
 }
 
-void Explorer::PlanNext(ExplorerOutputs& out, const PlanReasons& reasons) {
+void Explorer::PlanNext(ExplorerOutputs& out, Event event) {
   recovery_.Succeeded();
   recorder_.Flush();
   const Eigen::Vector2d centre_before = sweep_.centre();
   if (!sweep_.NextPlane()) {
-    StartTopProbe(out, reasons.top, reasons.no_top);
+    StartTopProbe(event, out);
     return;
   }
-  after_rezero_ = AfterRezero::kSearch;
   route_.ToPlane(commanded_, centre_before, sweep_, wrist_, Zone(), transit_);
-  BeginTransit(After::kRezeroThenSearch, out, reasons.plane);
+  BeginTransit(State::kTransit, event, out);
 }
 
-void Explorer::StartTopProbe(ExplorerOutputs& out, Reason found, Reason none) {
+void Explorer::StartTopProbe(Event event, ExplorerOutputs& out) {
   phase_ = Phase::kTop;
   recorder_.Flush();
   const Vec3 tip = commanded_;
   const PlanePlanner& planner = sweep_.planner();
   if (planner.count() == 0) {
     route_.Up(commanded_, sweep_.centre(), Zone(), transit_);
-    BeginTransit(After::kFinish, out, none);
+    BeginTransit(State::kRetract, event, out);
     return;
   }
   top_probe_.Begin(planner.plane(planner.count() - 1), planner.empty_z(), tip.z());
-  NextTopPoint(out, found);
+  NextTopPoint(event, out);
 }
 
-void Explorer::NextTopPoint(ExplorerOutputs& out, Reason reason) {
-  after_rezero_ = AfterRezero::kSearch;
+void Explorer::NextTopPoint(Event event, ExplorerOutputs& out) {
   const bool more = route_.ToTopPoint(commanded_, sweep_.centre(), top_probe_, Zone(), transit_);
-  BeginTransit(more ? After::kTopProbe : After::kFinish, out, reason);
+  BeginTransit(more ? State::kTopTransit : State::kRetract, event, out);
 }
 
 }  // namespace tactus::explore

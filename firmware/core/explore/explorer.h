@@ -35,11 +35,13 @@
 #include "firmware/core/explore/dwell.h"
 #include "firmware/core/explore/explorer_config.h"
 #include "firmware/core/explore/follow.h"
+#include "firmware/core/explore/guarded_move.h"
 #include "firmware/core/explore/lean.h"
 #include "firmware/core/explore/plane_planner.h"
 #include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
 #include "firmware/core/explore/recovery.h"
+#include "firmware/core/explore/rezero.h"
 #include "firmware/core/explore/route.h"
 #include "firmware/core/explore/top_probe.h"
 #include "firmware/core/explore/transit.h"
@@ -87,6 +89,9 @@ class Explorer {
   bool done() const { return state_ == State::kDone && recorder_.held() == 0; }
   // Stopped because every escape ran into something (the controller latches a safe stop).
   bool trapped() const { return trapped_; }
+  // Since Start: events the transition table (explore/transitions.h) does not list for the
+  // state they happened in. Each stops the run as trapped; any is a defect.
+  std::uint32_t unlisted() const { return unlisted_; }
   // Since Start: planes left as unreachable from here (shaft contacts, undercuts), recorded
   // contacts dropped as possibly the shaft's, escapes along the free path.
   std::uint16_t unreachable() const { return sweep_.unreachable(); }
@@ -118,16 +123,19 @@ class Explorer {
   double largest_step_fraction() const { return follow_.largest_step_fraction(); }
 
  private:
-  enum class After : std::uint8_t { kRezeroThenSearch, kTopProbe, kPlan, kFinish, kClosePlane };
-
-  // The one place a transition and its reason are set; Reason::kNone enters `s` without an
-  // event (the move goes on: a transit that closed a plane and runs on to the next).
-  void Enter(State s, Reason r, ExplorerOutputs& out);
+  // The one place a transition happens: `event` in the state now, going to `to`; the
+  // transition table gives its reason (explore/transitions.h).
+  void Fire(Event event, State to, ExplorerOutputs& out);
+  bool InTransit() const {
+    return state_ == State::kTransit || state_ == State::kTopTransit || state_ == State::kRetract ||
+           state_ == State::kClosePlane;
+  }
   // A top touch's move down, press or dwell.
   bool TopTouch() const {
     return state_ == State::kTopMove || state_ == State::kTopPress || state_ == State::kDwell;
   }
-  void BeginTransit(After after, ExplorerOutputs& out, Reason reason);
+  // `to`: kTransit (to a plane), kTopTransit, kRetract or kClosePlane.
+  void BeginTransit(State to, Event event, ExplorerOutputs& out);
   // The way onto the current plane with the tool leaning out.
   void LeanedWay();
   Lean& lean() { return route_.lean(); }
@@ -139,30 +147,25 @@ class Explorer {
   Vec3 Outward() const;   // horizontal, from the plane's centre to the tip
   // A position move to `target`, at near_transit_speed when `capped`.
   void PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const;
-  void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from,
-                    ExplorerOutputs& out, Reason reason);
-  void BeginPress(const Vec3& direction, ExplorerOutputs& out, Reason reason);
-  // The reasons a plan reports: on to the next plane (kNone: no event, the move goes on), on
-  // to the top probe, or to the end with no plane closed to probe above.
-  struct PlanReasons {
-    Reason plane;
-    Reason top;
-    Reason no_top;
-  };
-  // The next plane (PlaneSweep::Next), or the top probe when the sides are done.
-  void PlanNext(ExplorerOutputs& out, const PlanReasons& reasons);
+  void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from, Event event,
+                    ExplorerOutputs& out);
+  void BeginPress(const Vec3& direction, Event event, ExplorerOutputs& out);
+  // `s`: kRezero (a plane's search next) or kTopRezero (a top touch next).
+  void BeginRezero(State s, Event event, ExplorerOutputs& out);
+  // For `event`: the next plane (PlaneSweep::Next), or the top probe when the sides are done.
+  void PlanNext(ExplorerOutputs& out, Event event);
   // The follow went round: the plane closes and the next is planned (a transit's first cycle).
   void ClosePlane(ExplorerOutputs& out);
-  // The top probe begins (`found`), or the run ends with no plane to probe above (`none`).
-  void StartTopProbe(ExplorerOutputs& out, Reason found, Reason none);
-  // The next top point, or the end when none is left: either reported as `reason`.
-  void NextTopPoint(ExplorerOutputs& out, Reason reason);
+  // The top probe begins, or the run ends with no plane to probe above.
+  void StartTopProbe(Event event, ExplorerOutputs& out);
+  // The next top point, or the end when none is left.
+  void NextTopPoint(Event event, ExplorerOutputs& out);
   // `counts`: towards the give-up limit, and an empty plane (not one out of reach).
-  void GiveUpPlane(ExplorerOutputs& out, Reason reason, bool counts = true);
+  void GiveUpPlane(ExplorerOutputs& out, Event event, bool counts = true);
   // Backs off (Recovery::BeginBackOff: along `away`, `fallback` or against `pushing`).
   // `force_n`: the force on the tip now.
   void BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback, double force_n,
-                    ExplorerOutputs& out, Reason reason);
+                    ExplorerOutputs& out, Event cause);
   // A back-off ended clear: on with what it backed off from.
   void BackedOff(ExplorerOutputs& out);
   void Record(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -174,7 +177,7 @@ class Explorer {
   // The follow cannot trust its reading of the surface (a faint or a jumping force): back
   // off along the last firm contact's normal, then re-zero and search; or give the plane up
   // after too many losses.
-  void LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason);
+  void LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Event cause);
   // Counts a loss of the surface; true (and the plane given up) past max_losses_per_plane.
   bool CountLoss(ExplorerOutputs& out);
   // A side contact on an undercut (the surface faces down): true, and the plane is being left.
@@ -185,13 +188,14 @@ class Explorer {
   void StopTrapped(ExplorerOutputs& out);
   // Leaves along the free path, or, without one, backs off along the force
   // (Recovery::BeginEscape).
-  void BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Reason reason);
+  void BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Event cause);
   void UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out);
   // Enters the state a recovery step names and does what its end leads to.
   void Apply(Recovery::Step step, ExplorerOutputs& out);
 
   void UpdateState(const ExplorerInputs& in, ExplorerOutputs& out);
   void UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out);
+  void UpdateRezero(const ExplorerInputs& in, ExplorerOutputs& out);
   // A transit met the object (or arrived still touching it where a re-zero comes next): back
   // off and re-plan, escape past Transit::kMaxHits, stop trapped past twice as many.
   void TransitHit(const ExplorerInputs& in, ExplorerOutputs& out);
@@ -209,17 +213,10 @@ class Explorer {
   StiffnessPool rise_pool_;  // the presses too short to fit (Press::rise_stiffness)
   State state_ = State::kIdle;
   Phase phase_ = Phase::kSides;
-  After after_ = After::kPlan;
   Transit transit_;
-
-  Vec3 direction_ = Vec3::Zero();  // of the guarded move or press
-  Vec3 move_start_ = Vec3::Zero();
-  double max_travel_ = 0.0;
-  // What the re-zero leads to: the search of a plane, or a top touch.
-  enum class AfterRezero : std::uint8_t { kSearch, kTopTouch };
-  AfterRezero after_rezero_ = AfterRezero::kSearch;
+  GuardedMove guarded_;  // of a guarded move, a re-acquire, a search or a top move
+  Rezero rezero_;
   OffTipCheck off_tip_;
-  int rezero_cycles_ = 0;
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   Wrist wrist_;                    // and the wrist's joints
   std::uint32_t reading_jumps_ = 0;
@@ -228,6 +225,7 @@ class Explorer {
   Recovery recovery_;
   UndercutCheck undercut_;
   bool trapped_ = false;
+  std::uint32_t unlisted_ = 0;
 
   // The waypoints of each way, with the wrist's plan for planes followed leaning out.
   Route route_;

@@ -6,7 +6,7 @@
 // next top point). Allocation-free.
 //
 //   BeginBackOff ---------------------------------> kBackingOff --arrived, free--> kClear
-//        ^   still touching: again, same reason      |  wedged (into something again)
+//        ^   still touching: again, same cause       |  wedged (into something again)
 //        +-------------------------------------------+         v
 //   BeginEscape --path--> kEscaping --retraced, free--> kEscaped
 //        |   no path: a back-off along the force     |  blocked: another escape
@@ -53,14 +53,14 @@ class Recovery {
   // the explorer's state now; a back-off begun from a back-off repeats it, and one begun
   // from a back-off or an escape keeps what the first one backed off from.
   Step BeginBackOff(State state, const Vec3& commanded, const Vec3& away, const Vec3& pushing,
-                    const Vec3& fallback, double force_n, Reason reason, const NearZone& zone);
+                    const Vec3& fallback, double force_n, Event cause, const NearZone& zone);
   // Leaves along the free path; without one, backs off along `force` (along `outward`, the
   // horizontal away from the plane's centre, when it is too small); trapped past
   // max_escapes. The points held back may have been the shaft's: escape_begun() says to
   // drop them.
   // `commanded`: the generator's pose (the tip centre and the tool's tilt).
   Step BeginEscape(State state, const Waypoint& commanded, const Vec3& force, const Vec3& outward,
-                   Reason reason, const NearZone& zone);
+                   Event cause, const NearZone& zone);
   // One update in State::kBackOff: `last_normal` is the follow's last firm normal, the
   // fallback of a back-off that is still touching. The back-off keeps the tool's tilt.
   Step UpdateBackOff(const Waypoint& commanded, bool at_rest, bool in_contact, const Vec3& force,
@@ -69,10 +69,13 @@ class Recovery {
   Step UpdateEscape(const Waypoint& commanded, bool at_rest, bool in_contact, const Vec3& force,
                     double dt, const Vec3& outward, const NearZone& zone);
 
-  // Of the last step: whether it entered its state (with reason()) rather than going on in
-  // it, and whether an escape began (the held contacts are dropped).
+  // Of the last step: whether it entered its state (for event(): the transition table gives
+  // the reason) rather than going on in it, and whether an escape began (the held contacts
+  // are dropped). A back-off begun again still touching is entered for what the first one
+  // began for; a wedged one's escape, or the back-off an escape without a path makes, for
+  // Event::kWedged.
   bool entered() const { return entered_; }
-  Reason reason() const { return entered_reason_; }
+  Event event() const { return entered_event_; }
   bool escape_begun() const { return escape_begun_; }
   // The position the step moves to, and whether at near-transit speed (a back-off near the
   // object; an escape always is).
@@ -86,27 +89,27 @@ class Recovery {
   // a plane unless the caller says otherwise after BeginBackOff.
   PlaneSweep::BackedOffFrom from() const { return from_; }
   void set_from(PlaneSweep::BackedOffFrom from) { from_ = from; }
-  // The reason the back-off began with (a shaft contact or an undercut leaves the plane out
-  // of reach).
-  Reason backoff_reason() const { return backoff_reason_; }
+  // What the back-off began for (a shaft contact or an undercut leaves the plane out of
+  // reach).
+  Event backoff_cause() const { return backoff_cause_; }
   // Escapes along the free path since Reset.
   std::uint32_t escapes() const { return escape_.total(); }
 
  private:
   void NewStep();  // clears what the last step entered and began
   Step BackOffFrom(State state, const Vec3& commanded, const Vec3& away, const Vec3& pushing,
-                   const Vec3& fallback, double force_n, Reason reason, const NearZone& zone);
+                   const Vec3& fallback, double force_n, Event cause, const NearZone& zone);
   Step EscapeFrom(State state, const Waypoint& commanded, const Vec3& force, const Vec3& outward,
-                  Reason reason, const NearZone& zone);
+                  Event cause, const NearZone& zone);
 
   BackOff backoff_;
   Escape escape_;
   PlaneSweep::BackedOffFrom from_ = PlaneSweep::BackedOffFrom::kPlane;
-  Reason backoff_reason_ = Reason::kNone;
+  Event backoff_cause_ = Event::kUnexpectedContact;
   bool capped_ = false;    // the back-off runs at near-transit speed
   bool escaping_ = false;  // target() is the escape's
   bool entered_ = false;
-  Reason entered_reason_ = Reason::kNone;
+  Event entered_event_ = Event::kUnexpectedContact;
   bool escape_begun_ = false;
 };
 

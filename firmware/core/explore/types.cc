@@ -30,6 +30,14 @@ const char* StateName(State s) {
       return "top_press";
     case State::kDwell:
       return "dwell";
+    case State::kClosePlane:
+      return "close_plane";
+    case State::kTopTransit:
+      return "top_transit";
+    case State::kTopRezero:
+      return "top_rezero";
+    case State::kRetract:
+      return "retract";
     case State::kDone:
       return "done";
   }
@@ -88,6 +96,68 @@ const char* ReasonName(Reason r) {
       return "trapped";
     case Reason::kLeanOut:
       return "lean_out";
+    case Reason::kNextPlane:
+      return "next_plane";
+    case Reason::kNoTransition:
+      return "no_transition";
+  }
+  return "unknown";
+}
+
+const char* EventName(Event e) {
+  switch (e) {
+    case Event::kStart:
+      return "start";
+    case Event::kStop:
+      return "stop";
+    case Event::kArrived:
+      return "arrived";
+    case Event::kRezeroed:
+      return "rezeroed";
+    case Event::kContact:
+      return "contact";
+    case Event::kContactAgain:
+      return "contact_again";
+    case Event::kMaxTravel:
+      return "max_travel";
+    case Event::kPlaneEmpty:
+      return "plane_empty";
+    case Event::kForceReached:
+      return "force_reached";
+    case Event::kContactLost:
+      return "contact_lost";
+    case Event::kFaint:
+      return "faint";
+    case Event::kReadingJumped:
+      return "reading_jumped";
+    case Event::kTopFace:
+      return "top_face";
+    case Event::kPlaneClosed:
+      return "plane_closed";
+    case Event::kPlanned:
+      return "planned";
+    case Event::kPlaneGivenUp:
+      return "plane_given_up";
+    case Event::kTopMissed:
+      return "top_missed";
+    case Event::kTopContact:
+      return "top_contact";
+    case Event::kShaftContact:
+      return "shaft_contact";
+    case Event::kUndercut:
+      return "undercut";
+    case Event::kUnexpectedContact:
+      return "unexpected_contact";
+    case Event::kWedged:
+      return "wedged";
+    case Event::kBackedOff:
+      return "backed_off";
+    case Event::kLeanOut:
+      return "lean_out";
+    case Event::kEscaped:
+      return "escaped";
+    case Event::kTrapped:
+      return "trapped";
   }
   return "unknown";
 }

@@ -31,8 +31,8 @@ inline double TurnBetween(const Vec3& a, const Vec3& b) {
 
 enum class State : std::uint8_t {
   kIdle,
-  kTransit,      // a position move through waypoints (approach, retract, next plane, top)
-  kRezero,       // holding still while the F/T bias is re-zeroed
+  kTransit,      // position moves through waypoints to a plane (the first approach, the next)
+  kRezero,       // holding still while the F/T bias is re-zeroed, before a plane's search
   kGuardedMove,  // searching along a direction until contact or max travel
   kPress,        // pressing on to the force setpoint, measuring the local stiffness
   kFollow,       // tangent following with force regulation
@@ -43,6 +43,10 @@ enum class State : std::uint8_t {
   kTopMove,      // a top touch: down over a top point until contact
   kTopPress,     // a top touch: on to the force setpoint, on a face that looks up
   kDwell,        // a top touch held still at the setpoint, its solutions averaged
+  kClosePlane,   // one cycle, braking: the plane's contour closes and the next is planned
+  kTopTransit,   // position moves through waypoints over a top point
+  kTopRezero,    // the re-zero before a top touch
+  kRetract,      // the way up at the end of the run
   kDone,
 };
 
@@ -72,10 +76,45 @@ enum class Reason : std::uint8_t {
   kEscaped,        // back out along the free path; the place is left
   kTrapped,        // every escape ran into something: stopped, never pushing harder
   kLeanOut,        // out of reach upright: the plane tried again with the shaft leaning out
+  kNextPlane,      // a closed plane's next one planned
+  kNoTransition,   // an event the transition table does not list: stopped (a defect)
+};
+
+// What happened, as a skill or the sweep reports it. With the state it happened in and the
+// state the explorer goes to for it, the transition table (explore/transitions.h) gives the
+// reason the events show.
+enum class Event : std::uint8_t {
+  kStart,
+  kStop,
+  kArrived,            // a transit at its last waypoint, at rest (and free where it must be)
+  kRezeroed,           // the bias taken again
+  kContact,            // a guarded move's contact
+  kContactAgain,       // the same, on a plane whose follow has begun
+  kMaxTravel,          // a guarded move's travel used up
+  kPlaneEmpty,         // a search crossed the plane without a contact
+  kForceReached,       // a press at the setpoint
+  kContactLost,        // a press or follow lost the contact, or a press was held short
+  kFaint,              // a follow's force faint too long while the detector reads a contact
+  kReadingJumped,      // a follow's force reading jumped (a sensor fault)
+  kTopFace,            // a face that looks up: this height is above the sides here
+  kPlaneClosed,        // a follow went round
+  kPlanned,            // the next plane, the top probe or the end planned after a closed plane
+  kPlaneGivenUp,       // a plane too long, lost too often, or whose contour would not close
+  kTopMissed,          // a top touch found nothing it could hold
+  kTopContact,         // a top touch's dwell done
+  kShaftContact,       // a contact off the tip
+  kUndercut,           // a side contact on a face that looks down
+  kUnexpectedContact,  // a transit met the object (or arrived touching where it must not)
+  kWedged,             // a back-off or an escape ran into something
+  kBackedOff,          // a back-off ended clear
+  kLeanOut,            // a plane out of reach upright, tried again leaning out
+  kEscaped,            // an escape got out
+  kTrapped,            // every way out ran into something
 };
 
 const char* StateName(State s);
 const char* ReasonName(Reason r);
+const char* EventName(Event e);
 
 enum class Phase : std::uint8_t { kSides, kTop };
 

@@ -34,6 +34,8 @@ const char* TripName(Trip t) {
       return "commanded";
     case Trip::kTrapped:
       return "trapped";
+    case Trip::kNoTransition:
+      return "no_transition";
   }
   return "unknown";
 }

@@ -26,12 +26,13 @@ enum class Trip : std::uint8_t {
   kArmTimeout,
   kLinkTimeout,
   kNotFinite,
-  kSensorFault,  // the F/T device's status word, or a saturated axis
-  kArmRefused,   // the arm refused a command (joint limit, speed)
-  kUnreachable,  // no inverse kinematics for the commanded pose, or none the arm reaches within
-                 // a cycle at its joint speeds (the wrist turning over near its singularity)
-  kCommanded,    // an explicit stop request
-  kTrapped,      // the explorer's every escape ran into something: held, never pushing
+  kSensorFault,   // the F/T device's status word, or a saturated axis
+  kArmRefused,    // the arm refused a command (joint limit, speed)
+  kUnreachable,   // no inverse kinematics for the commanded pose, or none the arm reaches within
+                  // a cycle at its joint speeds (the wrist turning over near its singularity)
+  kCommanded,     // an explicit stop request
+  kTrapped,       // the explorer's every escape ran into something: held, never pushing
+  kNoTransition,  // the explorer met an event its transition table does not list: a defect
 };
 
 const char* TripName(Trip t);

@@ -752,10 +752,12 @@ TEST(Explorer, ATransitStartsFromRest) {
   w.commanded = Vec3(0.36, 0.0, 0.30);
   e.Start(w.commanded);
   ASSERT_GE(RunUntil(e, w, Reason::kPlaneClosed), 0);
-  ASSERT_TRUE(e.state() == State::kTransit);
+  ASSERT_TRUE(e.state() == State::kClosePlane);
   w.velocity = Vec3(0.0, 0.035, 0.0);  // still moving as the plane closes
   ExplorerOutputs o = e.Update(w.Sense());
   EXPECT_TRUE(o.mode == MotionMode::kHold);
+  // The next plane planned: a transit the events show.
+  EXPECT_TRUE(o.transitioned && o.state == State::kTransit && o.reason == Reason::kNextPlane);
   w.Apply(o);  // the plant stops
   o = e.Update(w.Sense());
   EXPECT_TRUE(o.mode == MotionMode::kPosition);

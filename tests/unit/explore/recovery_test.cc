@@ -1,6 +1,6 @@
 // The way out of an unwanted contact (firmware/core/explore/recovery.h): a back-off that runs
 // into something again escapes along the path the tip came by, one still touching repeats
-// with its own reason, one without a path backs off along the force, and every way out
+// for what it began for, one without a path backs off along the force, and every way out
 // failing ends trapped; what it backed off from is kept across the chain and reset by a
 // fresh one; near the object its moves are capped.
 #include "firmware/core/explore/recovery.h"
@@ -45,10 +45,10 @@ TEST(Recovery, AWedgedBackOffEscapesAlongThePathItCame) {
   WalkIn(r);
   // A shaft contact while following: back off along the force (-x), capped near the object.
   ASSERT_EQ(r.BeginBackOff(State::kFollow, kAt, Vec3(-2.0, 0.0, 0.0), Vec3::Zero(), Vec3::Zero(),
-                           2.0, Reason::kShaftContact, kZone),
+                           2.0, Event::kShaftContact, kZone),
             Recovery::Step::kBackingOff);
   EXPECT_TRUE(r.entered());
-  EXPECT_EQ(r.reason(), Reason::kShaftContact);
+  EXPECT_EQ(r.event(), Event::kShaftContact);
   EXPECT_FALSE(r.escape_begun());
   EXPECT_TRUE(r.capped());
   EXPECT_NEAR((r.target() - (kAt + Vec3(-0.010, 0.0, 0.0))).norm(), 0.0, 1e-12);
@@ -64,7 +64,7 @@ TEST(Recovery, AWedgedBackOffEscapesAlongThePathItCame) {
                             Vec3::UnitX(), kZone),
             Recovery::Step::kEscaping);
   EXPECT_TRUE(r.entered());
-  EXPECT_EQ(r.reason(), Reason::kUnexpectedContact);
+  EXPECT_EQ(r.event(), Event::kWedged);
   EXPECT_TRUE(r.escape_begun());
   EXPECT_TRUE(r.capped());
   EXPECT_LT(r.target().y(), kAt.y() - 0.005);
@@ -81,20 +81,20 @@ TEST(Recovery, AWedgedBackOffEscapesAlongThePathItCame) {
   EXPECT_LE(at.y(), kAt.y() - 0.020 + 1e-9);
 }
 
-TEST(Recovery, StillTouchingRepeatsWithItsReasonAndKeepsWhatItBackedOffFrom) {
+TEST(Recovery, StillTouchingRepeatsForWhatItBeganForAndKeepsWhatItBackedOffFrom) {
   Recovery r = Configured();
   ASSERT_EQ(r.BeginBackOff(State::kTransit, kAt, Vec3(-2.0, 0.0, 0.0), Vec3::Zero(), Vec3::Zero(),
-                           2.0, Reason::kUndercut, kZone),
+                           2.0, Event::kUndercut, kZone),
             Recovery::Step::kBackingOff);
   r.set_from(PlaneSweep::BackedOffFrom::kWay);
-  // Arrived, at rest, still pressed at 1 N: again, along the force, with the first reason.
+  // Arrived, at rest, still pressed at 1 N: again, along the force, for what the first began for.
   const Vec3 there = r.target();
   EXPECT_EQ(r.UpdateBackOff({there}, true, true, Vec3(-1.0, 0.0, 0.0), kDt, Vec3::UnitY(),
                             Vec3::UnitX(), kZone),
             Recovery::Step::kBackingOff);
   EXPECT_TRUE(r.entered());
-  EXPECT_EQ(r.reason(), Reason::kUndercut);
-  EXPECT_EQ(r.backoff_reason(), Reason::kUndercut);
+  EXPECT_EQ(r.event(), Event::kUndercut);
+  EXPECT_EQ(r.backoff_cause(), Event::kUndercut);
   EXPECT_EQ(r.from(), PlaneSweep::BackedOffFrom::kWay);
   EXPECT_NEAR((r.target() - (there + Vec3(-0.010, 0.0, 0.0))).norm(), 0.0, 1e-12);
   // Arrived free: clear, on with what it backed off from.
@@ -104,7 +104,7 @@ TEST(Recovery, StillTouchingRepeatsWithItsReasonAndKeepsWhatItBackedOffFrom) {
   EXPECT_EQ(r.from(), PlaneSweep::BackedOffFrom::kWay);
   // A fresh back-off (from a press) starts clean.
   r.BeginBackOff(State::kPress, kAt, Vec3(-2.0, 0.0, 0.0), Vec3::Zero(), Vec3::Zero(), 2.0,
-                 Reason::kShaftContact, kZone);
+                 Event::kShaftContact, kZone);
   EXPECT_EQ(r.from(), PlaneSweep::BackedOffFrom::kPlane);
 }
 
@@ -114,19 +114,19 @@ TEST(Recovery, WithoutAPathItBacksOffAlongTheForceUntilTrapped) {
   // so outward), and the fourth way out is none: trapped.
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(r.BeginEscape(State::kTransit, {kAt}, Vec3(0.0, 0.0, -0.2), Vec3::UnitX(),
-                            Reason::kUnexpectedContact, kZone),
+                            Event::kUnexpectedContact, kZone),
               Recovery::Step::kBackingOff);
     EXPECT_TRUE(r.escape_begun());
     EXPECT_NEAR((r.target() - (kAt + Vec3(0.010, 0.0, 0.0))).norm(), 0.0, 1e-12);
   }
   EXPECT_EQ(r.BeginEscape(State::kBackOff, {kAt}, Vec3(0.0, 0.0, -0.2), Vec3::UnitX(),
-                          Reason::kUnexpectedContact, kZone),
+                          Event::kUnexpectedContact, kZone),
             Recovery::Step::kTrapped);
   EXPECT_EQ(r.escapes(), 0u);
   // A new plane planned: the failures start again.
   r.Succeeded();
   EXPECT_EQ(r.BeginEscape(State::kTransit, {kAt}, Vec3::Zero(), Vec3::UnitX(),
-                          Reason::kUnexpectedContact, kZone),
+                          Event::kUnexpectedContact, kZone),
             Recovery::Step::kBackingOff);
 }
 
@@ -134,7 +134,7 @@ TEST(Recovery, FarFromTheObjectABackOffRunsAtFullSpeed) {
   Recovery r = Configured();
   const Vec3 high(0.45, 0.0, 0.35);  // above the safe height
   r.BeginBackOff(State::kTransit, high, Vec3(0.0, 0.0, 2.0), Vec3::Zero(), Vec3::Zero(), 2.0,
-                 Reason::kUnexpectedContact, kZone);
+                 Event::kUnexpectedContact, kZone);
   EXPECT_FALSE(r.capped());
   EXPECT_TRUE(kZone.Near(kAt));
   EXPECT_FALSE(kZone.Near(high));
