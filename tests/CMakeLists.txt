@@ -33,6 +33,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/route_test.cc
   unit/explore/press_test.cc
   unit/explore/skill_configs_test.cc
+  unit/explore/sweep_mission_test.cc
   unit/explore/top_probe_test.cc
   unit/explore/transit_test.cc
   unit/explore/transitions_test.cc

@@ -20,6 +20,7 @@ add_library(tactus_core STATIC
   explore/route.cc
   explore/explorer.cc
   explore/transitions.cc
+  explore/sweep_mission.cc
   explore/explorer_config.cc
   explore/skill_configs.cc
   explore/contact_recorder.cc

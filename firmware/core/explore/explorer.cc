@@ -16,10 +16,6 @@ bool AtRest(const ExplorerInputs& in) {
   return in.commanded_velocity.norm() < 1e-11 && in.commanded_tilt_velocity.norm() < 1e-11;
 }
 
-// A leaned plane whose follow read this many cycles of undercut (a tip normal an upright tool
-// could not follow) is followed by a leaned plane.
-constexpr int kLeanOnCycles = 20;
-
 }  // namespace
 
 Status Explorer::Configure(const ExplorerConfig& config) {
@@ -30,9 +26,7 @@ Status Explorer::Configure(const ExplorerConfig& config) {
   if (skill == Status::kOk) skill = transit_.Configure(TransitConfigOf(config));
   if (skill == Status::kOk) skill = press_.Configure(PressConfigOf(config));
   if (skill == Status::kOk) skill = follow_.Configure(FollowConfigOf(config));
-  if (skill == Status::kOk) skill = top_probe_.Configure(TopProbeConfigOf(config));
-  if (skill == Status::kOk) skill = sweep_.Configure(SweepConfigOf(config));
-  if (skill == Status::kOk) skill = route_.Configure({config.safe_z, LeanConfigOf(config)});
+  if (skill == Status::kOk) skill = mission_.Configure(config);
   if (skill != Status::kOk) return skill;
   config_ = config;
   pool_.Reset(config.default_stiffness);
@@ -60,38 +54,26 @@ void Explorer::Fire(Event event, State to, ExplorerOutputs& out) {
 }
 
 void Explorer::Start(const Vec3& tip) {
-  sweep_.Start();
   reading_jumps_ = 0;
   follow_.ResetRun();
   transit_.ResetHits();
   recovery_.Reset();
-  phase_ = Phase::kSides;
   pool_.Reset(config_.default_stiffness);
   rise_pool_.Reset(config_.default_stiffness);
   recorder_.Clear();
   undercut_.Reset();
-  route_.Reset();
   trapped_ = false;
   unlisted_ = 0;
   top_contacts_ = 0;
-  const Eigen::Vector2d start =
-      config_.centre_guess + config_.search_radius * Dir(config_.start_azimuth);
   ExplorerOutputs ignored;
   commanded_ = tip;
-  route_.FirstApproach(tip, start, config_.planes.first_z, Zone(), transit_);
-  BeginTransit(State::kTransit, Event::kStart, ignored);
+  mission_.Start(tip, *this, ignored);
 }
 
 void Explorer::Stop() {
   ExplorerOutputs ignored;
   Fire(Event::kStop, State::kIdle, ignored);
 }
-
-void Explorer::LeanedWay() { route_.ToLeanedPlane(commanded_, sweep_, wrist_, Zone(), transit_); }
-
-Vec3 Explorer::Outward() const { return sweep_.Outward(commanded_); }
-
-NearZone Explorer::Zone() const { return {sweep_.centre(), config_.search_radius, config_.safe_z}; }
 
 void Explorer::PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const {
   out.mode = MotionMode::kPosition;
@@ -143,7 +125,7 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
   // path it retraces); anywhere else it stays turned as it was when the state began: a
   // back-off from a transit cut short does not turn the shaft on into what it met.
   if (InTransit()) {
-    route_.Adopt(transit_);
+    mission_.route().Adopt(transit_);
   } else if (state_ == State::kEscape) {  // turned back as it was on the path it retraces
     lean().Adopt(recovery_.escape_target().tilt, recovery_.escape_target().azimuth);
   } else if (state_ != State::kFollow && state_ != before) {
@@ -165,13 +147,13 @@ ExplorerOutputs Explorer::Update(const ExplorerInputs& in) {
 }
 
 void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
-  if (phase_ == Phase::kSides &&
+  if (mission_.phase() == Phase::kSides &&
       (state_ == State::kGuardedMove || state_ == State::kReacquire || state_ == State::kSearch ||
        state_ == State::kPress || state_ == State::kFollow)) {
     // A plane that goes on for longer than this is not closing (a follow round a sphere's
     // underside whose normal never turned went on for 340 s in the property runs).
-    if (sweep_.Tick(in.dt)) {
-      GiveUpPlane(out, Event::kPlaneGivenUp);
+    if (mission_.sweep().Tick(in.dt)) {
+      mission_.GiveUp(Event::kPlaneGivenUp, *this, out);
       return;
     }
   }
@@ -211,7 +193,8 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
       break;
     case State::kBackOff:
       Apply(recovery_.UpdateBackOff(Pose(in), AtRest(in), in.in_contact, in.force, in.dt,
-                                    follow_.last_normal(), Outward(), Zone()),
+                                    follow_.last_normal(), mission_.Outward(commanded_),
+                                    mission_.Zone()),
             out);
       break;
   }
@@ -233,55 +216,19 @@ void Explorer::Apply(Recovery::Step step, ExplorerOutputs& out) {
       return;
     case Recovery::Step::kClear:
       PositionTarget(recovery_.target(), recovery_.capped(), out);
-      BackedOff(out);
+      mission_.BackedOff(recovery_.from(), recovery_.backoff_cause(), *this, out);
       return;
     case Recovery::Step::kEscaped:
       // Out. The place it got stuck in is left, as after any back-off there.
       PositionTarget(recovery_.target(), true, out);
-      if (phase_ == Phase::kTop) {
-        NextTopPoint(Event::kEscaped, out);
-        return;
-      }
-      sweep_.RiseWide();
-      GiveUpPlane(out, Event::kEscaped);
-      return;
-  }
-}
-
-// A back-off ended clear: what comes after it, from what it backed off from.
-void Explorer::BackedOff(ExplorerOutputs& out) {
-  if (phase_ == Phase::kTop) {
-    NextTopPoint(Event::kBackedOff, out);
-    return;
-  }
-  const Event why = recovery_.backoff_cause();
-  const bool out_of_reach = why == Event::kShaftContact || why == Event::kUndercut;
-  switch (sweep_.BackedOff(recovery_.from(), out_of_reach)) {
-    case PlaneSweep::AfterBackOff::kSearchHere:
-      BeginRezero(State::kRezero, Event::kBackedOff, out);
-      return;
-    case PlaneSweep::AfterBackOff::kReplan:
-      PlanNext(out, Event::kBackedOff);
-      return;
-    case PlaneSweep::AfterBackOff::kUnreachable:
-      GiveUpPlane(out, Event::kBackedOff, false);
-      return;
-    case PlaneSweep::AfterBackOff::kGiveUp:
-      GiveUpPlane(out, Event::kBackedOff);
-      return;
-    case PlaneSweep::AfterBackOff::kLeanOut:
-      LeanedWay();
-      BeginTransit(State::kTransit, Event::kLeanOut, out);
+      mission_.Escaped(*this, out);
       return;
   }
 }
 
 void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
-  const bool to_plane = state_ == State::kTransit && phase_ == Phase::kSides;
-  // The last leg of a move to a plane runs in at the plane's z (the first approach's last
-  // leg is its descent).
-  const bool at_plane =
-      to_plane && transit_.last_leg() && std::abs(transit_.Target().z() - in.commanded.z()) < 1e-4;
+  PlaneSweep::BackedOffFrom from = PlaneSweep::BackedOffFrom::kPlane;
+  const bool from_way = mission_.HitFrom(in.commanded, transit_, state_, from);
   switch (transit_.Hit()) {
     case Transit::AfterHit::kTrapped:
       StopTrapped(out);
@@ -295,16 +242,14 @@ void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
   // (Not against the motion: leaving a touch, the surface pushes along it.)
   BeginBackOff(in.force, Vec3::Zero(), -in.commanded_velocity, in.force.norm(), out,
                Event::kUnexpectedContact);
-  if (at_plane) {
-    recovery_.set_from(PlaneSweep::BackedOffFrom::kSearchHere);
-  } else if (to_plane) {
-    recovery_.set_from(PlaneSweep::BackedOffFrom::kWay);
-  }
+  if (from_way) recovery_.set_from(from);
 }
 
 void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (state_ == State::kClosePlane) {
-    ClosePlane(out);
+    out.mode = MotionMode::kHold;
+    out.target = Vec3::Zero();
+    mission_.Close(follow_.leaning_cycles(), *this, out);
     return;
   }
   switch (transit_.Update(in.commanded, in.commanded_tilt, AtRest(in), in.in_contact,
@@ -329,29 +274,14 @@ void Explorer::UpdateTransit(const ExplorerInputs& in, ExplorerOutputs& out) {
       break;
   }
   transit_.ResetHits();
-  if (state_ == State::kTransit) {
-    sweep_.Arrived();
-    BeginRezero(State::kRezero, Event::kArrived, out);
-  } else if (state_ == State::kTopTransit) {
-    // Re-zeroed before each touch: an axial contact's position rests on the torque alone,
-    // and the torque drifts (about 1.2 mN*m per minute).
-    BeginRezero(State::kTopRezero, Event::kArrived, out);
-  } else {
-    Fire(Event::kArrived, State::kDone, out);
-  }
+  mission_.Arrived(*this, out);
 }
 
 void Explorer::UpdateRezero(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   out.target = Vec3::Zero();
-  if (rezero_.Update(in.rezeroing) != Rezero::Progress::kDone) return;
-  if (state_ == State::kTopRezero) {
-    BeginGuarded(State::kTopMove, -Vec3::UnitZ(), top_probe_.travel(), in.tip, Event::kRezeroed,
-                 out);
-    return;
-  }
-  const Eigen::Vector2d to = sweep_.centre() - in.tip.head<2>();
-  BeginGuarded(State::kGuardedMove, At(to, 0.0), to.norm() + 0.002, in.tip, Event::kRezeroed, out);
+  if (rezero_.Update(in.rezeroing) == Rezero::Progress::kDone)
+    mission_.Rezeroed(in.tip, *this, out);
 }
 
 void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -361,28 +291,15 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
     case GuardedMove::Progress::kMoving:
       return;
     case GuardedMove::Progress::kContact:
-      BeginPress(guarded_.direction(),
-                 !TopTouch() && sweep_.follow_started() ? Event::kContactAgain : Event::kContact,
-                 out);
+      BeginPress(
+          guarded_.direction(),
+          !TopTouch() && mission_.sweep().follow_started() ? Event::kContactAgain : Event::kContact,
+          out);
       return;
     case GuardedMove::Progress::kMaxTravel:
-      break;
+      mission_.MaxTravel(in.tip, *this, out);
+      return;
   }
-  if (TopTouch()) {
-    NextTopPoint(Event::kTopMissed, out);
-    return;
-  }
-  if (state_ == State::kReacquire) {
-    const Eigen::Vector2d to = sweep_.SearchCentre() - in.tip.head<2>();
-    BeginGuarded(State::kSearch, At(to, 0.0), to.norm() + 0.002, in.tip, Event::kMaxTravel, out);
-    return;
-  }
-  if (state_ == State::kSearch || sweep_.planner().current_contacts() > 0) {
-    GiveUpPlane(out, Event::kMaxTravel);
-    return;
-  }
-  sweep_.planner().MarkEmpty();
-  PlanNext(out, Event::kPlaneEmpty);
 }
 
 void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
@@ -399,7 +316,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (progress == Press::Progress::kPressing) return;
   if (TopTouch() && progress != Press::Progress::kReached) {
     // A top touch that lost its contact, was held short or went too far: missed.
-    NextTopPoint(Event::kTopMissed, out);
+    mission_.NextTopPoint(Event::kTopMissed, *this, out);
     return;
   }
   switch (progress) {
@@ -414,10 +331,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
       BeginBackOff(in.force, direction, -direction, in.force.norm(), out, Event::kContactLost);
       return;
     case Press::Progress::kTopFace:
-      // Touching a face that looks up (or down), not a side: this z is above the object's
-      // sides here. The plane counts as empty; the top is probed from above.
-      sweep_.planner().MarkEmpty();
-      PlanNext(out, Event::kTopFace);
+      mission_.TopFace(*this, out);
       return;
     case Press::Progress::kReached:
       break;
@@ -434,8 +348,7 @@ void Explorer::UpdatePress(const ExplorerInputs& in, ExplorerOutputs& out) {
     return;
   }
   Fire(Event::kForceReached, State::kFollow, out);
-  if (!sweep_.follow_started()) {
-    sweep_.StartFollow();
+  if (mission_.FollowBegins()) {
     follow_.BeginPlane(in.tip, lean().leaned() ? lean().sense() : 1);
     follow_.SetPlaneLimits(lean().undercut_normal_z(), 0.0);
   }
@@ -459,7 +372,7 @@ void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
       out.target = press_.Velocity();
       return;
     case Dwell::Progress::kLost:
-      NextTopPoint(Event::kTopMissed, out);
+      mission_.NextTopPoint(Event::kTopMissed, *this, out);
       return;
     case Dwell::Progress::kDone:
       break;
@@ -468,30 +381,32 @@ void Explorer::UpdateDwell(const ExplorerInputs& in, ExplorerOutputs& out) {
     RecordAt(dwell_.point(), dwell_.normal(), dwell_.force(), in.tip, out);
     ++top_contacts_;
   }
-  NextTopPoint(Event::kTopContact, out);
+  mission_.NextTopPoint(Event::kTopContact, *this, out);
 }
 
 void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.mode = MotionMode::kVelocity;
   if (OffTip(in)) {
     DropPending();
-    BeginBackOff(in.force, Vec3::Zero(), Outward(), in.force.norm(), out, Event::kShaftContact);
+    BeginBackOff(in.force, Vec3::Zero(), mission_.Outward(commanded_), in.force.norm(), out,
+                 Event::kShaftContact);
     return;
   }
   if (Undercut(in, out)) return;
   if (lean().leaned()) {
-    const Eigen::Vector2d centre = sweep_.SearchCentre();
+    const Eigen::Vector2d centre = mission_.sweep().SearchCentre();
     lean().Track(in.tip, centre, in.wrist);
     follow_.SetPlaneLimits(lean().undercut_normal_z(), lean().SpeedCap(in.tip, centre));
   }
-  const Follow::Progress progress = follow_.Update(in, pool_.value(), sweep_.planner().current_z());
+  const Follow::Progress progress =
+      follow_.Update(in, pool_.value(), mission_.sweep().planner().current_z());
   out.target = follow_.velocity();
   switch (progress) {
     case Follow::Progress::kFollowing:
       if (follow_.record()) Record(in, out);
       return;
     case Follow::Progress::kLost:
-      LoseSurface(in, out);
+      mission_.Lost(in.tip, follow_.last_normal(), *this, out);
       return;
     case Follow::Progress::kReadingJumped:
       // The presses' pooled stiffness describes the old reading: the next press starts the
@@ -499,16 +414,15 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
       ++reading_jumps_;
       pool_.Restart();
       rise_pool_.Restart();
-      LeaveAndRezero(in, out, Event::kReadingJumped);
+      mission_.Leave(follow_.last_normal(), in.force.norm(), Event::kReadingJumped, *this, out);
       return;
     case Follow::Progress::kFaint:
       // The detector still reads a contact, so a re-acquire would take the drift for the
       // surface again: back off, re-zero, and search for the surface from there.
-      LeaveAndRezero(in, out, Event::kFaint);
+      mission_.Leave(follow_.last_normal(), in.force.norm(), Event::kFaint, *this, out);
       return;
     case Follow::Progress::kTopFace:
-      sweep_.planner().MarkEmpty();
-      PlanNext(out, Event::kTopFace);
+      mission_.TopFace(*this, out);
       return;
     case Follow::Progress::kRound:
       break;
@@ -521,39 +435,6 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   out.target = Vec3::Zero();
   BeginTransit(State::kClosePlane, Event::kPlaneClosed, out);
   transit_.Clear();
-}
-
-void Explorer::ClosePlane(ExplorerOutputs& out) {
-  out.mode = MotionMode::kHold;
-  out.target = Vec3::Zero();
-  if (sweep_.planner().Close() != Status::kOk) {
-    GiveUpPlane(out, Event::kPlaneGivenUp);
-    return;
-  }
-  recorder_.Flush();
-  if (lean().leaned() && follow_.leaning_cycles() >= kLeanOnCycles) sweep_.LeanNext();
-  PlanNext(out, Event::kPlanned);
-}
-
-bool Explorer::CountLoss(ExplorerOutputs& out) {
-  if (!sweep_.CountLoss()) return false;
-  GiveUpPlane(out, Event::kPlaneGivenUp);
-  return true;
-}
-
-void Explorer::LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out) {
-  if (CountLoss(out)) return;
-  BeginGuarded(State::kReacquire, -follow_.last_normal(), config_.reacquire_travel, in.tip,
-               Event::kContactLost, out);
-}
-
-void Explorer::LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Event cause) {
-  if (CountLoss(out)) return;
-  // Out along the last firm contact's normal (the follow keeps it under a faint force), not
-  // along the faint reading: backing off along a drift drove the tip into a sphere (9.6 N),
-  // and the plane's centre can be far off early in the first plane.
-  BeginBackOff(Vec3::Zero(), Vec3::Zero(), follow_.last_normal(), in.force.norm(), out, cause);
-  recovery_.set_from(PlaneSweep::BackedOffFrom::kSearchHere);
 }
 
 bool Explorer::OffTip(const ExplorerInputs& in) {
@@ -569,15 +450,16 @@ void Explorer::RecordAt(const Vec3& contact_point, const Vec3& tip_normal, doubl
   const bool top = TopTouch();
   const ContactPoint c =
       recorder_.Make(contact_point, tip_normal, normal_force, DeformationStiffness(),
-                     top ? kTopPlane : static_cast<std::uint16_t>(sweep_.planner().count()));
-  if (!top) sweep_.planner().AddContact(c.point, tip_centre);
+                     top ? kTopPlane : static_cast<std::uint16_t>(planner().count()));
+  if (!top) mission_.sweep().planner().AddContact(c.point, tip_centre);
   // A top touch goes out at once: nothing of the shaft to wait for.
   if (recorder_.Hold(c, top, out.contact)) out.record = true;
 }
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
                             double force_n, ExplorerOutputs& out, Event cause) {
-  Apply(recovery_.BeginBackOff(state_, commanded_, away, pushing, fallback, force_n, cause, Zone()),
+  Apply(recovery_.BeginBackOff(state_, commanded_, away, pushing, fallback, force_n, cause,
+                               mission_.Zone()),
         out);
 }
 
@@ -589,7 +471,7 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // undercuts as a press began without it; not judging at all until then let a mug's shaft
   // touch and record 6 points in the generated property runs, asking twice the tilt a vase's 7.
   const bool settled = state_ == State::kFollow && follow_.elapsed_s() > config_.jump_settle_s;
-  const bool judged = phase_ == Phase::kSides && !TopTouch() && in.in_contact &&
+  const bool judged = mission_.phase() == Phase::kSides && !TopTouch() && in.in_contact &&
                       in.contact_status == Status::kOk &&
                       in.normal_force >= 0.5 * config_.force_setpoint_n;
   undercut_.Configure(config_.undercut_cycles, lean().undercut_normal_z());
@@ -598,8 +480,8 @@ bool Explorer::Undercut(const ExplorerInputs& in, ExplorerOutputs& out) {
   // Out, away from the surface (the reading's direction is the surface's), never up into
   // what leans over the tip.
   const Vec3 away = Horizontal(-in.tip_normal);
-  BeginBackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : Outward(), in.force.norm(),
-               out, Event::kUndercut);
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), away.norm() > 1e-6 ? away : mission_.Outward(commanded_),
+               in.force.norm(), out, Event::kUndercut);
   return true;
 }
 
@@ -610,53 +492,25 @@ void Explorer::StopTrapped(ExplorerOutputs& out) {
 }
 
 void Explorer::BeginEscape(const ExplorerInputs& in, ExplorerOutputs& out, Event cause) {
-  Apply(recovery_.BeginEscape(state_, Pose(in), in.force, Outward(), cause, Zone()), out);
-}
-
-void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
-  Apply(recovery_.UpdateEscape(Pose(in), AtRest(in), in.in_contact, in.force, in.dt, Outward(),
-                               Zone()),
+  Apply(recovery_.BeginEscape(state_, Pose(in), in.force, mission_.Outward(commanded_), cause,
+                              mission_.Zone()),
         out);
 }
 
-void Explorer::GiveUpPlane(ExplorerOutputs& out, Event event, bool counts) {
-  recorder_.Flush();
-  if (sweep_.GiveUp(counts)) {
-    StartTopProbe(event, out);
-  } else {
-    PlanNext(out, event);
-  }
+void Explorer::UpdateEscape(const ExplorerInputs& in, ExplorerOutputs& out) {
+  Apply(recovery_.UpdateEscape(Pose(in), AtRest(in), in.in_contact, in.force, in.dt,
+                               mission_.Outward(commanded_), mission_.Zone()),
+        out);
 }
 
-void Explorer::PlanNext(ExplorerOutputs& out, Event event) {
-  recovery_.Succeeded();
-  recorder_.Flush();
-  const Eigen::Vector2d centre_before = sweep_.centre();
-  if (!sweep_.NextPlane()) {
-    StartTopProbe(event, out);
-    return;
-  }
-  route_.ToPlane(commanded_, centre_before, sweep_, wrist_, Zone(), transit_);
-  BeginTransit(State::kTransit, event, out);
+void Explorer::BeginBackOff(const Vec3& direction, double force_n, Event cause,
+                            PlaneSweep::BackedOffFrom from, ExplorerOutputs& out) {
+  BeginBackOff(Vec3::Zero(), Vec3::Zero(), direction, force_n, out, cause);
+  recovery_.set_from(from);
 }
 
-void Explorer::StartTopProbe(Event event, ExplorerOutputs& out) {
-  phase_ = Phase::kTop;
-  recorder_.Flush();
-  const Vec3 tip = commanded_;
-  const PlanePlanner& planner = sweep_.planner();
-  if (planner.count() == 0) {
-    route_.Up(commanded_, sweep_.centre(), Zone(), transit_);
-    BeginTransit(State::kRetract, event, out);
-    return;
-  }
-  top_probe_.Begin(planner.plane(planner.count() - 1), planner.empty_z(), tip.z());
-  NextTopPoint(event, out);
-}
+void Explorer::Planned() { recovery_.Succeeded(); }
 
-void Explorer::NextTopPoint(Event event, ExplorerOutputs& out) {
-  const bool more = route_.ToTopPoint(commanded_, sweep_.centre(), top_probe_, Zone(), transit_);
-  BeginTransit(more ? State::kTopTransit : State::kRetract, event, out);
-}
+void Explorer::Flush() { recorder_.Flush(); }
 
 }  // namespace tactus::explore

@@ -6,22 +6,26 @@
 //           back near the plane's first contact closes the plane
 //   contact lost -> reacquire (back along the last normal) -> new search direction
 //           (towards the plane's centroid) -> the plane is given up
-//   plane closed -> retract -> next plane's z (PlanePlanner) -> rezero -> guarded move
+//   plane closed -> close_plane -> transit to the next plane's z (PlanePlanner) -> rezero ->
+//           guarded move
 //   a plane with no object -> (top found) -> top probe (explore/top_probe.h): for each point
-//           over the last contour, transit -> rezero -> top_move (down) -> top_press ->
-//           dwell (the mean of the held solutions) -> done
+//           over the last contour, top_transit -> top_rezero -> top_move (down) -> top_press
+//           -> dwell (the mean of the held solutions); then retract -> done
 //   a contact off the tip (the shaft) -> back off along the force, give up the plane
 //   a contact where none is expected (moving between planes) -> back off, re-plan
 //
 // It runs once per arm cycle, in Cartesian space (the tip centre, world frame), and asks for
 // motion as a position or velocity target for the trajectory generator, with the tool's tilt
 // (ExplorerOutputs::tilt: upright, unless a plane out of reach upright is followed leaning out,
-// ExplorerConfig::undercut_lean and explore/lean.h). Every transition carries its
-// reason. The skills (press, follow, dwell, back-off, transit, escape) are classes of their own
-// that report their progress; the plane sweep's bookkeeping (the next plane and the way there,
-// the plane's time and losses, the give-up counts) is PlaneSweep's (explore/plane_sweep.h), and
-// the waypoints of each way with the tool's tilt at each are Route's (explore/route.h); this
-// class keeps the transitions and what each one leads to.
+// ExplorerConfig::undercut_lean and explore/lean.h).
+//
+// Three parts (issue 23). The skills (transit, re-zero, guarded move, press, follow, dwell,
+// back-off, escape) are classes of their own that report their progress. This class runs the
+// state's skill each update, turns its progress and the contact checks (a wrench off the tip,
+// an undercut) into events, and fires each transition from the table (explore/transitions.h),
+// which gives its reason. Where what comes next is the mission's choice, it hands the event to
+// the plane sweep (explore/sweep_mission.h), which chooses and begins the next skill through
+// the methods explore/skill_port.h lists.
 #pragma once
 
 #include <array>
@@ -36,37 +40,19 @@
 #include "firmware/core/explore/explorer_config.h"
 #include "firmware/core/explore/follow.h"
 #include "firmware/core/explore/guarded_move.h"
-#include "firmware/core/explore/lean.h"
-#include "firmware/core/explore/plane_planner.h"
-#include "firmware/core/explore/plane_sweep.h"
 #include "firmware/core/explore/press.h"
 #include "firmware/core/explore/recovery.h"
 #include "firmware/core/explore/rezero.h"
-#include "firmware/core/explore/route.h"
-#include "firmware/core/explore/top_probe.h"
+#include "firmware/core/explore/skill_port.h"
+#include "firmware/core/explore/sweep_mission.h"
 #include "firmware/core/explore/transit.h"
 #include "firmware/core/explore/types.h"
 
 namespace tactus::explore {
 
-enum class MotionMode : std::uint8_t { kHold, kPosition, kVelocity };
-
-struct ExplorerOutputs {
-  MotionMode mode = MotionMode::kHold;
-  Vec3 target = Vec3::Zero();  // position (kPosition) or velocity (kVelocity), world
-  double speed_cap = 0.0;      // m/s along a kPosition move; 0: the generator's limits
-  // The tool's tilt off its home orientation (pointing down): a rotation vector, world frame,
-  // rad. The tool turns about the tip centre to it, synchronised with a kPosition move. The
-  // plane sweep keeps it upright (zero) but on leaned planes (explore/lean.h).
-  Vec3 tilt = Vec3::Zero();
-  bool request_rezero = false;
-  bool record = false;
-  ContactPoint contact;
-  bool transitioned = false;
-  State state = State::kIdle;
-  Reason reason = Reason::kNone;
-};
-
+// The skill runner under a mission (the plane sweep, explore/sweep_mission.h): it runs the
+// state's skill each update and fires the transitions; the mission chooses what comes next
+// through the methods explore/skill_port.h lists.
 class Explorer {
  public:
   static constexpr std::uint16_t kTopPlane = 0xFFFF;
@@ -78,7 +64,7 @@ class Explorer {
   ExplorerOutputs Update(const ExplorerInputs& in);
 
   State state() const { return state_; }
-  Phase phase() const { return phase_; }
+  Phase phase() const { return mission_.phase(); }
   // Whether this state reads the contact solver's point and normal (the controller solves
   // only then: a transit, a back-off or a search uses the force alone).
   bool WantsContact() const {
@@ -94,14 +80,12 @@ class Explorer {
   std::uint32_t unlisted() const { return unlisted_; }
   // Since Start: planes left as unreachable from here (shaft contacts, undercuts), recorded
   // contacts dropped as possibly the shaft's, escapes along the free path.
-  std::uint16_t unreachable() const { return sweep_.unreachable(); }
+  std::uint16_t unreachable() const { return mission_.sweep().unreachable(); }
   std::uint32_t contacts_dropped() const { return recorder_.dropped(); }
   std::uint32_t escapes() const { return recovery_.escapes(); }
-  const PlanePlanner& planner() const { return sweep_.planner(); }
-  std::uint16_t planes_closed() const {
-    return static_cast<std::uint16_t>(sweep_.planner().count());
-  }
-  std::uint16_t planes_given_up() const { return sweep_.given_up(); }
+  const PlanePlanner& planner() const { return mission_.sweep().planner(); }
+  std::uint16_t planes_closed() const { return static_cast<std::uint16_t>(planner().count()); }
+  std::uint16_t planes_given_up() const { return mission_.sweep().given_up(); }
   std::uint16_t top_contacts() const { return top_contacts_; }
   double stiffness() const { return pool_.value(); }
   // The stiffness the recorded points' deformation is taken out with: the presses' pooled
@@ -123,6 +107,21 @@ class Explorer {
   double largest_step_fraction() const { return follow_.largest_step_fraction(); }
 
  private:
+  // What the mission asks of the skills (explore/skill_port.h).
+  friend class SweepMission;
+  const Vec3& commanded() const { return commanded_; }
+  const Wrist& wrist() const { return wrist_; }
+  Transit& transit() { return transit_; }
+  void Go(Event event, State to, ExplorerOutputs& out) { Fire(event, to, out); }
+  void BeginTransit(State to, Event event, ExplorerOutputs& out);
+  void BeginRezero(State s, Event event, ExplorerOutputs& out);
+  void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from, Event event,
+                    ExplorerOutputs& out);
+  void BeginBackOff(const Vec3& direction, double force_n, Event cause,
+                    PlaneSweep::BackedOffFrom from, ExplorerOutputs& out);
+  void Planned();
+  void Flush();
+
   // The one place a transition happens: `event` in the state now, going to `to`; the
   // transition table gives its reason (explore/transitions.h).
   void Fire(Event event, State to, ExplorerOutputs& out);
@@ -134,52 +133,22 @@ class Explorer {
   bool TopTouch() const {
     return state_ == State::kTopMove || state_ == State::kTopPress || state_ == State::kDwell;
   }
-  // `to`: kTransit (to a plane), kTopTransit, kRetract or kClosePlane.
-  void BeginTransit(State to, Event event, ExplorerOutputs& out);
-  // The way onto the current plane with the tool leaning out.
-  void LeanedWay();
-  Lean& lean() { return route_.lean(); }
+  Lean& lean() { return mission_.lean(); }
   // The generator's pose this update, with the lean's azimuth (the path an escape retraces).
   Waypoint Pose(const ExplorerInputs& in) const {
-    return {in.commanded, in.commanded_tilt, route_.lean().azimuth()};
+    return {in.commanded, in.commanded_tilt, mission_.lean().azimuth()};
   }
-  NearZone Zone() const;  // where moves run capped, round the plane's centre
-  Vec3 Outward() const;   // horizontal, from the plane's centre to the tip
   // A position move to `target`, at near_transit_speed when `capped`.
   void PositionTarget(const Vec3& target, bool capped, ExplorerOutputs& out) const;
-  void BeginGuarded(State s, const Vec3& direction, double travel, const Vec3& from, Event event,
-                    ExplorerOutputs& out);
   void BeginPress(const Vec3& direction, Event event, ExplorerOutputs& out);
-  // `s`: kRezero (a plane's search next) or kTopRezero (a top touch next).
-  void BeginRezero(State s, Event event, ExplorerOutputs& out);
-  // For `event`: the next plane (PlaneSweep::Next), or the top probe when the sides are done.
-  void PlanNext(ExplorerOutputs& out, Event event);
-  // The follow went round: the plane closes and the next is planned (a transit's first cycle).
-  void ClosePlane(ExplorerOutputs& out);
-  // The top probe begins, or the run ends with no plane to probe above.
-  void StartTopProbe(Event event, ExplorerOutputs& out);
-  // The next top point, or the end when none is left.
-  void NextTopPoint(Event event, ExplorerOutputs& out);
-  // `counts`: towards the give-up limit, and an empty plane (not one out of reach).
-  void GiveUpPlane(ExplorerOutputs& out, Event event, bool counts = true);
   // Backs off (Recovery::BeginBackOff: along `away`, `fallback` or against `pushing`).
   // `force_n`: the force on the tip now.
   void BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback, double force_n,
                     ExplorerOutputs& out, Event cause);
-  // A back-off ended clear: on with what it backed off from.
-  void BackedOff(ExplorerOutputs& out);
   void Record(const ExplorerInputs& in, ExplorerOutputs& out);
   void RecordAt(const Vec3& contact_point, const Vec3& tip_normal, double normal_force,
                 const Vec3& tip_centre, ExplorerOutputs& out);
   bool OffTip(const ExplorerInputs& in);
-  // The follow lost the surface: re-acquire it, or give the plane up after too many losses.
-  void LoseSurface(const ExplorerInputs& in, ExplorerOutputs& out);
-  // The follow cannot trust its reading of the surface (a faint or a jumping force): back
-  // off along the last firm contact's normal, then re-zero and search; or give the plane up
-  // after too many losses.
-  void LeaveAndRezero(const ExplorerInputs& in, ExplorerOutputs& out, Event cause);
-  // Counts a loss of the surface; true (and the plane given up) past max_losses_per_plane.
-  bool CountLoss(ExplorerOutputs& out);
   // A side contact on an undercut (the surface faces down): true, and the plane is being left.
   bool Undercut(const ExplorerInputs& in, ExplorerOutputs& out);
   // The held contacts were possibly the shaft's: dropped.
@@ -205,14 +174,14 @@ class Explorer {
   void UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out);
 
   ExplorerConfig config_;
-  PlaneSweep sweep_;
+  // What comes next: the plane sweep, its ways and its top probe.
+  SweepMission mission_;
   Press press_;
   Dwell dwell_;
   Follow follow_;
   StiffnessPool pool_;
   StiffnessPool rise_pool_;  // the presses too short to fit (Press::rise_stiffness)
   State state_ = State::kIdle;
-  Phase phase_ = Phase::kSides;
   Transit transit_;
   GuardedMove guarded_;  // of a guarded move, a re-acquire, a search or a top move
   Rezero rezero_;
@@ -226,12 +195,6 @@ class Explorer {
   UndercutCheck undercut_;
   bool trapped_ = false;
   std::uint32_t unlisted_ = 0;
-
-  // The waypoints of each way, with the wrist's plan for planes followed leaning out.
-  Route route_;
-
-  // Top probe.
-  TopProbe top_probe_;
   std::uint16_t top_contacts_ = 0;
 };
 
