@@ -151,6 +151,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   constexpr std::size_t kShaftHistory = 20000;  // 20 s of 1 kHz steps
   std::deque<ShaftTruth> shafts;
   int after_last = 0;  // steps since the last plane wanted closed
+  const auto after_trip_steps =
+      static_cast<std::uint64_t>(std::fmax(0.0, options.after_trip_s) / rig.period_s());
+  std::uint64_t trip_step = 0;  // 1 + the step the first trip showed on (0: none yet)
   for (std::uint64_t step = 0; step < max_steps; ++step) {
     const bool log_row = step % log_every == 0;
     const ControllerOutputs out = run.Step(rig, step == 0, log_row, arm_status);
@@ -227,7 +230,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
         progress(line);
       }
     }
-    if (out.done || out.trip != safety::Trip::kNone) break;
+    result.end_force_n = total.norm();
+    if (out.trip != safety::Trip::kNone && trip_step == 0) trip_step = step + 1;
+    if (out.done || (trip_step > 0 && step + 1 - trip_step >= after_trip_steps)) break;
     // The last plane closes on the arm cycle after its event: a few steps more (the arm
     // cycle is at most 7.11 ms), then the counters have it.
     if (options.max_planes > 0 && planes_closed >= options.max_planes && ++after_last > 8) break;

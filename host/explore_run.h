@@ -26,6 +26,9 @@ struct ExploreOptions {
   // Paced to the wall clock (robot time never ahead of it), as a real rig runs; otherwise
   // as fast as it computes.
   bool realtime = false;
+  // The rig runs on this long after a supervisor trip (the latched stop's hold, a force
+  // trip's retract, a trapped stop's release), its forces still in the figures.
+  double after_trip_s = 0.0;
 };
 
 struct RecordedContact {
@@ -85,6 +88,7 @@ struct ExploreResult {
   // once, where the force guard's stop model (one new contact) does not hold.
   double max_force_shaft_n = 0.0;
   double max_penetration_m = 0.0;  // deepest true penetration of tip, shaft or table
+  double end_force_n = 0.0;        // the true contact force at the run's last step (ground truth)
   std::uint32_t supervisor_trips = 0;
   safety::Trip trip = safety::Trip::kNone;
   std::uint32_t planes = 0;

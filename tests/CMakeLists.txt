@@ -44,6 +44,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/motion/trajectory_generator_test.cc
   unit/safety/force_guard_test.cc
   unit/safety/supervisor_test.cc
+  unit/safety/trapped_release_test.cc
   unit/teleop/teleop_skill_test.cc)
 
 if(TACTUS_TARGET_M7)

@@ -5,7 +5,7 @@
 //   explore_property [--runs N] [--seed S] [--objects builtin|generated|all] [--planes P]
 //                    [--shard K/N] [--table FILE] [--families]
 //                    [--check] [--check-force] [--check-peak NEWTONS]
-//                    [--verbose] [--around T] [--jump-settle S] [--lean DEG]
+//                    [--verbose] [--around T] [--jump-settle S] [--lean DEG] [--after-trip S]
 //   explore_property --merge TABLE... [--families] [--check] [--check-force] [--check-peak N]
 //
 // Run i of seed S is run 0 of seed S + i: `--seed 18 --runs 1 --verbose` replays run 17
@@ -19,6 +19,9 @@
 // the shards' tables, checks that together they hold every run of one seed range exactly
 // once, and reports on them as one run would (docs/reliability.md has the Slurm and
 // Kubernetes command lines). --families adds a markdown table per object family.
+//
+// --after-trip S runs the rig on S seconds after a supervisor trip (a trapped stop's release);
+// --verbose then prints the true contact force at the end.
 //
 // --check fails on a run that did not terminate, a shaft point or a run that could not
 // start; --check-force on a force above the hard limit; --check-peak on a peak force above
@@ -52,7 +55,8 @@ struct Options {
 const char* const kUsage =
     "usage: explore_property [--runs N] [--seed S] [--objects builtin|generated|all] "
     "[--planes P] [--shard K/N] [--table FILE] [--families] [--check] [--check-force] "
-    "[--check-peak N] [--verbose] [--around T] [--jump-settle S] [--lean DEG]\n"
+    "[--check-peak N] [--verbose] [--around T] [--jump-settle S] [--lean DEG] "
+    "[--after-trip S]\n"
     "       explore_property --merge TABLE... [--families] [--check] [--check-force] "
     "[--check-peak N]\n";
 
@@ -119,9 +123,12 @@ bool Parse(int argc, char** argv, Options& o) {
       if (!ParseNumber(argv[++i], number) || number > 60.0)
         return Bad("--lean takes degrees, 0 to 60");
       o.run.lean_deg = number;
-    } else if ((arg == "--around" || arg == "--jump-settle") && has_value) {
+    } else if ((arg == "--around" || arg == "--jump-settle" || arg == "--after-trip") &&
+               has_value) {
       if (!ParseNumber(argv[++i], number)) return Bad(arg + " takes a time in s, >= 0");
-      (arg == "--around" ? o.run.around_s : o.run.jump_settle_s) = number;
+      (arg == "--around" ? o.run.around_s
+                         : (arg == "--jump-settle" ? o.run.jump_settle_s : o.run.after_trip_s)) =
+          number;
     } else {
       return Bad("unknown or incomplete option '" + arg + "'");
     }

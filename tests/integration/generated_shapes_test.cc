@@ -106,6 +106,30 @@ TEST(GeneratedShapes, AWayUpThatStaysBlockedEndsInASafeStop) {
   EXPECT_EQ(r.shaft_points, 0u);
 }
 
+TEST(GeneratedShapes, ATrappedStopThatHoldsTheToolPressedEasesOff) {
+  SKIP_SANITIZED();
+  // Trapped stops that held 2.6 N (a prism, upright) and 6.0 N (a mug, leaning 45 degrees)
+  // before the release; 5 s after the stop it has eased them off along the force, and never
+  // above the run's peak.
+  struct Case {
+    std::uint64_t seed;
+    const char* family;
+    double lean_deg;
+  };
+  for (const Case c : {Case{281, "prism", 0.0}, Case{2, "mug", 45.0}}) {
+    RunOptions o;
+    o.after_trip_s = 5.0;
+    o.lean_deg = c.lean_deg;
+    const Scenario s = Draw(c.seed, ObjectSet::kGenerated);
+    EXPECT_EQ(s.family, c.family);
+    const RunRow r = property::Run(s, o);
+    ASSERT_TRUE(r.started) << r.problem;
+    EXPECT_EQ(r.trip, "trapped") << r.object;
+    EXPECT_LT(r.end_force_n, 0.3) << r.object;
+    EXPECT_LE(r.max_force_n, 6.5) << r.object;
+  }
+}
+
 TEST(GeneratedShapes, AnEscapeKeepsNoPointTheShaftMayHaveTouched) {
   SKIP_SANITIZED();
   // A mug: the follow's reading jumps as the tip slides into the handle's gap, the back-off

@@ -29,6 +29,7 @@ void PrintVerbose(const host::ExploreResult& result, const contact::ToolGeometry
   std::printf("    largest force %.2f N at %.3f s in %s (the shaft's part %.2f N)\n",
               result.max_force_n, result.max_force_t_s, explore::StateName(result.max_force_state),
               result.max_force_shaft_n);
+  std::printf("    true contact force at the end %.2f N\n", result.end_force_n);
   const double at = o.around_s >= 0.0 ? o.around_s : result.max_force_t_s;
   for (const host::LogRow& row : result.log) {
     if (row.t_s < at - 0.3 || row.t_s > at + 0.05) continue;
@@ -146,6 +147,7 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
   host::ExploreOptions options;
   options.seed = s.sensor_seed;
   options.max_planes = o.planes;
+  options.after_trip_s = o.after_trip_s;
   const Vec3 told(s.x, s.y, 0.0);
   options.world_from_object = Eigen::Translation3d(told + Vec3(s.off_x, s.off_y, 0.0)) *
                               Eigen::AngleAxisd(s.yaw, Vec3::UnitZ());
@@ -170,6 +172,7 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
   row.max_force_n = result.max_force_n;
   row.max_force_state = explore::StateName(result.max_force_state);
   row.max_force_shaft_n = result.max_force_shaft_n;
+  row.end_force_n = result.end_force_n;
   row.max_penetration_mm = result.max_penetration_m * 1e3;
   row.terminated = result.finished || (o.planes > 0 && result.planes >= o.planes) ||
                    result.trip != safety::Trip::kNone;

@@ -41,8 +41,9 @@ struct RunOptions {
   double jump_settle_s = -1.0;  // < 0: the explorer's default
   double lean_deg = 0.0;        // ExplorerConfig::undercut_lean, degrees
   bool verbose = false;
-  double around_s = -1.0;   // with verbose: the record round this robot time (< 0: the peak)
-  bool all_points = false;  // with verbose: every recorded point, not only shaft points
+  double around_s = -1.0;     // with verbose: the record round this robot time (< 0: the peak)
+  bool all_points = false;    // with verbose: every recorded point, not only shaft points
+  double after_trip_s = 0.0;  // the rig runs on this long after a trip (ExploreOptions)
 };
 
 // The figures of one run: one row of the run table (property/table.h).
@@ -68,6 +69,7 @@ struct RunRow {
   double robot_s = 0.0, wall_s = 0.0;
   double force_limit_n = 0.0;
   double max_force_shaft_n = 0.0;  // the shaft's part of max_force_n
+  double end_force_n = 0.0;  // the true contact force at the last step (RunOptions::after_trip_s)
 };
 
 // Runs one scenario; with options.verbose it prints the run's transitions and the record
