@@ -236,8 +236,7 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
           explorer_.Start(tip_);
         }
         last_ft_ns_ = last_arm_ns_ = last_link_ns_ = in.now_ns;
-        retract_planned_ = false;
-        release_.Clear();
+        stop_motion_.Clear();
         ft_step_n_ = 0.0;
         ft_step_gap_ns_ = 0;
         running_ = true;
@@ -248,8 +247,7 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
       break;
     case Command::kReset:
       if (supervisor_.Reset(SupervisorView(in.now_ns)) == Status::kOk) {
-        retract_planned_ = false;
-        release_.Clear();
+        stop_motion_.Clear();
         if (teleop_mission_ || explorer_.state() == explore::State::kIdle) running_ = false;
       }
       break;
@@ -334,22 +332,10 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   motion::PoseStep step;
   if (supervisor_.tripped()) {
     if (explorer_.state() != explore::State::kIdle) explorer_.Stop();
-    if (supervisor_.trip() == safety::Trip::kForceLimit) {
-      if (!retract_planned_) {
-        const double f = ei.force.norm();
-        retract_target_ = motion_.tip.position +
-                          (f > 0.0 ? Vec3(ei.force / f) : Vec3::UnitZ()) * config_.force_retract_m;
-        retract_planned_ = true;
-      }
-      // Out along the force, as the guard allows (it may be backing into something else).
-      explore::ExplorerOutputs retract;
-      retract.mode = explore::MotionMode::kPosition;
-      retract.target = retract_target_;
-      retract.tilt = motion_.tilt.position;  // the tool turns no further
-      GuardedStep(retract, rotation * fast_force_, dt, step);
-    } else if (supervisor_.trip() == safety::Trip::kTrapped &&
-               ReleaseStep(ei.force, rotation * fast_force_, dt, step)) {
-      // Eased off along the force, as the guard allows (safety/trapped_release.h).
+    explore::ExplorerOutputs after;
+    if (stop_motion_.Update(supervisor_.trip(), motion_, ei.force, config_.force_retract_m,
+                            after)) {
+      GuardedStep(after, rotation * fast_force_, dt, step);
     } else {
       generator_.Brake(motion_, dt, step);
     }
@@ -408,20 +394,6 @@ safety::MotionCheck Controller::ToolMotion(const motion::PoseState& next) const 
   check.tool_end =
       next.tip.position - ToolOrientation(next.tilt.position) * config_.solver.tool.tip_centre;
   return check;
-}
-
-bool Controller::ReleaseStep(const Vec3& force, const Vec3& guard_force, double dt,
-                             motion::PoseStep& step) {
-  constexpr double kRest = 1e-9;  // m/s and rad/s: the brake has stopped the tool
-  const bool at_rest = motion_.tip.velocity.norm() < kRest && motion_.tilt.velocity.norm() < kRest;
-  const Vec3 v = release_.Update(motion_.tip.position, force, at_rest);
-  if (!release_.active()) return false;
-  explore::ExplorerOutputs ease;
-  ease.mode = explore::MotionMode::kVelocity;
-  ease.target = v;
-  ease.tilt = motion_.tilt.position;  // the tool turns no further
-  GuardedStep(ease, guard_force, dt, step);
-  return true;
 }
 
 void Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force, double dt,

@@ -12,7 +12,7 @@
 //   command.
 // A latched supervisor trip brakes the generator to a stop and holds (category 2); a force
 // trip first retracts along the contact force, and a trapped stop that holds the tool pressed
-// eases off along it (safety/trapped_release.h). Only Command::kReset clears it.
+// eases off along it (stop_motion.h). Only Command::kReset clears it.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +29,7 @@
 #include "firmware/core/motion/pose_generator.h"
 #include "firmware/core/safety/force_guard.h"
 #include "firmware/core/safety/supervisor.h"
-#include "firmware/core/safety/trapped_release.h"
+#include "firmware/core/stop_motion.h"
 #include "firmware/core/teleop/teleop_skill.h"
 
 namespace tactus {
@@ -176,8 +176,6 @@ class Controller {
  private:
   void ArmCycle(ControllerOutputs& out);
   // The explorer's motion through the force guard into the generator's next step.
-  // A trapped stop's release this arm cycle: true while it moves the tool (the step is made).
-  bool ReleaseStep(const Vec3& force, const Vec3& guard_force, double dt, motion::PoseStep& step);
   void GuardedStep(const explore::ExplorerOutputs& command, const Vec3& force, double dt,
                    motion::PoseStep& step);
   // A skill's tilt, scaled down to max_tilt_rad.
@@ -224,12 +222,10 @@ class Controller {
   std::uint64_t last_arm_ns_ = 0;
   std::uint64_t now_ns_ = 0;  // this step's
   std::uint64_t last_link_ns_ = 0;
-  bool retract_planned_ = false;
-  safety::TrappedRelease release_;     // after a trapped stop
+  StopMotion stop_motion_;             // after a latched trip
   Vec3 last_normal_ = Vec3::UnitX();   // the tip's, sensor frame, from the last good estimate
   Vec3 last_binormal_ = Vec3::Zero();  // across the slide (sensor frame); zero when not sliding
   double cross_slide_allowance_n_ = 0.0;
-  Vec3 retract_target_ = Vec3::Zero();
 };
 
 }  // namespace tactus

@@ -68,12 +68,23 @@ ExplorerConfig Config() {
   return c;
 }
 
-TEST(SweepMission, StartsWithTheFirstApproachDownToTheFirstPlane) {
+// A mission configured with `config` and started, on a fake of the skills.
+struct Started {
+  explicit Started(const ExplorerConfig& config) : configured(m.Configure(config) == Status::kOk) {
+    if (configured) m.Start(f.commanded_, f, out);
+  }
   SweepMission m;
-  ASSERT_EQ(m.Configure(Config()), Status::kOk);
   FakeSkills f;
   ExplorerOutputs out;
-  m.Start(f.commanded_, f, out);
+  bool configured;
+};
+
+TEST(SweepMission, StartsWithTheFirstApproachDownToTheFirstPlane) {
+  Started run(Config());
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
   EXPECT_TRUE(Is(f, "transit", Event::kStart, State::kTransit));
   ASSERT_GT(f.transit_.count(), 0);
   EXPECT_NEAR(f.transit_.Last().z(), 0.012, 1e-12);
@@ -103,11 +114,11 @@ void CloseACircle(SweepMission& m, FakeSkills& f, ExplorerOutputs& out) {
 }
 
 TEST(SweepMission, AClosedPlaneLeadsToTheNextAndAnEmptyOneToTheTop) {
-  SweepMission m;
-  ASSERT_EQ(m.Configure(Config()), Status::kOk);
-  FakeSkills f;
-  ExplorerOutputs out;
-  m.Start(f.commanded_, f, out);
+  Started run(Config());
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
   CloseACircle(m, f, out);
   EXPECT_EQ(m.sweep().planner().count(), 1);
   EXPECT_TRUE(Is(f, "transit", Event::kPlanned, State::kTransit));
@@ -146,11 +157,11 @@ TEST(SweepMission, AClosedPlaneLeadsToTheNextAndAnEmptyOneToTheTop) {
 }
 
 TEST(SweepMission, AnEmptyFirstPlaneIsNoObject) {
-  SweepMission m;
-  ASSERT_EQ(m.Configure(Config()), Status::kOk);
-  FakeSkills f;
-  ExplorerOutputs out;
-  m.Start(f.commanded_, f, out);
+  Started run(Config());
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
   m.Arrived(f, out);
   f.state_ = State::kGuardedMove;
   m.MaxTravel(f.transit_.Last(), f, out);
@@ -158,11 +169,11 @@ TEST(SweepMission, AnEmptyFirstPlaneIsNoObject) {
 }
 
 TEST(SweepMission, AShaftContactsPlaneIsLeftOutOfReach) {
-  SweepMission m;
-  ASSERT_EQ(m.Configure(Config()), Status::kOk);
-  FakeSkills f;
-  ExplorerOutputs out;
-  m.Start(f.commanded_, f, out);
+  Started run(Config());
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
   CloseACircle(m, f, out);
   f.state_ = State::kBackOff;
   m.BackedOff(PlaneSweep::BackedOffFrom::kPlane, Event::kShaftContact, f, out);
@@ -181,11 +192,10 @@ TEST(SweepMission, AShaftContactsPlaneIsLeftOutOfReach) {
 }
 
 TEST(SweepMission, AHitOnTheWayToAPlaneSaysWhereFrom) {
-  SweepMission m;
-  ASSERT_EQ(m.Configure(Config()), Status::kOk);
-  FakeSkills f;
-  ExplorerOutputs out;
-  m.Start(f.commanded_, f, out);
+  Started run(Config());
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
   Transit& t = f.transit_;
   t.Begin(true);
   PlaneSweep::BackedOffFrom from = PlaneSweep::BackedOffFrom::kPlane;
@@ -203,11 +213,11 @@ TEST(SweepMission, AHitOnTheWayToAPlaneSaysWhereFrom) {
 TEST(SweepMission, LossesPastTheLimitGiveThePlaneUp) {
   ExplorerConfig c = Config();
   c.max_losses_per_plane = 2;
-  SweepMission m;
-  ASSERT_EQ(m.Configure(c), Status::kOk);
-  FakeSkills f;
-  ExplorerOutputs out;
-  m.Start(f.commanded_, f, out);
+  Started run(c);
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
   CloseACircle(m, f, out);
   const Vec3 normal(-1.0, 0.0, 0.0);
   f.state_ = State::kFollow;
@@ -225,11 +235,11 @@ TEST(SweepMission, LossesPastTheLimitGiveThePlaneUp) {
 }
 
 TEST(SweepMission, TooManyPlanesGivenUpEndTheSidesAndTheRun) {
-  SweepMission m;
-  ASSERT_EQ(m.Configure(Config()), Status::kOk);
-  FakeSkills f;
-  ExplorerOutputs out;
-  m.Start(f.commanded_, f, out);
+  Started run(Config());
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
   for (int i = 0; i <= PlaneSweep::kMaxGivenUp && m.phase() == Phase::kSides; ++i) {
     f.state_ = State::kSearch;
     m.GiveUp(Event::kMaxTravel, f, out);
