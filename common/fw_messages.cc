@@ -11,17 +11,29 @@ std::size_t Encode(const Telemetry& m, std::uint8_t* out) {
   w.U64(m.now_ns);
   w.U8(m.health);
   w.U8(m.rejected);
+  w.U8(m.skill_flags);
+  w.U16(m.skill_taken);
+  w.U16(m.skill_ended);
+  w.U8(m.skill_outcome);
+  w.U8(m.skills_refused);
   return w.size() + Encode(m.outputs, out + w.size());
 }
 
 Status Decode(const std::uint8_t* payload, std::size_t length, Telemetry& m) {
-  constexpr std::size_t kHead = 10;
+  constexpr std::size_t kHead = 17;
   if (length < kHead) return Status::kCorrupt;
   wire::Reader r(payload, kHead);
   m.now_ns = r.U64();
   m.health = r.U8();
   m.rejected = r.U8();
-  if ((m.health & 0xF0u) != 0) return Status::kCorrupt;
+  m.skill_flags = r.U8();
+  m.skill_taken = r.U16();
+  m.skill_ended = r.U16();
+  m.skill_outcome = r.U8();
+  m.skills_refused = r.U8();
+  if ((m.health & 0xF0u) != 0 || (m.skill_flags & 0xFCu) != 0 ||
+      m.skill_outcome > kLastSkillOutcome)
+    return Status::kCorrupt;
   return Decode(payload + kHead, length - kHead, m.outputs);
 }
 
@@ -47,8 +59,36 @@ Status Decode(const std::uint8_t* payload, std::size_t length, LinkCommand& m) {
   m.want_summary = (f & 1u) != 0;
   m.set_force_limit = (f & 2u) != 0;
   m.quit = (f & 4u) != 0;
-  if (m.command > 3) return Status::kInvalidArgument;
+  if (m.command > 5 || m.command == 4) return Status::kInvalidArgument;  // 4: teleop, not here
   if (m.set_force_limit && !std::isfinite(m.force_limit_n)) return Status::kInvalidArgument;
+  return r.Done();
+}
+
+}  // namespace tactus::link
+
+namespace tactus::link {
+
+std::size_t Encode(const SkillMessage& m, std::uint8_t* out) {
+  wire::Writer w(out);
+  w.U16(m.sequence);
+  w.U8(m.kind);
+  for (float x : m.vector) w.F32(x);
+  for (float x : m.tilt) w.F32(x);
+  w.F32(m.travel);
+  return w.size();
+}
+
+Status Decode(const std::uint8_t* payload, std::size_t length, SkillMessage& m) {
+  if (length != kSkillMessageBytes) return Status::kCorrupt;
+  wire::Reader r(payload, length);
+  m.sequence = r.U16();
+  m.kind = r.U8();
+  bool finite = true;
+  for (float& x : m.vector) finite = std::isfinite(x = r.F32()) && finite;
+  for (float& x : m.tilt) finite = std::isfinite(x = r.F32()) && finite;
+  m.travel = r.F32();
+  if (m.kind < 1 || m.kind > 2 || !finite || !std::isfinite(m.travel))
+    return Status::kInvalidArgument;
   return r.Done();
 }
 

@@ -21,6 +21,7 @@ bool KnownType(std::uint8_t type) {
     case FrameType::kPilSummary:
     case FrameType::kTelemetry:
     case FrameType::kCommand:
+    case FrameType::kSkill:
       return true;
   }
   return false;

@@ -102,6 +102,11 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   app.add_flag("--realtime", options.realtime,
                "--rig sim: robot time paced to the wall clock, as on a real rig (run.mcap and "
                "the journal are then written as a real run writes them)");
+  std::string skills_path;
+  app.add_option("--skills", skills_path,
+                 "FILE: the host's mission instead of the plane sweep: the script's skills "
+                 "(move, touch; docs/host.md) one at a time, with --rig sim or loopback; "
+                 "skills.csv says how each ended");
   LiveOption live_option;
   AddLiveOptions(app, live_option);
   app.add_flag("--quiet", quiet, "no progress line");
@@ -131,6 +136,16 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     return Fail("--rig wants sim, qemu or loopback");
   if (object.empty() || out_dir.empty() || image.empty())
     return Fail("--object, --out and --image want a value");
+
+  std::vector<ScriptedSkill> scripted;
+  if (!skills_path.empty()) {
+    if (rig_kind == "qemu") return Fail("--skills runs with --rig sim or loopback");
+    if (!planes_text.empty()) return Fail("--planes is for the plane sweep, not --skills");
+    const std::string bad = ReadSkillScript(skills_path, scripted);
+    if (!bad.empty()) return Fail(bad);
+  }
+  SkillScript script(scripted);
+  if (!scripted.empty()) options.skills = &script;
 
   static ObjectStore objects;  // static: the mesh and profile are large
   const sim::Shape* shape = nullptr;
@@ -286,6 +301,13 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
               << m.p95_mm << " mm, volume error " << m.volume_error_pct << " %, F-score at 1 mm "
               << m.fscore_1mm << ", IoU " << m.iou << ", genus " << m.model_genus << " (true "
               << m.true_genus << ")\n";
+  }
+  if (options.skills != nullptr) {
+    std::cerr << "tactus explore: " << result.skill_ends.size() << " of " << script.size()
+              << " skills ended";
+    for (const SkillEnd& e : result.skill_ends)
+      std::cerr << (e.index == 1 ? ": " : ", ") << explore::SkillOutcomeName(e.outcome);
+    std::cerr << (result.skill_error.empty() ? "" : "; stopped: " + result.skill_error) << "\n";
   }
   std::cerr << "tactus explore: " << (result.complete ? "complete" : "INCOMPLETE") << ", "
             << result.planes << " planes, " << result.contacts.size() << " contacts, "

@@ -60,7 +60,10 @@ void ApplySummary(const link::PilSummary& s, ExploreResult& result) {
 }
 
 void SetComplete(const ExploreOptions& options, ExploreResult& result) {
-  if (options.max_planes > 0) {
+  if (options.skills != nullptr) {  // every skill ended, none refused, no trip
+    result.complete_within_reach =
+        result.finished && result.supervisor_trips == 0 && result.trip == safety::Trip::kNone;
+  } else if (options.max_planes > 0) {
     result.complete_within_reach = result.planes >= options.max_planes &&
                                    result.planes_given_up == 0 && result.supervisor_trips == 0 &&
                                    result.trip == safety::Trip::kNone;
@@ -77,7 +80,8 @@ void ApplyCoverage(const ExploreOptions& options, const ExploreResult::Coverage&
                    ExploreResult& result) {
   result.coverage = coverage;
   result.has_coverage = true;
-  if (options.max_planes == 0 && coverage.known_pct < kCompleteKnownPct) {
+  if (options.max_planes == 0 && options.skills == nullptr &&
+      coverage.known_pct < kCompleteKnownPct) {
     result.complete_within_reach = false;
     result.complete = false;
   }
@@ -88,9 +92,21 @@ namespace {
 // The Controller in this process.
 class LocalBackend final : public ControllerBackend {
  public:
-  explicit LocalBackend(Controller& controller) : controller_(controller) {}
+  LocalBackend(Controller& controller, SkillScript* skills)
+      : controller_(controller), skills_(skills) {}
   ControllerOutputs Step(sim::Rig& rig, bool start, bool, Status& arm_status) override {
-    return harness::StepRigAndController(rig, controller_, start, arm_status);
+    if (skills_ == nullptr)
+      return harness::StepRigAndController(rig, controller_, start, arm_status);
+    // The host's mission: started on the first step, then the current skill every step (a
+    // resend changes nothing) until the core reports its end.
+    ControllerInputs in = harness::StepRig(rig, start, arm_status);
+    if (start) in.command = Command::kStartSkills;
+    in.skill_new = !start && skills_->Current(in.skill);
+    ControllerOutputs out = controller_.Step(in);
+    arm_status = out.arm_command_valid ? rig.CommandJoints(out.arm_command) : Status::kOk;
+    skills_->Take(out.skill, out.host_mission, in.skill_new, out.skill_offer, out.state,
+                  static_cast<double>(rig.now_ns()) * 1e-9, out.tip);
+    return out;
   }
   std::string Finish(ExploreResult& result) override {
     const explore::Explorer& e = controller_.explorer();
@@ -103,11 +119,17 @@ class LocalBackend final : public ControllerBackend {
     result.supervisor_trips = controller_.supervisor().trip_count();
     result.trip = controller_.supervisor().trip();
     result.finished = e.done();
+    if (skills_ != nullptr) {
+      result.finished = skills_->finished() && skills_->error().empty();
+      result.skill_ends = skills_->ends();
+      result.skill_error = skills_->error();
+    }
     return "";
   }
 
  private:
   Controller& controller_;
+  SkillScript* skills_ = nullptr;
 };
 
 }  // namespace
@@ -130,7 +152,9 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
   sim::Rig rig(rig_config, scene, q0.value());
   const std::string refused = sim::CheckScene(scene, harness::ExplorationLimits(controller, rig));
   if (!refused.empty()) return "the rig refuses the scene: " + refused;
-  LocalBackend local(controller);
+  if (options.skills != nullptr && backend != nullptr)
+    return "a skill script runs in this process (--rig sim) or over the link (--rig loopback)";
+  LocalBackend local(controller, options.skills);
   ControllerBackend& run = backend != nullptr ? *backend : local;
   std::uint32_t planes_closed = 0;
 
@@ -233,6 +257,7 @@ std::string RunExplore(const sim::RigConfig& rig_config, const ControllerConfig&
     result.end_force_n = total.norm();
     if (out.trip != safety::Trip::kNone && trip_step == 0) trip_step = step + 1;
     if (out.done || (trip_step > 0 && step + 1 - trip_step >= after_trip_steps)) break;
+    if (options.skills != nullptr && options.skills->finished()) break;
     // The last plane closes on the arm cycle after its event: a few steps more (the arm
     // cycle is at most 7.11 ms), then the counters have it.
     if (options.max_planes > 0 && planes_closed >= options.max_planes && ++after_last > 8) break;

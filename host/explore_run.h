@@ -11,6 +11,7 @@
 #include "firmware/core/controller.h"
 #include "hal/harness/rig_loop.h"
 #include "hal/sim/rig.h"
+#include "host/skill_script.h"
 
 namespace tactus::host {
 
@@ -29,6 +30,10 @@ struct ExploreOptions {
   // The rig runs on this long after a supervisor trip (the latched stop's hold, a force
   // trip's retract, a trapped stop's release), its forces still in the figures.
   double after_trip_s = 0.0;
+  // The host's mission instead of the plane sweep (`tactus explore --skills`): the script's
+  // skills one at a time; the run ends when every one has ended (or the core refused one).
+  // In-process only (no backend).
+  SkillScript* skills = nullptr;
 };
 
 struct RecordedContact {
@@ -129,6 +134,9 @@ struct ExploreResult {
   // Everything the tool could reach explored (planes out of its reach aside), and everything.
   bool complete_within_reach = false;
   bool complete = false;
+  // A skills run's: how each skill ended (skills.csv), and why the script stopped early.
+  std::vector<SkillEnd> skill_ends;
+  std::string skill_error;
   double SurfaceErrorRms() const;
   double SurfaceErrorMax() const;
 };

@@ -146,11 +146,13 @@ double TruthValue(const std::string& truth, const std::string& key) {
 // The host's side of the run: telemetry in, into the result.
 class Collector {
  public:
-  Collector(const sim::Scene& scene, const LoopbackOptions& o, ExploreResult& r)
-      : scene_(scene), options_(o), result_(r) {}
+  Collector(const sim::Scene& scene, const LoopbackOptions& o, ExploreResult& r,
+            SkillScript* skills)
+      : scene_(scene), options_(o), result_(r), skills_(skills) {}
 
   void Take(const link::Telemetry& t) {
     const link::PilOutputs& o = t.outputs;
+    TakeSkill(t);
     health_ = t.health;
     rejected_ = t.rejected;
     state_ = static_cast<explore::State>(o.state);
@@ -187,6 +189,25 @@ class Collector {
     }
   }
 
+  // The host's mission's report: the script moves on when its current skill has ended; a
+  // rise of the refused count refuses the skill being sent.
+  void TakeSkill(const link::Telemetry& t) {
+    if (skills_ == nullptr) return;
+    explore::SkillReport report;
+    report.any_taken = (t.skill_flags & link::kSkillTaken) != 0;
+    report.taken = t.skill_taken;
+    report.ended = t.skill_ended;
+    report.outcome = static_cast<explore::SkillOutcome>(t.skill_outcome);
+    report.refused = t.skills_refused;
+    const bool refused = t.skills_refused != refused_skills_;
+    refused_skills_ = t.skills_refused;
+    const double time = started_ ? static_cast<double>(t.now_ns - start_ns_) * 1e-9 : 0.0;
+    skills_->Take(report, (t.skill_flags & link::kSkillRuns) != 0, refused,
+                  refused ? Status::kInvalidArgument : Status::kOk,
+                  static_cast<explore::State>(t.outputs.state), time,
+                  t.outputs.pose ? Vec3FromWire(t.outputs.tip) : tip_);
+  }
+
   bool devices_up() const {
     return (health_ & link::kHealthSensor) != 0 && (health_ & link::kHealthArm) != 0;
   }
@@ -203,6 +224,8 @@ class Collector {
   const sim::Scene& scene_;
   const LoopbackOptions& options_;
   ExploreResult& result_;
+  SkillScript* skills_ = nullptr;
+  std::uint8_t refused_skills_ = 0;
   std::uint8_t health_ = 0, rejected_ = 0;
   bool started_ = false, done_ = false;
   std::uint64_t start_ns_ = 0;
@@ -259,7 +282,8 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
     return "tactus-fw did not start (it said '" + line + "')";
   }
 
-  Collector collector(scene, loopback, result);
+  SkillScript* skills = options.skills;
+  Collector collector(scene, loopback, result, skills);
   link::FrameDecoder decoder;
   std::uint8_t sequence = 0, expected = 0;
   bool have_sequence = false, have_summary = false, finishing = false;
@@ -267,11 +291,14 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
   const auto wall_start = Clock::now();
   auto last_command = wall_start, last_progress = wall_start, finish_began = wall_start;
   const auto give_up = wall_start + std::chrono::duration<double>(options.max_robot_time_s + 30.0);
-  auto send = [&](const link::LinkCommand& c) {
-    std::uint8_t payload[link::kMaxPayload], frame[link::kMaxFrameBytes];
-    const std::size_t n = link::EncodeFrame(link::FrameType::kCommand, sequence++, payload,
-                                            link::Encode(c, payload), frame);
+  auto send_frame = [&](link::FrameType type, const std::uint8_t* payload, std::size_t length) {
+    std::uint8_t frame[link::kMaxFrameBytes];
+    const std::size_t n = link::EncodeFrame(type, sequence++, payload, length, frame);
     if (link_port.Send(frame, n) == Status::kOk) ++figures.commands;
+  };
+  auto send = [&](const link::LinkCommand& c) {
+    std::uint8_t payload[link::kMaxPayload];
+    send_frame(link::FrameType::kCommand, payload, link::Encode(c, payload));
   };
   bool limit_sent = false;
   for (;;) {
@@ -303,7 +330,8 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
     const auto now = Clock::now();
     const bool ended = collector.done() || collector.trip() != safety::Trip::kNone ||
                        (options.max_planes > 0 && collector.planes() >= options.max_planes) ||
-                       collector.now_s() > options.max_robot_time_s || now > give_up;
+                       collector.now_s() > options.max_robot_time_s || now > give_up ||
+                       (skills != nullptr && skills->finished());
     if (ended && !finishing) {
       finishing = true;
       finish_began = now;
@@ -313,7 +341,8 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
       last_command = now;
       link::LinkCommand c;
       if (!collector.started() && collector.devices_up() && !finishing)
-        c.command = static_cast<std::uint8_t>(Command::kStart);
+        c.command =
+            static_cast<std::uint8_t>(skills != nullptr ? Command::kStartSkills : Command::kStart);
       if (loopback.force_limit_n > 0.0 && !limit_sent) {
         c.set_force_limit = true;
         c.force_limit_n = static_cast<float>(loopback.force_limit_n);
@@ -321,6 +350,22 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
       }
       c.want_summary = finishing;
       send(c);
+      // The host's mission: the current skill with every command until its end is reported.
+      explore::SkillCommand skill;
+      if (skills != nullptr && collector.started() && !finishing && skills->Current(skill)) {
+        const bool move = skill.kind == explore::SkillKind::kMove;
+        link::SkillMessage m;
+        m.sequence = skill.sequence;
+        m.kind = static_cast<std::uint8_t>(skill.kind);
+        const Vec3& v = move ? skill.target : skill.direction;
+        for (int i = 0; i < 3; ++i) {
+          m.vector[static_cast<std::size_t>(i)] = static_cast<float>(v(i));
+          m.tilt[static_cast<std::size_t>(i)] = static_cast<float>(skill.tilt(i));
+        }
+        m.travel = static_cast<float>(skill.travel);
+        std::uint8_t payload[link::kMaxPayload];
+        send_frame(link::FrameType::kSkill, payload, link::Encode(m, payload));
+      }
     }
     if (progress && now - last_progress > std::chrono::seconds(1)) {
       last_progress = now;
@@ -357,6 +402,11 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
   } else {
     result.planes = collector.planes();
     result.trip = collector.trip();
+  }
+  if (skills != nullptr) {
+    result.finished = skills->finished() && skills->error().empty();
+    result.skill_ends = skills->ends();
+    result.skill_error = skills->error();
   }
   SetComplete(options, result);
   return "";

@@ -44,7 +44,7 @@ std::string Vector(const Vec3& v, double scale) {
 std::string Primitives(const std::vector<model::SurfacePoint>& points, const model::Model& m) {
   std::vector<Vec3> wall, normals;
   for (const model::SurfacePoint& p : points) {
-    if (p.plane == model::kTopPlane) continue;
+    if (p.plane == model::kTopPlane || p.plane == model::kNoPlane) continue;
     wall.push_back(p.point);
     normals.push_back(p.normal);
   }
@@ -90,9 +90,9 @@ std::vector<model::SurfacePoint> ModelPoints(const ExploreResult& result) {
   std::vector<model::SurfacePoint> points;
   points.reserve(result.contacts.size());
   for (const RecordedContact& c : result.contacts) {
-    const int plane = c.contact.plane == explore::Explorer::kTopPlane
-                          ? model::kTopPlane
-                          : static_cast<int>(c.contact.plane);
+    int plane = static_cast<int>(c.contact.plane);
+    if (c.contact.plane == explore::Explorer::kTopPlane) plane = model::kTopPlane;
+    if (c.contact.plane == explore::HostMission::kHostPlane) plane = model::kNoPlane;
     points.push_back({c.contact.point, c.contact.normal, plane});
   }
   return points;

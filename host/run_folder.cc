@@ -70,6 +70,13 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
+// contacts.csv's plane: its index, `top` (the top probe's) or `host` (the host's mission's).
+std::string PlaneName(std::uint16_t plane) {
+  if (plane == explore::Explorer::kTopPlane) return "top";
+  if (plane == explore::HostMission::kHostPlane) return "host";
+  return std::to_string(plane);
+}
+
 }  // namespace
 
 std::string ContactLine(const RecordedContact& c) {
@@ -79,11 +86,9 @@ std::string ContactLine(const RecordedContact& c) {
   const Vec3& n = c.contact.normal;
   o << c.t_s << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << n.x() << ',' << n.y() << ','
     << n.z() << ',' << c.contact.normal_force << ',' << c.contact.deformation * 1e3 << ','
-    << c.contact.stiffness << ','
-    << (c.contact.plane == explore::Explorer::kTopPlane ? std::string("top")
-                                                        : std::to_string(c.contact.plane))
-    << ',' << c.point_sigma_m * 1e3 << ',' << StatusName(c.status) << ',' << c.surface_error_m * 1e3
-    << ',' << (c.shaft_touching ? 1 : 0) << '\n';
+    << c.contact.stiffness << ',' << PlaneName(c.contact.plane) << ',' << c.point_sigma_m * 1e3
+    << ',' << StatusName(c.status) << ',' << c.surface_error_m * 1e3 << ','
+    << (c.shaft_touching ? 1 : 0) << '\n';
   return o.str();
 }
 
@@ -145,6 +150,19 @@ std::string CoverageJson(const ExploreResult& r) {
   return o.str();
 }
 
+// A skills run's (tactus explore --skills): how each skill ended, in the script's order.
+std::string Skills(const ExploreResult& r) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "skill,line,kind,outcome,t_s,tip_x_mm,tip_y_mm,tip_z_mm\n";
+  for (const SkillEnd& e : r.skill_ends) {
+    o << e.index << ',' << e.line << ',' << (e.kind == explore::SkillKind::kMove ? "move" : "touch")
+      << ',' << explore::SkillOutcomeName(e.outcome) << ',' << e.t_s << ',' << e.tip.x() * 1e3
+      << ',' << e.tip.y() * 1e3 << ',' << e.tip.z() * 1e3 << '\n';
+  }
+  return o.str();
+}
+
 std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
   std::ostringstream o;
   o.precision(6);
@@ -178,6 +196,8 @@ std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
     << "  \"surface_error_rms_mm\": " << r.SurfaceErrorRms() * 1e3 << ",\n"
     << "  \"surface_error_max_mm\": " << r.SurfaceErrorMax() * 1e3 << ",\n"
     << "  \"coverage\": " << CoverageJson(r) << ",\n"
+    << "  \"skills_ended\": " << r.skill_ends.size() << ",\n"
+    << "  \"skill_error\": \"" << Escape(r.skill_error) << "\",\n"
     << "  \"complete_within_reach\": " << (r.complete_within_reach ? "true" : "false") << ",\n"
     << "  \"complete\": " << (r.complete ? "true" : "false") << "\n"
     << "}\n";
@@ -198,6 +218,7 @@ std::string WriteRunFolder(const std::string& dir, const RunInfo& info, const Ex
                                                             {"planes.csv", Planes(r)},
                                                             {"summary.json", SummaryJson(info, r)},
                                                             {"withdrawn.csv", Withdrawn(r)}};
+  if (!r.skill_ends.empty() || !r.skill_error.empty()) files.push_back({"skills.csv", Skills(r)});
   files.insert(files.end(), extra.begin(), extra.end());
   return WriteFilesAtomically(dir, files);
 }

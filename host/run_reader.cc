@@ -123,13 +123,15 @@ std::string ParseContactsCsv(std::istream& in, const std::string& name,
     const std::string& plane = f[column[6]];
     if (plane == "top") {
       p.plane = model::kTopPlane;
+    } else if (plane == "host") {
+      p.plane = model::kNoPlane;
     } else {
       char* end = nullptr;
       errno = 0;
       const long index = std::strtol(plane.c_str(), &end, 10);
-      if (plane.empty() || *end != '\0' || errno != 0 || index < 0 || index > 65534) {
+      if (plane.empty() || *end != '\0' || errno != 0 || index < 0 || index > 65533) {
         std::string problem = where;
-        problem += "'plane' is neither an index nor 'top': '";
+        problem += "'plane' is neither an index nor 'top' or 'host': '";
         problem += plane;
         problem += "'";
         return problem;

@@ -53,21 +53,26 @@ std::size_t WithdrawShadowed(std::vector<RecordedContact>& contacts,
   constexpr std::size_t kLoopPoints = 8;
   constexpr double kLoopGap = 0.010;  // m
   std::map<std::uint16_t, Section> sections;
+  // The sweep's planes only: the top probe's and the host's touches are no section.
+  const auto sweep_plane = [](std::uint16_t p) {
+    return p != explore::Explorer::kTopPlane && p != explore::HostMission::kHostPlane;
+  };
   for (const RecordedContact& c : contacts) {
+    if (!sweep_plane(c.contact.plane)) continue;
     Section& s = sections[c.contact.plane];
     s.points.push_back(c.contact.point.head<2>());
     s.z_low = std::fmin(s.z_low, c.contact.point.z());
     s.z_high = std::fmax(s.z_high, c.contact.point.z());
   }
   for (auto& [plane, s] : sections)
-    s.closed = plane != explore::Explorer::kTopPlane && s.points.size() >= kLoopPoints &&
-               (s.points.front() - s.points.back()).norm() < kLoopGap;
+    s.closed =
+        s.points.size() >= kLoopPoints && (s.points.front() - s.points.back()).norm() < kLoopGap;
   const double reach = o.shaft_radius + o.margin;
   std::vector<RecordedContact> kept;
   kept.reserve(contacts.size());
   for (const RecordedContact& c : contacts) {
     bool shadowed = false;
-    if (c.contact.plane != explore::Explorer::kTopPlane) {
+    if (sweep_plane(c.contact.plane)) {
       const Vec2 axis = c.tip_centre.head<2>();
       const double low = c.tip_centre.z() + o.shaft_bottom, high = c.tip_centre.z() + o.shaft_top;
       for (const auto& [plane, s] : sections) {

@@ -26,6 +26,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/explore/recovery_test.cc
   unit/explore/follow_test.cc
   unit/explore/guarded_move_test.cc
+  unit/explore/host_mission_test.cc
   unit/explore/force_loop_test.cc
   unit/explore/lean_test.cc
   unit/explore/plane_planner_test.cc
@@ -143,7 +144,7 @@ else()
                        PROPERTIES TIMEOUT 900)
 
   # The main job end to end on the simulated rig.
-  add_executable(explore_tests integration/explore_test.cc)
+  add_executable(explore_tests integration/explore_test.cc integration/host_mission_test.cc)
   target_include_directories(explore_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(explore_tests PRIVATE tactus_host_lib GTest::gtest_main tactus_build_flags)
   target_compile_definitions(explore_tests PRIVATE TACTUS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
@@ -160,7 +161,7 @@ else()
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
                  unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/live_view_test.cc unit/host/mesh_import_test.cc unit/host/config_test.cc
                  unit/host/calibrate_test.cc unit/host/teleop_test.cc unit/host/run_journal_test.cc
-                 unit/host/shadow_filter_test.cc unit/host/svg_plot_test.cc
+                 unit/host/shadow_filter_test.cc unit/host/skill_script_test.cc unit/host/svg_plot_test.cc
                  unit/host/model_topology_test.cc unit/host/surface_model_test.cc)
   target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE tactus_host_lib tactus_model tactus_report PkgConfig::ZSTD Boost::headers
@@ -208,6 +209,24 @@ else()
   add_test(NAME cli.explore_bad_planes COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--planes;0;--out;cli-planes" -DEXPECT_RC=2
            "-DEXPECT=--planes wants an integer from 1 to 96" -P ${expect})
+  # The host's mission from a script (tactus explore --skills, docs/host.md): every skill of
+  # the example ends as it should; a bad line is refused with the file and line; a skill the
+  # core refuses (out of the workspace) stops the run with its number and line.
+  add_test(NAME cli.explore_skills COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/bottle.skills;--out;${CMAKE_BINARY_DIR}/skills-run;--quiet"
+           -DEXPECT_RC=0
+           "-DEXPECT=11 of 11 skills ended: arrived, touched, missed, arrived, arrived, touched, arrived, arrived, arrived, touched, arrived.*complete, 0 planes, 3 contacts"
+           -P ${expect})
+  add_test(NAME cli.explore_skills_bad_line COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/bad_direction.skills;--out;cli-skills"
+           -DEXPECT_RC=2 "-DEXPECT=bad_direction.skills:3: a touch's direction is zero" -P ${expect})
+  file(WRITE ${CMAKE_BINARY_DIR}/far.skills "move 370 0 60\nmove 900 0 60\n")
+  add_test(NAME cli.explore_skills_refused COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--skills;${CMAKE_BINARY_DIR}/far.skills;--out;${CMAKE_BINARY_DIR}/skills-far;--quiet"
+           -DEXPECT_RC=1 "-DEXPECT=1 of 2 skills ended: arrived; stopped: the core refused skill 2 .line 2." -P ${expect})
+  add_test(NAME cli.explore_skills_qemu COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;qemu;--skills;x.skills;--out;cli-skills"
+           -DEXPECT_RC=2 "-DEXPECT=--skills runs with --rig sim or loopback" -P ${expect})
   add_test(NAME cli.explore_help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--help"
            -DEXPECT_RC=0 "-DEXPECT=Usage: tactus explore.*--object" -P ${expect})
   add_test(NAME cli.replay_missing COMMAND ${CMAKE_COMMAND}
@@ -329,12 +348,17 @@ else()
     # Crash-safe logs (issue 10): the host killed with SIGKILL mid-run loses at most the
     # last 100 ms of records, its processes end with it, and replay reads the folder;
     # run.mcap reads to within 1 s of the kill (issue 26).
+    # The host's mission over the link: the script's skills as kSkill frames to tactus-fw.
+    add_test(NAME loopback.skills COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/cap.skills;--out;${CMAKE_BINARY_DIR}/loopback-skills;--quiet"
+             -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*2 of 2 skills ended: arrived, touched.*complete, 0 planes, 1 contacts"
+             -DATTEMPTS=3 -P ${expect})
     add_test(NAME loopback.sigkill_replay
              COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/crash_safe.py
                      $<TARGET_FILE:tactus> ${CMAKE_BINARY_DIR}/loopback-killed
                      ${PROJECT_SOURCE_DIR}/tests/js)
     set_tests_properties(loopback.two_planes loopback.lose-mxt_holds loopback.late-mxt_holds
-                         loopback.lose-can_holds loopback.sigkill_replay
+                         loopback.lose-can_holds loopback.sigkill_replay loopback.skills
                          PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
     # The fault matrix (issue 10): every component x failure at every phase through the
     # drivers and the node, in lock-step; it writes its table into docs/reliability.md.

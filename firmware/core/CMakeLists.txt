@@ -12,6 +12,7 @@ add_library(tactus_core STATIC
   contact/wrench_conditioner.cc
   contact/wrench_solver.cc
   controller.cc
+  controller_config.cc
   explore/back_off.cc
   explore/escape.cc
   explore/recovery.cc
@@ -21,6 +22,7 @@ add_library(tactus_core STATIC
   explore/explorer.cc
   explore/transitions.cc
   explore/sweep_mission.cc
+  explore/host_mission.cc
   explore/explorer_config.cc
   explore/skill_configs.cc
   explore/contact_recorder.cc

@@ -10,52 +10,12 @@ namespace tactus {
 namespace {
 // A tilt measured at the start below this is the home orientation's rounding (rad).
 constexpr double kHomeTiltRad = 1e-9;
-// Tilts past this (rad, 80 degrees) are not offered: the shaft would lie along the table.
-constexpr double kMaxTiltRad = 1.3962634015954636;
 constexpr double kEnvelopeMargin = 0.002;  // m between the object's envelope and the tip's paths
 // Friction can swing across the slide by up to its size at stick and slip (the property runs'
 // rough bottles: 0.69 N at a 0.43 ratio): a step of the reading across the slide counts only
 // above that ratio times the force setpoint.
 constexpr double kCrossSlideFrictionRatio = 0.5;
 }  // namespace
-
-ControllerConfig::ControllerConfig() {
-  // First-order low-pass with a 10 ms time constant at 1 kHz: the Mini45's one-sample
-  // noise falls to about a quarter (sqrt(alpha / (2 - alpha))), while a 35 mm/s slide
-  // turns the normal by under 0.01 rad in that time.
-  conditioner.lowpass_alpha = 0.1;
-  // One-sample outliers held back: above the largest one-sample step of the simulated
-  // contacts (explore_property prints it: 2.89 N over --seed 1 --runs 5000) and of a contact made
-  // at the 80 mm/s transit speed on 50 kN/m (4 N); the torque's threshold is the force's at the
-  // tip's 100 mm. The 40 N spike of the fault matrix is held back.
-  conditioner.outlier_force_n = 8.0;
-  conditioner.outlier_torque_nm = 0.8;
-  // Thresholds above the filtered noise (about 0.013 N on |F|) and above the bias drift
-  // between re-zeroings (Fz: about 0.03 N over a 15 s plane), with debounce.
-  detector.on_threshold_n = 0.15;
-  detector.off_threshold_n = 0.08;
-  detector.debounce_on = 3;
-  detector.debounce_off = 5;
-}
-
-Status ControllerConfig::Validate() const {
-  for (Status s : {arm.Validate(), solver.Validate(), conditioner.Validate(), detector.Validate(),
-                   explorer.Validate(), teleop.Validate(), limits.Validate(), guard.Validate()}) {
-    if (s != Status::kOk) return s;
-  }
-  if (!cartesian.Valid() || !friction.Valid() || !drift_10min.allFinite() ||
-      drift_10min.minCoeff() < 0.0 || !std::isfinite(arm_cycle_s) || arm_cycle_s <= 0.0 ||
-      rezero_samples == 0 || !(sensor_period_s > 0.0) || !(force_retract_m >= 0.0) ||
-      !std::isfinite(arm_latency_s) || arm_latency_s < 0.0 || !gravity_world.allFinite() ||
-      !max_joint_speed.allFinite() || !(max_joint_speed.minCoeff() > 0.0) ||
-      !tool_orientation.allFinite() || !angular.Valid() || !(max_tilt_rad >= 0.0) ||
-      !(max_tilt_rad <= kMaxTiltRad) ||
-      !(tool_orientation * tool_orientation.transpose()).isIdentity(1e-9) ||
-      tool_orientation.determinant() < 0.0 || !arm.HasMelfaLayout()) {
-    return Status::kInvalidArgument;
-  }
-  return Status::kOk;
-}
 
 Status Controller::Configure(const ControllerConfig& config) {
   const Status s = config.Validate();
@@ -76,6 +36,12 @@ Status Controller::Configure(const ControllerConfig& config) {
   detector_ = contact::ContactDetector(config.detector);
   friction_ = contact::FrictionLearner(config.friction);
   static_cast<void>(explorer_.Configure(config_.explorer));
+  explore::HostMissionLimits host_limits;
+  host_limits.lower = config_.limits.workspace_lower;
+  host_limits.upper = config_.limits.workspace_upper;
+  host_limits.max_tilt_rad = config_.max_tilt_rad;
+  if (host_.Configure(config_.explorer, host_limits) != Status::kOk)
+    return Status::kInvalidArgument;
   if (teleop_.Configure(config_.teleop, config_.limits.workspace_lower,
                         config_.limits.workspace_upper) != Status::kOk)
     return Status::kInvalidArgument;
@@ -215,6 +181,7 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
   switch (in.command) {
     case Command::kStart:
     case Command::kStartTeleop:
+    case Command::kStartSkills:
       if (have_joints_ && !running_ && !supervisor_.tripped()) {
         motion_ = {};
         motion_.tip.position = tip_;
@@ -225,7 +192,10 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
         if (off.angle() > kHomeTiltRad) motion_.tilt.position = off.angle() * off.axis();
         commanded_ = measured_;
         teleop_mission_ = in.command == Command::kStartTeleop;
-        if (teleop_mission_) {
+        host_mission_ = in.command == Command::kStartSkills;
+        if (host_mission_) {
+          host_.Start(motion_.tilt.position);
+        } else if (teleop_mission_) {
           // The operator's mission re-zeroes once, the tip held still and free, before it
           // moves (the explorer re-zeroes before each plane).
           teleop_.Start(tip_, in.now_ns, motion_.tilt.position);
@@ -248,22 +218,25 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     case Command::kReset:
       if (supervisor_.Reset(SupervisorView(in.now_ns)) == Status::kOk) {
         stop_motion_.Clear();
-        if (teleop_mission_ || explorer_.state() == explore::State::kIdle) running_ = false;
+        if (teleop_mission_ || MissionState() == explore::State::kIdle) running_ = false;
       }
       break;
     case Command::kNone:
       break;
   }
+  if (in.skill_new && running_ && host_mission_) out.skill_offer = host_.Offer(in.skill);
   if (running_) static_cast<void>(supervisor_.Check(SupervisorView(in.now_ns)));
   if (running_ && in.arm_cycle) ArmCycle(out);
 
   out.trip = supervisor_.trip();
-  out.state = explorer_.state();
+  out.state = MissionState();
   out.tip = tip_;
   out.world_from_sensor = world_from_sensor_;
   out.wrench = wrench_;
   out.in_contact = in_contact_;
-  out.done = explorer_.done();
+  out.done = !host_mission_ && explorer_.done();
+  out.host_mission = running_ && host_mission_;
+  if (host_mission_) out.skill = host_.Report();
   out.teleop = running_ && teleop_mission_;
   out.teleop_stale = out.teleop && teleop_.stale();
   return out;
@@ -293,7 +266,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   } else {
     friction_.Advance(dt);
   }
-  if (in_contact_ && explorer_.WantsContact()) {
+  if (in_contact_ && (host_mission_ ? host_.WantsContact() : explorer_.WantsContact())) {
     contact::FusionOptions options;
     // Told the sliding direction only while the tip clearly slides: the commanded velocity's
     // part along the surface (at the last normal) above min_sliding_speed. Pressing or
@@ -332,6 +305,7 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   motion::PoseStep step;
   if (supervisor_.tripped()) {
     if (explorer_.state() != explore::State::kIdle) explorer_.Stop();
+    if (host_.state() != explore::State::kIdle) host_.Stop();
     explore::ExplorerOutputs after;
     if (stop_motion_.Update(supervisor_.trip(), motion_, ei.force, config_.force_retract_m,
                             after)) {
@@ -346,29 +320,16 @@ void Controller::ArmCycle(ControllerOutputs& out) {
                 rotation * fast_force_, dt, step);
     if (supervisor_.CheckMotion(ToolMotion(step.next)) != safety::Trip::kNone)
       generator_.Brake(motion_, dt, step);
+  } else if (host_mission_) {
+    const explore::ExplorerOutputs eo = host_.Update(ei);  // (before its trips are read)
+    if (!MissionStep(eo, host_.trapped(), host_.unlisted() > 0, rotation * fast_force_, dt, out,
+                     step))
+      host_.Stop();
   } else {
     const explore::ExplorerOutputs eo = explorer_.Update(ei);
-    if (explorer_.unlisted() > 0) {
-      supervisor_.Latch(safety::Trip::kNoTransition);
-    } else if (explorer_.trapped()) {
-      supervisor_.Latch(safety::Trip::kTrapped);
-    }
-    out.transitioned = eo.transitioned;
-    out.reason = eo.reason;
-    if (eo.record) {
-      out.contact_recorded = true;
-      out.contact = eo.contact;
-    }
-    if (eo.request_rezero) {
-      static_cast<void>(conditioner_.StartRezero(config_.rezero_samples));
-      detector_.Reset();
-      in_contact_ = false;
-    }
-    GuardedStep(eo, rotation * fast_force_, dt, step);
-    if (supervisor_.CheckMotion(ToolMotion(step.next)) != safety::Trip::kNone) {
+    if (!MissionStep(eo, explorer_.trapped(), explorer_.unlisted() > 0, rotation * fast_force_, dt,
+                     out, step))
       explorer_.Stop();
-      generator_.Brake(motion_, dt, step);
-    }
   }
   const Result<JointVector> q =
       JointsForPose(step.next.tip.position, step.next.tilt.position, commanded_);
@@ -387,6 +348,31 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   out.arm_command = commanded_;
 }
 
+bool Controller::MissionStep(const explore::ExplorerOutputs& eo, bool trapped, bool unlisted,
+                             const Vec3& force, double dt, ControllerOutputs& out,
+                             motion::PoseStep& step) {
+  if (unlisted) {
+    supervisor_.Latch(safety::Trip::kNoTransition);
+  } else if (trapped) {
+    supervisor_.Latch(safety::Trip::kTrapped);
+  }
+  out.transitioned = eo.transitioned;
+  out.reason = eo.reason;
+  if (eo.record) {
+    out.contact_recorded = true;
+    out.contact = eo.contact;
+  }
+  if (eo.request_rezero) {
+    static_cast<void>(conditioner_.StartRezero(config_.rezero_samples));
+    detector_.Reset();
+    in_contact_ = false;
+  }
+  GuardedStep(eo, force, dt, step);
+  if (supervisor_.CheckMotion(ToolMotion(step.next)) == safety::Trip::kNone) return true;
+  generator_.Brake(motion_, dt, step);
+  return false;
+}
+
 safety::MotionCheck Controller::ToolMotion(const motion::PoseState& next) const {
   safety::MotionCheck check{next.tip.position, next.tip.velocity, next.tip.acceleration};
   // The shaft's far end, at the sensor, in the orientation the tool is turned to.
@@ -398,7 +384,8 @@ safety::MotionCheck Controller::ToolMotion(const motion::PoseState& next) const 
 
 void Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force, double dt,
                              motion::PoseStep& step) {
-  const double k = guard_.PlanningStiffness(explorer_.stiffness_measured());
+  const double k = guard_.PlanningStiffness(host_mission_ ? host_.stiffness_measured()
+                                                          : explorer_.stiffness_measured());
   const Vec3& tip = motion_.tip.position;
   const Vec3 tilt = BoundedTilt(eo.tilt);
   bool limited = false;

@@ -24,7 +24,9 @@
 #include "firmware/core/contact/friction_learner.h"
 #include "firmware/core/contact/solver_config.h"
 #include "firmware/core/contact/wrench_conditioner.h"
+#include "firmware/core/controller_config.h"
 #include "firmware/core/explore/explorer.h"
+#include "firmware/core/explore/host_mission.h"
 #include "firmware/core/kinematics/arm_model.h"
 #include "firmware/core/motion/pose_generator.h"
 #include "firmware/core/safety/force_guard.h"
@@ -34,64 +36,11 @@
 
 namespace tactus {
 
-using kinematics::JointVector;
-
-struct ControllerConfig {
-  kinematics::ArmModel arm = kinematics::ArmModel::Default();
-  contact::SolverConfig solver;  // tool geometry, noise model, gates
-  contact::ConditionerConfig conditioner;
-  contact::ContactDetectorConfig detector;
-  contact::FrictionLearnerConfig friction;
-  explore::ExplorerConfig explorer;
-  teleop::TeleopConfig teleop;  // the operator's mission (Command::kStartTeleop)
-  safety::SupervisorLimits limits;
-  // The force guard (safety/force_guard.h). Its latency and brake are derived on Configure:
-  // latency = sensor_period_s + arm_cycle_s + arm_latency_s, the brake from `cartesian`.
-  safety::ForceGuardConfig guard;
-  // From a command reaching the arm to the tip moving on it: the MXT controller's delay and
-  // its servo's lag (the simulated CR800: 2 cycles of 3.5 ms and a 4 ms servo; check a real
-  // arm's filter setting, Mxt 1,1,<filter ms>, and add it).
-  double arm_latency_s = 0.011;
-  // Per Cartesian axis; the line's speed stays within the supervisor's 0.15 m/s.
-  motion::Limits cartesian{0.08, 0.8, 100.0};
-  // The sensor frame's orientation in the world at rest: the tool pointing down. A skill
-  // tilts it by a rotation vector (world frame): R = Exp(tilt) * tool_orientation.
-  Mat3 tool_orientation = Vec3(1.0, -1.0, -1.0).asDiagonal();
-  // Per axis of the tilt's rotation vector (rad/s, rad/s^2, rad/s^3), which bound the tool's
-  // angular velocity too. The tool turns about the tip centre, unguarded by the force guard
-  // (which sees the tip's motion): at 0.5 rad/s a point of the shaft 50 mm above the tip
-  // moves at 25 mm/s, the speed of a follow.
-  motion::Limits angular{0.5, 2.0, 20.0};
-  // The largest tilt a skill may command (rad): larger ones are scaled down to it. The
-  // contact solver, the gravity compensation and the world transform are checked up to it
-  // (tests/unit/sim/tilted_tool_test.cc).
-  double max_tilt_rad = 1.0471975511965976;  // 60 degrees
-  Vec3 gravity_world{0.0, 0.0, -kStandardGravity};
-  double arm_cycle_s = 0.0035;
-  // rad/s per joint: a command whose step from the last one is faster than this is not sent
-  // (a wrist turning over near a singularity, a joint at its limit taking another branch);
-  // the supervisor latches `unreachable` and the arm holds.
-  JointVector max_joint_speed = JointVector::Constant(3.0);
-  double sensor_period_s = 0.001;      // one Step per sample
-  std::uint32_t rezero_samples = 100;  // 0.1 s at 1 kHz
-  // A sensor whose six channels repeat bit for bit this many samples in a row is stuck (a
-  // sensor fault): a real sensor's noise never does that. 0 turns the check off (synthetic
-  // inputs in tests); the rig's runs and tactus-fw use 10.
-  std::uint32_t stuck_samples = 0;
-  double force_retract_m = 0.005;    // after a force-limit trip
-  double min_sliding_speed = 0.005;  // m/s along the surface to tell the solver it slides
-  // The sensor's zero drift (standard deviation after 10 min, F then T; the Mini45's by
-  // default): the solver weighs the wrench by its noise plus the drift since the last
-  // re-zeroing.
-  Vec6 drift_10min = contact::WrenchNoise::Mini45Drift10Min();
-
-  ControllerConfig();  // filter and detector defaults matched to the Mini45 at 1 kHz
-  Status Validate() const;
-};
-
 // kStart begins the exploration; kStartTeleop the operator's mission (the tip goes to
-// ControllerInputs::teleop_target through the same guard, supervisor and stop).
-enum class Command : std::uint8_t { kNone, kStart, kStop, kReset, kStartTeleop };
+// ControllerInputs::teleop_target through the same guard, supervisor and stop);
+// kStartSkills the host's mission (explore/host_mission.h: the skills in
+// ControllerInputs::skill, one at a time).
+enum class Command : std::uint8_t { kNone, kStart, kStop, kReset, kStartTeleop, kStartSkills };
 
 struct ControllerInputs {
   std::uint64_t now_ns = 0;
@@ -115,6 +64,9 @@ struct ControllerInputs {
   // The tool's tilt with it: a rotation vector off the home orientation (pointing down),
   // world frame, rad, bounded to max_tilt_rad (ExplorerOutputs::tilt).
   Vec3 teleop_tilt = Vec3::Zero();
+  // The host's mission: a skill sent this step (skill_new; a resend of the last is harmless).
+  bool skill_new = false;
+  explore::SkillCommand skill;
 };
 
 struct ControllerOutputs {
@@ -137,6 +89,10 @@ struct ControllerOutputs {
   bool done = false;
   bool teleop = false;        // the operator's mission is running
   bool teleop_stale = false;  // and its target went stale: the tip holds
+  bool host_mission = false;  // the host's mission is running: `skill` says where it is
+  explore::SkillReport skill;
+  // The answer to this step's skill (kOk taken, kBusy one runs, kInvalidArgument refused).
+  Status skill_offer = Status::kOk;
 };
 
 class Controller {
@@ -170,6 +126,7 @@ class Controller {
 
   const explore::Explorer& explorer() const { return explorer_; }
   const teleop::TeleopSkill& teleop() const { return teleop_; }
+  const explore::HostMission& host_mission() const { return host_; }
   const safety::Supervisor& supervisor() const { return supervisor_; }
   bool running() const { return running_; }
 
@@ -178,6 +135,12 @@ class Controller {
   // The explorer's motion through the force guard into the generator's next step.
   void GuardedStep(const explore::ExplorerOutputs& command, const Vec3& force, double dt,
                    motion::PoseStep& step);
+  // A mission's cycle (the plane sweep's or the host's): its trips latched, its events and
+  // contacts out, its motion guarded and checked; false when the check refused the step (the
+  // generator brakes: the mission is to stop).
+  bool MissionStep(const explore::ExplorerOutputs& eo, bool trapped, bool unlisted,
+                   const Vec3& force, double dt, ControllerOutputs& out, motion::PoseStep& step);
+  explore::State MissionState() const { return host_mission_ ? host_.state() : explorer_.state(); }
   // A skill's tilt, scaled down to max_tilt_rad.
   Vec3 BoundedTilt(const Vec3& tilt) const;
   safety::SupervisorInputs SupervisorView(std::uint64_t now) const;
@@ -191,6 +154,8 @@ class Controller {
   explore::Explorer explorer_;
   teleop::TeleopSkill teleop_;
   bool teleop_mission_ = false;
+  explore::HostMission host_;
+  bool host_mission_ = false;
   safety::Supervisor supervisor_;
   safety::ForceGuard guard_;
   std::uint32_t guard_limited_ = 0;

@@ -88,7 +88,9 @@ void FwNode::Tick(std::uint64_t now_ns) {
     have_command_ = true;
   }
   const bool event = out.transitioned || out.contact_recorded || out.trip != last_.trip ||
-                     out.done != last_.done || out.state != last_.state;
+                     out.done != last_.done || out.state != last_.state ||
+                     out.skill.taken != last_.skill.taken || out.skill.ended != last_.skill.ended ||
+                     out.skill.refused != last_.skill.refused;
   const bool pose = ++since_pose_ >= config_.pose_every;
   if (pose) since_pose_ = 0;
   if (event || pose) SendTelemetry(out, pose || event);
@@ -113,6 +115,10 @@ void FwNode::TakeLink(ControllerInputs& in) {
 }
 
 void FwNode::Handle(const link::Frame& frame, ControllerInputs& in) {
+  if (frame.type == link::FrameType::kSkill) {
+    HandleSkill(frame, in);
+    return;
+  }
   if (frame.type != link::FrameType::kCommand) {
     ++counters_.rejected;
     last_rejected_ = true;
@@ -136,6 +142,28 @@ void FwNode::Handle(const link::Frame& frame, ControllerInputs& in) {
   if (c.quit) quit_ = true;
 }
 
+// The host's mission's next skill: its layout checked here, its bounds by the mission (which
+// refuses one out of the workspace, past the largest tilt or travel, or out of sequence). It
+// does not feed the link watchdog: the commands do.
+void FwNode::HandleSkill(const link::Frame& frame, ControllerInputs& in) {
+  link::SkillMessage m;
+  if (link::Decode(frame.payload.data(), frame.length, m) != Status::kOk) {
+    ++counters_.rejected;
+    last_rejected_ = true;
+    return;
+  }
+  ++counters_.skills;
+  in.skill_new = true;
+  in.skill.sequence = m.sequence;
+  in.skill.kind = static_cast<explore::SkillKind>(m.kind);
+  const auto d = [](float x) { return static_cast<double>(x); };
+  const Vec3 v(d(m.vector[0]), d(m.vector[1]), d(m.vector[2]));
+  in.skill.target = in.skill.kind == explore::SkillKind::kMove ? v : Vec3(Vec3::Zero());
+  in.skill.direction = in.skill.kind == explore::SkillKind::kTouch ? v : Vec3(Vec3::Zero());
+  in.skill.tilt = Vec3(d(m.tilt[0]), d(m.tilt[1]), d(m.tilt[2]));
+  in.skill.travel = static_cast<double>(m.travel);
+}
+
 void FwNode::SendTelemetry(const ControllerOutputs& out, bool pose) {
   link::Telemetry t;
   t.now_ns = now_ns_;
@@ -144,6 +172,12 @@ void FwNode::SendTelemetry(const ControllerOutputs& out, bool pose) {
                                        (config_.realtime ? link::kHealthRealtime : 0) |
                                        (last_rejected_ ? link::kHealthRejected : 0));
   t.rejected = static_cast<std::uint8_t>(counters_.rejected);
+  t.skill_flags = static_cast<std::uint8_t>((out.host_mission ? link::kSkillRuns : 0) |
+                                            (out.skill.any_taken ? link::kSkillTaken : 0));
+  t.skill_taken = out.skill.taken;
+  t.skill_ended = out.skill.ended;
+  t.skill_outcome = static_cast<std::uint8_t>(out.skill.outcome);
+  t.skills_refused = static_cast<std::uint8_t>(out.skill.refused);
   t.outputs = ToWire(out, pose);
   std::uint8_t payload[link::kMaxPayload];
   Send(link::FrameType::kTelemetry, payload, link::Encode(t, payload));

@@ -9,7 +9,8 @@
 //   2. every arm cycle (3.5 ms), the MXT driver's Cycle with the command the controller
 //      computed on the previous arm cycle: the reply's joints, the driver's status (a
 //      refused command, or the link lost after its missed replies) go to the controller;
-//   3. the host link's waiting frames: commands (start, stop, reset), the force limit
+//   3. the host link's waiting frames: commands (start, stop, reset, the host's mission), the
+//      host mission's skills (common/fw_messages.h's kSkill), the force limit
 //      (bounds-checked by the supervisor: lowered or raised up to its compiled maximum,
 //      never beyond), summary and quit requests; any valid command feeds the link
 //      watchdog;
@@ -50,6 +51,7 @@ struct FwNodeCounters {
   std::uint32_t arm_replies = 0;     // cycles with fresh joints
   std::uint32_t commands = 0;        // valid host commands
   std::uint32_t rejected = 0;        // host commands rejected (layout or limit)
+  std::uint32_t skills = 0;          // host skill frames whose layout was good
   std::uint32_t link_corrupt = 0;    // frames that failed the framing checks
   std::uint32_t telemetry = 0;       // telemetry frames sent
   std::uint32_t telemetry_busy = 0;  // telemetry the port refused (dropped)
@@ -73,6 +75,7 @@ class FwNode {
  private:
   void TakeLink(ControllerInputs& in);
   void Handle(const link::Frame& frame, ControllerInputs& in);
+  void HandleSkill(const link::Frame& frame, ControllerInputs& in);
   void SendTelemetry(const ControllerOutputs& out, bool pose);
   void SendSummary();
   void Send(link::FrameType type, const std::uint8_t* payload, std::size_t length);

@@ -132,7 +132,7 @@ std::string BuildModel(const std::vector<SurfacePoint>& contacts, const LoftOpti
   std::map<int, std::vector<const SurfacePoint*>> by_plane;
   std::vector<double> top_z;
   for (const SurfacePoint& c : contacts) {
-    if (!c.point.allFinite() || !c.normal.allFinite()) continue;
+    if (!c.point.allFinite() || !c.normal.allFinite() || c.plane == kNoPlane) continue;
     if (c.plane == kTopPlane) {
       top_z.push_back(c.point.z());
     } else {

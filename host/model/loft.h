@@ -21,11 +21,14 @@
 namespace tactus::host::model {
 
 inline constexpr int kTopPlane = -1;
+// A contact of no plane (the host's mission's touches, explore/host_mission.h): in the surface
+// model, not in a contour nor in the cap's height.
+inline constexpr int kNoPlane = -2;
 
 struct SurfacePoint {
   Vec3 point = Vec3::Zero();    // m, world
   Vec3 normal = Vec3::UnitZ();  // the object's outward normal, world
-  int plane = 0;                // exploration plane index, or kTopPlane
+  int plane = 0;                // exploration plane index, kTopPlane or kNoPlane
 };
 
 struct LoftOptions {

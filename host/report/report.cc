@@ -83,7 +83,8 @@ const char* StateColour(const std::string& state) {
       {"reacquire", "#f39c12"},    {"search", "#d35400"},      {"back_off", "#c0392b"},
       {"escape", "#e74c3c"},       {"top_move", "#3498db"},    {"top_press", "#1abc9c"},
       {"dwell", "#48c9b0"},        {"close_plane", "#6c3483"}, {"top_transit", "#a569bd"},
-      {"top_rezero", "#95a5a6"},   {"retract", "#5b2c6f"},     {"done", "#2c3e50"}};
+      {"top_rezero", "#95a5a6"},   {"retract", "#5b2c6f"},     {"await", "#7f8c8d"},
+      {"done", "#2c3e50"}};
   const auto it = colours.find(state);
   return it == colours.end() ? "#95a5a6" : it->second;
 }

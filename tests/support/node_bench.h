@@ -50,6 +50,7 @@ struct NodeBench {
   double worst_contact_error_m = 0.0;
   link::PilSummary summary;
   bool start = true;  // the heartbeat asks to start until the exploration runs
+  Command start_command = Command::kStart;  // or kStartSkills: the host's mission
 
   // The cylinder at 450, 0 mm; the devices' start-up and the exploration's start. False
   // when something did not come up.
@@ -73,6 +74,13 @@ struct NodeBench {
     std::uint8_t payload[link::kMaxPayload], frame[link::kMaxFrameBytes];
     const std::size_t n = link::EncodeFrame(link::FrameType::kCommand, sequence++, payload,
                                             link::Encode(c, payload), frame);
+    static_cast<void>(link_pipe.b.Send(frame, n));
+  }
+
+  void SendSkill(const link::SkillMessage& m) {
+    std::uint8_t payload[link::kMaxPayload], frame[link::kMaxFrameBytes];
+    const std::size_t n = link::EncodeFrame(link::FrameType::kSkill, sequence++, payload,
+                                            link::Encode(m, payload), frame);
     static_cast<void>(link_pipe.b.Send(frame, n));
   }
 
@@ -115,7 +123,7 @@ struct NodeBench {
     TakeTelemetry();
     if (now_ns % 20'000'000 == 0) {
       link::LinkCommand c;
-      if (start) c.command = static_cast<std::uint8_t>(Command::kStart);
+      if (start) c.command = static_cast<std::uint8_t>(start_command);
       SendCommand(c);
     }
     now_ns += 1'000'000;

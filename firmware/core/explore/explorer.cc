@@ -6,17 +6,6 @@
 #include "firmware/core/explore/transitions.h"
 
 namespace tactus::explore {
-namespace {
-
-// The commanded motion has stopped: a plan's end (pinned at zero) or a brake's (rounding
-// of ~1e-17 m/s left). The step before a jerk-limited stop still moves at ~6e-4 m/s, so
-// any threshold between those picks the same step on every platform (the host/target
-// equivalence rests on it); 1e-11 m/s is also below the generator's rest (1e-9 of 0.08).
-bool AtRest(const ExplorerInputs& in) {
-  return in.commanded_velocity.norm() < 1e-11 && in.commanded_tilt_velocity.norm() < 1e-11;
-}
-
-}  // namespace
 
 Status Explorer::Configure(const ExplorerConfig& config) {
   const Status s = config.Validate();
@@ -159,6 +148,7 @@ void Explorer::UpdateState(const ExplorerInputs& in, ExplorerOutputs& out) {
   }
   switch (state_) {
     case State::kIdle:
+    case State::kAwait:  // (the host's mission's, explore/host_mission.h)
     case State::kDone:
       out.mode = MotionMode::kHold;
       break;

@@ -24,7 +24,7 @@ constexpr StateSet kPlane =
 constexpr StateSet kWayOut = Of(S::kBackOff, S::kEscape);
 
 constexpr Transition kTable[] = {
-    {kAnyState, E::kStart, Of(S::kTransit), R::kStarted},
+    {kAnyState, E::kStart, Of(S::kTransit, S::kAwait), R::kStarted},
     {kAnyState, E::kStop, Of(S::kIdle), R::kStopped},
     // Transits and re-zeros.
     {Of(S::kTransit), E::kArrived, Of(S::kRezero), R::kArrived},
@@ -69,6 +69,15 @@ constexpr Transition kTable[] = {
     {Of(S::kBackOff), E::kBackedOff, Of(S::kRezero) | kPlanned, R::kBackedOff},
     {Of(S::kBackOff), E::kLeanOut, Of(S::kTransit), R::kLeanOut},
     {Of(S::kEscape), E::kEscaped, kPlanned, R::kEscaped},
+    // The host's mission (explore/host_mission.h): each skill the host sends begins in await
+    // and ends there (a move arrived, a touch missed or backed off after its contact).
+    {Of(S::kAwait), E::kCommanded, Of(S::kTransit, S::kRezero), R::kCommanded},
+    {Of(S::kTransit), E::kArrived, Of(S::kAwait), R::kArrived},
+    {Of(S::kGuardedMove), E::kMaxTravel, Of(S::kAwait), R::kMaxTravel},
+    {Of(S::kPress), E::kForceReached, Of(S::kDwell), R::kForceReached},
+    {Of(S::kDwell), E::kTouched, Of(S::kBackOff), R::kTouched},
+    {Of(S::kDwell), E::kContactLost, Of(S::kBackOff), R::kContactLost},
+    {Of(S::kBackOff), E::kBackedOff, Of(S::kAwait), R::kBackedOff},
 };
 
 }  // namespace

@@ -38,6 +38,8 @@ const char* StateName(State s) {
       return "top_rezero";
     case State::kRetract:
       return "retract";
+    case State::kAwait:
+      return "await";
     case State::kDone:
       return "done";
   }
@@ -100,6 +102,10 @@ const char* ReasonName(Reason r) {
       return "next_plane";
     case Reason::kNoTransition:
       return "no_transition";
+    case Reason::kCommanded:
+      return "commanded";
+    case Reason::kTouched:
+      return "touched";
   }
   return "unknown";
 }
@@ -158,6 +164,10 @@ const char* EventName(Event e) {
       return "escaped";
     case Event::kTrapped:
       return "trapped";
+    case Event::kCommanded:
+      return "commanded";
+    case Event::kTouched:
+      return "touched";
   }
   return "unknown";
 }

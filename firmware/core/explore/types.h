@@ -47,6 +47,7 @@ enum class State : std::uint8_t {
   kTopTransit,   // position moves through waypoints over a top point
   kTopRezero,    // the re-zero before a top touch
   kRetract,      // the way up at the end of the run
+  kAwait,        // the host's mission (explore/host_mission.h): holding for its next skill
   kDone,
 };
 
@@ -78,6 +79,8 @@ enum class Reason : std::uint8_t {
   kLeanOut,        // out of reach upright: the plane tried again with the shaft leaning out
   kNextPlane,      // a closed plane's next one planned
   kNoTransition,   // an event the transition table does not list: stopped (a defect)
+  kCommanded,      // the host's mission began a skill it sent
+  kTouched,        // a host-commanded touch held its contact and recorded it
 };
 
 // What happened, as a skill or the sweep reports it. With the state it happened in and the
@@ -110,6 +113,8 @@ enum class Event : std::uint8_t {
   kLeanOut,            // a plane out of reach upright, tried again leaning out
   kEscaped,            // an escape got out
   kTrapped,            // every way out ran into something
+  kCommanded,          // the host sent a skill and the mission accepted it
+  kTouched,            // a touch's dwell done, its contact recorded
 };
 
 const char* StateName(State s);
@@ -148,6 +153,14 @@ struct ExplorerInputs {
   double force_step_n = 0.0;
   double force_step_s = 0.001;
 };
+
+// The commanded motion has stopped: a plan's end (pinned at zero) or a brake's (rounding
+// of ~1e-17 m/s left). The step before a jerk-limited stop still moves at ~6e-4 m/s, so
+// any threshold between those picks the same step on every platform (the host/target
+// equivalence rests on it); 1e-11 m/s is also below the generator's rest (1e-9 of 0.08).
+inline bool AtRest(const ExplorerInputs& in) {
+  return in.commanded_velocity.norm() < 1e-11 && in.commanded_tilt_velocity.norm() < 1e-11;
+}
 
 // The tool's pose on a transit's waypoint or on the path it came by: the tip centre, the tool's
 // tilt there (a rotation vector, world; zero upright), and the lean's unwrapped azimuth it

@@ -4,6 +4,7 @@
 #include "common/fw_messages.h"
 
 #include <cmath>
+#include <utility>
 
 #include "common/can_datagram.h"
 #include "common/host_link.h"
@@ -47,8 +48,14 @@ TEST(FwMessages, MalformedCommandsAreRejected) {
   EXPECT_EQ(Decode(long_one, sizeof long_one, d), Status::kCorrupt);
   const std::uint8_t unknown_flag[] = {0x00, 0x08, 0x00, 0x00, 0x00, 0x00};
   EXPECT_EQ(Decode(unknown_flag, sizeof unknown_flag, d), Status::kCorrupt);
+  // 4 (the operator's mission) is not a link command; 6 is past the last.
   const std::uint8_t bad_command[] = {0x04, 0x00, 0x00, 0x00, 0x00, 0x00};
   EXPECT_EQ(Decode(bad_command, sizeof bad_command, d), Status::kInvalidArgument);
+  const std::uint8_t past_last[] = {0x06, 0x00, 0x00, 0x00, 0x00, 0x00};
+  EXPECT_EQ(Decode(past_last, sizeof past_last, d), Status::kInvalidArgument);
+  const std::uint8_t skills[] = {0x05, 0x00, 0x00, 0x00, 0x00, 0x00};
+  EXPECT_EQ(Decode(skills, sizeof skills, d), Status::kOk);
+  EXPECT_EQ(d.command, 5);
   const std::uint8_t nan_limit[] = {0x00, 0x02, 0x7F, 0xC0, 0x00, 0x00};
   EXPECT_EQ(Decode(nan_limit, sizeof nan_limit, d), Status::kInvalidArgument);
   const std::uint8_t inf_limit[] = {0x00, 0x02, 0x7F, 0x80, 0x00, 0x00};
@@ -59,14 +66,20 @@ TEST(FwMessages, MalformedCommandsAreRejected) {
 }
 
 TEST(FwMessages, TelemetryGoldenBytes) {
-  // now 0x0102030405060708 ns, health sensor|arm, 2 rejected; outputs: no flags, state 5,
+  // now 0x0102030405060708 ns, health sensor|arm, 2 rejected; the host's mission running with
+  // skill 0x0304 taken, 0x0303 ended touched (3), 1 refused; outputs: no flags, state 5,
   // reason 1, trip 0.
-  const std::uint8_t golden[] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07,
-                                 0x08, 0x03, 0x02, 0x00, 0x05, 0x01, 0x00};
+  const std::uint8_t golden[] = {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x03, 0x02, 0x03,
+                                 0x03, 0x04, 0x03, 0x03, 0x03, 0x01, 0x00, 0x05, 0x01, 0x00};
   Telemetry t;
   t.now_ns = 0x0102030405060708ULL;
   t.health = kHealthSensor | kHealthArm;
   t.rejected = 2;
+  t.skill_flags = kSkillRuns | kSkillTaken;
+  t.skill_taken = 0x0304;
+  t.skill_ended = 0x0303;
+  t.skill_outcome = 3;
+  t.skills_refused = 1;
   t.outputs.state = 5;
   t.outputs.reason = 1;
   std::uint8_t out[kMaxPayload];
@@ -76,6 +89,11 @@ TEST(FwMessages, TelemetryGoldenBytes) {
   ASSERT_EQ(Decode(golden, sizeof golden, d), Status::kOk);
   EXPECT_EQ(d.now_ns, t.now_ns);
   EXPECT_EQ(d.health, t.health);
+  EXPECT_EQ(d.skill_flags, t.skill_flags);
+  EXPECT_EQ(d.skill_taken, 0x0304);
+  EXPECT_EQ(d.skill_ended, 0x0303);
+  EXPECT_EQ(d.skill_outcome, 3);
+  EXPECT_EQ(d.skills_refused, 1);
   EXPECT_EQ(d.outputs.state, 5);
   // With a contact and the pose: a round trip.
   t.outputs.contact_recorded = true;
@@ -88,20 +106,66 @@ TEST(FwMessages, TelemetryGoldenBytes) {
   EXPECT_EQ(d.outputs.contact.point[0], 0.45F);
   EXPECT_EQ(d.outputs.contact.plane, 7);
   EXPECT_EQ(d.outputs.tip[2], 0.3F);
-  // Malformed: short, a cut contact, an unknown health bit.
-  EXPECT_EQ(Decode(out, 9, d), Status::kCorrupt);
+  // Malformed: short, a cut contact, an unknown health bit, skill flag or outcome.
+  EXPECT_EQ(Decode(out, 16, d), Status::kCorrupt);
   EXPECT_EQ(Decode(out, n - 1, d), Status::kCorrupt);
+  for (const auto& [at, value] :
+       {std::pair<std::size_t, std::uint8_t>{8, 0x10}, {10, 0x04}, {15, 0x09}}) {
+    std::uint8_t bad[sizeof golden];
+    for (std::size_t i = 0; i < sizeof golden; ++i) bad[i] = golden[i];
+    bad[at] = value;
+    EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kCorrupt) << at;
+  }
+}
+
+TEST(FwMessages, SkillGoldenBytes) {
+  // Skill 0x0102, a touch (2) along (0, 1, 0) for 0.05 m (0x3D4CCCCD), big-endian.
+  const std::uint8_t golden[] = {
+      0x01, 0x02, 0x02,                                                        // sequence, kind
+      0x00, 0x00, 0x00, 0x00, 0x3F, 0x80, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // direction
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // tilt
+      0x3D, 0x4C, 0xCC, 0xCD};                                                 // travel
+  static_assert(sizeof golden == kSkillMessageBytes);
+  SkillMessage m;
+  m.sequence = 0x0102;
+  m.kind = 2;
+  m.vector = {0.0F, 1.0F, 0.0F};
+  m.travel = 0.05F;
+  std::uint8_t out[kMaxPayload];
+  ASSERT_EQ(Encode(m, out), sizeof golden);
+  for (std::size_t i = 0; i < sizeof golden; ++i) EXPECT_EQ(out[i], golden[i]) << i;
+  SkillMessage d;
+  ASSERT_EQ(Decode(golden, sizeof golden, d), Status::kOk);
+  EXPECT_EQ(d.sequence, 0x0102);
+  EXPECT_EQ(d.kind, 2);
+  EXPECT_EQ(d.vector[1], 1.0F);
+  EXPECT_EQ(d.travel, 0.05F);
+  // Malformed: a wrong length, an unknown kind, a field not finite.
+  EXPECT_EQ(Decode(golden, sizeof golden - 1, d), Status::kCorrupt);
   std::uint8_t bad[sizeof golden];
   for (std::size_t i = 0; i < sizeof golden; ++i) bad[i] = golden[i];
-  bad[8] = 0x10;
-  EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kCorrupt);
+  bad[2] = 3;
+  EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kInvalidArgument);
+  bad[2] = 0;
+  EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kInvalidArgument);
+  bad[2] = 1;
+  bad[15] = 0x7F;  // tilt x: NaN
+  bad[16] = 0xC0;
+  EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kInvalidArgument);
+  for (std::size_t i = 0; i < sizeof golden; ++i) bad[i] = golden[i];
+  bad[27] = 0x7F;  // travel: +Inf
+  bad[28] = 0x80;
+  bad[29] = 0x00;
+  bad[30] = 0x00;
+  EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kInvalidArgument);
 }
 
 TEST(FwMessages, FrameTypesForTheFirmwareAreKnown) {
   EXPECT_TRUE(KnownType(0x10));
   EXPECT_TRUE(KnownType(0x11));
+  EXPECT_TRUE(KnownType(0x12));
   EXPECT_FALSE(KnownType(0x04));
-  EXPECT_FALSE(KnownType(0x12));
+  EXPECT_FALSE(KnownType(0x13));
   std::uint8_t payload[kLinkCommandBytes] = {};
   std::uint8_t frame[kMaxFrameBytes];
   const std::size_t n = EncodeFrame(FrameType::kCommand, 9, payload, sizeof payload, frame);
@@ -110,7 +174,7 @@ TEST(FwMessages, FrameTypesForTheFirmwareAreKnown) {
   for (std::size_t i = 0; i < n; ++i) last = d.Push(frame[i]);
   ASSERT_EQ(last, Status::kOk);
   EXPECT_EQ(d.frame().type, FrameType::kCommand);
-  frame[2] = 0x12;  // an unknown type: dropped
+  frame[2] = 0x13;  // an unknown type: dropped
   FrameDecoder e;
   for (std::size_t i = 0; i < n; ++i) last = e.Push(frame[i]);
   EXPECT_NE(last, Status::kOk);

@@ -40,7 +40,7 @@ TEST(RunReader, BadContactsNameTheFileLineAndProblem) {
   EXPECT_EQ(Parse("1.5,450,2,12,1,1,0,1.6,0.7,2000,3,2,ok,0.05,0\n", p),
             "c.csv:2: the normal is not a unit vector");
   EXPECT_EQ(Parse("1.5,450,2,12,1,0,0,1.6,0.7,2000,side,2,ok,0.05,0\n", p),
-            "c.csv:2: 'plane' is neither an index nor 'top': 'side'");
+            "c.csv:2: 'plane' is neither an index nor 'top' or 'host': 'side'");
   EXPECT_EQ(Parse("1.5,4e9,2,12,1,0,0,1.6,0.7,2000,1,2,ok,0.05,0\n", p),
             "c.csv:2: a point beyond a kilometre");
   EXPECT_EQ(Parse("", p), "c.csv: no contacts");

@@ -95,6 +95,60 @@ TEST(FwNode, LinkCommandsAreBoundsChecked) {
   });
 }
 
+// The host's mission over the link: a move over the cylinder and a touch on its top, each
+// sent with every heartbeat until the telemetry reports it ended; a skill frame of a bad
+// layout is rejected like a bad command, and one out of the workspace is refused by the
+// mission (the telemetry counts it).
+TEST(FwNode, TheHostsMissionRunsItsSkillsOverTheLink) {
+  static std::optional<Bench> bench;
+  bench.emplace();
+  Bench& b = *bench;
+  b.start_command = Command::kStartSkills;
+  ASSERT_TRUE(b.Begin());
+  EXPECT_EQ(b.last.outputs.state, static_cast<std::uint8_t>(explore::State::kAwait));
+  EXPECT_NE(b.last.skill_flags & link::kSkillRuns, 0);
+  const std::uint32_t rejected = b.node->counters().rejected;
+  link::SkillMessage bad;
+  bad.kind = 7;
+  b.SendSkill(bad);
+  link::SkillMessage far;
+  far.sequence = 1;
+  far.vector = {2.0F, 0.0F, 0.1F};  // beyond the workspace box
+  b.SendSkill(far);
+  for (int i = 0; i < 30; ++i) b.Tick();
+  EXPECT_EQ(b.node->counters().rejected, rejected + 1);
+  EXPECT_EQ(b.last.skills_refused, 1);
+  EXPECT_EQ(b.last.skill_flags & link::kSkillTaken, 0);
+  link::SkillMessage skills[2];
+  skills[0].sequence = 1;
+  skills[0].kind = static_cast<std::uint8_t>(explore::SkillKind::kMove);
+  skills[0].vector = {0.45F, 0.0F, 0.145F};  // 15 mm over the cylinder's top (120 mm)
+  skills[1].sequence = 2;
+  skills[1].kind = static_cast<std::uint8_t>(explore::SkillKind::kTouch);
+  skills[1].vector = {0.0F, 0.0F, -1.0F};
+  skills[1].travel = 0.05F;
+  std::uint8_t outcomes[2] = {};
+  for (int k = 0; k < 2; ++k) {
+    const std::uint16_t seq = skills[k].sequence;
+    for (int i = 0; i < 15'000; ++i) {
+      if (i % 20 == 0) b.SendSkill(skills[k]);
+      b.Tick();
+      if (b.last.outputs.trip != 0) break;
+      if ((b.last.skill_flags & link::kSkillTaken) != 0 && b.last.skill_ended == seq &&
+          b.last.outputs.state == static_cast<std::uint8_t>(explore::State::kAwait))
+        break;
+    }
+    outcomes[k] = b.last.skill_outcome;
+  }
+  EXPECT_EQ(outcomes[0], static_cast<std::uint8_t>(explore::SkillOutcome::kArrived));
+  EXPECT_EQ(outcomes[1], static_cast<std::uint8_t>(explore::SkillOutcome::kTouched));
+  EXPECT_EQ(b.last.outputs.trip, 0);
+  EXPECT_EQ(b.contacts, 1U);
+  EXPECT_LT(b.worst_contact_error_m, 0.3e-3);
+  EXPECT_GT(b.node->counters().skills, 2U);  // each sent again until it ended
+  EXPECT_LT(b.peer->truth().max_force_n, 4.0);
+}
+
 // Lost or late replies: the driver goes offline after its missed cycles, the controller
 // latches an arm timeout within two arm cycles of that, and the arm holds: the simulated
 // controller never sees a jump and the arm comes to rest.
