@@ -20,6 +20,7 @@ add_library(tactus_core STATIC
   explore/lean.cc
   explore/route.cc
   explore/explorer.cc
+  explore/explorer_contact.cc
   explore/transitions.cc
   explore/sweep_mission.cc
   explore/host_mission.cc
