@@ -3,7 +3,7 @@
 //
 // Frame (big-endian fields, docs/host_link.md):
 //   0       0xA5                     sync
-//   1       version                  kHostLinkVersion (1)
+//   1       version                  kHostLinkVersion (2; 1 before the host's mission)
 //   2       type                     FrameType
 //   3       sequence                 per sender, +1 per frame, wrapping at 256
 //   4       length                   payload bytes, 0..kMaxPayload
@@ -23,7 +23,7 @@
 namespace tactus::link {
 
 inline constexpr std::uint8_t kSync = 0xA5;
-inline constexpr std::uint8_t kHostLinkVersion = 1;
+inline constexpr std::uint8_t kHostLinkVersion = 2;
 inline constexpr std::size_t kMaxPayload = 200;
 inline constexpr std::size_t kHeaderBytes = 5;
 inline constexpr std::size_t kMaxFrameBytes = kHeaderBytes + kMaxPayload + 2;

@@ -224,7 +224,9 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     case Command::kNone:
       break;
   }
-  if (in.skill_new && running_ && host_mission_) out.skill_offer = host_.Offer(in.skill);
+  // (Not after a trip: the mission has stopped, and a refusal would hide the trip's cause.)
+  if (in.skill_new && running_ && host_mission_ && !supervisor_.tripped())
+    out.skill_offer = host_.Offer(in.skill);
   if (running_) static_cast<void>(supervisor_.Check(SupervisorView(in.now_ns)));
   if (running_ && in.arm_cycle) ArmCycle(out);
 

@@ -26,13 +26,13 @@ TEST(HostLink, CrcIsCcittFalse) {
 
 TEST(HostLink, GoldenFrames) {
   std::uint8_t out[kMaxFrameBytes];
-  const std::uint8_t empty[] = {0xa5, 0x01, 0x03, 0x07, 0x00, 0x32, 0xb3};
+  const std::uint8_t empty[] = {0xa5, 0x02, 0x03, 0x07, 0x00, 0xa9, 0x6f};
   ASSERT_EQ(EncodeFrame(FrameType::kPilSummary, 7, nullptr, 0, out), sizeof empty);
   for (std::size_t i = 0; i < sizeof empty; ++i) EXPECT_EQ(out[i], empty[i]);
 
   // A summary: planes 3, given up 1, top contacts 5, trips 0x0102, trip 4, 2000 N/m, done.
-  const std::uint8_t summary[] = {0xa5, 0x01, 0x03, 0x2a, 0x0b, 0x03, 0x01, 0x05, 0x01,
-                                  0x02, 0x04, 0x44, 0xfa, 0x00, 0x00, 0x01, 0xe1, 0x14};
+  const std::uint8_t summary[] = {0xa5, 0x02, 0x03, 0x2a, 0x0b, 0x03, 0x01, 0x05, 0x01,
+                                  0x02, 0x04, 0x44, 0xfa, 0x00, 0x00, 0x01, 0x02, 0x31};
   PilSummary s;
   s.planes_closed = 3;
   s.planes_given_up = 1;
@@ -125,9 +125,9 @@ TEST(HostLink, BadFramesAreDroppedAndTheNextOneIsFound) {
   bad[6] ^= 0x10;
   EXPECT_EQ(Feed(d, bad, n, frames), Status::kCorrupt);
   // A wrong version, an unknown type, a length over the maximum.
-  const std::uint8_t version[] = {0xa5, 0x02};
-  const std::uint8_t type[] = {0xa5, 0x01, 0x7f};
-  const std::uint8_t length[] = {0xa5, 0x01, 0x01, 0x00, 0xff};
+  const std::uint8_t version[] = {0xa5, 0x01};  // version 1: before the host's mission
+  const std::uint8_t type[] = {0xa5, 0x02, 0x7f};
+  const std::uint8_t length[] = {0xa5, 0x02, 0x01, 0x00, 0xff};
   EXPECT_EQ(Feed(d, version, sizeof version, frames), Status::kCorrupt);
   EXPECT_EQ(Feed(d, type, sizeof type, frames), Status::kCorrupt);
   EXPECT_EQ(Feed(d, length, sizeof length, frames), Status::kCorrupt);
