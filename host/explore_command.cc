@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hal/harness/exploration_scene.h"
@@ -258,8 +260,9 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   const std::string no_model =
       MakeModelFiles(ModelPoints(result), &scene, ModelOptionsFrom(config), model);
   if (!no_model.empty()) {
+    // model.files holds the surface model's alone, when it could be made (surface.stl,
+    // surface_metrics.json).
     std::cerr << "tactus explore: no model: " << no_model << "\n";
-    model.files.clear();
   }
   if (model.has_coverage) {
     const model::Coverage& c = model.coverage;
@@ -294,6 +297,13 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     const std::string report = report::WriteReport(out_dir, out_dir);
     if (!report.empty()) return Fail("the report: " + report);
   }
+  if (model.has_surface_metrics) {
+    const model::Metrics& m = model.surface_metrics;
+    std::cerr << "tactus explore: the surface model alone (surface.stl): chamfer " << m.chamfer_mm
+              << " mm, hausdorff " << m.hausdorff_mm << " mm, volume error " << m.volume_error_pct
+              << " %, F-score at 1 mm " << m.fscore_1mm << ", at 5 mm " << m.fscore_5mm
+              << (m.watertight ? "" : ", NOT WATERTIGHT") << "\n";
+  }
   if (model.has_metrics) {
     const model::Metrics& m = model.metrics;
     std::cerr << "tactus explore: model " << (m.watertight ? "watertight" : "NOT WATERTIGHT")
@@ -303,10 +313,22 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
               << m.true_genus << ")\n";
   }
   if (options.skills != nullptr) {
+    // How many ended each way, in the order the ways first came (skills.csv has each).
+    std::vector<std::pair<explore::SkillOutcome, int>> ways;
+    for (const SkillEnd& e : result.skill_ends) {
+      auto it = std::find_if(ways.begin(), ways.end(),
+                             [&](const auto& w) { return w.first == e.outcome; });
+      if (it == ways.end()) {
+        ways.emplace_back(e.outcome, 1);
+      } else {
+        ++it->second;
+      }
+    }
     std::cerr << "tactus explore: " << result.skill_ends.size() << " of " << script.size()
               << " skills ended";
-    for (const SkillEnd& e : result.skill_ends)
-      std::cerr << (e.index == 1 ? ": " : ", ") << explore::SkillOutcomeName(e.outcome);
+    for (std::size_t i = 0; i < ways.size(); ++i)
+      std::cerr << (i == 0 ? ": " : ", ") << ways[i].second << " "
+                << explore::SkillOutcomeName(ways[i].first);
     std::cerr << (result.skill_error.empty() ? "" : "; stopped: " + result.skill_error) << "\n";
   }
   std::cerr << "tactus explore: " << (result.complete ? "complete" : "INCOMPLETE") << ", "

@@ -138,6 +138,28 @@ std::string MetricsJson(const model::Metrics& m, const model::Metrics* surface) 
   return o.str();
 }
 
+namespace {
+
+// surface.stl and, with a truth, surface_metrics.json (metrics.json's keys, of the surface
+// model's mesh) for a run whose loft cannot be built.
+std::string SurfaceOnlyFiles(const sim::Scene* truth, const ModelFileOptions& options,
+                             ModelOutputs& out) {
+  std::string bytes;
+  std::string problem = model::ExportMesh(out.surface, model::MeshFormat::kStl, bytes);
+  if (!problem.empty()) return problem;
+  out.files.emplace_back("surface.stl", std::move(bytes));
+  if (truth == nullptr) return "";
+  model::Model surface;
+  surface.mesh = out.surface;
+  problem = model::ComputeMetrics(surface, *truth, options.metrics, out.surface_metrics);
+  if (!problem.empty()) return problem;
+  out.has_surface_metrics = true;
+  out.files.emplace_back("surface_metrics.json", MetricsJson(out.surface_metrics, nullptr));
+  return "";
+}
+
+}  // namespace
+
 std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const sim::Scene* truth,
                            const ModelFileOptions& options, ModelOutputs& out) {
   out = ModelOutputs{};
@@ -156,7 +178,15 @@ std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const
         model::MeasureCoverage(surface_model, out.surface, points, coverage, out.coverage).empty();
   }
   std::string problem = model::BuildModel(points, options.loft, out.model);
-  if (!problem.empty()) return problem;
+  if (!problem.empty()) {
+    // No loft (too few planes: a skills run, an object out of reach upright): the surface
+    // model's mesh, and its metrics with a truth, still go out, in files of their own.
+    if (no_surface.empty()) {
+      const std::string surface_problem = SurfaceOnlyFiles(truth, options, out);
+      if (!surface_problem.empty()) return problem + "; the surface model: " + surface_problem;
+    }
+    return problem;
+  }
   for (model::MeshFormat f : {model::MeshFormat::kStl, model::MeshFormat::kObj,
                               model::MeshFormat::kPly, model::MeshFormat::kGlb}) {
     std::string bytes;

@@ -32,8 +32,10 @@ struct ModelOutputs {
   model::Coverage coverage;  // of the surface: made even when the loft cannot be
   bool has_coverage = false;
   model::Metrics surface_metrics;  // its metrics (with a truth)
-  std::vector<NamedFile> files;    // model.{stl,obj,ply,glb}, contours.csv, primitives.json,
-                                   // metrics.json (with a truth)
+  // Only the surface's metrics (surface_metrics.json): the loft could not be built.
+  bool has_surface_metrics = false;
+  std::vector<NamedFile> files;  // model.{stl,obj,ply,glb}, contours.csv, primitives.json,
+                                 // metrics.json (with a truth)
 };
 
 // `truth`: the simulated scene, or nullptr (a real rig: no metrics). "" or the problem.

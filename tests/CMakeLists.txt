@@ -215,7 +215,13 @@ else()
   add_test(NAME cli.explore_skills COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/bottle.skills;--out;${CMAKE_BINARY_DIR}/skills-run;--quiet"
            -DEXPECT_RC=0
-           "-DEXPECT=11 of 11 skills ended: arrived, touched, missed, arrived, arrived, touched, arrived, arrived, arrived, touched, arrived.*complete, 0 planes, 3 contacts"
+           "-DEXPECT=11 of 11 skills ended: 7 arrived, 3 touched, 1 missed.*complete, 0 planes, 3 contacts"
+           -P ${expect})
+  # 61 touches round the bottle: no loft (no planes), the surface model's mesh and metrics alone.
+  add_test(NAME cli.explore_skills_survey COMMAND ${CMAKE_COMMAND}
+           "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/bottle_ring.skills;--out;${CMAKE_BINARY_DIR}/skills-survey;--quiet"
+           -DEXPECT_RC=0
+           "-DEXPECT=the surface model alone .surface.stl.: chamfer 1.[0-9]+ mm.*191 of 191 skills ended: 130 arrived, 61 touched.*61 contacts"
            -P ${expect})
   add_test(NAME cli.explore_skills_bad_line COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/bad_direction.skills;--out;cli-skills"
@@ -223,7 +229,7 @@ else()
   file(WRITE ${CMAKE_BINARY_DIR}/far.skills "move 370 0 60\nmove 900 0 60\n")
   add_test(NAME cli.explore_skills_refused COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--skills;${CMAKE_BINARY_DIR}/far.skills;--out;${CMAKE_BINARY_DIR}/skills-far;--quiet"
-           -DEXPECT_RC=1 "-DEXPECT=1 of 2 skills ended: arrived; stopped: the core refused skill 2 .line 2." -P ${expect})
+           -DEXPECT_RC=1 "-DEXPECT=1 of 2 skills ended: 1 arrived; stopped: the core refused skill 2 .line 2." -P ${expect})
   add_test(NAME cli.explore_skills_qemu COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;qemu;--skills;x.skills;--out;cli-skills"
            -DEXPECT_RC=2 "-DEXPECT=--skills runs with --rig sim or loopback" -P ${expect})
@@ -351,7 +357,7 @@ else()
     # The host's mission over the link: the script's skills as kSkill frames to tactus-fw.
     add_test(NAME loopback.skills COMMAND ${CMAKE_COMMAND}
              "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/cap.skills;--out;${CMAKE_BINARY_DIR}/loopback-skills;--quiet"
-             -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*2 of 2 skills ended: arrived, touched.*complete, 0 planes, 1 contacts"
+             -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*2 of 2 skills ended: 1 arrived, 1 touched.*complete, 0 planes, 1 contacts"
              -DATTEMPTS=3 -P ${expect})
     add_test(NAME loopback.sigkill_replay
              COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/crash_safe.py
