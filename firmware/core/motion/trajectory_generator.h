@@ -308,71 +308,6 @@ class TrajectoryGenerator {
     return slowest;
   }
 
-  // Each axis faster than `slowest` stretched to it (into slowed_); the profiles each axis
-  // follows. kPartial when an axis's family cannot take that time (it keeps its own).
-  Sync StretchAll(const State& current, const Vec& target, double slowest,
-                  std::array<const Profile*, kAxes>& profiles) {
-    Sync sync = Sync::kTime;
-    for (int i = 0; i < N; ++i) {
-      const Profile& fastest = fastest_[Idx(i)];
-      profiles[Idx(i)] = &fastest;
-      // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
-      // synchronised already.
-      if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
-      if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
-                                  hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
-        profiles[Idx(i)] = &slowed_[Idx(i)];
-        hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
-      } else {
-        sync = Sync::kPartial;
-      }
-    }
-    return sync;
-  }
-
-  // Whether axis i's family takes `duration` (planned into slowed_).
-  bool Takes(const State& current, const Vec& target, int i, double duration) {
-    return Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), duration,
-                                   fastest_[Idx(i)], Profile::kNoHint,
-                                   slowed_[Idx(i)]) == Status::kOk;
-  }
-
-  // The first common duration from `slowest` on that every axis's family takes, where an axis
-  // cannot take `slowest` itself: the end of its blocked interval, found by doubling steps up
-  // from it (the first 1e-3 of it) and bisection down to 1e-12 of it. Each axis moves it at
-  // most once a pass; `slowest` itself when no end is found within kStretchSearchTimes of it.
-  // Bounded: at most N passes of (kStretchDoublings + kStretchBisections) plans an axis. Only
-  // the rare time-synchronised plans that meet a blocked time run it.
-  static constexpr int kStretchDoublings = 24;   // up to 1e-3 x 2^23: past 8,000 x
-  static constexpr int kStretchBisections = 40;  // 1e-3 x 2^-40: ~1e-15 of the time
-  double PastStretchLimits(const State& current, const Vec& target, double slowest) {
-    for (int pass = 0; pass < N; ++pass) {
-      bool moved = false;
-      for (int i = 0; i < N; ++i) {
-        const double own = fastest_[Idx(i)].duration();
-        if (own >= slowest - 1e-9 || own == 0.0 || Takes(current, target, i, slowest)) continue;
-        double blocked = slowest, step = 1e-3 * slowest, taken = 0.0;
-        for (int k = 0; k < kStretchDoublings && taken == 0.0; ++k) {
-          if (Takes(current, target, i, slowest + step)) {
-            taken = slowest + step;
-          } else {
-            blocked = slowest + step;
-          }
-          step *= 2.0;
-        }
-        if (taken == 0.0) continue;  // no end found: this axis keeps its own time
-        for (int k = 0; k < kStretchBisections && taken - blocked > 1e-12 * taken; ++k) {
-          const double mid = 0.5 * (blocked + taken);
-          (Takes(current, target, i, mid) ? taken : blocked) = mid;
-        }
-        slowest = taken;
-        moved = true;
-      }
-      if (!moved) break;
-    }
-    return slowest;
-  }
-
   // Every axis on its own profile, the faster ones stretched to the slowest's time (or to
   // `at_least`, if longer); `keep`: the plan is kept for the next cycles.
   Step TimeSynced(const State& current, const Vec& target, double dt, double at_least, bool keep) {
@@ -389,16 +324,20 @@ class TrajectoryGenerator {
       any_one_pulse = any_one_pulse || fastest_[Idx(i)].one_pulse();
     }
     if (any_one_pulse) slowest = PastBlockedTimes(current, target, slowest);
+    step.sync = Sync::kTime;
     std::array<const Profile*, kAxes> profiles;
-    step.sync = StretchAll(current, target, slowest, profiles);
-    if (step.sync == Sync::kPartial) {
-      // An axis whose family cannot take the common time (a blocked interval above its own
-      // minimum, issue 27): the common time moves past it, so that every axis arrives
-      // together, unless that cannot be found (then the axis keeps its own time).
-      const double later = PastStretchLimits(current, target, slowest);
-      if (later > slowest) {
-        slowest = later;
-        step.sync = StretchAll(current, target, slowest, profiles);
+    for (int i = 0; i < N; ++i) {
+      const Profile& fastest = fastest_[Idx(i)];
+      profiles[Idx(i)] = &fastest;
+      // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
+      // synchronised already.
+      if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
+      if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
+                                  hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
+        profiles[Idx(i)] = &slowed_[Idx(i)];
+        hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
+      } else {
+        step.sync = Sync::kPartial;
       }
     }
     Sample(profiles, dt, step);

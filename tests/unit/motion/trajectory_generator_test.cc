@@ -287,46 +287,6 @@ TEST(TrajectoryGenerator, ACommonTimeThatABrakingAxisCannotTakeMovesPastIt) {
   EXPECT_LT(state.velocity.norm(), 1e-9);
 }
 
-// A common time inside an axis's blocked interval (no profile of its family takes it: issue 27,
-// item 3): the common time moves to the interval's end, so that every axis still arrives
-// together. One of the 3 in 100,000 moving starts of motion_bench's sync count that were
-// kPartial before.
-TEST(TrajectoryGenerator, ACommonTimeInsideAnAxissBlockedIntervalMovesToItsEnd) {
-  Gen3 gen;
-  const std::array<Limits, 3> limits{Limits{0.10, 0.5, 5.0}, Limits{0.08, 0.4, 4.0},
-                                     Limits{0.05, 0.3, 3.0}};
-  ASSERT_EQ(gen.SetLimits(limits), Status::kOk);
-  Gen3::State state;
-  state.position = Vec(0.0720422155, -0.0226370184, 0.0810870331);
-  state.velocity = Vec(0.075065152, 0.0536245951, -0.0361572547);
-  state.acceleration = Vec(0.216217885, 0.0176374422, -0.0748791959);
-  const Vec target(0.0885864704, -0.0129949543, 0.0689421401);
-  auto axis = [&](int i) {
-    return motion::State{state.position(i), state.velocity(i), state.acceleration(i)};
-  };
-  // The z axis is the slowest; x cannot take its time.
-  const double slowest = Profile::ToPosition(axis(2), target(2), limits[2]).value().duration();
-  ASSERT_FALSE(Profile::ToPositionIn(axis(0), target(0), limits[0], slowest).ok());
-  const Gen3::Step first = gen.ToPosition(state, target, kDt);
-  EXPECT_EQ(first.sync, Sync::kTime);
-  EXPECT_GT(first.remaining_s, slowest + 1e-3);
-  // The end of x's blocked interval: x takes the common time, and not 1e-6 of it less.
-  EXPECT_TRUE(Profile::ToPositionIn(axis(0), target(0), limits[0], first.remaining_s).ok());
-  EXPECT_FALSE(
-      Profile::ToPositionIn(axis(0), target(0), limits[0], first.remaining_s * (1.0 - 1e-6)).ok());
-  // Followed to the end (the kept plan): every axis arrives then, and x not long before.
-  const int cycles = static_cast<int>(std::ceil(first.remaining_s / kDt - 1e-9));
-  Gen3::State s = first.next;
-  for (int cycle = 1; cycle < cycles; ++cycle) {
-    if (cycle == cycles - 3) {
-      EXPECT_GT(std::fabs(s.position(0) - target(0)), 1e-12);
-    }
-    s = gen.ToPosition(s, target, kDt).next;
-  }
-  EXPECT_LT((s.position - target).norm(), 1e-9);
-  EXPECT_LT(s.velocity.norm(), 1e-9);
-}
-
 // A duration at or below the minimum is the fastest plan: ToPosition's step.
 TEST(TrajectoryGenerator, AStretchShorterThanTheMinimumIsTheFastestPlan) {
   Gen3 a, b;
