@@ -27,19 +27,11 @@ Status Explorer::Configure(const ExplorerConfig& config) {
 }
 
 void Explorer::Fire(Event event, State to, ExplorerOutputs& out) {
-  const Transition* t = FindTransition(state_, event, to);
-  if (t == nullptr) {
-    // Not a transition the table knows: a defect. Stop and hold as a trapped tool does.
+  // Not a transition the table knows: a defect. Stop and hold as a trapped tool does.
+  if (!FireTransition(state_, event, to, out.transitioned, out.reason)) {
     ++unlisted_;
     trapped_ = true;
-    state_ = State::kDone;
-    out.transitioned = true;
-    out.reason = Reason::kNoTransition;
-    return;
   }
-  state_ = to;
-  out.transitioned = t->reason != Reason::kNone;
-  out.reason = t->reason;
 }
 
 void Explorer::Start(const Vec3& tip) {

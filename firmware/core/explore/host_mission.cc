@@ -114,18 +114,11 @@ Status HostMission::Offer(const SkillCommand& skill) {
 }
 
 void HostMission::Fire(Event event, State to, ExplorerOutputs& out) {
-  const Transition* t = FindTransition(state_, event, to);
-  if (t == nullptr) {  // not a transition the table knows: a defect; stop and hold
+  // Not a transition the table knows: a defect. Stop and hold as a trapped tool does.
+  if (!FireTransition(state_, event, to, out.transitioned, out.reason)) {
     ++unlisted_;
     trapped_ = true;
-    state_ = State::kDone;
-    out.transitioned = true;
-    out.reason = Reason::kNoTransition;
-    return;
   }
-  state_ = to;
-  out.transitioned = t->reason != Reason::kNone;
-  out.reason = t->reason;
 }
 
 void HostMission::End(SkillOutcome outcome, Event event, State to, ExplorerOutputs& out) {

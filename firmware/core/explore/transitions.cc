@@ -94,4 +94,18 @@ const Transition* FindTransition(State from, Event event, State to) {
   return nullptr;
 }
 
+bool FireTransition(State& state, Event event, State to, bool& transitioned, Reason& reason) {
+  const Transition* t = FindTransition(state, event, to);
+  if (t == nullptr) {
+    state = State::kDone;
+    transitioned = true;
+    reason = Reason::kNoTransition;
+    return false;
+  }
+  state = to;
+  transitioned = t->reason != Reason::kNone;
+  reason = t->reason;
+  return true;
+}
+
 }  // namespace tactus::explore

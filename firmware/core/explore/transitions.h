@@ -35,5 +35,10 @@ struct Transition {
 // The table, and the row for (from, event, to); nullptr when none lists it.
 const Transition* Transitions(std::size_t* count);
 const Transition* FindTransition(State from, Event event, State to);
+// The one way a mission (the explorer, the host's) changes state: `event` in `state`, going
+// to `to`. Sets `state`, and `transitioned` and `reason` as the row says; false for an event
+// the table does not list there (a defect): `state` is then kDone with kNoTransition, and the
+// caller stops as a trapped tool does.
+bool FireTransition(State& state, Event event, State to, bool& transitioned, Reason& reason);
 
 }  // namespace tactus::explore

@@ -108,5 +108,20 @@ TEST(Transitions, WhatTheTableDoesNotListIsNoTransition) {
   }
 }
 
+TEST(Transitions, FireTransitionTakesAListedRowAndStopsOnAnUnlistedOne) {
+  State s = State::kAwait;
+  bool transitioned = false;
+  Reason reason = Reason::kNone;
+  EXPECT_TRUE(FireTransition(s, Event::kCommanded, State::kRezero, transitioned, reason));
+  EXPECT_EQ(s, State::kRezero);
+  EXPECT_TRUE(transitioned);
+  EXPECT_EQ(reason, Reason::kCommanded);
+  // A re-zero has no contact to report: not a row.
+  EXPECT_FALSE(FireTransition(s, Event::kContact, State::kPress, transitioned, reason));
+  EXPECT_EQ(s, State::kDone);
+  EXPECT_TRUE(transitioned);
+  EXPECT_EQ(reason, Reason::kNoTransition);
+}
+
 }  // namespace
 }  // namespace tactus::explore
