@@ -98,7 +98,12 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   app.add_option("--fault", fault,
                  "--rig loopback: KIND@S, a device fault from S seconds after the first arm "
                  "move: lose-mxt (the arm's replies lost), late-mxt (each a packet late), "
-                 "lose-can (the F/T sensor's replies lost)");
+                 "lose-can (the F/T sensor's replies lost); lose-mxt@S-E: the arm's controller "
+                 "answers again from E seconds");
+  double operator_reset_s = -1.0;
+  app.add_option("--operator-reset", operator_reset_s,
+                 "--rig loopback: S, after a trip wait S seconds, then reset and start again, "
+                 "once (an operator at the console)");
   app.add_option("--image", image, "the processor-in-the-loop image (the m7 preset builds it)")
       ->capture_default_str();
   app.add_flag("--realtime", options.realtime,
@@ -197,11 +202,22 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     if (rig_kind != "loopback") return Fail("--fault is for --rig loopback");
     const std::size_t at_sign = fault.find('@');
     const std::string kind = fault.substr(0, at_sign);
-    double after_s = 0.0;
-    if (at_sign == std::string::npos || !cli::ParseDouble(fault.substr(at_sign + 1), after_s) ||
-        after_s < 0.0 || (kind != "lose-mxt" && kind != "late-mxt" && kind != "lose-can"))
-      return Fail("--fault wants lose-mxt@S, late-mxt@S or lose-can@S, not '" + fault + "'");
+    const std::size_t dash = at_sign == std::string::npos ? at_sign : fault.find('-', at_sign + 1);
+    double after_s = 0.0, back_s = 0.0;
+    const bool window = dash != std::string::npos;
+    if (at_sign == std::string::npos ||
+        !cli::ParseDouble(
+            fault.substr(at_sign + 1, window ? dash - at_sign - 1 : std::string::npos), after_s) ||
+        after_s < 0.0 || (kind != "lose-mxt" && kind != "late-mxt" && kind != "lose-can") ||
+        (window && (kind != "lose-mxt" || !cli::ParseDouble(fault.substr(dash + 1), back_s) ||
+                    !(back_s > after_s))))
+      return Fail(
+          "--fault wants lose-mxt@S, lose-mxt@S-E (E > S), late-mxt@S or lose-can@S, "
+          "not '" +
+          fault + "'");
   }
+  if (operator_reset_s >= 0.0 && rig_kind != "loopback")
+    return Fail("--operator-reset is for --rig loopback");
   // The folder is written as the run goes (a crash loses at most the last 50 ms of
   // records), and replaced whole at the end.
   RunJournal journal;
@@ -232,9 +248,16 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     lo.peer_args = {"--object", object, "--at", at.str(), "--seed", std::to_string(options.seed)};
     if (!fault.empty()) {
       const std::size_t at_sign = fault.find('@');
+      const std::size_t dash = fault.find('-', at_sign + 1);
       lo.peer_args.push_back("--" + fault.substr(0, at_sign) + "-after");
-      lo.peer_args.push_back(fault.substr(at_sign + 1));
+      lo.peer_args.push_back(fault.substr(
+          at_sign + 1, dash == std::string::npos ? std::string::npos : dash - at_sign - 1));
+      if (dash != std::string::npos) {
+        lo.peer_args.push_back("--mxt-back-after");
+        lo.peer_args.push_back(fault.substr(dash + 1));
+      }
     }
+    lo.operator_reset_s = operator_reset_s;
     const Vec3 expected = options.world_from_object.translation() * 1e3;
     std::ostringstream fw_at;
     fw_at << expected.x() << "," << expected.y() << "," << expected.z();

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -301,6 +302,9 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
     send_frame(link::FrameType::kCommand, payload, link::Encode(c, payload));
   };
   bool limit_sent = false;
+  bool reset_waiting = false, restarting = false;
+  int operator_resets = 0;
+  auto reset_at = wall_start;
   for (;;) {
     pollfd p{link_port.fd(), POLLIN, 0};
     poll(&p, 1, 5);
@@ -328,7 +332,15 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
     }
     if (options.journal != nullptr) options.journal->Update(result);
     const auto now = Clock::now();
-    const bool ended = collector.done() || collector.trip() != safety::Trip::kNone ||
+    // The operator: once, a while after a trip, a reset and a start again.
+    const bool tripped = collector.trip() != safety::Trip::kNone;
+    if (tripped && operator_resets == 0 && loopback.operator_reset_s >= 0.0 && !reset_waiting) {
+      reset_waiting = true;
+      reset_at = now + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(loopback.operator_reset_s));
+    }
+    if (restarting && !tripped && collector.state() != explore::State::kIdle) restarting = false;
+    const bool ended = collector.done() || (tripped && !reset_waiting) ||
                        (options.max_planes > 0 && collector.planes() >= options.max_planes) ||
                        collector.now_s() > options.max_robot_time_s || now > give_up ||
                        (skills != nullptr && skills->finished());
@@ -340,9 +352,18 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
     if (have_sequence && now - last_command >= std::chrono::milliseconds(20)) {
       last_command = now;
       link::LinkCommand c;
-      if (!collector.started() && collector.devices_up() && !finishing)
+      if ((!collector.started() || (restarting && !tripped)) && collector.devices_up() &&
+          !finishing)
         c.command =
             static_cast<std::uint8_t>(skills != nullptr ? Command::kStartSkills : Command::kStart);
+      if (reset_waiting && now >= reset_at && tripped && !finishing) {
+        c.command = static_cast<std::uint8_t>(Command::kReset);
+        if (!restarting) ++operator_resets;
+        restarting = true;
+      }
+      if (reset_waiting && restarting && !tripped) reset_waiting = false;
+      // A reset the controller keeps refusing (the device still silent): the run ends there.
+      if (reset_waiting && now > reset_at + std::chrono::seconds(10)) reset_waiting = false;
       if (loopback.force_limit_n > 0.0 && !limit_sent) {
         c.set_force_limit = true;
         c.force_limit_n = static_cast<float>(loopback.force_limit_n);
@@ -399,6 +420,9 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
   if (!have_sequence) return "no telemetry from tactus-fw";
   if (have_summary) {
     ApplySummary(summary, result);
+    // A summary taken in the cycle the last plane closed in counts it one cycle late; the
+    // telemetry's plane_closed events count every one.
+    result.planes = std::max(result.planes, collector.planes());
   } else {
     result.planes = collector.planes();
     result.trip = collector.trip();

@@ -21,6 +21,9 @@ struct LoopbackOptions {
   std::vector<std::string> fw_args;    // after tactus-fw's ports: --at
   double tip_radius_m = 0.004;         // for the contacts' tip points
   double force_limit_n = 0.0;          // sent over the link when > 0
+  // After a trip, wait this long (wall seconds), then send a reset and start again, once (an
+  // operator at the console; < 0: the run ends at its trip).
+  double operator_reset_s = -1.0;
   bool quiet = false;
 };
 

@@ -58,7 +58,8 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
   std::string object = config.explore.object, at_text, bind = "127.0.0.1";
   std::uint64_t seed = config.explore.seed;
   int mxt_port = 10000, can_port = 10001;
-  double duration_s = 0.0, lose_mxt_s = -1.0, late_mxt_s = -1.0, lose_can_s = -1.0;
+  double duration_s = 0.0, lose_mxt_s = -1.0, mxt_back_s = -1.0, late_mxt_s = -1.0,
+         lose_can_s = -1.0;
   bool no_rt = false;
   CLI::App app{kPeerHelp, "tactus peer"};
   app.add_option("--object", object, "as tactus explore --object")->capture_default_str();
@@ -70,6 +71,8 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
       ->capture_default_str();
   app.add_option("--duration", duration_s, "stop after this many seconds (0: until stopped)");
   app.add_option("--lose-mxt-after", lose_mxt_s, "lose every MXT reply from S s on");
+  app.add_option("--mxt-back-after", mxt_back_s,
+                 "answer MXT again from S s on (the controller back after --lose-mxt-after)");
   app.add_option("--late-mxt-after", late_mxt_s,
                  "send every MXT reply one packet late from S s on");
   app.add_option("--lose-can-after", lose_can_s, "lose every ATI reply from S s on");
@@ -149,7 +152,7 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
     }
     if (first_move == 0 && peer.truth().moves > 0) first_move = NowNs();
     now = NowNs();
-    peer.faults.lose_mxt_replies = after(lose_mxt_s, now);
+    peer.faults.lose_mxt_replies = after(lose_mxt_s, now) && !after(mxt_back_s, now);
     peer.faults.late_mxt_replies = after(late_mxt_s, now);
     peer.faults.lose_can_replies = after(lose_can_s, now);
     peer.Service();

@@ -351,6 +351,13 @@ else()
                -DEXPECT_RC=1 "-DEXPECT=trip ${trip}; peer: .*arm_stopped=0" -DATTEMPTS=3
                -P ${expect})
     endforeach()
+    # The arm's controller back after a lost link (issue 25): tactus-fw makes the MXT
+    # handshake again, the hold stays latched until the operator's reset, and the run starts
+    # again from where the arm is, never a jump. (Incomplete: a run with a trip is not.)
+    add_test(NAME loopback.lose-mxt_comes_back COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;1;--fault;lose-mxt@3-4;--operator-reset;2;--out;${CMAKE_BINARY_DIR}/loopback-back;--quiet"
+             -DEXPECT_RC=1 "-DEXPECT=0 refused, 1 links lost, 1 handshakes again.*trip none; peer: .*arm_stopped=0.*INCOMPLETE, 1 planes"
+             -DATTEMPTS=3 -P ${expect})
     # Crash-safe logs (issue 10): the host killed with SIGKILL mid-run loses at most the
     # last 100 ms of records, its processes end with it, and replay reads the folder;
     # run.mcap reads to within 1 s of the kill (issue 26).
@@ -365,7 +372,7 @@ else()
                      ${PROJECT_SOURCE_DIR}/tests/js)
     set_tests_properties(loopback.two_planes loopback.lose-mxt_holds loopback.late-mxt_holds
                          loopback.lose-can_holds loopback.sigkill_replay loopback.skills
-                         PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+                         loopback.lose-mxt_comes_back PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
     # The fault matrix (issue 10): every component x failure at every phase through the
     # drivers and the node, in lock-step; it writes its table into docs/reliability.md.
     add_executable(fault_matrix faults/fault_matrix.cc)

@@ -67,11 +67,22 @@ Status Controller::Configure(const ControllerConfig& config) {
   static_cast<void>(generator_.SetLimits(config.cartesian, config.angular));
   configured_ = true;
   running_ = false;
+  arm_lost_ = false;
   return Status::kOk;
 }
 
 Result<JointVector> Controller::JointsForTip(const Vec3& tip, const JointVector& near) const {
   return JointsForPose(tip, Vec3::Zero(), near);
+}
+
+// At rest where the arm was last measured: the tip there, the tool's tilt the measured
+// orientation's off the home one (none, to rounding, from home), the command the joints.
+void Controller::SettleOnMeasured() {
+  motion_ = {};
+  motion_.tip.position = tip_;
+  const Eigen::AngleAxisd off(world_from_sensor_.linear() * config_.tool_orientation.transpose());
+  if (off.angle() > kHomeTiltRad) motion_.tilt.position = off.angle() * off.axis();
+  commanded_ = measured_;
 }
 
 Mat3 Controller::ToolOrientation(const Vec3& tilt) const {
@@ -129,6 +140,10 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
       tip_ = world_from_sensor_ * config_.solver.tool.tip_centre;
       last_arm_ns_ = in.now_ns;
       have_joints_ = true;
+      // The arm's link back after it was lost (the driver's handshake made again): the
+      // command starts again from where the arm is, not from where the brake went meanwhile.
+      if (arm_lost_) SettleOnMeasured();
+      arm_lost_ = false;
     } else {
       inputs_finite_ = false;
     }
@@ -173,6 +188,7 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     teleop_.Offer(in.teleop_target, in.now_ns, in.teleop_tilt);
   // The arm's link reported lost (the MXT driver after its missed replies): an arm timeout;
   // anything else not ok is a refusal.
+  if (in.arm_status == Status::kOffline) arm_lost_ = true;
   if (running_ && in.arm_status != Status::kOk) {
     supervisor_.Latch(in.arm_status == Status::kOffline ? safety::Trip::kArmTimeout
                                                         : safety::Trip::kArmRefused);
@@ -183,14 +199,8 @@ ControllerOutputs Controller::Step(const ControllerInputs& in) {
     case Command::kStartTeleop:
     case Command::kStartSkills:
       if (have_joints_ && !running_ && !supervisor_.tripped()) {
-        motion_ = {};
-        motion_.tip.position = tip_;
-        // The tool turns from where it is to what the skills ask: from the measured
-        // orientation's tilt off the home one (none, to rounding, on a start from home).
-        const Eigen::AngleAxisd off(world_from_sensor_.linear() *
-                                    config_.tool_orientation.transpose());
-        if (off.angle() > kHomeTiltRad) motion_.tilt.position = off.angle() * off.axis();
-        commanded_ = measured_;
+        // The tool turns from where it is to what the skills ask.
+        SettleOnMeasured();
         teleop_mission_ = in.command == Command::kStartTeleop;
         host_mission_ = in.command == Command::kStartSkills;
         if (host_mission_) {

@@ -107,6 +107,7 @@ class Controller {
                                     const JointVector& near) const;
   // The sensor frame's orientation at `tilt`: Exp(tilt) * tool_orientation.
   Mat3 ToolOrientation(const Vec3& tilt) const;
+  void SettleOnMeasured();
   // The tilt the generator is at (the last command's), rad.
   const Vec3& commanded_tilt() const { return motion_.tilt.position; }
 
@@ -163,6 +164,7 @@ class Controller {
   motion::PoseState motion_;
 
   bool configured_ = false;
+  bool arm_lost_ = false;  // the arm's link reported lost; cleared by its next joints
   bool running_ = false;
   bool have_joints_ = false;
   bool sensor_fault_ = false;

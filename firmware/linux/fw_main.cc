@@ -244,10 +244,11 @@ int Run(int argc, char** argv) {
     std::printf("tactus-fw: %s\n", timing.c_str());
     std::printf(
         "tactus-fw: %u ticks, %u samples, %u arm cycles (%u replies, %u missed, %u late, "
-        "%u refused), %u commands (%u rejected), %u telemetry (%u dropped), "
-        "sensor %u missed polls, %u malformed\n",
+        "%u refused, %u links lost, %u handshakes again), %u commands (%u "
+        "rejected), %u telemetry (%u dropped), sensor %u missed polls, %u malformed\n",
         n.ticks, n.samples, n.arm_cycles, n.arm_replies, a.missed, a.late, a.refused_jumps,
-        n.commands, n.rejected, n.telemetry, n.telemetry_busy, s.missed_polls, s.malformed);
+        a.links_lost, a.rehandshakes, n.commands, n.rejected, n.telemetry, n.telemetry_busy,
+        s.missed_polls, s.malformed);
     const tactus::hal::AtiNetCanInfo& board = sensor.info();
     std::printf(
         "tactus-fw: F/T board %s firmware %u.%u build %u%s; %u resets on CAN errors, %u samples "

@@ -75,9 +75,13 @@ void FwNode::Tick(std::uint64_t now_ns) {
         in.joints = arm_.joints();
         ++counters_.arm_replies;
       }
-      // A single missed reply is no status (joints_new stays false); the lost link and a
-      // refused command are.
-      if (arm == Status::kOffline || arm == Status::kInvalidArgument) in.arm_status = arm;
+      // A single missed reply is no status (joints_new stays false); a refused command is.
+      if (arm == Status::kInvalidArgument) in.arm_status = arm;
+    }
+    // So is the lost link, ready or not (the driver waits for the handshake again).
+    if (arm == Status::kOffline) {
+      in.arm_cycle = true;
+      in.arm_status = arm;
     }
   }
 

@@ -16,6 +16,7 @@ Status MxtArm::Start() {
   if (config_.Validate() != Status::kOk) return Status::kInvalidArgument;
   started_ = true;
   handshake_done_ = false;
+  lost_ = false;
   missed_in_row_ = 0;
   return Status::kOk;
 }
@@ -67,6 +68,8 @@ Status MxtArm::Cycle(const Vec6* command) {
   if (fresh && !handshake_done_) {
     handshake_done_ = true;
     command_ = joints_;  // command = reported position: no jump
+    if (lost_) ++counters_.rehandshakes;
+    lost_ = false;
   }
   if (c_count_ != 0) {
     if (fresh) {
@@ -75,6 +78,13 @@ Status MxtArm::Cycle(const Vec6* command) {
       ++counters_.missed;
       ++missed_in_row_;
     }
+  }
+  if (handshake_done_ && missed_in_row_ >= config_.hold_after_missed) {
+    // The link is lost: NULL packets from now on, and the handshake again once the controller
+    // answers (it may have been restarted, the arm moved by hand).
+    handshake_done_ = false;
+    lost_ = true;
+    ++counters_.links_lost;
   }
   Status result = fresh ? Status::kOk : Status::kBusy;
   if (command != nullptr && handshake_done_) {
@@ -87,7 +97,7 @@ Status MxtArm::Cycle(const Vec6* command) {
     }
   }
   Send();
-  if (missed_in_row_ >= config_.hold_after_missed) return Status::kOffline;
+  if (lost_) return Status::kOffline;
   return result;
 }
 

@@ -11,9 +11,14 @@
 // A command more than max_step_rad from the last one on any joint is refused (not sent:
 // the last command goes again).
 //
-// A missing reply is counted; after hold_after_missed in a row Cycle says kOffline, which
-// the controller hands to its supervisor as the arm's status (a latched hold). The driver
-// keeps sending the last command meanwhile, as the controller expects a packet each cycle.
+// A missing reply is counted; after hold_after_missed in a row the link is lost and Cycle
+// says kOffline, which the controller hands to its supervisor as the arm's status (a latched
+// hold). The driver keeps sending a packet each cycle, as the controller expects, but NULL:
+// nothing moves. When the controller answers again (its program restarted, the arm perhaps
+// moved by hand) the handshake is made again: the command starts from the reported position,
+// and a caller's command more than max_step_rad from it is refused like any jump. Cycle says
+// kOk again from that reply on (the supervisor's hold stays latched until the operator's
+// reset).
 #pragma once
 
 #include <array>
@@ -43,6 +48,8 @@ struct MxtArmCounters {
   std::uint32_t malformed = 0;      // replies that did not decode or were not finite
   std::uint32_t refused_jumps = 0;  // commands beyond max_step_rad
   std::uint32_t send_busy = 0;
+  std::uint32_t links_lost = 0;    // hold_after_missed missed in a row, from a ready link
+  std::uint32_t rehandshakes = 0;  // the handshake made again after a lost link
 };
 
 class MxtArm {
@@ -53,11 +60,12 @@ class MxtArm {
   Status Start();
   // One arm cycle (see above). `command` (rad, j1..j6) may be null: repeat the last one.
   // kOk: a reply arrived, joints() is fresh; kBusy: no reply this cycle (or still in the
-  // handshake); kOffline: hold_after_missed missed in a row; kInvalidArgument: the
-  // command was refused (a jump, or not finite).
+  // first handshake); kOffline: the link lost (hold_after_missed missed in a row) and not
+  // answered again yet; kInvalidArgument: the command was refused (a jump, or not finite).
   Status Cycle(const Vec6* command);
 
   bool ready() const { return handshake_done_; }
+  bool lost() const { return lost_; }             // lost and not answered again yet
   const Vec6& joints() const { return joints_; }  // the reported position, rad
   const mxt::Data& extra_feedback() const { return extra_; }
   const Vec6& last_command() const { return command_; }
@@ -73,6 +81,7 @@ class MxtArm {
   MxtArmCounters counters_;
   bool started_ = false;
   bool handshake_done_ = false;
+  bool lost_ = false;
   std::uint32_t c_count_ = 0;  // the counter of the last packet sent
   Vec6 joints_ = Vec6::Zero();
   Vec6 command_ = Vec6::Zero();

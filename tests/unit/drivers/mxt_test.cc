@@ -155,6 +155,45 @@ TEST(MxtArm, LostRepliesHoldAfterTheConfiguredCountAndLateOnesAreNotUsed) {
   EXPECT_EQ(arm.missed_in_row(), 0u);
 }
 
+// A lost link: NULL packets (nothing moves) until the controller answers again, then the
+// handshake again from where it reports the arm (moved by hand meanwhile): no jump back to the
+// last command, and a caller's command from before is refused as the jump it now is.
+TEST(MxtArm, ALostLinkSendsNothingToMoveAndHandshakesAgainWhenAnswered) {
+  // (A controller that takes any step: the hand's move is only in what it reports.)
+  sim::MxtControllerSim robot(Start6(), 10.0);
+  sim::MxtSimLink link(robot);
+  MxtArm arm(link, MxtArmConfig{});
+  ASSERT_EQ(arm.Start(), Status::kOk);
+  (void)arm.Cycle(nullptr);
+  ASSERT_EQ(arm.Cycle(nullptr), Status::kOk);
+  const Vec6 before = arm.last_command();
+  link.drop_replies = true;
+  for (int i = 0; i < 4; ++i) (void)arm.Cycle(nullptr);
+  EXPECT_TRUE(arm.lost());
+  EXPECT_FALSE(arm.ready());
+  const std::uint32_t moves = robot.moves();
+  Vec6 stale = before;
+  stale(0) += 0.005;
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(arm.Cycle(&stale), Status::kOffline);
+  EXPECT_EQ(robot.moves(), moves);  // NULL packets: the caller's command is not sent
+  // Moved by hand while the link was down; then the controller answers again.
+  Vec6 moved = Start6();
+  moved(1) += 0.3;
+  robot.Report(moved);
+  link.drop_replies = false;
+  EXPECT_EQ(arm.Cycle(nullptr), Status::kOffline);         // the NULL out, no reply yet
+  EXPECT_EQ(arm.Cycle(&stale), Status::kInvalidArgument);  // handshaken: stale is a jump
+  EXPECT_TRUE(arm.ready());
+  EXPECT_FALSE(arm.lost());
+  EXPECT_NEAR((arm.last_command() - moved).cwiseAbs().maxCoeff(), 0.0, 1e-6);
+  EXPECT_EQ(arm.counters().links_lost, 1U);
+  EXPECT_EQ(arm.counters().rehandshakes, 1U);
+  Vec6 next = moved;
+  next(0) += 0.005;
+  EXPECT_EQ(arm.Cycle(&next), Status::kOk);  // a step from where it is: taken
+  EXPECT_NEAR((arm.last_command() - next).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+}
+
 TEST(MxtArm, ExtraFeedbackIsAskedForAndReturned) {
   sim::MxtControllerSim robot(Start6());
   sim::MxtSimLink link(robot);

@@ -182,6 +182,44 @@ TEST(FwNode, LostMxtRepliesHoldTheArm) {
   WithStartedBench([](Bench& b) { ExpectHold(b, b.peer->faults.lose_mxt_replies); });
 }
 
+// The MELFA controller answers again after a lost link (its program restarted): the driver
+// makes the handshake again from the reported joints, the hold stays latched until the
+// operator's reset, and a new start runs from where the arm is, with no jump on the way.
+TEST(FwNode, AnArmLinkThatComesBackIsHandshakenAgainAndRunsAfterTheReset) {
+  WithStartedBench([](Bench& b) {
+    ExpectHold(b, b.peer->faults.lose_mxt_replies);
+    EXPECT_TRUE(b.arm.lost());
+    EXPECT_FALSE(b.arm.ready());
+    EXPECT_EQ(b.arm.counters().links_lost, 1U);
+    const std::uint32_t moves = b.peer->truth().moves;
+    for (int i = 0; i < 100; ++i) b.Tick();
+    EXPECT_EQ(b.peer->truth().moves, moves);  // lost: NULL packets, nothing moves
+    b.peer->faults.lose_mxt_replies = false;
+    for (int i = 0; i < 100; ++i) b.Tick();
+    EXPECT_TRUE(b.arm.ready());
+    EXPECT_FALSE(b.arm.lost());
+    EXPECT_EQ(b.arm.counters().rehandshakes, 1U);
+    EXPECT_LT((b.arm.last_command() - b.rig->arm().position()).cwiseAbs().maxCoeff(), 1e-3);
+    // Still held: the trip is the operator's to clear.
+    EXPECT_EQ(b.last.outputs.trip, static_cast<std::uint8_t>(safety::Trip::kArmTimeout));
+    link::LinkCommand reset;
+    reset.command = static_cast<std::uint8_t>(Command::kReset);
+    b.SendCommand(reset);
+    for (int i = 0; i < 20; ++i) b.Tick();
+    EXPECT_EQ(b.last.outputs.trip, 0);
+    b.start = true;
+    for (int i = 0; i < 100 && b.last.outputs.state == 0; ++i) b.Tick();
+    b.start = false;
+    const Vec6 from = b.rig->arm().position();
+    for (int i = 0; i < 2000; ++i) b.Tick();
+    EXPECT_EQ(b.last.outputs.trip, 0);
+    EXPECT_GT((b.rig->arm().position() - from).cwiseAbs().maxCoeff(), 1e-3);  // it moves
+    EXPECT_FALSE(b.peer->truth().arm_stopped);
+    EXPECT_LT(b.peer->truth().largest_step_rad, hal::MxtArmConfig{}.max_step_rad);
+    EXPECT_EQ(b.arm.counters().refused_jumps, 0U);
+  });
+}
+
 TEST(FwNode, LateMxtRepliesHoldTheArm) {
   WithStartedBench([](Bench& b) {
     ExpectHold(b, b.peer->faults.late_mxt_replies);
