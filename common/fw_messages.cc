@@ -31,7 +31,7 @@ Status Decode(const std::uint8_t* payload, std::size_t length, Telemetry& m) {
   m.skill_ended = r.U16();
   m.skill_outcome = r.U8();
   m.skills_refused = r.U8();
-  if ((m.health & 0xF0u) != 0 || (m.skill_flags & 0xFCu) != 0 ||
+  if ((m.health & 0xC0u) != 0 || (m.skill_flags & 0xFCu) != 0 ||
       m.skill_outcome > kLastSkillOutcome)
     return Status::kCorrupt;
   return Decode(payload + kHead, length - kHead, m.outputs);

@@ -6,7 +6,9 @@
 // kTelemetry payload (tactus-fw -> host), sent with every event and every 10 ms:
 //   0  u64 now_ns           tactus-fw's clock (monotonic, from its start)
 //   8  u8  health: 1 sensor running, 2 arm running (MXT handshake done), 4 real-time
-//                  scheduling, 8 the last command was rejected
+//                  scheduling, 8 the last command was rejected, 16 the F/T board reset by
+//                  its watchdog, 32 its configuration invalid (each seen on any sample
+//                  since tactus-fw started)
 //   9  u8  rejected commands (count, wrapping)
 //   10 u8  the host's mission: 1 it runs, 2 a skill taken since its start
 //   11 u16 the last skill taken (its sequence number)
@@ -45,6 +47,10 @@ namespace tactus::link {
 
 inline constexpr std::uint8_t kHealthSensor = 1, kHealthArm = 2, kHealthRealtime = 4,
                               kHealthRejected = 8;
+// Seen on any F/T sample since tactus-fw started (the sensor's non-critical status: ATI bits
+// 0 and 8): the board reset by its watchdog (its manual: replace it), its configuration
+// invalid.
+inline constexpr std::uint8_t kHealthFtWatchdogReset = 16, kHealthFtInvalidConfig = 32;
 
 struct Telemetry {
   std::uint64_t now_ns = 0;

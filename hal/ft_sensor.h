@@ -15,7 +15,13 @@ struct FtSample {
   std::uint64_t timestamp_ns = 0;
   Wrench raw;                       // N and N*m, sensor frame, before bias or gravity removal
   std::uint16_t device_status = 0;  // the device's own status word (0: no fault)
+  // Status bits the device reports that are not faults but an operator must hear of
+  // (hal::kFtNotice*); the sample is good.
+  std::uint16_t device_notice = 0;
 };
+
+inline constexpr std::uint16_t kFtNoticeWatchdogReset = 1;  // the device reset by its watchdog
+inline constexpr std::uint16_t kFtNoticeInvalidConfig = 2;  // its configuration is invalid
 
 class FtSensor {
  public:

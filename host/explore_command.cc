@@ -273,6 +273,12 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
               << " telemetry frames (" << figures.telemetry_lost << " lost), " << figures.commands
               << " commands (" << figures.rejected << " rejected); trip "
               << safety::TripName(result.trip) << "; peer: " << figures.peer_truth << "\n";
+    if (result.ft_watchdog_reset)
+      std::cerr << "tactus explore: the F/T board reset by its watchdog during the run (status "
+                   "bit 0): its manual says the board should be replaced\n";
+    if (result.ft_invalid_config)
+      std::cerr << "tactus explore: the F/T board reports an invalid configuration (status "
+                   "bit 8)\n";
   } else {
     problem = RunExplore(rig, controller, scene, options, progress, result, backend);
     if (!quiet) std::cerr << "\n";

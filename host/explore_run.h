@@ -118,6 +118,11 @@ struct ExploreResult {
   std::uint32_t unreachable = 0;
   std::uint32_t contacts_dropped = 0;
   std::uint32_t escapes = 0;
+  // The F/T board's non-critical status seen on the run (tactus-fw's telemetry): it reset by
+  // its watchdog (ATI status bit 0: the manual says replace the board), its configuration
+  // invalid (bit 8). The samples came through.
+  bool ft_watchdog_reset = false;
+  bool ft_invalid_config = false;
   bool finished = false;
   // How much of the surface the contacts know (host/model/coverage.h, from the surface
   // model after the run; has_coverage false until then or where it could not be measured).

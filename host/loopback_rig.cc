@@ -155,6 +155,8 @@ class Collector {
     const link::PilOutputs& o = t.outputs;
     TakeSkill(t);
     health_ = t.health;
+    if ((t.health & link::kHealthFtWatchdogReset) != 0) result_.ft_watchdog_reset = true;
+    if ((t.health & link::kHealthFtInvalidConfig) != 0) result_.ft_invalid_config = true;
     rejected_ = t.rejected;
     state_ = static_cast<explore::State>(o.state);
     if (!started_ && state_ != explore::State::kIdle) {

@@ -188,6 +188,8 @@ std::string SummaryJson(const RunInfo& info, const ExploreResult& r) {
     << "  \"contacts_withdrawn\": " << r.withdrawn.size() << ",\n"
     << "  \"contacts_dropped\": " << r.contacts_dropped << ",\n"
     << "  \"escapes\": " << r.escapes << ",\n"
+    << "  \"ft_watchdog_reset\": " << (r.ft_watchdog_reset ? "true" : "false") << ",\n"
+    << "  \"ft_invalid_config\": " << (r.ft_invalid_config ? "true" : "false") << ",\n"
     << "  \"unreachable_planes\": " << r.unreachable << ",\n"
     << "  \"unreachable\": " << UnreachableJson(r) << ",\n"
     << "  \"stiffness_n_per_m\": " << r.stiffness_n_per_m << ",\n"

@@ -44,6 +44,7 @@ link::PilOutputs ToWire(const ControllerOutputs& o, bool pose) {
 Status FwNode::Start(std::uint64_t now_ns) {
   if (config_.arm_cycle_ns == 0 || config_.pose_every == 0) return Status::kInvalidArgument;
   next_arm_ns_ = now_ns;
+  ft_notices_ = 0;
   return arm_.Start();
 }
 
@@ -58,6 +59,7 @@ void FwNode::Tick(std::uint64_t now_ns) {
     in.ft_new = true;
     in.ft_raw = sample.raw;
     in.ft_device_status = sample.device_status;
+    ft_notices_ = static_cast<std::uint16_t>(ft_notices_ | sample.device_notice);
     sensor_running_ = true;
     ++counters_.samples;
   }
@@ -171,10 +173,12 @@ void FwNode::HandleSkill(const link::Frame& frame, ControllerInputs& in) {
 void FwNode::SendTelemetry(const ControllerOutputs& out, bool pose) {
   link::Telemetry t;
   t.now_ns = now_ns_;
-  t.health = static_cast<std::uint8_t>((sensor_running_ ? link::kHealthSensor : 0) |
-                                       (arm_.ready() ? link::kHealthArm : 0) |
-                                       (config_.realtime ? link::kHealthRealtime : 0) |
-                                       (last_rejected_ ? link::kHealthRejected : 0));
+  t.health = static_cast<std::uint8_t>(
+      (sensor_running_ ? link::kHealthSensor : 0) | (arm_.ready() ? link::kHealthArm : 0) |
+      (config_.realtime ? link::kHealthRealtime : 0) |
+      (last_rejected_ ? link::kHealthRejected : 0) |
+      ((ft_notices_ & hal::kFtNoticeWatchdogReset) != 0 ? link::kHealthFtWatchdogReset : 0) |
+      ((ft_notices_ & hal::kFtNoticeInvalidConfig) != 0 ? link::kHealthFtInvalidConfig : 0));
   t.rejected = static_cast<std::uint8_t>(counters_.rejected);
   t.skill_flags = static_cast<std::uint8_t>((out.host_mission ? link::kSkillRuns : 0) |
                                             (out.skill.any_taken ? link::kSkillTaken : 0));

@@ -94,6 +94,7 @@ class FwNode {
   bool have_command_ = false;
   bool sensor_running_ = false;
   bool last_rejected_ = false;
+  std::uint16_t ft_notices_ = 0;  // hal::kFtNotice* seen on any sample since the start
   bool summary_wanted_ = false;
   bool quit_ = false;
   std::uint32_t since_pose_ = 0;

@@ -331,6 +331,9 @@ Status AtiNetCan::StepRunning(std::uint64_t now_ns, FtSample& out) {
   out.timestamp_ns = now_ns;
   out.raw = w;
   out.device_status = (status & kAtiCriticalBits) != 0 ? status : std::uint16_t{0};
+  out.device_notice = static_cast<std::uint16_t>(
+      ((status & kAtiWatchdogBit) != 0 ? kFtNoticeWatchdogReset : 0) |
+      ((status & kAtiInvalidConfigBit) != 0 ? kFtNoticeInvalidConfig : 0));
   if (out.device_status != 0) ++counters_.critical;
   ++counters_.samples;
   return decoded;  // kOk, or kNotFinite for gauges the matrix turns into garbage

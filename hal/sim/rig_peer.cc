@@ -9,12 +9,14 @@ namespace tactus::sim {
 RigPeer::RigPeer(Rig& rig, hal::DatagramPort& mxt, hal::DatagramPort& can,
                  const AtiNetCanConfig& board)
     : rig_(rig), mxt_(mxt), can_(can), controller_(rig.arm().position()), board_(board) {
-  board_.SetWrench(rig_.sample().raw, rig_.sample().device_status);
+  board_.SetWrench(rig_.sample().raw,
+                   static_cast<std::uint16_t>(rig_.sample().device_status | faults.board_status));
 }
 
 void RigPeer::Step() {
   static_cast<void>(rig_.Step());
-  board_.SetWrench(rig_.sample().raw, rig_.sample().device_status);
+  board_.SetWrench(rig_.sample().raw,
+                   static_cast<std::uint16_t>(rig_.sample().device_status | faults.board_status));
   const ContactState& c = rig_.contact();
   const Vec3 total = c.tip.force + c.shaft.force + c.table.force;
   truth_.max_force_n = std::fmax(truth_.max_force_n, total.norm());

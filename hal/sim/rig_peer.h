@@ -24,6 +24,9 @@ struct RigPeerFaults {
   bool lose_mxt_replies = false;  // the MELFA controller's replies are lost
   bool late_mxt_replies = false;  // each reply goes out only after the next packet came
   bool lose_can_replies = false;  // the ATI board's replies are lost
+  // Status bits the ATI board sets on every sample besides the rig's own (its status word:
+  // e.g. 0x0001, reset by its watchdog; 0x0100, an invalid configuration).
+  std::uint16_t board_status = 0;
 };
 
 // Ground truth over the run, for reports and tests (tactus-fw never sees it).

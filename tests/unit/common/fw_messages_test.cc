@@ -106,11 +106,20 @@ TEST(FwMessages, TelemetryGoldenBytes) {
   EXPECT_EQ(d.outputs.contact.point[0], 0.45F);
   EXPECT_EQ(d.outputs.contact.plane, 7);
   EXPECT_EQ(d.outputs.tip[2], 0.3F);
+  // The F/T board's notices (health 16, 32) decode.
+  {
+    std::uint8_t noted[sizeof golden];
+    for (std::size_t i = 0; i < sizeof golden; ++i) noted[i] = golden[i];
+    noted[8] =
+        static_cast<std::uint8_t>(golden[8] | kHealthFtWatchdogReset | kHealthFtInvalidConfig);
+    ASSERT_EQ(Decode(noted, sizeof noted, d), Status::kOk);
+    EXPECT_EQ(d.health & (kHealthFtWatchdogReset | kHealthFtInvalidConfig), 48);
+  }
   // Malformed: short, a cut contact, an unknown health bit, skill flag or outcome.
   EXPECT_EQ(Decode(out, 16, d), Status::kCorrupt);
   EXPECT_EQ(Decode(out, n - 1, d), Status::kCorrupt);
   for (const auto& [at, value] :
-       {std::pair<std::size_t, std::uint8_t>{8, 0x10}, {10, 0x04}, {15, 0x09}}) {
+       {std::pair<std::size_t, std::uint8_t>{8, 0x40}, {10, 0x04}, {15, 0x09}}) {
     std::uint8_t bad[sizeof golden];
     for (std::size_t i = 0; i < sizeof golden; ++i) bad[i] = golden[i];
     bad[at] = value;

@@ -227,6 +227,7 @@ TEST(AtiNetCan, WatchdogAndInvalidConfigurationBitsAreCountedNotCritical) {
   ASSERT_EQ(ReadUntilSample(r.ft, r.now, r.s), Status::kOk);
   ASSERT_EQ(ReadUntilSample(r.ft, r.now, r.s), Status::kOk);
   EXPECT_EQ(r.s.device_status, 0u);
+  EXPECT_EQ(r.s.device_notice, kFtNoticeWatchdogReset | kFtNoticeInvalidConfig);
   EXPECT_EQ(r.ft.last_status() & (kAtiWatchdogBit | kAtiInvalidConfigBit),
             kAtiWatchdogBit | kAtiInvalidConfigBit);
   EXPECT_EQ(r.ft.counters().watchdog, 1u);

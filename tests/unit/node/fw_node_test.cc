@@ -220,6 +220,28 @@ TEST(FwNode, AnArmLinkThatComesBackIsHandshakenAgainAndRunsAfterTheReset) {
   });
 }
 
+// The board's non-critical status (bit 0: reset by its watchdog; bit 8: an invalid
+// configuration) reaches the telemetry's health and stays there; the samples come through.
+TEST(FwNode, TheBoardsWatchdogResetAndInvalidConfigurationReachTheTelemetry) {
+  WithStartedBench([](Bench& b) {
+    for (int i = 0; i < 200; ++i) b.Tick();
+    EXPECT_EQ(b.last.health & (link::kHealthFtWatchdogReset | link::kHealthFtInvalidConfig), 0);
+    b.peer->faults.board_status = hal::kAtiWatchdogBit;
+    for (int i = 0; i < 50; ++i) b.Tick();
+    EXPECT_NE(b.last.health & link::kHealthFtWatchdogReset, 0);
+    EXPECT_EQ(b.last.health & link::kHealthFtInvalidConfig, 0);
+    b.peer->faults.board_status = hal::kAtiInvalidConfigBit;
+    for (int i = 0; i < 50; ++i) b.Tick();
+    EXPECT_NE(b.last.health & link::kHealthFtWatchdogReset, 0);  // seen once: kept
+    EXPECT_NE(b.last.health & link::kHealthFtInvalidConfig, 0);
+    b.peer->faults.board_status = 0;
+    for (int i = 0; i < 1000; ++i) b.Tick();
+    EXPECT_EQ(b.last.outputs.trip, 0);
+    EXPECT_NE(b.last.health & link::kHealthSensor, 0);
+    EXPECT_EQ(b.ati.counters().critical, 0U);
+  });
+}
+
 TEST(FwNode, LateMxtRepliesHoldTheArm) {
   WithStartedBench([](Bench& b) {
     ExpectHold(b, b.peer->faults.late_mxt_replies);
