@@ -20,8 +20,16 @@ endif()
 add_library(tactus_fw_node STATIC node/fw_node.cc)
 target_link_libraries(tactus_fw_node PUBLIC tactus_core tactus_drivers PRIVATE tactus_build_flags)
 if(NOT TACTUS_TARGET_M7)
+  # tactus_config_file: the run's parameters (config/parameters.h) read from TOML, for tactus-fw
+  # and tactus alike (Linux: toml++, Debian's libtomlplusplus-dev; not in the core).
+  find_package(tomlplusplus REQUIRED)
+  add_library(tactus_config_file STATIC linux/config_file.cc)
+  target_include_directories(tactus_config_file PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(tactus_config_file PUBLIC tactus_robot tomlplusplus::tomlplusplus
+                        PRIVATE tactus_build_flags)
   # tactus-fw: the node as a Linux process (firmware/linux/fw_main.cc), next to tactus.
   add_executable(tactus-fw linux/fw_main.cc)
-  target_link_libraries(tactus-fw PRIVATE tactus_fw_node tactus_hal_linux tactus_robot tactus_build_flags)
+  target_link_libraries(tactus-fw PRIVATE tactus_fw_node tactus_hal_linux tactus_robot tactus_config_file
+                        tactus_build_flags)
   set_target_properties(tactus-fw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/host)
 endif()

@@ -23,11 +23,10 @@ target_link_libraries(tactus_host_lib PUBLIC tactus_core tactus_harness tactus_s
 
 # The files the host reads: the TOML configuration and run folders (small, so the fuzzers
 # link them without the model).
-find_package(tomlplusplus REQUIRED)
 add_library(tactus_host_files STATIC config.cc run_reader.cc)
 target_include_directories(tactus_host_files PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tactus_host_files PUBLIC tactus_host_lib
-                      PRIVATE tomlplusplus::tomlplusplus tactus_build_flags)
+target_link_libraries(tactus_host_files PUBLIC tactus_host_lib tactus_config_file
+                      PRIVATE tactus_build_flags)
 
 # The model: contours, loft, fits, metrics against the simulated truth, export (Assimp);
 # reading run folders back; the paper's verification (it fits spheres).

@@ -81,13 +81,13 @@ int CalibrateCommand(int argc, char** argv, const HostConfig& config) {
   std::cout << line;
 
   HostConfig saved = config;
-  saved.calibration.valid = true;
-  saved.calibration.tool_mass_kg = g.mass;
-  saved.calibration.tool_com_mm = {com.x() * 1e3, com.y() * 1e3, com.z() * 1e3};
-  saved.calibration.force_offset_n = {g.force_offset.x(), g.force_offset.y(), g.force_offset.z()};
-  saved.calibration.torque_offset_nm = {g.torque_offset.x(), g.torque_offset.y(),
-                                        g.torque_offset.z()};
-  saved.calibration.poses = static_cast<std::uint64_t>(r.poses_used);
+  config::Calibration& saved_calibration = saved.settings.calibration;
+  saved_calibration.valid = true;
+  saved_calibration.tool_mass_kg = g.mass;
+  saved_calibration.tool_centre_of_mass = com;
+  saved_calibration.force_offset = g.force_offset;
+  saved_calibration.torque_offset = g.torque_offset;
+  saved_calibration.poses = static_cast<std::uint32_t>(r.poses_used);
   // Beside its name, then renamed: a failed write leaves the old file whole.
   const std::string dir =
       save.find('/') == std::string::npos ? "." : save.substr(0, save.rfind('/'));

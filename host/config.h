@@ -1,5 +1,7 @@
-// The host's configuration: every parameter of the commands in one TOML file. Defaults
-// here; `--config FILE` reads a file over them, `--set section.key=VALUE` sets one key
+// The host's configuration: every parameter of the commands in one TOML file, with the
+// run's parameters (the robot, the core's tuning, the calibration, the devices:
+// firmware/config/parameters.h) that tactus-fw reads from the same file. The host's
+// defaults here; `--config FILE` reads a file over them, `--set section.key=VALUE` sets one key
 // after that, and a command's own options come last. `tactus config --dump` prints every
 // key with its default and meaning (docs/host.md lists them too).
 #pragma once
@@ -8,6 +10,8 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "firmware/config/parameters.h"
 
 namespace tactus::host {
 
@@ -19,7 +23,6 @@ struct HostConfig {
     double yaw_deg = 0.0;
     double max_time_s = 900.0;
     std::uint64_t planes = 0;
-    double lean_deg = 0.0;
     std::string out = "tactus-run";
     std::string rig = "sim";
     std::string image = "build/m7/firmware/pil_explore_m7.elf";
@@ -57,14 +60,9 @@ struct HostConfig {
     std::uint64_t poses = 12;
     std::string save = "tactus.toml";
   } calibrate;
-  struct Calibration {  // written by `tactus calibrate`
-    bool valid = false;
-    double tool_mass_kg = 0.060;
-    std::vector<double> tool_com_mm = {0.0, 0.0, 50.0};
-    std::vector<double> force_offset_n = {0.0, 0.0, 0.0};
-    std::vector<double> torque_offset_nm = {0.0, 0.0, 0.0};
-    std::uint64_t poses = 0;
-  } calibration;
+  // The run's parameters, tactus-fw's too: the robot, the workspace, the core's tuning,
+  // the calibration `tactus calibrate` writes, the devices.
+  config::Settings settings;
 };
 
 // Reads `path` over `config` (only the keys it names change). "" or one message
@@ -75,8 +73,12 @@ std::string LoadConfigFile(const std::string& path, HostConfig& config);
 std::string ParseConfigText(const std::string& text, const std::string& name, HostConfig& config);
 // `assignment` is "section.key=VALUE" with VALUE in TOML syntax (a string may be bare).
 std::string SetConfigKey(const std::string& assignment, HostConfig& config);
-// The whole configuration as TOML, each key with its meaning as a comment.
-std::string DumpConfig(const HostConfig& config);
+// The whole configuration as TOML, each key with its meaning as a comment; with
+// `changed_only`, only the keys whose value is not the default (a file for another program
+// to read the same configuration from).
+std::string DumpConfig(const HostConfig& config, bool changed_only = false);
+// Every key's name, in the dump's order.
+std::vector<std::string> ConfigKeyNames();
 
 // Takes --config FILE and --set K=V out of argv (wherever they are) and applies them to
 // `config` in order. "" or the problem.

@@ -81,7 +81,8 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
       ->capture_default_str();
   app.add_option("--planes", planes_text,
                  "stops once N planes (1 to 96) have closed: complete when they did");
-  double lean_deg = config.explore.lean_deg;
+  double lean_deg =
+      config.settings.controller.explorer.undercut_lean * 180.0 / 3.14159265358979323846;
   app.add_option("--lean", lean_deg,
                  "DEG: a plane out of reach with the tool upright (an undercut, a shaft contact) "
                  "is tried again with the shaft leaning out from the object by DEG, 0 to 60 "
@@ -163,21 +164,16 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   options.world_from_object = WorldFromObject(info);
   scene.SetObject(shape, options.world_from_object);
 
-  sim::RigConfig rig = harness::DefaultRigConfig(options.seed);
+  // The rig simulates the configuration's robot (its arm, tool, rates).
+  sim::RigConfig rig = harness::RigConfigFor(config.settings.robot, options.seed);
   rig.material.kinetic_friction = config.rig.kinetic_friction;
   rig.material.static_friction = config.rig.static_friction;
   rig.material.stiffness_n_per_m = config.rig.stiffness_n_per_m;
-  ControllerConfig controller = harness::DefaultControllerConfig(rig, scene);
-  controller.explorer.undercut_lean = lean_deg * 3.14159265358979323846 / 180.0;
-  if (config.calibration.valid) {  // the tool as `tactus calibrate` found it
-    const HostConfig::Calibration& c = config.calibration;
-    contact::ToolGravity& g = controller.conditioner.gravity;
-    g.mass = c.tool_mass_kg;
-    g.mass_moment =
-        c.tool_mass_kg * Vec3(c.tool_com_mm[0], c.tool_com_mm[1], c.tool_com_mm[2]) * 1e-3;
-    g.force_offset = Vec3(c.force_offset_n[0], c.force_offset_n[1], c.force_offset_n[2]);
-    g.torque_offset = Vec3(c.torque_offset_nm[0], c.torque_offset_nm[1], c.torque_offset_nm[2]);
-  }
+  // The configuration's parameters, and the calibration when it is valid (the tool as
+  // `tactus calibrate` found it).
+  config::Settings settings = config.settings;
+  settings.controller.explorer.undercut_lean = lean_deg * 3.14159265358979323846 / 180.0;
+  ControllerConfig controller = harness::DefaultControllerConfig(rig, scene, settings);
   if (rig_kind != "sim") {  // before QEMU or the processes start (RunExplore checks the sim)
     const std::string refused = harness::CheckExplorationScene(rig, controller, scene);
     if (!refused.empty()) return Fail("the rig refuses the scene: " + refused);
@@ -237,9 +233,6 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   journal.AttachMcap(&mcap);
   WaitForViewer(live_option, "explore", live);
   if (rig_kind == "loopback") {
-    if (config.calibration.valid)
-      std::cerr << "tactus explore: --rig loopback: tactus-fw runs the nominal tool, not the "
-                   "saved calibration\n";
     LoopbackOptions lo;
     lo.self = SelfPath();
     lo.fw = fw_path.empty() ? lo.self.substr(0, lo.self.rfind('/') + 1) + "tactus-fw" : fw_path;
@@ -264,6 +257,17 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     // This machine is a virtual machine whose wake-ups are up to ~10 ms late now and then
     // (docs/hardware.md): the devices may go silent 50 ms before the hold, not 5.
     lo.fw_args = {"--at", fw_at.str(), "--tolerate-silence", "50"};
+    // Both read the run's configuration (the keys it changes from the defaults: the
+    // robot, the tuning, the rig's friction), written to the run folder.
+    HostConfig used = config;
+    used.settings = settings;
+    const std::string config_written =
+        WriteFilesAtomically(out_dir, {{"config.toml", DumpConfig(used, true)}});
+    if (!config_written.empty()) return Fail(config_written);
+    for (std::vector<std::string>* args : {&lo.fw_args, &lo.peer_args}) {
+      args->push_back("--config");
+      args->push_back(out_dir + "/config.toml");
+    }
     lo.tip_radius_m = rig.tool.tip_radius;
     LoopbackFigures figures;
     problem = RunLoopback(lo, scene, options, progress, result, figures);

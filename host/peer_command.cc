@@ -95,14 +95,15 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
   if (!unknown.empty()) return Fail(unknown);
   sim::Scene scene;
   scene.SetObject(shape, WorldFromObject(info));
-  sim::RigConfig rig_config = harness::DefaultRigConfig(seed);
+  sim::RigConfig rig_config = harness::RigConfigFor(config.settings.robot, seed);
   rig_config.material.kinetic_friction = config.rig.kinetic_friction;
   rig_config.material.static_friction = config.rig.static_friction;
   rig_config.material.stiffness_n_per_m = config.rig.stiffness_n_per_m;
   if (rig_config.Validate() != Status::kOk) return Fail("the rig configuration is invalid");
   // The arm starts where the explorer wants it (as in tactus explore).
   static Controller planner;
-  if (planner.Configure(harness::DefaultControllerConfig(rig_config, scene)) != Status::kOk)
+  if (planner.Configure(harness::DefaultControllerConfig(rig_config, scene, config.settings)) !=
+      Status::kOk)
     return Fail("the controller configuration is invalid");
   const Result<JointVector> q0 = harness::StartJoints(planner);
   if (!q0.ok()) return Fail("the start position is out of the arm's reach");

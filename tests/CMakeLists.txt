@@ -9,6 +9,7 @@ endif()
 set(TACTUS_CORE_TEST_SOURCES
   unit/common/host_link_test.cc
   unit/config/robot_test.cc
+  unit/config/parameters_test.cc
   unit/common/fw_messages_test.cc
   unit/contact/conditioning_test.cc
   unit/controller_test.cc
@@ -259,6 +260,10 @@ else()
   add_test(NAME cli.config_dump COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;--set;explore.object=cone;config;--dump" -DEXPECT_RC=0
            "-DEXPECT=object = \"cone\"" -P ${expect})
+  # docs/host.md lists every configuration key as `tactus config --dump` prints it.
+  add_test(NAME config.doc_lists_every_key
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/config_doc.py
+                   $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR}/docs/host.md)
   # calibrate saves a configuration that explore then reads and uses.
   add_test(NAME cli.calibrate_then_explore
            COMMAND sh -c "'$<TARGET_FILE:tactus>' calibrate --save '${CMAKE_BINARY_DIR}/calibrated.toml' && grep -q '^valid = true' '${CMAKE_BINARY_DIR}/calibrated.toml' && '$<TARGET_FILE:tactus>' --config '${CMAKE_BINARY_DIR}/calibrated.toml' explore --planes 1 --quiet --out '${CMAKE_BINARY_DIR}/calibrated-run'")
@@ -358,6 +363,14 @@ else()
              "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;1;--fault;lose-mxt@3-4;--operator-reset;2;--out;${CMAKE_BINARY_DIR}/loopback-back;--quiet"
              -DEXPECT_RC=1 "-DEXPECT=0 refused, 1 links lost, 1 handshakes again.*trip none; peer: .*arm_stopped=0.*INCOMPLETE, 1 planes"
              -DATTEMPTS=3 -P ${expect})
+    # A lab's own robot (issue 25): tactus-fw and the simulated devices read one
+    # configuration file with an arm, limits and tool other than the defaults (an RV-4FR, an
+    # 8 mm tip 130 mm out); the contacts are right for that tool. (With the default robot in
+    # tactus-fw against that rig the first touch drove the force to 81 N.)
+    add_test(NAME loopback.lab_config COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--config;${PROJECT_SOURCE_DIR}/tests/data/config/lab.toml;--object;cylinder;--at;380,0;--planes;2;--out;${CMAKE_BINARY_DIR}/loopback-lab;--quiet"
+             -DEXPECT_RC=0 "-DEXPECT=tactus-fw: RV-4FR, tip radius 8.00 mm at \\[0.0, 0.0, 130.0\\] mm, tool 0.085 kg.*trip none.*complete, 2 planes, [0-9]+ contacts, surface error RMS 0\\.0[0-9]* mm"
+             -DATTEMPTS=3 -P ${expect})
     # Crash-safe logs (issue 10): the host killed with SIGKILL mid-run loses at most the
     # last 100 ms of records, its processes end with it, and replay reads the folder;
     # run.mcap reads to within 1 s of the kill (issue 26).
@@ -372,7 +385,8 @@ else()
                      ${PROJECT_SOURCE_DIR}/tests/js)
     set_tests_properties(loopback.two_planes loopback.lose-mxt_holds loopback.late-mxt_holds
                          loopback.lose-can_holds loopback.sigkill_replay loopback.skills
-                         loopback.lose-mxt_comes_back PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+                         loopback.lose-mxt_comes_back loopback.lab_config PROPERTIES RUN_SERIAL TRUE
+                         TIMEOUT 120)
     # The fault matrix (issue 10): every component x failure at every phase through the
     # drivers and the node, in lock-step; it writes its table into docs/reliability.md.
     add_executable(fault_matrix faults/fault_matrix.cc)

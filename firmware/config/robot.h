@@ -44,7 +44,8 @@ struct Robot {
 // The controller's configuration for `robot` with the object expected at `object_at` (world:
 // the middle of its footprint on the table; the paper places the tip near the object by
 // hand): the explorer's search centre and first plane, the workspace box around it, the
-// table the tip stays off.
+// table the tip stays off. The other parameters at their defaults (parameters.h's
+// Settings names them all).
 ControllerConfig ControllerConfigFor(const Robot& robot, const Vec3& object_at);
 
 }  // namespace tactus::config

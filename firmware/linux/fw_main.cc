@@ -11,9 +11,13 @@
 // It prints "tactus-fw: link ADDRESS:PORT" once its sockets are open (the port it bound),
 // runs until SIGINT, SIGTERM, a quit command or --duration, then prints its figures.
 //
-// The controller is the default run's (hal/harness/rig_loop.h: the nominal RV-7FL, Mini45 and
-// probe) with the object expected at --at. Exit: 0 stopped cleanly; 1 a device never came
-// up; 2 bad usage or a socket that would not open.
+// The controller is configured from --config FILE and --set KEY=VALUE (the same TOML file
+// tactus reads, firmware/config/parameters.h: the arm model and joint limits, the tool, the
+// calibration, the workspace, the core's tuning, the devices; the defaults are the lab's
+// nominal RV-7FL, Mini45 and probe) with the object expected at --at; --dump-config prints
+// what it would run and exits. The device options override the file's [devices]. Exit: 0
+// stopped cleanly; 1 a device never came up; 2 bad usage, a bad configuration or a socket
+// that would not open.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -22,8 +26,11 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "firmware/config/parameters.h"
 #include "firmware/config/robot.h"
+#include "firmware/linux/config_file.h"
 #include "firmware/node/fw_node.h"
 #include "hal/drivers/ati_netcan.h"
 #include "hal/drivers/datagram_can_bus.h"
@@ -98,11 +105,43 @@ int Run(int argc, char** argv) {
                  "for the F/T sensor, 30 ms and 3 missed MXT cycles for the arm); for a host "
                  "without real-time guarantees, such as a virtual machine");
   app.add_flag("--quiet", quiet, "only warnings and errors");
+  std::string config_path;
+  std::vector<std::string> assignments;
+  bool dump_config = false;
+  app.add_option("--config", config_path,
+                 "the configuration file (TOML; `tactus config --dump` lists its keys)");
+  app.add_option("--set", assignments,
+                 "KEY=VALUE over the file's (repeatable), e.g. "
+                 "tool.tip_radius_mm=8");
+  app.add_flag("--dump-config", dump_config, "print the configuration it would run, and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  tactus::config::Settings settings;
+  if (!config_path.empty()) {
+    const std::string problem = tactus::config::LoadSettingsFile(config_path, settings);
+    if (!problem.empty()) return Fail(problem);
+  }
+  for (const std::string& a : assignments) {
+    const std::string problem = tactus::config::SetSetting(a, settings);
+    if (!problem.empty()) return Fail(problem);
+  }
+  if (dump_config) {
+    std::printf("# tactus-fw's configuration (tactus-fw --dump-config)\n%s",
+                tactus::config::DumpSettings(settings).c_str());
+    return 0;
+  }
+  // The file's devices where the command line names none.
+  const tactus::config::Devices& devices = settings.devices;
+  if (app.count("--mxt") == 0) mxt_text = devices.mxt;
+  if (app.count("--can") == 0 && app.count("--can-udp") == 0) {
+    can_iface = devices.can;
+    can_udp_text = devices.can_udp;
+  }
+  if (app.count("--device-bind") == 0) device_bind = devices.bind;
+  if (app.count("--rt-priority") == 0) priority = static_cast<int>(devices.rt_priority);
   std::string mxt_host, host_host, can_host;
   std::uint16_t mxt_port = 0, host_port = 0, can_port = 0;
   if (!ParseEndpoint(mxt_text, mxt_host, mxt_port)) return Fail("--mxt wants HOST:PORT");
@@ -123,7 +162,9 @@ int Run(int argc, char** argv) {
     }
   }
   if (can_iface.empty() == can_udp_text.empty())
-    return Fail("give the F/T sensor's bus: --can IFACE or --can-udp HOST:PORT");
+    return Fail(
+        "give the F/T sensor's bus, one of: --can IFACE or --can-udp HOST:PORT (or "
+        "devices.can, devices.can_udp in --config)");
   if (!can_udp_text.empty() && !ParseEndpoint(can_udp_text, can_host, can_port))
     return Fail("--can-udp wants HOST:PORT");
   if (link_port < 0 || link_port > 65535) return Fail("--link-port wants 0..65535");
@@ -132,10 +173,9 @@ int Run(int argc, char** argv) {
   if (silence_ms != 0.0 && !(silence_ms >= 1.0 && silence_ms <= 100.0))
     return Fail("--tolerate-silence wants 1 to 100 ms");
 
-  // The controller: the default robot's (firmware/config/robot.h), the object expected at --at.
-  const tactus::config::Robot robot;
+  // The controller: the configuration's robot and tuning, the object expected at --at.
   tactus::ControllerConfig config = tactus::config::ControllerConfigFor(
-      robot, tactus::Vec3(at_mm[0] * 1e-3, at_mm[1] * 1e-3, at_mm[2] * 1e-3));
+      settings, tactus::Vec3(at_mm[0] * 1e-3, at_mm[1] * 1e-3, at_mm[2] * 1e-3));
   config.limits.link_timeout_ns = tactus::safety::kMaxWatchdogNs;  // the host must be heard
   tactus::hal::MxtArmConfig arm_config;
   if (silence_ms > 0.0) {
@@ -204,10 +244,23 @@ int Run(int argc, char** argv) {
     std::printf("tactus-fw: link %s at %u baud\n", serial_config.device.c_str(),
                 unsigned{serial_config.baud});
   }
+  if (!quiet) {
+    const tactus::config::Robot& r = settings.robot;
+    const tactus::Vec3 tip = r.tool.tip_centre * 1e3;
+    std::printf(
+        "tactus-fw: %s, tip radius %.2f mm at [%.1f, %.1f, %.1f] mm, tool %.3f kg%s, "
+        "force limit %.1f N\n",
+        r.arm.name, r.tool.tip_radius * 1e3, tip.x(), tip.y(), tip.z(),
+        settings.calibration.valid ? settings.calibration.tool_mass_kg : r.tool_mass_kg,
+        settings.calibration.valid ? " (calibrated)" : "", config.limits.force_limit_n);
+  }
   std::fflush(stdout);
 
   // The devices and the node.
-  tactus::hal::AtiNetCan sensor(*bus, tactus::hal::AtiNetCanConfig{});
+  tactus::hal::AtiNetCanConfig ati_config;
+  ati_config.base = static_cast<std::uint8_t>(devices.ati_base);
+  ati_config.calibration = static_cast<std::uint8_t>(devices.ati_calibration);
+  tactus::hal::AtiNetCan sensor(*bus, ati_config);
   tactus::hal::MxtArm arm(mxt_port_udp, arm_config);
   tactus::hal::RtLoop loop;
   tactus::hal::RtLoopConfig rc;

@@ -4,15 +4,25 @@
 
 namespace tactus::harness {
 
-sim::RigConfig DefaultRigConfig(std::uint64_t seed) {
+sim::RigConfig DefaultRigConfig(std::uint64_t seed) { return RigConfigFor(config::Robot(), seed); }
+
+sim::RigConfig RigConfigFor(const config::Robot& robot, std::uint64_t seed) {
   sim::RigConfig rig;
   rig.sensor.seed = seed;
   rig.arm.seed = seed * 0x9E3779B97F4A7C15ull + 1;
+  rig.arm.model = robot.arm;
+  rig.arm.cycle_s = robot.arm_cycle_s;
+  rig.arm.max_velocity = robot.max_joint_speed;
+  rig.sensor.rate_hz = robot.sensor_rate_hz;
+  rig.tool = robot.tool;
+  rig.tool_mass_kg = robot.tool_mass_kg;
+  rig.tool_centre_of_mass = robot.tool_centre_of_mass;
+  rig.gravity_world = robot.gravity_world;
   return rig;
 }
 
-config::Robot RobotOf(const sim::RigConfig& rig) {
-  config::Robot robot;
+config::Robot RobotOf(const sim::RigConfig& rig, const config::Robot& base) {
+  config::Robot robot = base;
   robot.arm = rig.arm.model;
   robot.tool = rig.tool;
   // The tool's weight as a calibration finds it (`tactus calibrate`, issue 7): here the
@@ -27,8 +37,11 @@ config::Robot RobotOf(const sim::RigConfig& rig) {
   return robot;
 }
 
-ControllerConfig DefaultControllerConfig(const sim::RigConfig& rig, const sim::Scene& scene) {
-  return config::ControllerConfigFor(RobotOf(rig), scene.world_from_object().translation());
+ControllerConfig DefaultControllerConfig(const sim::RigConfig& rig, const sim::Scene& scene,
+                                         const config::Settings& settings) {
+  config::Settings s = settings;
+  s.robot = RobotOf(rig, settings.robot);
+  return config::ControllerConfigFor(s, scene.world_from_object().translation());
 }
 
 Result<kinematics::JointVector> StartJoints(const Controller& controller) {

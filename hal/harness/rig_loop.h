@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "firmware/config/parameters.h"
 #include "firmware/config/robot.h"
 #include "firmware/core/controller.h"
 #include "hal/sim/rig.h"
@@ -16,11 +17,15 @@ namespace tactus::harness {
 // The rig of the default run (docs/explore.md), seeded: the default robot
 // (firmware/config/robot.h) as the simulator models it.
 sim::RigConfig DefaultRigConfig(std::uint64_t seed);
+// The rig that simulates `robot` (a configuration's arm, tool and rates), seeded.
+sim::RigConfig RigConfigFor(const config::Robot& robot, std::uint64_t seed);
 // The robot the controller is told it drives, from the rig: its arm, tool, rates and the
-// simulated arm's latency.
-config::Robot RobotOf(const sim::RigConfig& rig);
-// The controller's configuration for the rig with the object where the scene places it.
-ControllerConfig DefaultControllerConfig(const sim::RigConfig& rig, const sim::Scene& scene);
+// simulated arm's latency; the rest from `base`.
+config::Robot RobotOf(const sim::RigConfig& rig, const config::Robot& base = config::Robot());
+// The controller's configuration for the rig with the object where the scene places it:
+// the parameters of `settings` (the defaults unless told), the robot as the rig has it.
+ControllerConfig DefaultControllerConfig(const sim::RigConfig& rig, const sim::Scene& scene,
+                                         const config::Settings& settings = config::Settings());
 
 // The arm's joints at the exploration's start: the tip at the explorer's safe height over
 // its search circle, in the configuration nearest a fixed elbow-up seed.

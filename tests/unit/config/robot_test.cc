@@ -43,7 +43,7 @@ TEST(Robot, TheControllerIsConfiguredAroundTheObject) {
   EXPECT_NEAR(c.conditioner.gravity.mass_moment.z(), 0.1 * 0.050, 1e-15);
   EXPECT_NEAR(c.explorer.centre_guess.x(), 0.40, 1e-15);
   EXPECT_NEAR(c.explorer.centre_guess.y(), 0.05, 1e-15);
-  EXPECT_NEAR(c.explorer.planes.first_z, 0.032, 1e-15);
+  EXPECT_NEAR(c.explorer.planes.first_z, 0.028, 1e-15);       // the tip 2 mm above the base
   EXPECT_NEAR(c.guard.floor_z, 0.02 + 0.006 + 0.001, 1e-15);  // the table, the tip, 1 mm
   EXPECT_LT(c.limits.workspace_lower.z(), c.explorer.planes.first_z);
   EXPECT_GT(c.limits.workspace_upper.z(), c.explorer.safe_z);

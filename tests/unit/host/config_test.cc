@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "firmware/linux/config_file.h"
+
 namespace tactus::host {
 namespace {
 
@@ -40,7 +42,7 @@ TEST(Config, TheDumpReadsBackToTheSameConfiguration) {
   EXPECT_EQ(DumpConfig(read), DumpConfig(changed));
   EXPECT_EQ(read.explore.object, "cone");
   EXPECT_EQ(read.explore.at_mm, (std::vector<double>{400.0, -20.5}));
-  EXPECT_TRUE(read.calibration.valid);
+  EXPECT_TRUE(read.settings.calibration.valid);
   EXPECT_EQ(read.verify.frictions, std::vector<double>{0.1});
 }
 
@@ -93,6 +95,85 @@ TEST(Config, GlobalOptionsAreTakenOutOfTheArguments) {
   EXPECT_EQ(std::string(argv[1]), "explore");
   EXPECT_EQ(std::string(argv[2]), "--quiet");
   EXPECT_EQ(c.explore.seed, 7u);
+}
+
+// One configuration for tactus and tactus-fw: the host's keys in the sections tactus-fw
+// passes over, the run's parameters in none of them.
+TEST(Config, HostKeysAreInTheHostSectionsAndTheRunsKeysInNone) {
+  const std::vector<std::string>& host = config::HostSections();
+  const auto in_host = [&host](const std::string& name) {
+    for (const std::string& s : host) {
+      if (name.rfind(s + ".", 0) == 0) return true;
+    }
+    return false;
+  };
+  std::size_t run_keys = 0;
+  for (const std::string& name : ConfigKeyNames()) {
+    if (config::FindParameter(name.c_str()) != nullptr) {
+      EXPECT_FALSE(in_host(name)) << name;
+      ++run_keys;
+    } else {
+      EXPECT_TRUE(in_host(name)) << name;
+    }
+  }
+  EXPECT_EQ(run_keys, config::ParameterCount());
+}
+
+TEST(Config, TheRunsParametersReadInTheirUnitsAndAreRefusedOutOfRange) {
+  HostConfig c;
+  ASSERT_EQ(
+      ParseConfigText("[tool]\ntip_radius_mm = 8\ntip_centre_mm = [0, 0, 120]\n"
+                      "[arm]\nupper_deg = [200, 100, 150, 180, 110, 300]\nmodel = \"rv4fr\"\n",
+                      "lab.toml", c),
+      "");
+  EXPECT_NEAR(c.settings.robot.tool.tip_radius, 0.008, 1e-15);
+  EXPECT_NEAR(c.settings.robot.tool.tip_centre.z(), 0.120, 1e-15);
+  // The model comes first whatever the file's order: the limits after it stand.
+  EXPECT_EQ(std::string(c.settings.robot.arm.name), "RV-4FR");
+  EXPECT_NEAR(c.settings.robot.arm.joints[1].upper, 100.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  EXPECT_EQ(SetConfigKey("limits.force_limit_n=50", c),
+            "--set: 'limits.force_limit_n' wants a number from 0.5 to 40.0 (N)");
+  EXPECT_EQ(SetConfigKey("arm.model=rv9", c), "--set: 'arm.model' wants one of rv2fr rv4fr rv7fl");
+  EXPECT_EQ(SetConfigKey("explorer.max_escapes=2.5", c),
+            "--set: 'explorer.max_escapes' wants an integer from 0.0 to 100.0");
+  const std::string thick = Write("tactus_config_thick.toml", "[tool]\nshaft_radius_mm = 9\n");
+  EXPECT_EQ(LoadConfigFile(thick, c).rfind(thick + ": the run's parameters do not make", 0), 0u);
+  EXPECT_NEAR(c.settings.robot.tool.shaft_radius, 0.004, 1e-15);  // unchanged
+}
+
+TEST(Config, TheChangedKeysDumpReadsBackToTheSameConfiguration) {
+  HostConfig c;
+  ASSERT_EQ(SetConfigKey("tool.tip_radius_mm=7.5", c), "");
+  ASSERT_EQ(SetConfigKey("rig.kinetic_friction=0.2", c), "");
+  const std::string changed = DumpConfig(c, true);
+  EXPECT_NE(changed.find("tip_radius_mm = 7.5"), std::string::npos);
+  EXPECT_NE(changed.find("kinetic_friction = 0.2"), std::string::npos);
+  EXPECT_EQ(changed.find("segments"), std::string::npos);  // at its default
+  HostConfig back;
+  ASSERT_EQ(ParseConfigText(changed, "changed.toml", back), "");
+  EXPECT_EQ(DumpConfig(back), DumpConfig(c));
+}
+
+// tactus-fw's reading of the same file: the host's sections passed over, a mistyped key of
+// its own refused with its line.
+TEST(Config, TactusFwReadsTheSameFileAndPassesOverTheHostsKeys) {
+  HostConfig host;
+  ASSERT_EQ(SetConfigKey("tool.tip_radius_mm=8", host), "");
+  ASSERT_EQ(SetConfigKey("explore.object=cone", host), "");
+  const std::string path = Write("tactus_config_fw.toml", DumpConfig(host));
+  config::Settings fw;
+  ASSERT_EQ(config::LoadSettingsFile(path, fw), "");
+  EXPECT_NEAR(fw.robot.tool.tip_radius, 0.008, 1e-15);
+  const std::string typo = Write("tactus_config_fw_typo.toml",
+                                 "[explore]\nobjct = 1\n[tool]\n"
+                                 "tip_radius = 8\n");
+  EXPECT_EQ(config::LoadSettingsFile(typo, fw),
+            typo + ":4: unknown key 'tool.tip_radius' (tactus config --dump lists them)");
+  EXPECT_EQ(config::SetSetting("devices.ati_base=300", fw),
+            "--set: 'devices.ati_base' wants an integer from 0.0 to 127.0");
+  EXPECT_EQ(config::SetSetting("devices.can=can1", fw), "");
+  EXPECT_EQ(std::string(fw.devices.can), "can1");
+  EXPECT_NE(config::DumpSettings(fw).find("can = \"can1\""), std::string::npos);
 }
 
 }  // namespace
