@@ -111,7 +111,7 @@ std::string LoadConfigFile(const std::string& path, HostConfig& config) {
 std::string ParseConfigText(const std::string& text, const std::string& name, HostConfig& config) {
   HostConfig next = config;
   std::vector<Key> keys = Keys(next);
-  const std::string problem = config::ApplyConfigText(text, name, keys);
+  std::string problem = config::ApplyConfigText(text, name, keys);
   if (!problem.empty()) return problem;
   const std::string inconsistent = CheckConsistency(next);
   if (!inconsistent.empty()) return name + ": " + inconsistent;
@@ -122,7 +122,7 @@ std::string ParseConfigText(const std::string& text, const std::string& name, Ho
 std::string SetConfigKey(const std::string& assignment, HostConfig& config) {
   HostConfig next = config;
   std::vector<Key> keys = Keys(next);
-  const std::string problem = config::ApplyConfigAssignment(assignment, keys);
+  std::string problem = config::ApplyConfigAssignment(assignment, keys);
   if (!problem.empty()) return problem;
   const std::string inconsistent = CheckConsistency(next);
   if (!inconsistent.empty()) return "--set: " + inconsistent;

@@ -14,11 +14,11 @@ constexpr double kMsToS = 1e-3;
 using T = ParameterType;
 
 // The accessors: a pointer to element `i` of the field.
-#define TACTUS_FIELD(expr)          \
-  [](Settings& s, int i) -> void* { \
-    (void)i;                        \
-    return &(expr);                 \
-  }
+#define TACTUS_FIELD(expr)           \
+  ([](Settings& s, int i) -> void* { \
+    (void)i;                         \
+    return &(expr);                  \
+  })
 
 // clang-format off
 constexpr Parameter kParameters[] = {

@@ -242,8 +242,11 @@ std::string ApplyConfigText(const std::string& text, const std::string& name,
     bool known = false;
     for (const ConfigKey& k : keys) known = known || k.name == key_name;
     if (!known) {
-      return name + ":" + std::to_string(node->source().begin.line) + ": unknown key '" + key_name +
-             "' (tactus config --dump lists them)";
+      std::string message = name + ":" + std::to_string(node->source().begin.line);
+      message += ": unknown key '";
+      message += key_name;
+      message += "' (tactus config --dump lists them)";
+      return message;
     }
     given[key_name] = node;
   }
@@ -252,8 +255,12 @@ std::string ApplyConfigText(const std::string& text, const std::string& name,
     if (it == given.end()) continue;
     const std::string problem = k.set(*it->second);
     if (!problem.empty()) {
-      return name + ":" + std::to_string(it->second->source().begin.line) + ": '" + k.name + "' " +
-             problem;
+      std::string message = name + ":" + std::to_string(it->second->source().begin.line);
+      message += ": '";
+      message += k.name;
+      message += "' ";
+      message += problem;
+      return message;
     }
   }
   return "";
