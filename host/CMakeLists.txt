@@ -1,6 +1,6 @@
 # The host app: the `tactus` command line. It uses the core only through its public API.
 # The rig side of the host (runs, logs, objects): also what the tests and fuzzers link.
-add_library(tactus_host_lib STATIC contact_log.cc explore_run.cc skill_script.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
+add_library(tactus_host_lib STATIC ati_board.cc contact_log.cc explore_run.cc skill_script.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
             run_folder.cc shadow_filter.cc mcap_writer.cc ros2_messages.cc run_mcap.cc live_view.cc
             mesh_import.cc mcap_reader.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})
@@ -58,7 +58,7 @@ target_include_directories(tactus_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tactus_report PUBLIC tactus_model PRIVATE tactus_build_flags)
 
 # The commands.
-add_executable(tactus main.cc cli_args.cc live_option.cc explore_command.cc object_command.cc replay_command.cc
+add_executable(tactus main.cc ati_command.cc cli_args.cc live_option.cc explore_command.cc object_command.cc replay_command.cc
                verify_command.cc report_command.cc calibrate_command.cc teleop_command.cc
                export_command.cc peer_command.cc)
 target_link_libraries(tactus PRIVATE tactus_host_lib tactus_model tactus_report tactus_build_flags)

@@ -39,6 +39,9 @@ extern const char* const kExportHelp;
 
 // tactus peer [--object NAME] [--mxt-port P] [--can-port P] ...: the simulated rig as networked
 // devices in real time (the loopback rig's far end)
+// tactus ati: the ATI board's identity, bit rate and base ID (host/ati_command.cc).
+int AtiCommand(int argc, char** argv, const HostConfig& config);
+
 int PeerCommand(int argc, char** argv, const HostConfig& config);
 extern const char* const kPeerHelp;
 

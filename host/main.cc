@@ -31,6 +31,7 @@ constexpr const char* kUsage =
     "  teleop     the manual exploration with the (simulated) Phantom Omni\n"
     "  peer       the simulated rig as networked devices (MXT, CAN over UDP) in real time,\n"
     "             for tactus-fw: the loopback rig's far end\n"
+    "  ati        the ATI F/T board's identity; its bit rate and base ID set on the board\n"
     "  contact    the paper's record (CSV) to world contact points\n"
     "  object     a rig object as a closed STL\n"
     "  config     --dump: every configuration key with its value\n"
@@ -138,6 +139,7 @@ int Run(int argc, char** argv) {
   if (command == "report") return tactus::host::ReportCommand(argc, argv);
   if (command == "calibrate") return tactus::host::CalibrateCommand(argc, argv, config);
   if (command == "teleop") return tactus::host::TeleopCommand(argc, argv, config);
+  if (command == "ati") return tactus::host::AtiCommand(argc, argv, config);
   if (command == "peer") return tactus::host::PeerCommand(argc, argv, config);
   if (command == "export") return tactus::host::ExportCommand(argc, argv);
   return Fail("unknown command '" + command + "'\n" + kUsage);

@@ -160,7 +160,7 @@ else()
   # The host app.
   add_executable(host_tests unit/host/contact_log_test.cc unit/host/model_mesh_test.cc
                  unit/host/model_build_test.cc unit/host/run_reader_test.cc
-                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/live_view_test.cc unit/host/mesh_import_test.cc unit/host/config_test.cc
+                 unit/host/verify_test.cc unit/host/mcap_writer_test.cc unit/host/ros2_messages_test.cc unit/host/live_view_test.cc unit/host/mesh_import_test.cc unit/host/config_test.cc unit/host/ati_board_test.cc
                  unit/host/calibrate_test.cc unit/host/teleop_test.cc unit/host/run_journal_test.cc
                  unit/host/shadow_filter_test.cc unit/host/skill_script_test.cc unit/host/svg_plot_test.cc
                  unit/host/model_topology_test.cc unit/host/surface_model_test.cc)
@@ -379,6 +379,11 @@ else()
              "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/cap.skills;--out;${CMAKE_BINARY_DIR}/loopback-skills;--quiet"
              -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*2 of 2 skills ended: 1 arrived, 1 touched.*complete, 0 planes, 1 contacts"
              -DATTEMPTS=3 -P ${expect})
+    # tactus ati (issue 25): the board's identity and a new base ID over CAN in UDP, against
+    # the peer's simulated board (written from the manual's tables).
+    add_test(NAME ati.peer_board
+             COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/ati_peer.py $<TARGET_FILE:tactus>)
+    set_tests_properties(ati.peer_board PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)
     add_test(NAME loopback.sigkill_replay
              COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/crash_safe.py
                      $<TARGET_FILE:tactus> ${CMAKE_BINARY_DIR}/loopback-killed

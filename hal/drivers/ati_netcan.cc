@@ -125,11 +125,36 @@ Status AtiNetCan::Start(std::uint64_t now_ns) {
   return Status::kOk;
 }
 
-bool AtiNetCan::SendRequest(std::uint8_t opcode, const std::uint8_t* data, std::uint8_t len) {
+bool AtiBitrateCode(std::uint32_t bitrate, std::uint8_t& code) {
+  switch (bitrate) {
+    case 2'000'000:
+      code = 0;
+      return true;
+    case 1'000'000:
+      code = 1;
+      return true;
+    case 500'000:
+      code = 3;
+      return true;
+    case 250'000:
+      code = 7;
+      return true;
+    default:
+      return false;
+  }
+}
+
+CanFrame AtiRequest(std::uint8_t base, std::uint8_t opcode, const std::uint8_t* data,
+                    std::uint8_t len) {
   CanFrame f;
-  f.id = (std::uint32_t{config_.base} << 4) | opcode;
-  f.len = len;
-  for (std::uint8_t i = 0; i < len; ++i) f.data[i] = data[i];
+  f.id = (std::uint32_t{base} << 4) | opcode;
+  f.len = len > 8 ? 8 : len;
+  for (std::uint8_t i = 0; i < f.len; ++i) f.data[i] = data[i];
+  return f;
+}
+
+bool AtiNetCan::SendRequest(std::uint8_t opcode, const std::uint8_t* data, std::uint8_t len) {
+  const CanFrame f = AtiRequest(config_.base, opcode, data, len);
   if (bus_.Send(f) != Status::kOk) {
     ++counters_.send_busy;
     return false;

@@ -107,6 +107,16 @@ double AtiTorqueUnitToNewtonMetre(std::uint8_t code);
 Status AtiDecodeGauges(const AtiNetCanInfo& info, std::uint8_t base, const CanFrame& first,
                        const CanFrame& second, Wrench& wrench, std::uint16_t& status);
 
+// The board's set-up (the manual: change, then reset with 0xC; the board keeps them).
+inline constexpr std::uint8_t kAtiOpReset = 0xC, kAtiOpSetBase = 0xD, kAtiOpSetBitrate = 0xE;
+inline constexpr std::uint8_t kAtiMaxBase = 0x7F;  // 11-bit IDs: (base << 4) | opcode
+// 0xE's code for a bit rate: 2,000,000 0, 1,000,000 1, 500,000 3, 250,000 7; false for
+// any other rate.
+bool AtiBitrateCode(std::uint32_t bitrate, std::uint8_t& code);
+// A request frame to the board at `base` (len up to 8).
+CanFrame AtiRequest(std::uint8_t base, std::uint8_t opcode, const std::uint8_t* data,
+                    std::uint8_t len);
+
 class AtiNetCan final : public FtSensor {
  public:
   AtiNetCan(CanBus& bus, const AtiNetCanConfig& config) : bus_(bus), config_(config) {}

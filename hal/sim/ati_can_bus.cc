@@ -17,6 +17,7 @@ Status AtiCanBus::DoSend(const CanFrame& frame) {
     return Status::kBusy;
   }
   ++counters_.sent;
+  if (bitrate != 0 && bitrate != board_.bitrate()) return Status::kOk;  // nobody hears it
   board_.Handle(frame);
   CanFrame reply;
   while (board_.PopReply(reply)) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "hal/can_bus.h"
 #include "hal/sim/ati_netcan_sim.h"
@@ -19,6 +20,9 @@ class AtiCanBus final : public hal::CanBus {
   bool drop_replies = false;   // the board's answers are lost
   bool tx_full = false;        // every Send says kBusy
   bool garble_length = false;  // replies arrive one byte short
+  // The interface's bit rate, bit/s: a board at another rate hears nothing of what is sent
+  // and sends nothing that arrives (0: rates are not modelled).
+  std::uint32_t bitrate = 0;
   void SetBusOff(bool off);
 
  private:

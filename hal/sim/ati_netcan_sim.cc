@@ -4,7 +4,27 @@
 
 namespace tactus::sim {
 
-AtiNetCanSim::AtiNetCanSim(const AtiNetCanConfig& config) : config_(config) {
+std::uint32_t AtiSimBitrateOfCode(std::uint8_t code) {
+  switch (code) {
+    case 0:
+      return 2'000'000;
+    case 1:
+      return 1'000'000;
+    case 3:
+      return 500'000;
+    case 7:
+      return 250'000;
+    default:
+      return 0;
+  }
+}
+
+AtiNetCanSim::AtiNetCanSim(const AtiNetCanConfig& config)
+    : config_(config),
+      base_(config.base),
+      pending_base_(config.base),
+      rate_code_(config.rate_code),
+      pending_rate_code_(config.rate_code) {
   Mat6 crosstalk = Mat6::Identity();
   // A fixed, well-conditioned cross-talk of a few percent.
   for (int r = 0; r < 6; ++r) {
@@ -25,7 +45,7 @@ AtiNetCanSim::AtiNetCanSim(const AtiNetCanConfig& config) : config_(config) {
 void AtiNetCanSim::Queue(std::uint8_t opcode, const std::uint8_t* data, std::uint8_t len) {
   if (size_ == kQueue) return;  // a real bus would drop it too
   CanFrame& f = queue_[(head_ + size_) % kQueue];
-  f.id = (std::uint32_t{config_.base} << 4) | opcode;
+  f.id = (std::uint32_t{base_} << 4) | opcode;
   f.len = len;
   f.data.fill(0);
   for (std::uint8_t i = 0; i < len; ++i) f.data[i] = data[i];
@@ -41,7 +61,7 @@ bool AtiNetCanSim::PopReply(CanFrame& out) {
 }
 
 int AtiNetCanSim::Handle(const CanFrame& request) {
-  if ((request.id >> 4) != config_.base) return 0;
+  if ((request.id >> 4) != base_) return 0;
   const auto opcode = static_cast<std::uint8_t>(request.id & 0xF);
   std::uint8_t d[8] = {};
   const std::size_t before = size_;
@@ -115,6 +135,17 @@ int AtiNetCanSim::Handle(const CanFrame& request) {
       break;
     case 0xC:
       calibration_ = 0;
+      base_ = pending_base_;
+      rate_code_ = pending_rate_code_;
+      ++resets_;
+      break;
+    case 0xD:
+      if (request.len != 1 || request.data[0] > 0x7F) return 0;
+      pending_base_ = request.data[0];
+      break;
+    case 0xE:
+      if (request.len != 1 || AtiSimBitrateOfCode(request.data[0]) == 0) return 0;
+      pending_rate_code_ = request.data[0];
       break;
     case 0xF:
       d[0] = config_.firmware_major;

@@ -9,8 +9,12 @@
 //       float32 (the row's SG0/1, SG2/3, SG4/5 entries)
 //   0x5 serial number (8 ASCII), 0x6 set active calibration (0..15, echoed), 0x7 counts per
 //   unit (u32 force, u32 torque), 0x8 unit codes (force 2 = N, torque 3 = N*m), 0xC reset (no
-//   reply), 0xF firmware version (u8 major, u8 minor, u16 build). Firmware before 3.7 does
-//   not know 0x7 and 0x8 and ignores them, as the manual says.
+//   reply), 0xD set the base ID (1 byte, 0..0x7F), 0xE set the bit rate (1 byte: 0 2 Mbit/s,
+//   1 1M, 3 500k, 7 250k; other codes ignored), 0xF firmware version (u8 major, u8 minor,
+//   u16 build). 0xD and 0xE send no reply ("check") and take effect at the next reset, as the
+//   manual's "change, then reset" has it; the board keeps them across resets. As shipped it
+//   runs at 250 kbit/s on base 0x20 (manual p.17). Firmware before 3.7 does not know 0x7 and
+//   0x8 and ignores them, as the manual says.
 //
 // The wrench is M * SG / counts_per_unit. Here M = S (I + C): S scales each axis's range to
 // 32000 gauge counts, C is a fixed few-percent cross-talk, so a driver that ignores the matrix
@@ -36,7 +40,11 @@ struct AtiNetCanConfig {
   const char* serial = "FT-SIM01";                                         // 8 characters
   std::uint8_t firmware_major = 3, firmware_minor = 7;
   std::uint16_t firmware_build = 7;
+  std::uint8_t rate_code = 7;  // 0xE's code: 7 = 250 kbit/s, as shipped
 };
+
+// 0xE's codes and their bit rates (0 for a code the board does not know).
+std::uint32_t AtiSimBitrateOfCode(std::uint8_t code);
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
@@ -57,6 +65,10 @@ class AtiNetCanSim {
 
   const Mat6& matrix() const { return matrix_; }  // per active calibration (one here)
   std::uint8_t active_calibration() const { return calibration_; }
+  // The base ID and bit rate it runs at now (0xD and 0xE change them at the next reset).
+  std::uint8_t base() const { return base_; }
+  std::uint32_t bitrate() const { return AtiSimBitrateOfCode(rate_code_); }
+  int resets() const { return resets_; }
 
  private:
   void Queue(std::uint8_t opcode, const std::uint8_t* data, std::uint8_t len);
@@ -71,6 +83,9 @@ class AtiNetCanSim {
   Wrench wrench_;
   std::uint16_t status_ = 0;
   std::uint8_t calibration_ = 0;
+  std::uint8_t base_ = 0x20, pending_base_ = 0x20;
+  std::uint8_t rate_code_ = 7, pending_rate_code_ = 7;
+  int resets_ = 0;
   static constexpr std::size_t kQueue = 16;
   std::array<CanFrame, kQueue> queue_{};
   std::size_t head_ = 0, size_ = 0;
