@@ -99,8 +99,9 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   app.add_option("--fault", fault,
                  "--rig loopback: KIND@S, a device fault from S seconds after the first arm "
                  "move: lose-mxt (the arm's replies lost), late-mxt (each a packet late), "
-                 "lose-can (the F/T sensor's replies lost); lose-mxt@S-E: the arm's controller "
-                 "answers again from E seconds");
+                 "lose-can (the F/T sensor's replies lost), ft-watchdog (the F/T board reports a "
+                 "watchdog reset, status bit 0); lose-mxt@S-E: the arm's controller answers "
+                 "again from E seconds");
   double operator_reset_s = -1.0;
   app.add_option("--operator-reset", operator_reset_s,
                  "--rig loopback: S, after a trip wait S seconds, then reset and start again, "
@@ -204,11 +205,13 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
     if (at_sign == std::string::npos ||
         !cli::ParseDouble(
             fault.substr(at_sign + 1, window ? dash - at_sign - 1 : std::string::npos), after_s) ||
-        after_s < 0.0 || (kind != "lose-mxt" && kind != "late-mxt" && kind != "lose-can") ||
+        after_s < 0.0 ||
+        (kind != "lose-mxt" && kind != "late-mxt" && kind != "lose-can" && kind != "ft-watchdog") ||
         (window && (kind != "lose-mxt" || !cli::ParseDouble(fault.substr(dash + 1), back_s) ||
                     !(back_s > after_s))))
       return Fail(
-          "--fault wants lose-mxt@S, lose-mxt@S-E (E > S), late-mxt@S or lose-can@S, "
+          "--fault wants lose-mxt@S, lose-mxt@S-E (E > S), late-mxt@S, lose-can@S or "
+          "ft-watchdog@S, "
           "not '" +
           fault + "'");
   }

@@ -12,6 +12,10 @@
 
 namespace tactus::host {
 
+const char* EventReasonName(const Event& e) {
+  return e.note != nullptr ? e.note : explore::ReasonName(e.reason);
+}
+
 double ExploreResult::SurfaceErrorRms() const {
   if (contacts.empty()) return 0.0;
   double sum = 0.0;

@@ -69,7 +69,13 @@ struct Event {
   explore::Reason reason;
   safety::Trip trip;
   Vec3 tip;  // measured tip centre, world
+  // A device's notice the host saw (the F/T board's "ft_watchdog_reset", "ft_invalid_config"),
+  // written in the reason column in place of the reason; nullptr for a transition.
+  const char* note = nullptr;
 };
+
+// The event's reason column: its note, or the reason's name.
+const char* EventReasonName(const Event& e);
 
 // A point counts as recorded with the shaft touching (ground truth, for the tests and
 // summary.json), and a peak as the tip's and the shaft's, when the rig's shaft pressed with

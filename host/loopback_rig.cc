@@ -155,8 +155,18 @@ class Collector {
     const link::PilOutputs& o = t.outputs;
     TakeSkill(t);
     health_ = t.health;
-    if ((t.health & link::kHealthFtWatchdogReset) != 0) result_.ft_watchdog_reset = true;
-    if ((t.health & link::kHealthFtInvalidConfig) != 0) result_.ft_invalid_config = true;
+    // The board's notices: in the summary, and a row of events.csv when first seen.
+    const double seen_s = started_ ? static_cast<double>(t.now_ns - start_ns_) * 1e-9 : 0.0;
+    if ((t.health & link::kHealthFtWatchdogReset) != 0 && !result_.ft_watchdog_reset) {
+      result_.ft_watchdog_reset = true;
+      result_.events.push_back(
+          {seen_s, state_, explore::Reason::kNone, trip_, tip_, "ft_watchdog_reset"});
+    }
+    if ((t.health & link::kHealthFtInvalidConfig) != 0 && !result_.ft_invalid_config) {
+      result_.ft_invalid_config = true;
+      result_.events.push_back(
+          {seen_s, state_, explore::Reason::kNone, trip_, tip_, "ft_invalid_config"});
+    }
     rejected_ = t.rejected;
     state_ = static_cast<explore::State>(o.state);
     if (!started_ && state_ != explore::State::kIdle) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/drivers/ati_netcan.h"
 #include "hal/harness/exploration_scene.h"
 #include "hal/harness/rig_loop.h"
 #include "hal/linux/rt_loop.h"
@@ -35,7 +36,8 @@ const char* const kPeerHelp =
     "Runs the simulated rig in real time as networked devices: a MELFA controller speaking "
     "MXT and an ATI Net CAN board (CAN frames in UDP datagrams), for tactus-fw (the loopback "
     "rig, `tactus explore --rig loopback`, starts it). Faults for tests: --lose-mxt-after, "
-    "--late-mxt-after, --lose-can-after (seconds after the first MOVE). Exit: 0 stopped, 2 bad "
+    "--late-mxt-after, --lose-can-after, --ft-watchdog-after (seconds after the first MOVE). Exit: "
+    "0 stopped, 2 bad "
     "usage.";
 
 namespace {
@@ -59,7 +61,7 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
   std::uint64_t seed = config.explore.seed;
   int mxt_port = 10000, can_port = 10001;
   double duration_s = 0.0, lose_mxt_s = -1.0, mxt_back_s = -1.0, late_mxt_s = -1.0,
-         lose_can_s = -1.0;
+         lose_can_s = -1.0, ft_watchdog_s = -1.0;
   bool no_rt = false;
   CLI::App app{kPeerHelp, "tactus peer"};
   app.add_option("--object", object, "as tactus explore --object")->capture_default_str();
@@ -76,6 +78,8 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
   app.add_option("--late-mxt-after", late_mxt_s,
                  "send every MXT reply one packet late from S s on");
   app.add_option("--lose-can-after", lose_can_s, "lose every ATI reply from S s on");
+  app.add_option("--ft-watchdog-after", ft_watchdog_s,
+                 "the ATI board reports a watchdog reset (status bit 0) from S s on");
   app.add_flag("--no-rt", no_rt, "normal scheduling");
   if (const int rc = cli::Parse(app, argc, argv, "peer"); rc >= 0) return rc;
   RunInfo info{object, seed, 450.0, 0.0, 0.0};
@@ -156,6 +160,7 @@ int PeerCommand(int argc, char** argv, const HostConfig& config) {
     peer.faults.lose_mxt_replies = after(lose_mxt_s, now) && !after(mxt_back_s, now);
     peer.faults.late_mxt_replies = after(late_mxt_s, now);
     peer.faults.lose_can_replies = after(lose_can_s, now);
+    peer.faults.board_status = after(ft_watchdog_s, now) ? hal::kAtiWatchdogBit : 0;
     peer.Service();
     while (NowNs() >= next) {
       peer.Step();

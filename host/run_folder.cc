@@ -105,7 +105,7 @@ std::string LogLine(const LogRow& row) {
 std::string EventLine(const Event& e) {
   std::ostringstream o;
   o.precision(9);
-  o << e.t_s << ',' << explore::StateName(e.state) << ',' << explore::ReasonName(e.reason) << ','
+  o << e.t_s << ',' << explore::StateName(e.state) << ',' << EventReasonName(e) << ','
     << safety::TripName(e.trip) << ',' << e.tip.x() * 1e3 << ',' << e.tip.y() * 1e3 << ','
     << e.tip.z() * 1e3 << '\n';
   return o.str();

@@ -148,7 +148,7 @@ void RunMcap::Until(const ExploreResult& r, double t_s) {
     const Event& ev = r.events[events_];
     Add(state_, ev.t_s,
         "{\"timestamp\": " + Time(ev.t_s) + ", \"state\": \"" + explore::StateName(ev.state) +
-            "\", \"reason\": \"" + explore::ReasonName(ev.reason) + "\", \"trip\": \"" +
+            "\", \"reason\": \"" + EventReasonName(ev) + "\", \"trip\": \"" +
             safety::TripName(ev.trip) + "\", \"tip_m\": " + Vector(ev.tip) + "}");
   }
   while (next_cloud_s_ <= t_s) {

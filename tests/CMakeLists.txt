@@ -379,6 +379,16 @@ else()
              "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--skills;${PROJECT_SOURCE_DIR}/tests/data/skills/cap.skills;--out;${CMAKE_BINARY_DIR}/loopback-skills;--quiet"
              -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*2 of 2 skills ended: 1 arrived, 1 touched.*complete, 0 planes, 1 contacts"
              -DATTEMPTS=3 -P ${expect})
+    # The F/T board's watchdog reset (status bit 0) from 2 s on: the run goes on (not
+    # critical), and summary.json and a row of events.csv say so (issue 25).
+    add_test(NAME loopback.ft-watchdog COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--object;cylinder;--planes;1;--fault;ft-watchdog@2;--out;${CMAKE_BINARY_DIR}/loopback-watchdog;--quiet"
+             -DEXPECT_RC=0 "-DEXPECT=samples after a watchdog reset.*trip none.*the F/T board reset by its watchdog.*complete, 1 planes"
+             -DATTEMPTS=3 -P ${expect})
+    add_test(NAME loopback.ft-watchdog_in_events
+             COMMAND sh -c "grep -q ',ft_watchdog_reset,none,' '${CMAKE_BINARY_DIR}/loopback-watchdog/events.csv' && grep -q '\"ft_watchdog_reset\": true' '${CMAKE_BINARY_DIR}/loopback-watchdog/summary.json'")
+    set_tests_properties(loopback.ft-watchdog PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+    set_tests_properties(loopback.ft-watchdog_in_events PROPERTIES DEPENDS loopback.ft-watchdog)
     # tactus ati (issue 25): the board's identity and a new base ID over CAN in UDP, against
     # the peer's simulated board (written from the manual's tables).
     add_test(NAME ati.peer_board
