@@ -19,7 +19,7 @@ std::string RunCalibration(const CalibrateOptions& o, CalibrateResult& result) {
   if (o.poses < 4 || o.poses > 200) return "poses must be 4 to 200";
   if (!(o.settle_s >= 0.0 && o.settle_s <= 60.0 && o.average_s >= 0.01 && o.average_s <= 60.0))
     return "settle 0 to 60 s, average 0.01 to 60 s";
-  sim::RigConfig config = harness::DefaultRigConfig(o.seed);
+  sim::RigConfig config = harness::RigConfigFor(o.robot, o.seed);
   if (!o.drift) config.sensor.drift_10min.setZero();
   result.truth.mass = config.tool_mass_kg;
   result.truth.mass_moment = config.tool_mass_kg * config.tool_centre_of_mass;

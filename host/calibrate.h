@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <string>
 
+#include "firmware/config/robot.h"
 #include "firmware/core/contact/gravity_calibration.h"
 
 namespace tactus::host {
 
 struct CalibrateOptions {
   std::uint64_t seed = 1;
+  config::Robot robot;    // the robot the simulated rig models (the configuration's)
   int poses = 12;         // orientations: tilts of 0-60 degrees from tool-down, turned about z
   double settle_s = 0.5;  // still before averaging
   double average_s = 1.0;

@@ -31,6 +31,7 @@ int Fail(const std::string& message) { return cli::Fail("calibrate", message); }
 int CalibrateCommand(int argc, char** argv, const HostConfig& config) {
   CalibrateOptions options;
   options.seed = config.explore.seed;
+  options.robot = config.settings.robot;
   options.poses = static_cast<int>(config.calibrate.poses);
   std::string save = config.calibrate.save;
   bool no_drift = false;

@@ -115,10 +115,10 @@ std::string RunTeleop(const TeleopOptions& o, const std::vector<hal::StylusSampl
   if (!problem.empty()) return problem;
   sim::Scene scene;
   scene.SetObject(shape, Iso3(Eigen::Translation3d(o.object_at)));
-  const sim::RigConfig rig_config = harness::DefaultRigConfig(o.seed);
+  const sim::RigConfig rig_config = harness::RigConfigFor(o.settings.robot, o.seed);
   // The core's Controller runs the operator's mission: the force guard (its stop force the
   // option's), the supervisor's hard limit and watchdogs, the latched stop.
-  ControllerConfig cc = harness::DefaultControllerConfig(rig_config, scene);
+  ControllerConfig cc = harness::DefaultControllerConfig(rig_config, scene, o.settings);
   cc.teleop.stale_s = o.stale_s;
   cc.teleop.max_speed = o.max_tip_speed;
   cc.guard.stop_force_n = o.max_contact_force_n;

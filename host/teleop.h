@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/math.h"
+#include "firmware/config/parameters.h"
 #include "firmware/core/safety/supervisor.h"
 #include "hal/haptic_device.h"
 #include "host/explore_run.h"
@@ -22,6 +23,7 @@ class RunMcap;  // host/run_mcap.h
 
 struct TeleopOptions {
   std::uint64_t seed = 1;
+  config::Settings settings;  // the robot the rig models and the core's parameters
   std::string object = "bottle";
   Vec3 object_at = Vec3(0.45, 0.0, 0.0);  // m, world
   double scale = 1.0;                     // tip metres per stylus metre

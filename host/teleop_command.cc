@@ -86,6 +86,7 @@ std::string ReadStylus(const std::string& path, std::vector<hal::StylusSample>& 
 
 int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   TeleopOptions o;
+  o.settings = config.settings;
   o.seed = config.explore.seed;
   o.scale = config.teleop.scale;
   o.force_scale = config.teleop.force_scale;
@@ -153,8 +154,8 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   if (ec) return Fail("cannot create '" + out_dir + "': " + ec.message());
   RunMcap mcap;
   if (live_option.enabled()) mcap.AttachLive(&live);
-  const std::string opened = mcap.Open(
-      out_dir + "/run.mcap", {Mat3::Identity(), harness::DefaultRigConfig(o.seed).tool.tip_centre});
+  const std::string opened =
+      mcap.Open(out_dir + "/run.mcap", {Mat3::Identity(), o.settings.robot.tool.tip_centre});
   if (!opened.empty()) return Fail(opened);
   o.mcap = &mcap;
   WaitForViewer(live_option, "teleop", live);

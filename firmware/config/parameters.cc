@@ -71,7 +71,7 @@ constexpr Parameter kParameters[] = {
      10.0, TACTUS_FIELD(s.controller.limits.acceleration_limit)},
     {"limits.ft_timeout_ms", "ms", "no F/T sample for this long: hold", T::kDuration, 1, kMs, 1.0,
      100.0, TACTUS_FIELD(s.controller.limits.ft_timeout_ns)},
-    {"limits.arm_timeout_ms", "ms", "no MXT reply for this long: hold", T::kDuration, 1, kMs, 5.0,
+    {"limits.arm_timeout_ms", "ms", "no MXT reply for this long: hold", T::kDuration, 1, kMs, 1.0,
      500.0, TACTUS_FIELD(s.controller.limits.arm_timeout_ns)},
     {"limits.retract_mm", "mm", "how far the tip backs off after a force-limit trip", T::kReal, 1,
      kMm, 0.0, 50.0, TACTUS_FIELD(s.controller.force_retract_m)},

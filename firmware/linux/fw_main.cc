@@ -128,20 +128,43 @@ int Run(int argc, char** argv) {
     const std::string problem = tactus::config::SetSetting(a, settings);
     if (!problem.empty()) return Fail(problem);
   }
+  // The command line's devices over the file's, as keys: what --dump-config prints is what
+  // runs.
+  std::vector<std::string> overrides;
+  if (app.count("--mxt") > 0) overrides.push_back("devices.mxt=" + mxt_text);
+  if (app.count("--can") > 0) {
+    overrides.push_back("devices.can=" + can_iface);
+    overrides.emplace_back("devices.can_udp=");
+  }
+  if (app.count("--can-udp") > 0) {
+    overrides.push_back("devices.can_udp=" + can_udp_text);
+    overrides.emplace_back("devices.can=");
+  }
+  if (app.count("--device-bind") > 0) overrides.push_back("devices.bind=" + device_bind);
+  if (app.count("--rt-priority") > 0)
+    overrides.push_back("devices.rt_priority=" + std::to_string(priority));
+  for (const std::string& a : overrides) {
+    const std::string problem = tactus::config::SetSetting(a, settings);
+    if (!problem.empty()) return Fail(problem);
+  }
+  if (silence_ms != 0.0 && !(silence_ms >= 1.0 && silence_ms <= 100.0))
+    return Fail("--tolerate-silence wants 1 to 100 ms");
+  if (silence_ms > 0.0) {  // both watchdogs (the MXT driver's missed cycles below)
+    const auto ns = static_cast<std::uint64_t>(std::llround(silence_ms * 1e6));
+    settings.controller.limits.ft_timeout_ns = ns;
+    settings.controller.limits.arm_timeout_ns = ns;
+  }
   if (dump_config) {
     std::printf("# tactus-fw's configuration (tactus-fw --dump-config)\n%s",
                 tactus::config::DumpSettings(settings).c_str());
     return 0;
   }
-  // The file's devices where the command line names none.
   const tactus::config::Devices& devices = settings.devices;
-  if (app.count("--mxt") == 0) mxt_text = devices.mxt;
-  if (app.count("--can") == 0 && app.count("--can-udp") == 0) {
-    can_iface = devices.can;
-    can_udp_text = devices.can_udp;
-  }
-  if (app.count("--device-bind") == 0) device_bind = devices.bind;
-  if (app.count("--rt-priority") == 0) priority = static_cast<int>(devices.rt_priority);
+  mxt_text = devices.mxt;
+  can_iface = devices.can;
+  can_udp_text = devices.can_udp;
+  device_bind = devices.bind;
+  priority = static_cast<int>(devices.rt_priority);
   std::string mxt_host, host_host, can_host;
   std::uint16_t mxt_port = 0, host_port = 0, can_port = 0;
   if (!ParseEndpoint(mxt_text, mxt_host, mxt_port)) return Fail("--mxt wants HOST:PORT");
@@ -170,8 +193,6 @@ int Run(int argc, char** argv) {
   if (link_port < 0 || link_port > 65535) return Fail("--link-port wants 0..65535");
   if (priority < 1 || priority > 99) return Fail("--rt-priority wants 1..99");
   if (duration_s < 0.0) return Fail("--duration wants a positive number of seconds");
-  if (silence_ms != 0.0 && !(silence_ms >= 1.0 && silence_ms <= 100.0))
-    return Fail("--tolerate-silence wants 1 to 100 ms");
 
   // The controller: the configuration's robot and tuning, the object expected at --at.
   tactus::ControllerConfig config = tactus::config::ControllerConfigFor(
@@ -179,9 +200,6 @@ int Run(int argc, char** argv) {
   config.limits.link_timeout_ns = tactus::safety::kMaxWatchdogNs;  // the host must be heard
   tactus::hal::MxtArmConfig arm_config;
   if (silence_ms > 0.0) {
-    const auto ns = static_cast<std::uint64_t>(std::llround(silence_ms * 1e6));
-    config.limits.ft_timeout_ns = ns;
-    config.limits.arm_timeout_ns = ns;
     arm_config.hold_after_missed = static_cast<std::uint32_t>(
         std::max(3.0, std::floor(silence_ms * 1e-3 / config.arm_cycle_s)));
   }
