@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -94,7 +95,12 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
                  "time per robot second; loopback: tactus-fw with the real drivers and `tactus "
                  "peer` (the simulated devices on UDP) as separate processes, in real time")
       ->capture_default_str();
-  std::string fw_path, fault;
+  std::string fw_path, fault, link_kind = "udp";
+  app.add_option(
+         "--link", link_kind,
+         "--rig loopback: the host link to tactus-fw, udp (on loopback) or unix (Unix-domain "
+         "datagram sockets in a folder under /tmp)")
+      ->capture_default_str();
   app.add_option("--fw", fw_path, "tactus-fw for --rig loopback (default: next to tactus)");
   app.add_option("--fault", fault,
                  "--rig loopback: KIND@S, a device fault from S seconds after the first arm "
@@ -217,6 +223,8 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
   }
   if (operator_reset_s >= 0.0 && rig_kind != "loopback")
     return Fail("--operator-reset is for --rig loopback");
+  if (link_kind != "udp" && link_kind != "unix") return Fail("--link wants udp or unix");
+  if (link_kind != "udp" && rig_kind != "loopback") return Fail("--link is for --rig loopback");
   // The folder is written as the run goes (a crash loses at most the last 50 ms of
   // records), and replaced whole at the end.
   RunJournal journal;
@@ -272,8 +280,18 @@ int ExploreCommand(int argc, char** argv, const HostConfig& config) {
       args->push_back(out_dir + "/config.toml");
     }
     lo.tip_radius_m = rig.tool.tip_radius;
+    std::string link_dir;
+    if (link_kind == "unix") {
+      char dir_template[] = "/tmp/tactus-link-XXXXXX";
+      if (mkdtemp(dir_template) == nullptr)
+        return Fail(std::string("cannot make a folder for the link's sockets: ") +
+                    std::strerror(errno));
+      link_dir = dir_template;
+      lo.unix_link_dir = link_dir;
+    }
     LoopbackFigures figures;
     problem = RunLoopback(lo, scene, options, progress, result, figures);
+    if (!link_dir.empty()) rmdir(link_dir.c_str());  // its sockets are gone with their ports
     if (!quiet) std::cerr << "\n";
     if (!problem.empty()) return Fail(problem);
     std::cerr << figures.fw_report << "tactus explore: loopback: " << figures.telemetry

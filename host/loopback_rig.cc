@@ -17,6 +17,7 @@
 #include "common/fw_messages.h"
 #include "common/host_link.h"
 #include "hal/linux/udp_port.h"
+#include "hal/linux/unix_port.h"
 #include "host/run_journal.h"
 
 namespace tactus::host {
@@ -261,9 +262,25 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
   }
   signal(SIGPIPE, SIG_IGN);
   // The host's end of the link first: tactus-fw is told where it is.
-  hal::UdpPort link_port;
-  hal::UdpConfig lc;  // loopback, any port; replies to tactus-fw's port once it spoke
-  std::string error = link_port.Open(lc);
+  hal::UdpPort udp_link;
+  hal::UnixPort unix_link;
+  hal::DatagramPort* link_port = &udp_link;
+  int link_fd = -1;
+  std::vector<std::string> fw_link;
+  std::string error;
+  if (!loopback.unix_link_dir.empty()) {  // Unix-domain datagram sockets in that folder
+    const std::string host_path = loopback.unix_link_dir + "/host.sock";
+    const std::string fw_path = loopback.unix_link_dir + "/fw.sock";
+    error = unix_link.Open({host_path, fw_path});
+    link_port = &unix_link;
+    link_fd = unix_link.fd();
+    fw_link = {"--link-unix", fw_path, "--host-unix", host_path};
+  } else {
+    hal::UdpConfig lc;  // loopback, any port; replies to tactus-fw's port once it spoke
+    error = udp_link.Open(lc);
+    link_fd = udp_link.fd();
+    fw_link = {"--link-port", "0", "--host", "127.0.0.1:" + std::to_string(udp_link.local_port())};
+  }
   if (!error.empty()) return "the host link: " + error;
 
   Child peer, fw;
@@ -278,20 +295,16 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
       !PortAfter(line, "can ", can_port)) {
     return "tactus peer did not start (it said '" + line + "')";
   }
-  std::vector<std::string> fw_args = {loopback.fw,
-                                      "--mxt",
-                                      "127.0.0.1:" + std::to_string(mxt_port),
-                                      "--can-udp",
-                                      "127.0.0.1:" + std::to_string(can_port),
-                                      "--link-port",
-                                      "0",
-                                      "--host",
-                                      "127.0.0.1:" + std::to_string(link_port.local_port())};
+  std::vector<std::string> fw_args = {loopback.fw, "--mxt", "127.0.0.1:" + std::to_string(mxt_port),
+                                      "--can-udp", "127.0.0.1:" + std::to_string(can_port)};
+  fw_args.insert(fw_args.end(), fw_link.begin(), fw_link.end());
   fw_args.insert(fw_args.end(), loopback.fw_args.begin(), loopback.fw_args.end());
   error = fw.Start(fw_args);
   if (!error.empty()) return "tactus-fw: " + error;
   std::uint16_t fw_port = 0;
-  if (!fw.ReadLine(10000, line) || !PortAfter(line, "link ", fw_port)) {
+  if (!fw.ReadLine(10000, line) ||
+      (loopback.unix_link_dir.empty() ? !PortAfter(line, "link ", fw_port)
+                                      : line.find("link unix ") == std::string::npos)) {
     return "tactus-fw did not start (it said '" + line + "')";
   }
 
@@ -307,7 +320,7 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
   auto send_frame = [&](link::FrameType type, const std::uint8_t* payload, std::size_t length) {
     std::uint8_t frame[link::kMaxFrameBytes];
     const std::size_t n = link::EncodeFrame(type, sequence++, payload, length, frame);
-    if (link_port.Send(frame, n) == Status::kOk) ++figures.commands;
+    if (link_port->Send(frame, n) == Status::kOk) ++figures.commands;
   };
   auto send = [&](const link::LinkCommand& c) {
     std::uint8_t payload[link::kMaxPayload];
@@ -318,11 +331,11 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
   int operator_resets = 0;
   auto reset_at = wall_start;
   for (;;) {
-    pollfd p{link_port.fd(), POLLIN, 0};
+    pollfd p{link_fd, POLLIN, 0};
     poll(&p, 1, 5);
     std::uint8_t bytes[link::kMaxFrameBytes];
     std::size_t n = 0;
-    while (link_port.Receive(bytes, sizeof bytes, n) == Status::kOk) {
+    while (link_port->Receive(bytes, sizeof bytes, n) == Status::kOk) {
       for (std::size_t i = 0; i < n; ++i) {
         if (decoder.Push(bytes[i]) != Status::kOk) continue;
         const link::Frame& f = decoder.frame();

@@ -24,6 +24,9 @@ struct LoopbackOptions {
   // After a trip, wait this long (wall seconds), then send a reset and start again, once (an
   // operator at the console; < 0: the run ends at its trip).
   double operator_reset_s = -1.0;
+  // The host link on Unix-domain datagram sockets in this folder (host.sock, fw.sock);
+  // "": UDP on loopback.
+  std::string unix_link_dir;
   bool quiet = false;
 };
 

@@ -126,7 +126,7 @@ else()
                            unit/sim/shape_generator_test.cc unit/sim/scene_check_test.cc
                            unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
                            unit/sim/tilted_tool_test.cc
-                           unit/linux/udp_port_test.cc unit/linux/rt_loop_test.cc
+                           unit/linux/udp_port_test.cc unit/linux/unix_port_test.cc unit/linux/rt_loop_test.cc
                            unit/linux/serial_port_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_harness tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
@@ -389,6 +389,12 @@ else()
              COMMAND sh -c "grep -q ',ft_watchdog_reset,none,' '${CMAKE_BINARY_DIR}/loopback-watchdog/events.csv' && grep -q '\"ft_watchdog_reset\": true' '${CMAKE_BINARY_DIR}/loopback-watchdog/summary.json'")
     set_tests_properties(loopback.ft-watchdog PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
     set_tests_properties(loopback.ft-watchdog_in_events PROPERTIES DEPENDS loopback.ft-watchdog)
+    # The host link on Unix-domain datagram sockets (issue 25): the same run as two_planes.
+    add_test(NAME loopback.unix_link COMMAND ${CMAKE_COMMAND}
+             "-DCOMMAND=$<TARGET_FILE:tactus>;explore;--rig;loopback;--link;unix;--object;cylinder;--planes;2;--out;${CMAKE_BINARY_DIR}/loopback-unix;--quiet"
+             -DEXPECT_RC=0 "-DEXPECT=trip none; peer: .*arm_stopped=0.*complete, 2 planes"
+             -DATTEMPTS=3 -P ${expect})
+    set_tests_properties(loopback.unix_link PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
     # tactus ati (issue 25): the board's identity and a new base ID over CAN in UDP, against
     # the peer's simulated board (written from the manual's tables).
     add_test(NAME ati.peer_board

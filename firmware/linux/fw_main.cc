@@ -6,9 +6,12 @@
 //   the arm:         the MELFA MXT driver over UDP (--mxt HOST:PORT);
 //   (the device ports bind to --device-bind, loopback unless told otherwise)
 //   the host link:   UDP, bound to --link-bind:--link-port (loopback by default), telemetry
-//                    to --host HOST:PORT, commands only from that host; or a serial line
+//                    to --host HOST:PORT, commands only from that host; or a Unix-domain
+//                    datagram socket on this machine (--link-unix PATH bound here,
+//                    --host-unix PATH the host's; hal/linux/unix_port.h); or a serial line
 //                    (--link-serial DEVICE[@BAUD], hal/linux/serial_port.h).
-// It prints "tactus-fw: link ADDRESS:PORT" once its sockets are open (the port it bound),
+// It prints "tactus-fw: link ADDRESS:PORT" once its sockets are open (the port it bound;
+// "link unix PATH" or "link DEVICE at BAUD baud" for the others),
 // runs until SIGINT, SIGTERM, a quit command or --duration, then prints its figures.
 //
 // The controller is configured from --config FILE and --set KEY=VALUE (the same TOML file
@@ -40,6 +43,7 @@
 #include "hal/linux/serial_port.h"
 #include "hal/linux/socketcan_bus.h"
 #include "hal/linux/udp_port.h"
+#include "hal/linux/unix_port.h"
 
 namespace {
 
@@ -94,6 +98,11 @@ int Run(int argc, char** argv) {
                  "the host's HOST:PORT (telemetry goes there; commands are taken from it alone)");
   app.add_option("--link-serial", serial_text,
                  "or: the host link on a serial line DEVICE[@BAUD] (default 921600 baud)");
+  std::string link_unix, host_unix;
+  app.add_option("--link-unix", link_unix,
+                 "or: the host link on a Unix datagram socket bound at PATH (with --host-unix)");
+  app.add_option("--host-unix", host_unix,
+                 "the host's Unix socket PATH (telemetry goes there; commands from it alone)");
   app.add_option("--at", at_mm, "X,Y,Z: where the object is expected, mm (base frame)")
       ->delimiter(',')
       ->expected(3);
@@ -168,8 +177,12 @@ int Run(int argc, char** argv) {
   std::string mxt_host, host_host, can_host;
   std::uint16_t mxt_port = 0, host_port = 0, can_port = 0;
   if (!ParseEndpoint(mxt_text, mxt_host, mxt_port)) return Fail("--mxt wants HOST:PORT");
-  if (host_text.empty() == serial_text.empty())
-    return Fail("give the host link: --host HOST:PORT or --link-serial DEVICE[@BAUD]");
+  if (link_unix.empty() != host_unix.empty())
+    return Fail("a Unix host link wants both --link-unix PATH and --host-unix PATH");
+  if (int{!host_text.empty()} + int{!serial_text.empty()} + int{!link_unix.empty()} != 1)
+    return Fail(
+        "give the host link, one of: --host HOST:PORT, --link-unix PATH --host-unix PATH, or "
+        "--link-serial DEVICE[@BAUD]");
   if (!host_text.empty() && !ParseEndpoint(host_text, host_host, host_port))
     return Fail("--host wants HOST:PORT");
   tactus::hal::SerialConfig serial_config;
@@ -245,8 +258,14 @@ int Run(int argc, char** argv) {
     bus = tunnel.get();
   }
   tactus::hal::SerialPort serial;
+  tactus::hal::UnixPort unix_link;
   tactus::hal::DatagramPort* host_link = &link;
-  if (serial_text.empty()) {
+  if (!link_unix.empty()) {
+    error = unix_link.Open({link_unix, host_unix});
+    if (!error.empty()) return Fail("the host link: " + error);
+    host_link = &unix_link;
+    std::printf("tactus-fw: link unix %s\n", link_unix.c_str());
+  } else if (serial_text.empty()) {
     tactus::hal::UdpConfig lc;
     lc.bind_address = link_bind;
     lc.bind_port = static_cast<std::uint16_t>(link_port);

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
+#include <string>
 #include <thread>
 
 namespace tactus::hal {
@@ -47,6 +49,40 @@ TEST(RtLoop, StopsWhenTheStepSaysSoAndRefusesABadPriority) {
   loop.Run([&](std::uint64_t) { return ++calls < 3; }, 100);
   EXPECT_EQ(calls, 3);
   EXPECT_EQ(loop.stats().cycles, 3u);
+}
+
+// kB of this process's locked memory (VmLck in /proc/self/status); -1 if not found.
+long LockedKb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmLck:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+// The loop's memory locking: locked after Setup where the kernel allows it (root, or
+// CAP_IPC_LOCK, or a large enough 'ulimit -l'), with the stack prefaulted into it, and
+// unlocked by Restore; refused, a warning that names the fix.
+TEST(RtLoop, LocksItsMemoryWhereAllowedAndUnlocksItOnRestore) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers' shadow memory cannot be locked";
+#else
+  ASSERT_EQ(LockedKb(), 0);
+  RtLoop loop;
+  RtLoopConfig c;
+  c.priority = 0;  // normal scheduling: only the memory is under test
+  c.prefault_stack_bytes = 128 * 1024;
+  const std::string warnings = loop.Setup(c);
+  if (warnings.find("mlockall refused") != std::string::npos) {
+    EXPECT_NE(warnings.find("ulimit -l"), std::string::npos);
+    EXPECT_EQ(LockedKb(), 0);
+  } else {
+    EXPECT_GE(LockedKb(), 128);  // at least the prefaulted stack
+  }
+  loop.Restore();
+  EXPECT_EQ(LockedKb(), 0);
+#endif
 }
 
 }  // namespace
