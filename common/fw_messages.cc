@@ -64,6 +64,30 @@ Status Decode(const std::uint8_t* payload, std::size_t length, LinkCommand& m) {
   return r.Done();
 }
 
+std::size_t Encode(const PlaneMessage& m, std::uint8_t* out) {
+  wire::Writer w(out);
+  w.U8(m.index);
+  w.F32(m.z);
+  for (float x : m.centroid) w.F32(x);
+  w.F32(m.radius);
+  w.F32(m.tip_radius_max);
+  w.U16(m.contacts);
+  return w.size();
+}
+
+Status Decode(const std::uint8_t* payload, std::size_t length, PlaneMessage& m) {
+  if (length != kPlaneMessageBytes) return Status::kCorrupt;
+  wire::Reader r(payload, length);
+  m.index = r.U8();
+  bool finite = std::isfinite(m.z = r.F32());
+  for (float& x : m.centroid) finite = std::isfinite(x = r.F32()) && finite;
+  finite = std::isfinite(m.radius = r.F32()) && finite;
+  finite = std::isfinite(m.tip_radius_max = r.F32()) && finite;
+  m.contacts = r.U16();
+  if (!finite || m.radius < 0.0F || m.tip_radius_max < 0.0F) return Status::kInvalidArgument;
+  return r.Done();
+}
+
 }  // namespace tactus::link
 
 namespace tactus::link {

@@ -30,6 +30,14 @@
 //   3  f32 x 3  move: the tip centre's target (m, world); touch: its direction (world)
 //   15 f32 x 3  move: the tool's tilt there (a rotation vector, rad, world); touch: zero
 //   27 f32 touch: its travel (m); move: zero
+// kPlane payload (tactus-fw -> host): a plane that closed, once, in the order they close (a
+// new frame type: a host that does not know it drops it; the version stays 2).   23 bytes
+//   0  u8  index: the plane's place among the closed ones (0 the first)
+//   1  f32 z (m, world: the tip centre's height)
+//   5  f32 x 2  the contour's centroid (m, world)
+//   13 f32 radius: the contact points' mean distance from the centroid (m)
+//   17 f32 the tip centre's largest distance from it (m)
+//   21 u16 contacts on the plane
 // Decoding checks the layout (length, unknown flags, command range, finite limits); the
 // receiver checks the limits against the supervisor's compiled maxima, which the link can
 // lower to but never raise beyond (firmware/core/safety/supervisor.h).
@@ -85,14 +93,27 @@ struct LinkCommand {
 
 inline constexpr std::size_t kLinkCommandBytes = 6;
 
+struct PlaneMessage {
+  std::uint8_t index = 0;
+  float z = 0.0F;
+  std::array<float, 2> centroid{};
+  float radius = 0.0F, tip_radius_max = 0.0F;
+  std::uint16_t contacts = 0;
+};
+
+inline constexpr std::size_t kPlaneMessageBytes = 23;
+
 std::size_t Encode(const Telemetry& m, std::uint8_t* out);
 std::size_t Encode(const LinkCommand& m, std::uint8_t* out);
 std::size_t Encode(const SkillMessage& m, std::uint8_t* out);
+std::size_t Encode(const PlaneMessage& m, std::uint8_t* out);
 // kCorrupt for a wrong length or unknown flag; kInvalidArgument for a command past 3 or a
 // force limit that is not finite.
 Status Decode(const std::uint8_t* payload, std::size_t length, Telemetry& m);
 Status Decode(const std::uint8_t* payload, std::size_t length, LinkCommand& m);
 // kCorrupt for a wrong length; kInvalidArgument for an unknown kind or a field not finite.
 Status Decode(const std::uint8_t* payload, std::size_t length, SkillMessage& m);
+// kCorrupt for a wrong length; kInvalidArgument for a field not finite or a negative radius.
+Status Decode(const std::uint8_t* payload, std::size_t length, PlaneMessage& m);
 
 }  // namespace tactus::link

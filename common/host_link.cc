@@ -22,6 +22,7 @@ bool KnownType(std::uint8_t type) {
     case FrameType::kTelemetry:
     case FrameType::kCommand:
     case FrameType::kSkill:
+    case FrameType::kPlane:
       return true;
   }
   return false;

@@ -36,6 +36,7 @@ enum class FrameType : std::uint8_t {
   kTelemetry = 0x10,   // tactus-fw -> host: a control step's outputs (common/fw_messages.h)
   kCommand = 0x11,     // host -> tactus-fw: command, heartbeat, limits (common/fw_messages.h)
   kSkill = 0x12,       // host -> tactus-fw: the host's mission's next skill (common/fw_messages.h)
+  kPlane = 0x13,       // tactus-fw -> host: a plane that closed (common/fw_messages.h)
 };
 
 // One of the FrameType values (the decoder drops frames of any other type).

@@ -251,6 +251,21 @@ class Collector {
   Wrench wrench_;
 };
 
+// A closed plane into planes.csv's rows: in its place (a new exploration after an
+// operator's reset starts again from the first).
+void TakePlane(const link::PlaneMessage& m, ExploreResult& result) {
+  explore::PlaneSummary p;
+  p.z = static_cast<double>(m.z);
+  p.centroid =
+      Eigen::Vector2d(static_cast<double>(m.centroid[0]), static_cast<double>(m.centroid[1]));
+  p.radius = static_cast<double>(m.radius);
+  p.tip_radius_max = static_cast<double>(m.tip_radius_max);
+  p.contacts = m.contacts;
+  std::vector<explore::PlaneSummary>& planes = result.plane_summaries;
+  if (m.index < planes.size()) planes.resize(m.index);
+  planes.push_back(p);
+}
+
 }  // namespace
 
 std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene,
@@ -352,6 +367,9 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
         } else if (f.type == link::FrameType::kPilSummary &&
                    link::Decode(f.payload.data(), f.length, summary) == Status::kOk) {
           have_summary = true;
+        } else if (f.type == link::FrameType::kPlane) {
+          link::PlaneMessage m;
+          if (link::Decode(f.payload.data(), f.length, m) == Status::kOk) TakePlane(m, result);
         }
       }
     }

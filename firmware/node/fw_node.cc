@@ -100,6 +100,7 @@ void FwNode::Tick(std::uint64_t now_ns) {
   const bool pose = ++since_pose_ >= config_.pose_every;
   if (pose) since_pose_ = 0;
   if (event || pose) SendTelemetry(out, pose || event);
+  SendPlanes();
   if (summary_wanted_) {
     SendSummary();
     summary_wanted_ = false;
@@ -207,6 +208,23 @@ link::PilSummary SummaryOf(const Controller& controller) {
 void FwNode::SendSummary() {
   std::uint8_t payload[link::kMaxPayload];
   Send(link::FrameType::kPilSummary, payload, link::Encode(SummaryOf(controller_), payload));
+}
+
+void FwNode::SendPlanes() {
+  const explore::PlanePlanner& planner = controller_.explorer().planner();
+  if (planner.count() < planes_sent_) planes_sent_ = 0;  // a new exploration's planes
+  for (; planes_sent_ < planner.count(); ++planes_sent_) {
+    const explore::PlaneSummary& p = planner.plane(planes_sent_);
+    link::PlaneMessage m;
+    m.index = static_cast<std::uint8_t>(planes_sent_);
+    m.z = static_cast<float>(p.z);
+    m.centroid = {static_cast<float>(p.centroid.x()), static_cast<float>(p.centroid.y())};
+    m.radius = static_cast<float>(p.radius);
+    m.tip_radius_max = static_cast<float>(p.tip_radius_max);
+    m.contacts = p.contacts;
+    std::uint8_t payload[link::kMaxPayload];
+    Send(link::FrameType::kPlane, payload, link::Encode(m, payload));
+  }
 }
 
 void FwNode::Send(link::FrameType type, const std::uint8_t* payload, std::size_t length) {

@@ -78,6 +78,8 @@ class FwNode {
   void HandleSkill(const link::Frame& frame, ControllerInputs& in);
   void SendTelemetry(const ControllerOutputs& out, bool pose);
   void SendSummary();
+  // The planes that closed since the last call, one kPlane frame each.
+  void SendPlanes();
   void Send(link::FrameType type, const std::uint8_t* payload, std::size_t length);
 
   Controller& controller_;
@@ -96,6 +98,7 @@ class FwNode {
   bool last_rejected_ = false;
   std::uint16_t ft_notices_ = 0;  // hal::kFtNotice* seen on any sample since the start
   bool summary_wanted_ = false;
+  std::size_t planes_sent_ = 0;
   bool quit_ = false;
   std::uint32_t since_pose_ = 0;
   std::uint8_t sequence_ = 0;

@@ -58,6 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     RoundTrip<link::PilSummary>(f.payload.data(), f.length);
     RoundTrip<link::Telemetry>(f.payload.data(), f.length);
     RoundTrip<link::LinkCommand>(f.payload.data(), f.length);
+    RoundTrip<link::SkillMessage>(f.payload.data(), f.length);
+    RoundTrip<link::PlaneMessage>(f.payload.data(), f.length);
   }
   // The payload decoders straight on the input too (most inputs are not frames).
   if (size <= link::kMaxPayload) {
@@ -66,6 +68,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     RoundTrip<link::PilSummary>(data, size);
     RoundTrip<link::Telemetry>(data, size);
     RoundTrip<link::LinkCommand>(data, size);
+    RoundTrip<link::SkillMessage>(data, size);
+    RoundTrip<link::PlaneMessage>(data, size);
   }
   // A CAN datagram: what decodes re-encodes to a datagram that decodes to the same frame.
   tactus::CanFrame frame;

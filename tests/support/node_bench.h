@@ -49,6 +49,8 @@ struct NodeBench {
   // The largest distance of a recorded contact from the true surface since the last reset.
   double worst_contact_error_m = 0.0;
   link::PilSummary summary;
+  link::PlaneMessage plane;  // the last kPlane frame
+  std::uint32_t plane_messages = 0;
   bool start = true;  // the heartbeat asks to start until the exploration runs
   Command start_command = Command::kStart;  // or kStartSkills: the host's mission
 
@@ -109,6 +111,9 @@ struct NodeBench {
         if (f.type == link::FrameType::kPilSummary &&
             link::Decode(f.payload.data(), f.length, summary) == Status::kOk)
           ++summaries;
+        if (f.type == link::FrameType::kPlane &&
+            link::Decode(f.payload.data(), f.length, plane) == Status::kOk)
+          ++plane_messages;
       }
     }
   }

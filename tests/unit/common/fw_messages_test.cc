@@ -169,12 +169,50 @@ TEST(FwMessages, SkillGoldenBytes) {
   EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kInvalidArgument);
 }
 
+TEST(FwMessages, PlaneGoldenBytes) {
+  // Plane 3 at z 0.5 m (0x3F000000), centroid (0.25, -1), radius 0.03125 (0x3D000000), tip
+  // 0.0625 (0x3D800000), 300 contacts (0x012C), big-endian.
+  const std::uint8_t golden[] = {0x03,                                            // index
+                                 0x3F, 0x00, 0x00, 0x00,                          // z
+                                 0x3E, 0x80, 0x00, 0x00, 0xBF, 0x80, 0x00, 0x00,  // centroid
+                                 0x3D, 0x00, 0x00, 0x00,                          // radius
+                                 0x3D, 0x80, 0x00, 0x00,                          // tip radius max
+                                 0x01, 0x2C};                                     // contacts
+  static_assert(sizeof golden == kPlaneMessageBytes);
+  PlaneMessage m;
+  m.index = 3;
+  m.z = 0.5F;
+  m.centroid = {0.25F, -1.0F};
+  m.radius = 0.03125F;
+  m.tip_radius_max = 0.0625F;
+  m.contacts = 300;
+  std::uint8_t out[kMaxPayload];
+  ASSERT_EQ(Encode(m, out), sizeof golden);
+  for (std::size_t i = 0; i < sizeof golden; ++i) EXPECT_EQ(out[i], golden[i]) << i;
+  PlaneMessage d;
+  ASSERT_EQ(Decode(golden, sizeof golden, d), Status::kOk);
+  EXPECT_EQ(d.index, 3);
+  EXPECT_EQ(d.centroid[1], -1.0F);
+  EXPECT_EQ(d.contacts, 300);
+  // Malformed: a wrong length, a negative radius, a height not finite.
+  EXPECT_EQ(Decode(golden, sizeof golden + 1, d), Status::kCorrupt);
+  std::uint8_t bad[sizeof golden];
+  for (std::size_t i = 0; i < sizeof golden; ++i) bad[i] = golden[i];
+  bad[13] = 0xBD;  // radius -0.03125
+  EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kInvalidArgument);
+  bad[13] = 0x3D;
+  bad[1] = 0x7F;  // z: NaN
+  bad[2] = 0xC0;
+  EXPECT_EQ(Decode(bad, sizeof bad, d), Status::kInvalidArgument);
+}
+
 TEST(FwMessages, FrameTypesForTheFirmwareAreKnown) {
   EXPECT_TRUE(KnownType(0x10));
   EXPECT_TRUE(KnownType(0x11));
   EXPECT_TRUE(KnownType(0x12));
+  EXPECT_TRUE(KnownType(0x13));
   EXPECT_FALSE(KnownType(0x04));
-  EXPECT_FALSE(KnownType(0x13));
+  EXPECT_FALSE(KnownType(0x14));
   std::uint8_t payload[kLinkCommandBytes] = {};
   std::uint8_t frame[kMaxFrameBytes];
   const std::size_t n = EncodeFrame(FrameType::kCommand, 9, payload, sizeof payload, frame);
@@ -183,7 +221,7 @@ TEST(FwMessages, FrameTypesForTheFirmwareAreKnown) {
   for (std::size_t i = 0; i < n; ++i) last = d.Push(frame[i]);
   ASSERT_EQ(last, Status::kOk);
   EXPECT_EQ(d.frame().type, FrameType::kCommand);
-  frame[2] = 0x13;  // an unknown type: dropped
+  frame[2] = 0x14;  // an unknown type: dropped
   FrameDecoder e;
   for (std::size_t i = 0; i < n; ++i) last = e.Push(frame[i]);
   EXPECT_NE(last, Status::kOk);

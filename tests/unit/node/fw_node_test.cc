@@ -43,6 +43,14 @@ TEST(FwNode, ExploresTheCylinderOverTheLink) {
     EXPECT_EQ(b.peer->truth().arm_refused, 0U);
     EXPECT_LT(b.peer->truth().max_force_n, b.controller.supervisor().limits().force_limit_n);
     EXPECT_EQ(b.ati.counters().malformed, 0U);
+    // Each closed plane once, as the planner has it.
+    EXPECT_EQ(b.plane_messages, b.planes);
+    const explore::PlaneSummary& p = b.controller.explorer().planner().plane(0);
+    EXPECT_EQ(b.plane.index, 0);
+    EXPECT_NEAR(static_cast<double>(b.plane.z), p.z, 1e-6);
+    EXPECT_NEAR(static_cast<double>(b.plane.radius), p.radius, 1e-6);
+    EXPECT_GT(b.plane.radius, 0.01F);
+    EXPECT_EQ(b.plane.contacts, p.contacts);
     // The summary on request.
     link::LinkCommand c;
     c.want_summary = true;
