@@ -84,6 +84,13 @@ std::string SocketCanBus::Open(const SocketCanConfig& config) {
   return "";
 }
 
+void SocketCanBus::UseForTest(int fd, WriteFn write) {
+  Close();
+  fd_ = fd;
+  write_ = write;
+  state_ = CanBusState::kActive;
+}
+
 Status SocketCanBus::DoSend(const CanFrame& frame) {
   if (frame.len > 8) return Status::kInvalidArgument;
   if (fd_ < 0 || state_ == CanBusState::kBusOff) return Status::kOffline;
@@ -91,7 +98,7 @@ Status SocketCanBus::DoSend(const CanFrame& frame) {
   f.can_id = frame.id;
   f.len = frame.len;
   std::memcpy(f.data, frame.data.data(), 8);
-  const ssize_t n = ::write(fd_, &f, sizeof f);
+  const ssize_t n = write_(fd_, &f, sizeof f);
   if (n == static_cast<ssize_t>(sizeof f)) {
     ++counters_.sent;
     return Status::kOk;

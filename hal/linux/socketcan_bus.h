@@ -4,6 +4,9 @@
 // kBusy rather than blocking the control loop. docs/hardware.md has the link set-up.
 #pragma once
 
+#include <sys/types.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -41,6 +44,12 @@ class SocketCanBus final : public CanBus {
   std::string Open(const SocketCanConfig& config);
   void Close();
 
+  // The write system call, for tests: a full transmit queue (ENOBUFS) cannot be provoked on
+  // vcan or on a machine without a CAN card, so a test hands the bus a descriptor it owns
+  // and a write that fails as the kernel would. The bus closes `fd` like its own.
+  using WriteFn = ssize_t (*)(int fd, const void* data, std::size_t length);
+  void UseForTest(int fd, WriteFn write);
+
  private:
   Status DoSend(const CanFrame& frame) override;
   Status DoReceive(CanFrame& frame) override;
@@ -48,6 +57,7 @@ class SocketCanBus final : public CanBus {
   const CanBusCounters& DoCounters() const override { return counters_; }
 
   int fd_ = -1;
+  WriteFn write_ = ::write;
   CanBusState state_ = CanBusState::kActive;
   CanBusCounters counters_;
 };

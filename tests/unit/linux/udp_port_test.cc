@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <linux/can.h>
 #include <linux/can/error.h>
+#include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <thread>
 
 #include "hal/drivers/mxt_arm.h"
@@ -171,6 +173,42 @@ TEST(SocketCan, AMissingInterfaceOrKernelSupportIsAMessage) {
   CanFrame f;
   EXPECT_EQ(bus.Send(f), Status::kOffline);
   EXPECT_EQ(bus.Receive(f), Status::kOffline);
+}
+
+// The transmit queue full (the kernel's ENOBUFS: txqueuelen 10, a bus without an
+// acknowledging node) is kBusy, counted, never a block or an offline bus; a link that went
+// down (ENETDOWN) is offline. The write is the kernel's stand-in (UseForTest): ENOBUFS
+// cannot be provoked on vcan or without a CAN card.
+int g_write_errno = 0;
+ssize_t FakeWrite(int, const void*, std::size_t length) {
+  if (g_write_errno == 0) return static_cast<ssize_t>(length);
+  errno = g_write_errno;
+  return -1;
+}
+
+TEST(SocketCan, AFullTransmitQueueIsBusyAndADownLinkOffline) {
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  SocketCanBus bus;
+  bus.UseForTest(fds[1], FakeWrite);
+  CanFrame f;
+  f.id = 0x200;
+  g_write_errno = ENOBUFS;
+  EXPECT_EQ(bus.Send(f), Status::kBusy);
+  EXPECT_EQ(bus.Send(f), Status::kBusy);
+  EXPECT_EQ(bus.Counters().tx_busy, 2u);
+  EXPECT_EQ(bus.Counters().sent, 0u);
+  EXPECT_EQ(bus.State(), CanBusState::kActive);  // a full queue is not a bus fault
+  g_write_errno = 0;                             // the queue drained
+  EXPECT_EQ(bus.Send(f), Status::kOk);
+  EXPECT_EQ(bus.Counters().sent, 1u);
+  g_write_errno = EAGAIN;
+  EXPECT_EQ(bus.Send(f), Status::kBusy);
+  g_write_errno = ENETDOWN;
+  EXPECT_EQ(bus.Send(f), Status::kOffline);
+  g_write_errno = 0;
+  bus.Close();
+  ::close(fds[0]);
 }
 
 }  // namespace
