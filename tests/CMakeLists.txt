@@ -264,9 +264,11 @@ else()
   add_test(NAME config.doc_lists_every_key
            COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/integration/config_doc.py
                    $<TARGET_FILE:tactus> ${PROJECT_SOURCE_DIR}/docs/host.md)
-  # calibrate saves a configuration that explore then reads and uses.
+  # calibrate saves a configuration that explore then reads and uses (1,000 metric samples,
+  # not 20,000: the one-plane run's surface model is far from most of the true surface, and
+  # the metrics' distances took over 5 minutes under the sanitizers; 66 s with these).
   add_test(NAME cli.calibrate_then_explore
-           COMMAND sh -c "'$<TARGET_FILE:tactus>' calibrate --save '${CMAKE_BINARY_DIR}/calibrated.toml' && grep -q '^valid = true' '${CMAKE_BINARY_DIR}/calibrated.toml' && '$<TARGET_FILE:tactus>' --config '${CMAKE_BINARY_DIR}/calibrated.toml' explore --planes 1 --quiet --out '${CMAKE_BINARY_DIR}/calibrated-run'")
+           COMMAND sh -c "'$<TARGET_FILE:tactus>' calibrate --save '${CMAKE_BINARY_DIR}/calibrated.toml' && grep -q '^valid = true' '${CMAKE_BINARY_DIR}/calibrated.toml' && '$<TARGET_FILE:tactus>' --config '${CMAKE_BINARY_DIR}/calibrated.toml' --set model.samples=1000 explore --planes 1 --quiet --out '${CMAKE_BINARY_DIR}/calibrated-run'")
   # A stylus row whose orientation is not a unit quaternion: named by file and line, exit 2.
   add_test(NAME cli.teleop_bad_orientation
            COMMAND sh -c "printf 'timestamp_s,x_mm,y_mm,z_mm,grey,white,qw,qx,qy,qz\\n0.1,0,0,0,0,0,1,0,0,0\\n0.2,0,0,0,1,0,0.5,0,0,0\\n' > '${CMAKE_BINARY_DIR}/bad-stylus.csv'; out=$('$<TARGET_FILE:tactus>' teleop --stylus '${CMAKE_BINARY_DIR}/bad-stylus.csv' --out '${CMAKE_BINARY_DIR}/bad-teleop' 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'bad-stylus.csv:3: the orientation is not a unit quaternion'")
