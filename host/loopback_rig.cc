@@ -310,8 +310,15 @@ std::string RunLoopback(const LoopbackOptions& loopback, const sim::Scene& scene
       !PortAfter(line, "can ", can_port)) {
     return "tactus peer did not start (it said '" + line + "')";
   }
-  std::vector<std::string> fw_args = {loopback.fw, "--mxt", "127.0.0.1:" + std::to_string(mxt_port),
-                                      "--can-udp", "127.0.0.1:" + std::to_string(can_port)};
+  // The simulated devices on loopback, whatever the configuration's [devices] say (a lab's
+  // file names its real arm and bus).
+  std::vector<std::string> fw_args = {loopback.fw,
+                                      "--mxt",
+                                      "127.0.0.1:" + std::to_string(mxt_port),
+                                      "--can-udp",
+                                      "127.0.0.1:" + std::to_string(can_port),
+                                      "--device-bind",
+                                      "127.0.0.1"};
   fw_args.insert(fw_args.end(), fw_link.begin(), fw_link.end());
   fw_args.insert(fw_args.end(), loopback.fw_args.begin(), loopback.fw_args.end());
   error = fw.Start(fw_args);
