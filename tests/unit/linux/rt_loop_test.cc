@@ -52,7 +52,7 @@ TEST(RtLoop, StopsWhenTheStepSaysSoAndRefusesABadPriority) {
 }
 
 // kB of this process's locked memory (VmLck in /proc/self/status); -1 if not found.
-long LockedKb() {
+[[maybe_unused]] long LockedKb() {
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line)) {
