@@ -74,6 +74,7 @@ std::string RunAtiBoard(hal::CanBus& bus, const AtiBoardPlan& plan, const AtiTic
                         AtiBoardOutcome& outcome) {
   outcome = AtiBoardOutcome();
   std::uint8_t rate_code = 0;
+  outcome.refused = true;
   if (plan.set_bitrate != 0 && !hal::AtiBitrateCode(plan.set_bitrate, rate_code))
     return "the board runs at 2000000, 1000000, 500000 or 250000 bit/s, not " +
            std::to_string(plan.set_bitrate);
@@ -81,6 +82,7 @@ std::string RunAtiBoard(hal::CanBus& bus, const AtiBoardPlan& plan, const AtiTic
     return "a base ID is 0 to 127 (0x7F), not " + std::to_string(plan.set_base);
   if (plan.base > hal::kAtiMaxBase || plan.calibration > 15)
     return "the base ID is 0 to 127 and the calibration 0 to 15";
+  outcome.refused = false;
 
   hal::AtiNetCanInfo info;
   std::uint16_t status = 0;

@@ -25,6 +25,7 @@ struct AtiBoardPlan {
 using AtiTick = std::function<std::uint64_t()>;
 
 struct AtiBoardOutcome {
+  bool refused = false;   // the plan itself cannot be (nothing was sent): bad usage
   bool answered = false;  // the board answered at the plan's base and the bus's rate
   bool changed = false;   // a new rate or base was sent and the board reset
   bool verified = false;  // a new base alone: the board answered on it after the reset

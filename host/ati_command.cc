@@ -121,10 +121,7 @@ int AtiCommand(int argc, char** argv, const HostConfig& config) {
   std::cout << outcome.report;
   if (!problem.empty()) {
     std::cerr << "tactus ati: " << problem << "\n";
-    return outcome.answered || problem.rfind("no ATI board", 0) == 0 ||
-                   problem.rfind("the board was told", 0) == 0
-               ? 1
-               : 2;
+    return outcome.refused ? 2 : 1;
   }
   return 0;
 }

@@ -10,23 +10,12 @@ namespace {
 using config::ConfigKey;
 using Key = config::ConfigKey;
 
-Key Str(const std::string& name, const std::string& help, std::string& v) {
-  return config::TextKey(name, help, v);
-}
-Key UInt(const std::string& name, const std::string& help, std::uint64_t& v, std::uint64_t lo,
-         std::uint64_t hi) {
-  return config::CountKey(name, help, v, lo, hi);
-}
-Key Num(const std::string& name, const std::string& help, double& v, double lo, double hi) {
-  return config::RealKey(name, help, v, lo, hi);
-}
-Key Bool(const std::string& name, const std::string& help, bool& v) {
-  return config::FlagKey(name, help, v);
-}
-Key List(const std::string& name, const std::string& help, std::vector<double>& v, std::size_t size,
-         double lo, double hi) {
-  return config::ListKey(name, help, v, size, lo, hi);
-}
+// The host's keys, in the names their list below reads best with.
+constexpr auto Str = &config::TextKey;
+constexpr auto UInt = &config::CountKey;
+constexpr auto Num = &config::RealKey;
+constexpr auto Bool = &config::FlagKey;
+constexpr auto List = &config::ListKey;
 
 std::vector<Key> Keys(HostConfig& c) {
   std::vector<Key> keys = {
@@ -90,10 +79,8 @@ std::vector<Key> Keys(HostConfig& c) {
 }
 
 std::string CheckConsistency(const HostConfig& c) {
-  if (c.settings.Validate() != Status::kOk)
-    return "the run's parameters do not make a valid configuration (a tool whose shaft is as "
-           "thick as its tip, a tip inside the sensor, inverted joint limits, or limits the "
-           "controller refuses)";
+  std::string run = config::SettingsProblem(c.settings);
+  if (!run.empty()) return run;
   if (c.rig.static_friction < c.rig.kinetic_friction)
     return "rig.static_friction must be at least rig.kinetic_friction";
   if (c.explore.rig != "sim" && c.explore.rig != "qemu") return "explore.rig must be sim or qemu";

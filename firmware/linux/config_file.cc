@@ -121,14 +121,14 @@ bool Foreign(const std::string& name, const std::vector<std::string>& sections) 
   return false;
 }
 
+}  // namespace
+
 std::string SettingsProblem(const Settings& s) {
   if (s.Validate() == Status::kOk) return "";
-  return "the parameters do not make a valid configuration (a tool whose shaft is as thick as "
-         "its tip, a tip inside the sensor, inverted joint limits, or limits the controller "
-         "refuses)";
+  return "the run's parameters do not make a valid configuration (a tool whose shaft is as "
+         "thick as its tip, a tip inside the sensor, inverted joint limits, or limits the "
+         "controller refuses)";
 }
-
-}  // namespace
 
 std::string QuoteToml(const std::string& s) {
   std::string out = "\"";

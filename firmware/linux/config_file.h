@@ -54,6 +54,8 @@ std::string DumpConfigKeys(const std::vector<ConfigKey>& keys,
                            const std::vector<ConfigKey>* defaults = nullptr);
 // A file's text, or "cannot open" into `problem`.
 bool ReadConfigFile(const std::string& path, std::string& text, std::string& problem);
+// "" when `settings` make a valid robot and controller configuration, else the message.
+std::string SettingsProblem(const Settings& settings);
 // A TOML basic string with its escapes.
 std::string QuoteToml(const std::string& text);
 

@@ -67,29 +67,22 @@ double MeshDistance::Distance(const Vec3& p) const {
   const std::int64_t outside =
       std::max({std::int64_t{0}, -ci, ci - (nx_ - 1), -cj, cj - (ny_ - 1), -ck, ck - (nz_ - 1)});
   const std::int64_t max_shell = std::max({nx_, ny_, nz_}) + outside;
-  const auto test_cell = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
-    const auto c = static_cast<std::size_t>(Index(i, j, k));
-    for (std::uint32_t n = start_[c]; n < start_[c + 1]; ++n) {
-      const std::uint32_t f = items_[n];
-      if (stamp_[f] == query_) continue;
-      stamp_[f] = query_;
-      const auto t = mesh_.Triangle(f);
-      best = std::min(best, (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).norm());
-    }
-  };
   for (std::int64_t r = outside; r <= max_shell; ++r) {
-    // Only the shell's surface, the cells r away (the inside was visited at smaller r): the
-    // whole faces at k = ck +- r and j = cj +- r, the two end cells of each row between.
-    const std::int64_t i0 = std::max<std::int64_t>(0, ci - r), i1 = std::min(nx_ - 1, ci + r);
-    const std::int64_t j0 = std::max<std::int64_t>(0, cj - r), j1 = std::min(ny_ - 1, cj + r);
     for (std::int64_t k = std::max<std::int64_t>(0, ck - r); k <= std::min(nz_ - 1, ck + r); ++k) {
-      const bool k_face = std::abs(k - ck) == r;
-      for (std::int64_t j = j0; j <= j1; ++j) {
-        if (k_face || std::abs(j - cj) == r) {
-          for (std::int64_t i = i0; i <= i1; ++i) test_cell(i, j, k);
-        } else {
-          if (ci - r >= 0) test_cell(ci - r, j, k);
-          if (r > 0 && ci + r <= nx_ - 1) test_cell(ci + r, j, k);
+      for (std::int64_t j = std::max<std::int64_t>(0, cj - r); j <= std::min(ny_ - 1, cj + r);
+           ++j) {
+        for (std::int64_t i = std::max<std::int64_t>(0, ci - r); i <= std::min(nx_ - 1, ci + r);
+             ++i) {
+          // Only the shell's surface: the inside was visited at smaller r.
+          if (std::max({std::abs(i - ci), std::abs(j - cj), std::abs(k - ck)}) != r) continue;
+          const auto c = static_cast<std::size_t>(Index(i, j, k));
+          for (std::uint32_t n = start_[c]; n < start_[c + 1]; ++n) {
+            const std::uint32_t f = items_[n];
+            if (stamp_[f] == query_) continue;
+            stamp_[f] = query_;
+            const auto t = mesh_.Triangle(f);
+            best = std::min(best, (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).norm());
+          }
         }
       }
     }

@@ -82,6 +82,7 @@ TEST(AtiBoard, APlanTheBoardCannotTakeIsRefusedBeforeAnythingIsSent) {
   plan.set_bitrate = 0;
   plan.set_base = 0x80;
   EXPECT_EQ(RunAtiBoard(b.bus, plan, b.tick, out), "a base ID is 0 to 127 (0x7F), not 128");
+  EXPECT_TRUE(out.refused);
   EXPECT_EQ(b.bus.Counters().sent, 0u);
   EXPECT_EQ(b.board.resets(), 0);
 }
