@@ -55,6 +55,18 @@ constexpr Parameter kParameters[] = {
      1, 1.0, 2.0, 100000.0, TACTUS_FIELD(s.robot.stuck_samples)},
     {"sensor.rezero_s", "s", "the bias re-zero's averaging window", T::kReal, 1, 1.0, 0.01, 5.0,
      TACTUS_FIELD(s.robot.rezero_s)},
+    {"sensor.noise_force_n", "N", "one sample's noise, standard deviation, Fx Fy Fz", T::kReal, 3,
+     1.0, 1e-5, 10.0, TACTUS_FIELD(s.robot.sensor_noise.force_sigma[i])},
+    {"sensor.noise_torque_nmm", "N*mm", "one sample's noise, standard deviation, Tx Ty Tz",
+     T::kReal, 3, kMm, 1e-4, 1000.0, TACTUS_FIELD(s.robot.sensor_noise.torque_sigma[i])},
+    {"sensor.drift_force_n", "N", "the zero drift's standard deviation after 10 min, Fx Fy Fz",
+     T::kReal, 3, 1.0, 0.0, 10.0, TACTUS_FIELD(s.robot.sensor_drift_10min[i])},
+    {"sensor.drift_torque_nmm", "N*mm", "the zero drift's standard deviation after 10 min, Tx Ty Tz",
+     T::kReal, 3, kMm, 0.0, 1000.0, TACTUS_FIELD(s.robot.sensor_drift_10min[3 + i])},
+    {"sensor.range_force_n", "N", "the range, Fx Fy Fz: an axis at or past it reads saturated",
+     T::kReal, 3, 1.0, 1.0, 100000.0, TACTUS_FIELD(s.robot.sensor_range[i])},
+    {"sensor.range_torque_nm", "N*m", "the range, Tx Ty Tz: an axis at or past it reads saturated",
+     T::kReal, 3, 1.0, 0.01, 10000.0, TACTUS_FIELD(s.robot.sensor_range[3 + i])},
     // The workspace.
     {"workspace.half_width_mm", "mm", "the tip's box reaches this far each way from the object",
      T::kReal, 1, kMm, 20.0, 2000.0, TACTUS_FIELD(s.workspace.half_width_m)},
@@ -105,8 +117,38 @@ constexpr Parameter kParameters[] = {
      1.0, 0.001, 1.0, TACTUS_FIELD(s.controller.conditioner.lowpass_alpha)},
     {"filter.outlier_force_n", "N", "a force step above this is held back one sample (0: off)",
      T::kReal, 1, 1.0, 0.0, 100.0, TACTUS_FIELD(s.controller.conditioner.outlier_force_n)},
+    {"filter.outlier_torque_nm", "N*m", "a torque step above this is held back one sample (0: off)",
+     T::kReal, 1, 1.0, 0.0, 10.0, TACTUS_FIELD(s.controller.conditioner.outlier_torque_nm)},
     {"filter.min_sliding_speed_mm_s", "mm/s", "tip speed along the surface the solver calls sliding",
      T::kReal, 1, kMm, 0.1, 100.0, TACTUS_FIELD(s.controller.min_sliding_speed)},
+    // The contact: the detector, the solver's gates, the friction it learns.
+    {"contact.on_threshold_n", "N", "a contact after contact.debounce_on samples above this",
+     T::kReal, 1, 1.0, 0.01, 10.0, TACTUS_FIELD(s.controller.detector.on_threshold_n)},
+    {"contact.off_threshold_n", "N", "lost after contact.debounce_off samples below this (< on)",
+     T::kReal, 1, 1.0, 0.005, 10.0, TACTUS_FIELD(s.controller.detector.off_threshold_n)},
+    {"contact.debounce_on", "", "samples above the on threshold that make a contact", T::kCount16,
+     1, 1.0, 1.0, 1000.0, TACTUS_FIELD(s.controller.detector.debounce_on)},
+    {"contact.debounce_off", "", "samples below the off threshold that lose it", T::kCount16, 1,
+     1.0, 1.0, 1000.0, TACTUS_FIELD(s.controller.detector.debounce_off)},
+    {"contact.min_force_n", "N", "below this force no contact point is solved", T::kReal, 1, 1.0,
+     0.001, 10.0, TACTUS_FIELD(s.controller.solver.min_force_n)},
+    {"contact.friction_cone_mu", "", "a force tilted past atan(mu) off the normal is flagged",
+     T::kReal, 1, 1.0, 0.01, 5.0, TACTUS_FIELD(s.controller.solver.friction_cone_mu)},
+    {"contact.chi2_gate", "", "the full-wrench fit's residual (chi-square) above which the wrench "
+     "is not one tip contact", T::kReal, 1, 1.0, 1.0, 10000.0,
+     TACTUS_FIELD(s.controller.solver.chi2_gate)},
+    {"contact.max_iterations", "", "the full-wrench fit's Gauss-Newton steps", T::kInt, 1, 1.0,
+     1.0, 50.0, TACTUS_FIELD(s.controller.solver.max_iterations)},
+    {"friction.window_s", "s", "fits this soon after a re-zero teach the friction ratio",
+     T::kReal, 1, 1.0, 0.0, 60.0, TACTUS_FIELD(s.controller.friction.window_s)},
+    {"friction.min_normal_force_n", "N", "and only at this normal force or more", T::kReal, 1,
+     1.0, 0.0, 10.0, TACTUS_FIELD(s.controller.friction.min_normal_force_n)},
+    {"friction.min_samples", "", "fits before the ratio counts as known", T::kCount, 1, 1.0, 1.0,
+     1e6, TACTUS_FIELD(s.controller.friction.min_samples)},
+    {"friction.memory", "", "the running mean's length in fits (>= friction.min_samples)",
+     T::kCount, 1, 1.0, 1.0, 1e7, TACTUS_FIELD(s.controller.friction.memory)},
+    {"friction.max_ratio", "", "the largest friction ratio believed", T::kReal, 1, 1.0, 0.01, 5.0,
+     TACTUS_FIELD(s.controller.friction.max_ratio)},
     // The explorer.
     {"explorer.search_radius_mm", "mm", "the first approach's distance from the object's place",
      T::kReal, 1, kMm, 10.0, 500.0, TACTUS_FIELD(s.controller.explorer.search_radius)},
@@ -214,7 +256,7 @@ constexpr kinematics::ArmId kArms[] = {kinematics::ArmId::kRv2fr, kinematics::Ar
 constexpr const char* kArmKeys[] = {"rv2fr", "rv4fr", "rv7fl"};
 
 bool Integral(ParameterType t) {
-  return t == T::kInt || t == T::kCount || t == T::kDuration || t == T::kFlag;
+  return t == T::kInt || t == T::kCount || t == T::kCount16 || t == T::kDuration || t == T::kFlag;
 }
 
 }  // namespace
@@ -251,6 +293,9 @@ Status SetParameter(const Parameter& p, const double* values, int count, Setting
       case T::kCount:
         *static_cast<std::uint32_t*>(f) = static_cast<std::uint32_t>(stored);
         break;
+      case T::kCount16:
+        *static_cast<std::uint16_t*>(f) = static_cast<std::uint16_t>(stored);
+        break;
       case T::kDuration:
         *static_cast<std::uint64_t*>(f) = static_cast<std::uint64_t>(std::llround(stored));
         break;
@@ -280,6 +325,9 @@ void GetParameter(const Parameter& p, const Settings& settings, double* values) 
         break;
       case T::kCount:
         stored = *static_cast<const std::uint32_t*>(f);
+        break;
+      case T::kCount16:
+        stored = *static_cast<const std::uint16_t*>(f);
         break;
       case T::kDuration:
         stored = static_cast<double>(*static_cast<const std::uint64_t*>(f));
@@ -378,6 +426,9 @@ ControllerConfig ControllerConfigFor(const Settings& settings, const Vec3& objec
   ApplyCalibration(settings.calibration, c);
   c.rezero_samples = static_cast<std::uint32_t>(std::lround(robot.rezero_s * robot.sensor_rate_hz));
   c.stuck_samples = robot.stuck_samples;
+  c.solver.noise = robot.sensor_noise;
+  c.solver.range = robot.sensor_range;
+  c.drift_10min = robot.sensor_drift_10min;
   c.explorer.centre_guess = object_at.head<2>();
   // The first plane's tip 2 mm above the base.
   c.explorer.planes.first_z = object_at.z() + robot.tool.tip_radius + 0.002;

@@ -64,6 +64,7 @@ enum class ParameterType : std::uint8_t {
   kReal,      // double
   kInt,       // int
   kCount,     // std::uint32_t
+  kCount16,   // std::uint16_t
   kDuration,  // std::uint64_t nanoseconds
   kFlag,      // bool
   kText,      // char[kAddressChars]

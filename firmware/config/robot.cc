@@ -12,11 +12,12 @@ Status Robot::Validate() const {
     if (!std::isfinite(v)) return Status::kNotFinite;
   }
   if (!tool_centre_of_mass.allFinite() || !gravity_world.allFinite() ||
-      !max_joint_speed.allFinite())
+      !max_joint_speed.allFinite() || !sensor_drift_10min.allFinite() || !sensor_range.allFinite())
     return Status::kNotFinite;
   if (tool_mass_kg < 0.0 || !(arm_cycle_s > 0.0) || arm_latency_s < 0.0 ||
       !(sensor_rate_hz > 0.0) || !(rezero_s > 0.0) || stuck_samples < 1 ||
-      !(max_joint_speed.minCoeff() > 0.0))
+      !(max_joint_speed.minCoeff() > 0.0) || !sensor_noise.Valid() ||
+      sensor_drift_10min.minCoeff() < 0.0 || !(sensor_range.minCoeff() > 0.0))
     return Status::kInvalidArgument;
   return Status::kOk;
 }

@@ -38,6 +38,13 @@ struct Robot {
   // noise makes equal samples unlikely).
   std::uint32_t stuck_samples = 10;
   double rezero_s = 0.1;  // the bias re-zero's averaging window
+  // The sensor's one-sample noise (standard deviation per axis, N and N*m), its zero drift
+  // (the standard deviation of the random walk after 10 minutes, F then T) and its range (an
+  // axis at or beyond it reads as saturated): the Mini45 SI-145-5's. The contact solver weighs
+  // the wrench by them; the simulated sensor has them.
+  contact::WrenchNoise sensor_noise = contact::WrenchNoise::Mini45Sample();
+  Vec6 sensor_drift_10min = contact::WrenchNoise::Mini45Drift10Min();
+  Vec6 sensor_range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();
   Status Validate() const;
 };
 

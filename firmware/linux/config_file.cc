@@ -125,9 +125,27 @@ bool Foreign(const std::string& name, const std::vector<std::string>& sections) 
 
 std::string SettingsProblem(const Settings& s) {
   if (s.Validate() == Status::kOk) return "";
-  return "the run's parameters do not make a valid configuration (a tool whose shaft is as "
-         "thick as its tip, a tip inside the sensor, inverted joint limits, or limits the "
-         "controller refuses)";
+  const std::string lead = "the run's parameters do not make a valid configuration: ";
+  if (s.robot.arm.Validate() != Status::kOk)
+    return lead + "the arm (arm.*: inverted joint limits?)";
+  if (s.robot.tool.Validate() != Status::kOk)
+    return lead + "the tool (tool.*: a shaft as thick as its tip, a tip inside the sensor?)";
+  if (s.robot.Validate() != Status::kOk) return lead + "the robot (arm.*, tool.*, sensor.*)";
+  if (!(s.workspace.half_width_m > 0.0) || !(s.workspace.height_m > s.workspace.lowest_m))
+    return lead + "the workspace (workspace.height_mm must be above workspace.lowest_mm)";
+  const ControllerConfig c = ControllerConfigFor(s, Vec3::Zero());
+  if (c.detector.Validate() != Status::kOk)
+    return lead +
+           "the contact detector (contact.off_threshold_n must be below "
+           "contact.on_threshold_n)";
+  if (!c.friction.Valid())
+    return lead + "the friction learner (friction.memory must be at least friction.min_samples)";
+  if (c.solver.Validate() != Status::kOk) return lead + "the contact solver (contact.*, sensor.*)";
+  if (c.conditioner.Validate() != Status::kOk) return lead + "the wrench filter (filter.*)";
+  if (c.explorer.Validate() != Status::kOk) return lead + "the explorer (explorer.*, planes.*)";
+  if (c.limits.Validate() != Status::kOk) return lead + "the supervisor's limits (limits.*)";
+  if (c.guard.Validate() != Status::kOk) return lead + "the force guard (guard.*)";
+  return lead + "limits the controller refuses together (motion.*, limits.*, arm.*)";
 }
 
 std::string QuoteToml(const std::string& s) {

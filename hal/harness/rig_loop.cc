@@ -14,6 +14,9 @@ sim::RigConfig RigConfigFor(const config::Robot& robot, std::uint64_t seed) {
   rig.arm.cycle_s = robot.arm_cycle_s;
   rig.arm.max_velocity = robot.max_joint_speed;
   rig.sensor.rate_hz = robot.sensor_rate_hz;
+  rig.sensor.noise = robot.sensor_noise;
+  rig.sensor.drift_10min = robot.sensor_drift_10min;
+  rig.sensor.range = robot.sensor_range;
   rig.tool = robot.tool;
   rig.tool_mass_kg = robot.tool_mass_kg;
   rig.tool_centre_of_mass = robot.tool_centre_of_mass;
@@ -33,6 +36,9 @@ config::Robot RobotOf(const sim::RigConfig& rig, const config::Robot& base) {
   // The arm's latency as the simulated one has it.
   robot.arm_latency_s = rig.arm.delay_cycles * rig.arm.cycle_s + rig.arm.servo_time_constant_s;
   robot.sensor_rate_hz = rig.sensor.rate_hz;
+  robot.sensor_noise = rig.sensor.noise;
+  robot.sensor_drift_10min = rig.sensor.drift_10min;
+  robot.sensor_range = rig.sensor.range;
   robot.gravity_world = rig.gravity_world;
   return robot;
 }

@@ -21,12 +21,12 @@ namespace tactus::sim {
 
 struct FtSensorSimConfig {
   double rate_hz = config::Robot().sensor_rate_hz;  // the default robot's
-  contact::WrenchNoise noise = contact::WrenchNoise::Mini45Sample();
+  contact::WrenchNoise noise = config::Robot().sensor_noise;
   Vec6 bias = Vec6::Zero();
   // Standard deviation of the drift after 600 s, per axis (N, N*m).
-  Vec6 drift_10min = contact::WrenchNoise::Mini45Drift10Min();
+  Vec6 drift_10min = config::Robot().sensor_drift_10min;
   Vec6 resolution = (Vec6() << 1e-3, 1e-3, 1e-3, 1e-5, 1e-5, 1e-5).finished();
-  Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();
+  Vec6 range = config::Robot().sensor_range;
   std::uint64_t seed = 1;
 
   Status Validate() const;

@@ -129,6 +129,55 @@ TEST(Parameters, AValidCalibrationReplacesTheToolsNominalWeight) {
   EXPECT_EQ(c.conditioner.gravity.force_offset.y(), 0.2);
 }
 
+// The sensor's noise, drift and range, the contact detector, the solver's gates and the
+// friction learner are keys: each reaches the controller's configuration in its unit.
+TEST(Parameters, TheContactsAndTheSensorsModelAreKeysThatReachTheController) {
+  Settings& s = Fresh();
+  const struct {
+    const char* key;
+    double value;
+  } keys[] = {{"contact.on_threshold_n", 0.25}, {"contact.off_threshold_n", 0.1},
+              {"contact.debounce_on", 4},       {"contact.chi2_gate", 55.0},
+              {"contact.max_iterations", 3},    {"friction.max_ratio", 0.9},
+              {"friction.min_samples", 300},    {"filter.outlier_torque_nm", 0.5}};
+  for (const auto& k : keys) {
+    const Parameter* p = FindParameter(k.key);
+    ASSERT_TRUE(p != nullptr) << k.key;
+    ASSERT_EQ(SetParameter(*p, &k.value, 1, s), Status::kOk) << k.key;
+  }
+  const double noise[] = {0.03, 0.03, 0.06};
+  ASSERT_EQ(SetParameter(*FindParameter("sensor.noise_force_n"), noise, 3, s), Status::kOk);
+  const double drift[] = {2.0, 2.0, 3.0};  // N*mm
+  ASSERT_EQ(SetParameter(*FindParameter("sensor.drift_torque_nmm"), drift, 3, s), Status::kOk);
+  const double range[] = {500.0, 500.0, 900.0};
+  ASSERT_EQ(SetParameter(*FindParameter("sensor.range_force_n"), range, 3, s), Status::kOk);
+  const ControllerConfig c = ControllerConfigFor(s, Vec3::Zero());
+  ASSERT_EQ(c.Validate(), Status::kOk);
+  EXPECT_EQ(c.detector.on_threshold_n, 0.25);
+  EXPECT_EQ(c.detector.off_threshold_n, 0.1);
+  EXPECT_EQ(c.detector.debounce_on, 4);
+  EXPECT_EQ(c.solver.chi2_gate, 55.0);
+  EXPECT_EQ(c.solver.max_iterations, 3);
+  EXPECT_EQ(c.friction.max_ratio, 0.9);
+  EXPECT_EQ(c.friction.min_samples, 300u);
+  EXPECT_EQ(c.conditioner.outlier_torque_nm, 0.5);
+  EXPECT_EQ(c.solver.noise.force_sigma.z(), 0.06);
+  EXPECT_NEAR(c.drift_10min(5), 0.003, 1e-15);
+  EXPECT_EQ(c.drift_10min(2), Robot().sensor_drift_10min(2));  // not set: the Mini45's
+  EXPECT_EQ(c.solver.range(2), 900.0);
+  // A 16-bit count refuses a fraction and a value past its range, and keeps its value then.
+  const double half = 2.5, huge = 70000.0;
+  EXPECT_EQ(SetParameter(*FindParameter("contact.debounce_off"), &half, 1, s),
+            Status::kInvalidArgument);
+  EXPECT_EQ(SetParameter(*FindParameter("contact.debounce_off"), &huge, 1, s),
+            Status::kInvalidArgument);
+  EXPECT_EQ(s.controller.detector.debounce_off, 5);
+  // Thresholds the wrong way round make no valid configuration.
+  const double high = 0.3;
+  ASSERT_EQ(SetParameter(*FindParameter("contact.off_threshold_n"), &high, 1, s), Status::kOk);
+  EXPECT_NE(s.Validate(), Status::kOk);
+}
+
 TEST(Parameters, AnInconsistentToolOrWorkspaceIsRefused) {
   Settings& s = Fresh();
   s.robot.tool.shaft_radius = 0.012;  // thicker than the 10 mm tip

@@ -139,6 +139,14 @@ TEST(Config, TheRunsParametersReadInTheirUnitsAndAreRefusedOutOfRange) {
   const std::string thick = Write("tactus_config_thick.toml", "[tool]\nshaft_radius_mm = 9\n");
   EXPECT_EQ(LoadConfigFile(thick, c).rfind(thick + ": the run's parameters do not make", 0), 0u);
   EXPECT_NEAR(c.settings.robot.tool.shaft_radius, 0.004, 1e-15);  // unchanged
+  // The message names the part that fails.
+  const std::string swapped = Write("tactus_config_swapped.toml",
+                                    "[contact]\non_threshold_n = 0.1\noff_threshold_n = 0.2\n");
+  EXPECT_EQ(LoadConfigFile(swapped, c),
+            swapped +
+                ": the run's parameters do not make a valid configuration: the contact "
+                "detector (contact.off_threshold_n must be below contact.on_threshold_n)");
+  EXPECT_EQ(c.settings.controller.detector.on_threshold_n, 0.15);  // unchanged
 }
 
 TEST(Config, TheChangedKeysDumpReadsBackToTheSameConfiguration) {
