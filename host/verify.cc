@@ -33,7 +33,7 @@ contact::ContactEstimate Solve(VerifySolver s, const contact::SolverConfig& c, c
 std::string RunArc(const VerifyOptions& o, const sim::VerificationProbeConfig& pc,
                    const Vec3& across, int first_touch, VerifyResult& result) {
   sim::RigConfig config =
-      harness::DefaultRigConfig(o.seed + static_cast<std::uint64_t>(first_touch));
+      harness::RigConfigFor(o.robot, o.seed + static_cast<std::uint64_t>(first_touch));
   if (!o.drift) config.sensor.drift_10min.setZero();
   config.material.kinetic_friction = o.friction;
   config.material.static_friction = o.friction > 0.0 ? o.friction + 0.05 : 0.0;
@@ -61,6 +61,8 @@ std::string RunArc(const VerifyOptions& o, const sim::VerificationProbeConfig& p
   result.tip_radius = config.tool.tip_radius;
   contact::SolverConfig solver;
   solver.tool = model_tool;
+  solver.noise = o.robot.sensor_noise;
+  solver.range = o.robot.sensor_range;
 
   const double dt = rig.period_s();
   const double period = pc.approach_s + pc.dwell_s + pc.retreat_s;

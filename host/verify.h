@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/math.h"
+#include "firmware/config/robot.h"
 #include "host/model/fit.h"
 
 namespace tactus::host {
@@ -35,6 +36,9 @@ struct VerifyOptions {
   // the point error and the centre error against the real tip show the difference.
   double tip_radius_error = 0.0;         // m, real - modelled radius
   Vec3 tip_centre_error = Vec3::Zero();  // m, sensor frame, real - modelled centre
+  // The robot verified: its arm, its tool (the solvers' model of the tip) and its sensor (the
+  // simulated one's noise, drift and range, and the solvers' weights): the configuration's.
+  config::Robot robot;
 };
 
 enum class VerifySolver { kPaper, kWrench, kFusion };

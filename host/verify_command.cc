@@ -49,6 +49,7 @@ int VerifyCommand(int argc, char** argv, const HostConfig& config) {
   options.slide_deg_per_s = config.verify.slide_deg_per_s;
   options.window_s = config.verify.window_s;
   options.drift = config.verify.drift;
+  options.robot = config.settings.robot;
   bool check = false;
   std::string friction_text, tip_error_text;
   bool no_drift = false;

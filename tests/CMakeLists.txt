@@ -334,6 +334,9 @@ else()
   add_test(NAME verify.catches_a_wrong_tip COMMAND ${CMAKE_COMMAND}
            "-DCOMMAND=$<TARGET_FILE:tactus>;verify;--check;--friction;0;--tip-error;0.2;--out;${CMAKE_BINARY_DIR}/verify-wrong-tip"
            -DEXPECT_RC=1 "-DEXPECT=OUTSIDE the bounds" -P ${expect})
+  # The configuration's robot is the one verified: the lab file's 8 mm tip on its 130 mm shaft.
+  add_test(NAME verify.lab_tool
+           COMMAND sh -c "'$<TARGET_FILE:tactus>' --config '${CMAKE_SOURCE_DIR}/tests/data/config/lab.toml' verify --check --friction 0.3 --out '${CMAKE_BINARY_DIR}/verify-lab' && grep -q '\"true_radius\": 8[,}]' '${CMAKE_BINARY_DIR}/verify-lab/verify.json'")
   endif()
 
   if(NOT TACTUS_SANITIZE)

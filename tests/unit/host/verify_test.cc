@@ -48,7 +48,9 @@ TEST(Verify, ATipOffItsModelShowsInTheFit) {
   const VerifyFit& wrench = Find(r, "hemisphere", VerifySolver::kWrench);
   EXPECT_NEAR(wrench.radius_error, -0.2e-3, 0.01e-3);
   EXPECT_NEAR(wrench.centre_error, 0.1e-3, 0.01e-3);
-  EXPECT_NE(RunVerify(VerifyOptions{.friction = 2.0}, r), "");
+  VerifyOptions bad;
+  bad.friction = 2.0;
+  EXPECT_NE(RunVerify(bad, r), "");
 }
 
 }  // namespace
