@@ -12,7 +12,7 @@ target_link_libraries(tactus_drivers PUBLIC tactus_hal PRIVATE tactus_build_flag
 
 if(NOT TACTUS_TARGET_M7)
   # Linux backends.
-  add_library(tactus_hal_linux STATIC linux/monotonic_clock.cc linux/udp_port.cc linux/unix_port.cc linux/socketcan_bus.cc
+  add_library(tactus_hal_linux STATIC linux/monotonic_clock.cc linux/udp_port.cc linux/unix_port.cc linux/socketcan_bus.cc linux/can_link.cc
               linux/rt_loop.cc linux/serial_port.cc)
   target_link_libraries(tactus_hal_linux PUBLIC tactus_hal PRIVATE tactus_build_flags)
 endif()

@@ -127,7 +127,7 @@ else()
                            unit/sim/rig_devices_test.cc unit/sim/ati_netcan_sim_test.cc
                            unit/sim/tilted_tool_test.cc
                            unit/linux/udp_port_test.cc unit/linux/unix_port_test.cc unit/linux/rt_loop_test.cc
-                           unit/linux/serial_port_test.cc)
+                           unit/linux/serial_port_test.cc unit/linux/can_link_test.cc)
   target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sim_tests PRIVATE tactus_harness tactus_sim tactus_hal_linux tactus_host_lib GTest::gtest_main
                         tactus_build_flags)

@@ -237,6 +237,10 @@ constexpr Parameter kParameters[] = {
      TACTUS_FIELD(*s.devices.mxt)},
     {"devices.can", "", "the F/T board's SocketCAN interface (e.g. can0; \"\": none)", T::kText, 1,
      1.0, 0.0, 0.0, TACTUS_FIELD(*s.devices.can)},
+    {"devices.can_bitrate", "bit/s",
+     "the CAN bus's bit rate tactus-fw runs at, the board's (set with tactus ati --set-bitrate; "
+     "as it ships 250000); an interface at another is refused (0: not checked)",
+     T::kCount, 1, 1.0, 0.0, 1000000.0, TACTUS_FIELD(s.devices.can_bitrate)},
     {"devices.can_udp", "", "or its CAN frames in UDP datagrams at HOST:PORT (\"\": none)",
      T::kText, 1, 1.0, 0.0, 0.0, TACTUS_FIELD(*s.devices.can_udp)},
     {"devices.bind", "", "the device ports' local address (this PC on the robot's network)",

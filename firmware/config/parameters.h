@@ -44,9 +44,14 @@ struct Devices {
   char can[kAddressChars] = "";                    // the F/T board's SocketCAN interface
   char can_udp[kAddressChars] = "";                // or its CAN frames in UDP at HOST:PORT
   char bind[kAddressChars] = "127.0.0.1";          // the device ports' local address
-  std::uint32_t ati_base = 0x20;                   // the board's base ID: (base << 4) | opcode
-  std::uint32_t ati_calibration = 0;               // its active calibration, 0..15
-  std::uint32_t rt_priority = 80;                  // SCHED_FIFO priority of the 1 kHz loop
+  // The CAN bus's bit rate tactus-fw runs at: 1 Mbit/s, the board set to it once with `tactus
+  // ati --set-bitrate 1000000` (as it ships it runs 250 kbit/s, where one poll takes longer
+  // than the 1 kHz loop's period). A SocketCAN interface at another rate is refused (0: not
+  // checked).
+  std::uint32_t can_bitrate = 1000000;
+  std::uint32_t ati_base = 0x20;      // the board's base ID: (base << 4) | opcode
+  std::uint32_t ati_calibration = 0;  // its active calibration, 0..15
+  std::uint32_t rt_priority = 80;     // SCHED_FIFO priority of the 1 kHz loop
 };
 
 struct Settings {

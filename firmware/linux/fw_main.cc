@@ -244,6 +244,7 @@ int Run(int argc, char** argv) {
     socketcan = std::make_unique<tactus::hal::SocketCanBus>();
     tactus::hal::SocketCanConfig sc;
     sc.interface = can_iface;
+    sc.bitrate = devices.can_bitrate;
     error = socketcan->Open(sc);
     if (!error.empty()) return Fail("the CAN bus: " + error);
     bus = socketcan.get();

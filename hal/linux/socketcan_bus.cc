@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "hal/linux/can_link.h"
+
 namespace tactus::hal {
 
 CanBusState ApplyCanErrorFrame(CanBusState state, std::uint32_t can_id, const std::uint8_t* data,
@@ -56,6 +58,15 @@ std::string SocketCanBus::Open(const SocketCanConfig& config) {
   if (index == 0) {
     Close();
     return "no CAN interface '" + config.interface + "' (ip link show)";
+  }
+  if (config.bitrate > 0) {
+    CanLinkInfo link;
+    std::string problem = ReadCanLink(config.interface, link);
+    if (problem.empty()) problem = CheckCanLink(config.interface, link, config.bitrate);
+    if (!problem.empty()) {
+      Close();
+      return problem;
+    }
   }
   if (config.filter_count > 0) {
     can_filter f[8];

@@ -26,6 +26,9 @@ struct SocketCanConfig {
   std::array<CanFilter, 8> filters{};
   std::size_t filter_count = 0;
   bool error_frames = true;  // ask for the controller's error frames (state, bus-off)
+  // The bus's bit rate (bit/s): a real interface set to another one is refused at Open, with
+  // the commands that set it (hal/linux/can_link.h); a virtual one passes. 0 checks nothing.
+  std::uint32_t bitrate = 0;
 };
 
 // What an error frame (CAN_ERR_FLAG set) says about the bus; `state` is the new state, or

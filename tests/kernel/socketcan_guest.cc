@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "hal/drivers/ati_netcan.h"
+#include "hal/linux/can_link.h"
 #include "hal/linux/socketcan_bus.h"
 #include "hal/sim/ati_netcan_sim.h"
 
@@ -64,6 +65,16 @@ int main() {
     std::printf("%s %s\nGUEST-RESULT: 1\n", ea.c_str(), eb.c_str());
     return 1;
   }
+  // The kernel's word on vcan0 over rtnetlink: a virtual CAN interface, up, without a bit rate;
+  // a bus asked for the board's 250 kbit/s opens on it (a virtual bus has no rate to differ).
+  tactus::hal::CanLinkInfo link;
+  const std::string read = tactus::hal::ReadCanLink("vcan0", link);
+  Check(read.empty() && link.kind == "vcan" && link.up && !link.has_bitrate,
+        "rtnetlink: vcan0 is a virtual CAN interface, up, no bit rate");
+  SocketCanBus rated;
+  SocketCanConfig at_rate = all;
+  at_rate.bitrate = 250000;
+  Check(rated.Open(at_rate).empty(), "a bus at 250 kbit/s opens on vcan0");
   SocketCanBus missing;
   SocketCanConfig none = all;
   none.interface = "can7";
