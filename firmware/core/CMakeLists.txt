@@ -12,6 +12,7 @@ add_library(tactus_core STATIC
   contact/wrench_conditioner.cc
   contact/wrench_solver.cc
   controller.cc
+  controller_motion.cc
   controller_config.cc
   explore/back_off.cc
   explore/escape.cc

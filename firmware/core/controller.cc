@@ -4,12 +4,9 @@
 
 #include "firmware/core/contact/fusion_solver.h"
 #include "firmware/core/kinematics/forward.h"
-#include "firmware/core/kinematics/inverse.h"
 
 namespace tactus {
 namespace {
-// A tilt measured at the start below this is the home orientation's rounding (rad).
-constexpr double kHomeTiltRad = 1e-9;
 constexpr double kEnvelopeMargin = 0.002;  // m between the object's envelope and the tip's paths
 // Friction can swing across the slide by up to its size at stick and slip (the property runs'
 // rough bottles: 0.69 N at a 0.43 ratio): a step of the reading across the slide counts only
@@ -69,43 +66,6 @@ Status Controller::Configure(const ControllerConfig& config) {
   running_ = false;
   arm_lost_ = false;
   return Status::kOk;
-}
-
-Result<JointVector> Controller::JointsForTip(const Vec3& tip, const JointVector& near) const {
-  return JointsForPose(tip, Vec3::Zero(), near);
-}
-
-// At rest where the arm was last measured: the tip there, the tool's tilt the measured
-// orientation's off the home one (none, to rounding, from home), the command the joints.
-void Controller::SettleOnMeasured() {
-  motion_ = {};
-  motion_.tip.position = tip_;
-  const Eigen::AngleAxisd off(world_from_sensor_.linear() * config_.tool_orientation.transpose());
-  if (off.angle() > kHomeTiltRad) motion_.tilt.position = off.angle() * off.axis();
-  commanded_ = measured_;
-}
-
-Mat3 Controller::ToolOrientation(const Vec3& tilt) const {
-  if (tilt.norm() == 0.0) return config_.tool_orientation;
-  return RotationFromVector(tilt) * config_.tool_orientation;
-}
-
-Vec3 Controller::BoundedTilt(const Vec3& tilt) const {
-  const double angle = tilt.norm();
-  if (!(angle > config_.max_tilt_rad)) return tilt;
-  return tilt * (config_.max_tilt_rad / angle);
-}
-
-Result<JointVector> Controller::JointsForPose(const Vec3& tip, const Vec3& tilt,
-                                              const JointVector& near) const {
-  const Mat3 orientation = ToolOrientation(tilt);
-  Iso3 world_from_sensor = Iso3::Identity();
-  world_from_sensor.linear() = orientation;
-  world_from_sensor.translation() = tip - orientation * config_.solver.tool.tip_centre;
-  const Iso3 flange = world_from_sensor * config_.solver.tool.flange_from_sensor.inverse();
-  Result<JointVector> q = kinematics::SolveNearest(config_.arm, flange, near);
-  if (q.status() == Status::kSingular) return q.value();
-  return q;
 }
 
 safety::SupervisorInputs Controller::SupervisorView(std::uint64_t now) const {
@@ -358,73 +318,6 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   }
   out.arm_command_valid = true;
   out.arm_command = commanded_;
-}
-
-bool Controller::MissionStep(const explore::ExplorerOutputs& eo, bool trapped, bool unlisted,
-                             const Vec3& force, double dt, ControllerOutputs& out,
-                             motion::PoseStep& step) {
-  if (unlisted) {
-    supervisor_.Latch(safety::Trip::kNoTransition);
-  } else if (trapped) {
-    supervisor_.Latch(safety::Trip::kTrapped);
-  }
-  out.transitioned = eo.transitioned;
-  out.reason = eo.reason;
-  if (eo.record) {
-    out.contact_recorded = true;
-    out.contact = eo.contact;
-  }
-  if (eo.request_rezero) {
-    static_cast<void>(conditioner_.StartRezero(config_.rezero_samples));
-    detector_.Reset();
-    in_contact_ = false;
-  }
-  GuardedStep(eo, force, dt, step);
-  if (supervisor_.CheckMotion(ToolMotion(step.next)) == safety::Trip::kNone) return true;
-  generator_.Brake(motion_, dt, step);
-  return false;
-}
-
-safety::MotionCheck Controller::ToolMotion(const motion::PoseState& next) const {
-  safety::MotionCheck check{next.tip.position, next.tip.velocity, next.tip.acceleration};
-  // The shaft's far end, at the sensor, in the orientation the tool is turned to.
-  check.has_tool_end = true;
-  check.tool_end =
-      next.tip.position - ToolOrientation(next.tilt.position) * config_.solver.tool.tip_centre;
-  return check;
-}
-
-void Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force, double dt,
-                             motion::PoseStep& step) {
-  const double k = guard_.PlanningStiffness(host_mission_ ? host_.stiffness_measured()
-                                                          : explorer_.stiffness_measured());
-  const Vec3& tip = motion_.tip.position;
-  const Vec3 tilt = BoundedTilt(eo.tilt);
-  bool limited = false;
-  switch (eo.mode) {
-    case explore::MotionMode::kHold:
-      generator_.ToVelocity(motion_, Vec3::Zero(), tilt, dt, step);
-      break;
-    case explore::MotionMode::kPosition: {
-      const Vec3 target = guard_.ClampTarget(eo.target);
-      double cap = guard_.LineSpeedCap(target - tip, force, tip, k);
-      // Quantised down (0.5 mm/s), so that a cap moving with the force's noise does not make
-      // the generator plan afresh every cycle.
-      cap = std::floor(cap / 0.0005) * 0.0005;
-      const double wanted = eo.speed_cap > 0.0 ? eo.speed_cap : config_.limits.speed_limit;
-      limited = cap < wanted || target != eo.target;
-      generator_.SetSpeedCap(std::fmax(std::fmin(wanted, cap), 1e-6));
-      generator_.ToPose(motion_, target, tilt, dt, step);
-      break;
-    }
-    case explore::MotionMode::kVelocity: {
-      const Vec3 v = guard_.LimitVelocity(eo.target, force, tip, k);
-      limited = (v - eo.target).norm() > 1e-12;
-      generator_.ToVelocity(motion_, v, tilt, dt, step);
-      break;
-    }
-  }
-  if (limited) ++guard_limited_;
 }
 
 }  // namespace tactus
