@@ -1,6 +1,6 @@
 # The host app: the `tactus` command line. It uses the core only through its public API.
 # The rig side of the host (runs, logs, objects): also what the tests and fuzzers link.
-add_library(tactus_host_lib STATIC ati_board.cc contact_log.cc explore_run.cc skill_script.cc pil_rig.cc loopback_rig.cc run_journal.cc object_files.cc
+add_library(tactus_host_lib STATIC ati_board.cc contact_log.cc explore_run.cc skill_script.cc pil_rig.cc loopback_rig.cc run_journal.cc background_writer.cc object_files.cc
             run_folder.cc shadow_filter.cc mcap_writer.cc ros2_messages.cc run_mcap.cc live_view.cc
             mesh_import.cc mcap_reader.cc)
 target_include_directories(tactus_host_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -108,20 +108,42 @@ std::string FileSink::Open(const std::string& path) {
 }
 
 bool FileSink::Write(std::string_view bytes) {
-  return file_ != nullptr && std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size();
+  if (file_ == nullptr) return false;
+  if (writer_ != nullptr) {
+    writer_->Append(routed_, bytes);
+    return true;
+  }
+  return std::fwrite(bytes.data(), 1, bytes.size(), file_) == bytes.size();
 }
 
 void FileSink::Flush() {
-  if (file_ != nullptr) std::fflush(file_);
+  if (file_ != nullptr && writer_ == nullptr) std::fflush(file_);
 }
 
 void FileSink::Sync() {
   if (file_ == nullptr) return;
+  if (writer_ != nullptr) {
+    writer_->Flush();
+    return;
+  }
   std::fflush(file_);
   ::fdatasync(::fileno(file_));
 }
 
+void FileSink::Route(BackgroundWriter* writer) {
+  if (writer_ != nullptr) {
+    static_cast<void>(writer_->Release(routed_));
+    writer_ = nullptr;
+    routed_ = -1;
+  }
+  if (writer == nullptr || file_ == nullptr) return;
+  std::fflush(file_);
+  writer_ = writer;
+  routed_ = writer->Adopt(file_);
+}
+
 void FileSink::Close() {
+  Route(nullptr);
   if (file_ != nullptr) std::fclose(file_);
   file_ = nullptr;
 }

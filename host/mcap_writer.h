@@ -17,6 +17,8 @@
 #include <string_view>
 #include <vector>
 
+#include "host/background_writer.h"
+
 namespace tactus::host {
 
 // Where the file's bytes go, in order.
@@ -43,7 +45,9 @@ class StringSink final : public McapSink {
   std::string bytes_;
 };
 
-// A file on disk; `Flush` fflush()es it (the bytes survive a SIGKILL of the process).
+// A file on disk; `Flush` fflush()es it (the bytes survive a SIGKILL of the process). Routed
+// through a BackgroundWriter, its bytes go to the writer's thread, which writes and syncs
+// them, and Write never waits for the disk.
 class FileSink final : public McapSink {
  public:
   FileSink() = default;
@@ -58,9 +62,14 @@ class FileSink final : public McapSink {
   void Sync();
   void Close();
   bool is_open() const { return file_ != nullptr; }
+  // From now on the file is `writer`'s to write (nullptr: back to this sink, everything
+  // routed written first).
+  void Route(BackgroundWriter* writer);
 
  private:
   std::FILE* file_ = nullptr;
+  BackgroundWriter* writer_ = nullptr;
+  int routed_ = -1;  // the file's index in writer_
 };
 
 struct McapOptions {

@@ -31,10 +31,22 @@ void Sync(std::FILE* f) {
 RunJournal::~RunJournal() { Close(); }
 
 void RunJournal::Close() {
+  // (Not AttachMcap(nullptr): the mcap may be gone; its file hands itself back on closing.)
+  mcap_ = nullptr;
+  for (int* index : {&contacts_file_, &log_file_, &events_file_}) {
+    if (*index >= 0) static_cast<void>(writer_.Release(*index));
+    *index = -1;
+  }
   for (std::FILE** f : {&contacts_, &log_, &events_}) {
     if (*f != nullptr) std::fclose(*f);
     *f = nullptr;
   }
+}
+
+void RunJournal::AttachMcap(RunMcap* mcap) {
+  if (mcap_ != nullptr) mcap_->RouteTo(nullptr);
+  mcap_ = mcap;
+  if (mcap_ != nullptr) mcap_->RouteTo(&writer_);
 }
 
 std::string RunJournal::Open(const std::string& dir, const RunInfo& info) {
@@ -58,29 +70,27 @@ std::string RunJournal::Open(const std::string& dir, const RunInfo& info) {
     return problem;
   }
   contacts_written_ = log_written_ = events_written_ = 0;
-  Flush();
+  for (std::FILE* f : {contacts_, log_, events_}) Sync(f);  // the headers, before the run
+  contacts_file_ = writer_.Adopt(contacts_);
+  log_file_ = writer_.Adopt(log_);
+  events_file_ = writer_.Adopt(events_);
   return "";
 }
 
 void RunJournal::Update(const ExploreResult& r) {
   if (!is_open()) return;
   for (; contacts_written_ < r.contacts.size(); ++contacts_written_)
-    std::fputs(ContactLine(r.contacts[contacts_written_]).c_str(), contacts_);
+    writer_.Append(contacts_file_, ContactLine(r.contacts[contacts_written_]));
   for (; log_written_ < r.log.size(); ++log_written_)
-    std::fputs(LogLine(r.log[log_written_]).c_str(), log_);
+    writer_.Append(log_file_, LogLine(r.log[log_written_]));
   for (; events_written_ < r.events.size(); ++events_written_)
-    std::fputs(EventLine(r.events[events_written_]).c_str(), events_);
+    writer_.Append(events_file_, EventLine(r.events[events_written_]));
   if (mcap_ != nullptr) mcap_->Update(r);
-  if (std::chrono::steady_clock::now() - last_flush_ >= flush_period_) Flush();
+  if (flush_period_.count() <= 0) Flush();
 }
 
 void RunJournal::Flush() {
-  Sync(contacts_);
-  Sync(log_);
-  Sync(events_);
-  if (mcap_ != nullptr) mcap_->Sync();
-  last_flush_ = std::chrono::steady_clock::now();
-  ++flushes_;
+  if (is_open()) writer_.Flush();
 }
 
 }  // namespace tactus::host

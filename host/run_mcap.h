@@ -59,6 +59,9 @@ class RunMcap {
   void Update(const ExploreResult& r);
   // Hands everything written to the disk (fdatasync), for the journal's flush.
   void Sync();
+  // The file's bytes through `writer`'s thread (nullptr: written here again), so that Update
+  // never waits for the disk (the journal's).
+  void RouteTo(BackgroundWriter* writer) { file_.Route(writer); }
   // The last second's contacts, every contact kept (`r.contacts`, after withdrawals) on
   // /contacts/all, the model (three corners a triangle, world, m; none if empty), then the
   // summary; closes the file. "" or the problem.
