@@ -51,8 +51,6 @@ struct HostConfig {
     double scale = 1.0;
     double force_scale = 1.0;
     double max_feedback_n = 3.3;
-    double stale_ms = 50.0;
-    double max_tip_speed_mm_s = 50.0;
     double max_contact_force_n = 3.5;
     std::string out = "tactus-teleop";
   } teleop;

@@ -91,8 +91,10 @@ int TeleopCommand(int argc, char** argv, const HostConfig& config) {
   o.scale = config.teleop.scale;
   o.force_scale = config.teleop.force_scale;
   o.max_feedback_n = config.teleop.max_feedback_n;
-  o.stale_s = config.teleop.stale_ms * 1e-3;
-  o.max_tip_speed = config.teleop.max_tip_speed_mm_s * 1e-3;
+  // The core's teleop skill's (teleop_skill.stale_ms, teleop_skill.max_speed_mm_s: the same
+  // keys tactus-fw takes).
+  o.stale_s = config.settings.controller.teleop.stale_s;
+  o.max_tip_speed = config.settings.controller.teleop.max_speed;
   o.max_contact_force_n = config.teleop.max_contact_force_n;
   std::string out_dir = config.teleop.out, stylus_file, write_stylus;
   bool upright = false;

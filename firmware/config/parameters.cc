@@ -149,6 +149,16 @@ constexpr Parameter kParameters[] = {
      T::kCount, 1, 1.0, 1.0, 1e7, TACTUS_FIELD(s.controller.friction.memory)},
     {"friction.max_ratio", "", "the largest friction ratio believed", T::kReal, 1, 1.0, 0.01, 5.0,
      TACTUS_FIELD(s.controller.friction.max_ratio)},
+    // The operator's mission (tactus teleop, and a host's teleop over the link to tactus-fw).
+    {"teleop_skill.stale_ms", "ms", "no operator target for this long: the tip holds", T::kReal,
+     1, kMsToS, 1.0, 10000.0, TACTUS_FIELD(s.controller.teleop.stale_s)},
+    {"teleop_skill.max_speed_mm_s", "mm/s", "the tip's speed towards the operator's target",
+     T::kReal, 1, kMm, 1.0, 500.0, TACTUS_FIELD(s.controller.teleop.max_speed)},
+    {"teleop_skill.tracking_time_ms", "ms", "the tip's velocity: the distance left over this",
+     T::kReal, 1, kMsToS, 1.0, 1000.0, TACTUS_FIELD(s.controller.teleop.tracking_time_s)},
+    {"teleop_skill.workspace_margin_mm", "mm", "the operator's targets kept this far inside the "
+     "workspace box", T::kReal, 1, kMm, 0.0, 100.0,
+     TACTUS_FIELD(s.controller.teleop.workspace_margin)},
     // The explorer.
     {"explorer.search_radius_mm", "mm", "the first approach's distance from the object's place",
      T::kReal, 1, kMm, 10.0, 500.0, TACTUS_FIELD(s.controller.explorer.search_radius)},

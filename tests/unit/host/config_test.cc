@@ -182,6 +182,14 @@ TEST(Config, TactusFwReadsTheSameFileAndPassesOverTheHostsKeys) {
   EXPECT_EQ(config::SetSetting("devices.can=can1", fw), "");
   EXPECT_EQ(std::string(fw.devices.can), "can1");
   EXPECT_NE(config::DumpSettings(fw).find("can = \"can1\""), std::string::npos);
+  // The operator's mission: one set of keys, the core's, for tactus teleop and tactus-fw.
+  ASSERT_EQ(SetConfigKey("teleop_skill.max_speed_mm_s=20", host), "");
+  ASSERT_EQ(SetConfigKey("teleop_skill.stale_ms=80", host), "");
+  const std::string teleop = Write("tactus_config_fw_teleop.toml", DumpConfig(host, true));
+  ASSERT_EQ(config::LoadSettingsFile(teleop, fw), "");
+  EXPECT_NEAR(fw.controller.teleop.max_speed, 0.020, 1e-15);
+  EXPECT_NEAR(fw.controller.teleop.stale_s, 0.080, 1e-15);
+  EXPECT_NEAR(host.settings.controller.teleop.max_speed, 0.020, 1e-15);
 }
 
 }  // namespace
