@@ -68,13 +68,8 @@ std::string Describe(const hal::AtiNetCanInfo& info, std::uint16_t status) {
   return out;
 }
 
-}  // namespace
-
-std::string RunAtiBoard(hal::CanBus& bus, const AtiBoardPlan& plan, const AtiTick& tick,
-                        AtiBoardOutcome& outcome) {
-  outcome = AtiBoardOutcome();
-  std::uint8_t rate_code = 0;
-  outcome.refused = true;
+// Why the plan itself cannot be ("" when it can); `rate_code` the new rate's opcode.
+std::string PlanProblem(const AtiBoardPlan& plan, std::uint8_t& rate_code) {
   if (plan.set_bitrate != 0 && !hal::AtiBitrateCode(plan.set_bitrate, rate_code))
     return "the board runs at 2000000, 1000000, 500000 or 250000 bit/s, not " +
            std::to_string(plan.set_bitrate);
@@ -82,7 +77,20 @@ std::string RunAtiBoard(hal::CanBus& bus, const AtiBoardPlan& plan, const AtiTic
     return "a base ID is 0 to 127 (0x7F), not " + std::to_string(plan.set_base);
   if (plan.base > hal::kAtiMaxBase || plan.calibration > 15)
     return "the base ID is 0 to 127 and the calibration 0 to 15";
-  outcome.refused = false;
+  return "";
+}
+
+}  // namespace
+
+std::string RunAtiBoard(hal::CanBus& bus, const AtiBoardPlan& plan, const AtiTick& tick,
+                        AtiBoardOutcome& outcome) {
+  outcome = AtiBoardOutcome();
+  std::uint8_t rate_code = 0;
+  std::string refused = PlanProblem(plan, rate_code);
+  if (!refused.empty()) {
+    outcome.refused = true;
+    return refused;
+  }
 
   hal::AtiNetCanInfo info;
   std::uint16_t status = 0;

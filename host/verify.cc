@@ -46,7 +46,6 @@ std::string RunArc(const VerifyOptions& o, const sim::VerificationProbeConfig& p
   seed << 0.0, 0.3, 1.8, 0.0, 1.0, 0.0;
   const auto q = kinematics::SolveNearest(config.arm.model, sensor, seed);
   if (!q.ok()) return "the verification pose is out of the arm's reach";
-  const contact::ToolGeometry model_tool = config.tool;  // what the solvers are told
   config.tool.tip_radius += o.tip_radius_error;
   config.tool.tip_centre += o.tip_centre_error;
   const Vec3 axis = sensor.linear() * config.tool.Axis();
@@ -59,10 +58,8 @@ std::string RunArc(const VerifyOptions& o, const sim::VerificationProbeConfig& p
   const Iso3 world_from_sensor = rig.WorldFromSensor();
   result.tip_centre = world_from_sensor * config.tool.tip_centre;  // the real tip
   result.tip_radius = config.tool.tip_radius;
-  contact::SolverConfig solver;
-  solver.tool = model_tool;
-  solver.noise = o.robot.sensor_noise;
-  solver.range = o.robot.sensor_range;
+  contact::SolverConfig solver;  // told of the robot's tool, not the real tip's errors
+  config::DescribeToolAndSensor(o.robot, solver);
 
   const double dt = rig.period_s();
   const double period = pc.approach_s + pc.dwell_s + pc.retreat_s;

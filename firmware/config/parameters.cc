@@ -407,11 +407,25 @@ const char* ArmModelKeyOf(const kinematics::ArmModel& arm) {
 Status Settings::Validate() const {
   const Status robot_status = robot.Validate();
   if (robot_status != Status::kOk) return robot_status;
-  if (robot.arm.Validate() != Status::kOk || robot.tool.Validate() != Status::kOk)
-    return Status::kInvalidArgument;
-  if (!(workspace.half_width_m > 0.0) || !(workspace.height_m > workspace.lowest_m))
-    return Status::kInvalidArgument;
-  return ControllerConfigFor(*this, Vec3::Zero()).Validate();
+  return InvalidPart(*this) == SettingsPart::kNone ? Status::kOk : Status::kInvalidArgument;
+}
+
+SettingsPart InvalidPart(const Settings& s) {
+  if (s.robot.arm.Validate() != Status::kOk) return SettingsPart::kArm;
+  if (s.robot.tool.Validate() != Status::kOk) return SettingsPart::kTool;
+  if (s.robot.Validate() != Status::kOk) return SettingsPart::kRobot;
+  if (!(s.workspace.half_width_m > 0.0) || !(s.workspace.height_m > s.workspace.lowest_m))
+    return SettingsPart::kWorkspace;
+  const ControllerConfig c = ControllerConfigFor(s, Vec3::Zero());
+  if (c.Validate() == Status::kOk) return SettingsPart::kNone;
+  if (c.detector.Validate() != Status::kOk) return SettingsPart::kDetector;
+  if (!c.friction.Valid()) return SettingsPart::kFriction;
+  if (c.solver.Validate() != Status::kOk) return SettingsPart::kSolver;
+  if (c.conditioner.Validate() != Status::kOk) return SettingsPart::kConditioner;
+  if (c.explorer.Validate() != Status::kOk) return SettingsPart::kExplorer;
+  if (c.limits.Validate() != Status::kOk) return SettingsPart::kLimits;
+  if (c.guard.Validate() != Status::kOk) return SettingsPart::kGuard;
+  return SettingsPart::kController;
 }
 
 void ApplyCalibration(const Calibration& calibration, ControllerConfig& config) {
@@ -428,7 +442,8 @@ ControllerConfig ControllerConfigFor(const Settings& settings, const Vec3& objec
   const Workspace& w = settings.workspace;
   ControllerConfig c = settings.controller;
   c.arm = robot.arm;
-  c.solver.tool = robot.tool;
+  DescribeToolAndSensor(robot, c.solver);
+  c.conditioner.range = robot.sensor_range;
   c.arm_cycle_s = robot.arm_cycle_s;
   c.max_joint_speed = robot.max_joint_speed;
   c.sensor_period_s = 1.0 / robot.sensor_rate_hz;
@@ -440,8 +455,6 @@ ControllerConfig ControllerConfigFor(const Settings& settings, const Vec3& objec
   ApplyCalibration(settings.calibration, c);
   c.rezero_samples = static_cast<std::uint32_t>(std::lround(robot.rezero_s * robot.sensor_rate_hz));
   c.stuck_samples = robot.stuck_samples;
-  c.solver.noise = robot.sensor_noise;
-  c.solver.range = robot.sensor_range;
   c.drift_10min = robot.sensor_drift_10min;
   c.explorer.centre_guess = object_at.head<2>();
   // The first plane's tip 2 mm above the base.

@@ -65,6 +65,24 @@ struct Settings {
   Status Validate() const;
 };
 
+// The part of a configuration that fails, first in this order (kNone: it is valid).
+enum class SettingsPart : std::uint8_t {
+  kNone,
+  kArm,          // arm.*
+  kTool,         // tool.*
+  kRobot,        // the rest of the robot: arm.*, tool.*, sensor.*
+  kWorkspace,    // workspace.*
+  kDetector,     // contact.on_threshold_n, off_threshold_n, debounce_*
+  kFriction,     // friction.*
+  kSolver,       // contact.*, sensor.*
+  kConditioner,  // filter.*
+  kExplorer,     // explorer.*, planes.*
+  kLimits,       // limits.*
+  kGuard,        // guard.*
+  kController,   // the parts together (motion.*, limits.*, arm.*)
+};
+SettingsPart InvalidPart(const Settings& settings);
+
 enum class ParameterType : std::uint8_t {
   kReal,      // double
   kInt,       // int

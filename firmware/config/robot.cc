@@ -22,6 +22,12 @@ Status Robot::Validate() const {
   return Status::kOk;
 }
 
+void DescribeToolAndSensor(const Robot& robot, contact::SolverConfig& solver) {
+  solver.tool = robot.tool;
+  solver.noise = robot.sensor_noise;
+  solver.range = robot.sensor_range;
+}
+
 ControllerConfig ControllerConfigFor(const Robot& robot, const Vec3& object_at) {
   Settings settings;
   settings.robot = robot;

@@ -44,9 +44,13 @@ struct Robot {
   // the wrench by them; the simulated sensor has them.
   contact::WrenchNoise sensor_noise = contact::WrenchNoise::Mini45Sample();
   Vec6 sensor_drift_10min = contact::WrenchNoise::Mini45Drift10Min();
-  Vec6 sensor_range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();
+  Vec6 sensor_range = contact::WrenchNoise::Mini45Range();
   Status Validate() const;
 };
+
+// The robot's tool and sensor (noise and range) in a contact solver's configuration; its
+// gates are left as they are.
+void DescribeToolAndSensor(const Robot& robot, contact::SolverConfig& solver);
 
 // The controller's configuration for `robot` with the object expected at `object_at` (world:
 // the middle of its footprint on the table; the paper places the tip near the object by

@@ -124,28 +124,48 @@ bool Foreign(const std::string& name, const std::vector<std::string>& sections) 
 }  // namespace
 
 std::string SettingsProblem(const Settings& s) {
-  if (s.Validate() == Status::kOk) return "";
-  const std::string lead = "the run's parameters do not make a valid configuration: ";
-  if (s.robot.arm.Validate() != Status::kOk)
-    return lead + "the arm (arm.*: inverted joint limits?)";
-  if (s.robot.tool.Validate() != Status::kOk)
-    return lead + "the tool (tool.*: a shaft as thick as its tip, a tip inside the sensor?)";
-  if (s.robot.Validate() != Status::kOk) return lead + "the robot (arm.*, tool.*, sensor.*)";
-  if (!(s.workspace.half_width_m > 0.0) || !(s.workspace.height_m > s.workspace.lowest_m))
-    return lead + "the workspace (workspace.height_mm must be above workspace.lowest_mm)";
-  const ControllerConfig c = ControllerConfigFor(s, Vec3::Zero());
-  if (c.detector.Validate() != Status::kOk)
-    return lead +
-           "the contact detector (contact.off_threshold_n must be below "
-           "contact.on_threshold_n)";
-  if (!c.friction.Valid())
-    return lead + "the friction learner (friction.memory must be at least friction.min_samples)";
-  if (c.solver.Validate() != Status::kOk) return lead + "the contact solver (contact.*, sensor.*)";
-  if (c.conditioner.Validate() != Status::kOk) return lead + "the wrench filter (filter.*)";
-  if (c.explorer.Validate() != Status::kOk) return lead + "the explorer (explorer.*, planes.*)";
-  if (c.limits.Validate() != Status::kOk) return lead + "the supervisor's limits (limits.*)";
-  if (c.guard.Validate() != Status::kOk) return lead + "the force guard (guard.*)";
-  return lead + "limits the controller refuses together (motion.*, limits.*, arm.*)";
+  const char* part = "";
+  switch (InvalidPart(s)) {
+    case SettingsPart::kNone:
+      return "";
+    case SettingsPart::kArm:
+      part = "the arm (arm.*: inverted joint limits?)";
+      break;
+    case SettingsPart::kTool:
+      part = "the tool (tool.*: a shaft as thick as its tip, a tip inside the sensor?)";
+      break;
+    case SettingsPart::kRobot:
+      part = "the robot (arm.*, tool.*, sensor.*)";
+      break;
+    case SettingsPart::kWorkspace:
+      part = "the workspace (workspace.height_mm must be above workspace.lowest_mm)";
+      break;
+    case SettingsPart::kDetector:
+      part = "the contact detector (contact.off_threshold_n must be below contact.on_threshold_n)";
+      break;
+    case SettingsPart::kFriction:
+      part = "the friction learner (friction.memory must be at least friction.min_samples)";
+      break;
+    case SettingsPart::kSolver:
+      part = "the contact solver (contact.*, sensor.*)";
+      break;
+    case SettingsPart::kConditioner:
+      part = "the wrench filter (filter.*)";
+      break;
+    case SettingsPart::kExplorer:
+      part = "the explorer (explorer.*, planes.*)";
+      break;
+    case SettingsPart::kLimits:
+      part = "the supervisor's limits (limits.*)";
+      break;
+    case SettingsPart::kGuard:
+      part = "the force guard (guard.*)";
+      break;
+    case SettingsPart::kController:
+      part = "limits the controller refuses together (motion.*, limits.*, arm.*)";
+      break;
+  }
+  return std::string("the run's parameters do not make a valid configuration: ") + part;
 }
 
 std::string QuoteToml(const std::string& s) {

@@ -121,7 +121,7 @@ std::string ReadCanLink(const std::string& interface, CanLinkInfo& out) {
 std::string CheckCanLink(const std::string& interface, const CanLinkInfo& info,
                          std::uint32_t bitrate) {
   if (bitrate == 0) return "";
-  if (info.kind.empty() || (info.kind != "can" && info.kind != "vcan")) {
+  if (info.kind != "can" && info.kind != "vcan") {
     return "'" + interface + "' is not a CAN interface (its kind: " +
            (info.kind.empty() ? std::string("none") : info.kind) + ")";
   }

@@ -29,15 +29,16 @@
 #include "common/can_frame.h"
 #include "common/math.h"
 #include "common/status.h"
+#include "firmware/core/contact/wrench_noise.h"
 
 namespace tactus::sim {
 
 struct AtiNetCanConfig {
-  std::uint8_t base = 0x20;                                                // IDs 0x200..0x20F
-  Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();  // Mini45
-  std::uint32_t counts_per_force = 1'000'000;                              // counts per N
-  std::uint32_t counts_per_torque = 1'000'000;                             // counts per N*m
-  const char* serial = "FT-SIM01";                                         // 8 characters
+  std::uint8_t base = 0x20;  // IDs 0x200..0x20F
+  Vec6 range = contact::WrenchNoise::Mini45Range();
+  std::uint32_t counts_per_force = 1'000'000;   // counts per N
+  std::uint32_t counts_per_torque = 1'000'000;  // counts per N*m
+  const char* serial = "FT-SIM01";              // 8 characters
   std::uint8_t firmware_major = 3, firmware_minor = 7;
   std::uint16_t firmware_build = 7;
   std::uint8_t rate_code = 7;  // 0xE's code: 7 = 250 kbit/s, as shipped

@@ -12,9 +12,8 @@ struct SolverConfig {
   WrenchNoise noise;              // of the wrench handed to the solver
   double min_force_n = 0.1;       // below this no contact is solved
   double friction_cone_mu = 0.8;  // a force tilted beyond atan(mu) is flagged
-  // Sensor range (ATI Mini45 SI-145-5: Fxy 145 N, Fz 290 N, T 5 N*m); an axis at or
-  // beyond it reads as saturated.
-  Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();
+  // Sensor range; an axis at or beyond it reads as saturated.
+  Vec6 range = WrenchNoise::Mini45Range();
   // Fusion: Gauss-Newton / Levenberg-Marquardt iterations from the closed form. One step
   // from that consistent start already places the point as well as a converged fit; the
   // second settles the residual for the chi-square gate (docs/contact.md).

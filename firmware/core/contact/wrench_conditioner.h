@@ -11,13 +11,14 @@
 #include "common/math.h"
 #include "common/status.h"
 #include "firmware/core/contact/tool_gravity.h"
+#include "firmware/core/contact/wrench_noise.h"
 
 namespace tactus::contact {
 
 struct ConditionerConfig {
-  ToolGravity gravity;  // from calibration; its offsets are the initial bias
-  Vec6 range = (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished();  // raw, per axis
-  double saturation_fraction = 0.98;  // |raw| >= fraction * range reads as saturated
+  ToolGravity gravity;                      // from calibration; its offsets are the initial bias
+  Vec6 range = WrenchNoise::Mini45Range();  // raw, per axis
+  double saturation_fraction = 0.98;        // |raw| >= fraction * range reads as saturated
   // First-order low-pass y += alpha (x - y); 1 passes samples through unfiltered.
   double lowpass_alpha = 1.0;
   // A sample whose force (or torque) differs from the last accepted sample by more than

@@ -20,6 +20,10 @@ struct WrenchNoise {
   // The Mini45's zero drift, the standard deviation of a random walk after 10 minutes, F
   // (N) then T (N*m): Fz 0.172 N and torque ~1.2 mN*m/min as measured; Fx, Fy assumed
   // smaller (REFERENCE.md section 3). One source for the sensor model and the solver.
+  // The Mini45 SI-145-5's range, F (N) then T (N*m): Fxy 145 N, Fz 290 N, T 5 N*m. An axis at
+  // or beyond it reads as saturated.
+  static Vec6 Mini45Range() { return (Vec6() << 145.0, 145.0, 290.0, 5.0, 5.0, 5.0).finished(); }
+
   static Vec6 Mini45Drift10Min() {
     return (Vec6() << 0.05, 0.05, 0.172, 12e-3, 12e-3, 12e-3).finished();
   }

@@ -165,6 +165,7 @@ TEST(Parameters, TheContactsAndTheSensorsModelAreKeysThatReachTheController) {
   EXPECT_NEAR(c.drift_10min(5), 0.003, 1e-15);
   EXPECT_EQ(c.drift_10min(2), Robot().sensor_drift_10min(2));  // not set: the Mini45's
   EXPECT_EQ(c.solver.range(2), 900.0);
+  EXPECT_EQ(c.conditioner.range(2), 900.0);  // the raw reading's saturation: the same range
   // A 16-bit count refuses a fraction and a value past its range, and keeps its value then.
   const double half = 2.5, huge = 70000.0;
   EXPECT_EQ(SetParameter(*FindParameter("contact.debounce_off"), &half, 1, s),
@@ -176,15 +177,20 @@ TEST(Parameters, TheContactsAndTheSensorsModelAreKeysThatReachTheController) {
   const double high = 0.3;
   ASSERT_EQ(SetParameter(*FindParameter("contact.off_threshold_n"), &high, 1, s), Status::kOk);
   EXPECT_NE(s.Validate(), Status::kOk);
+  EXPECT_EQ(InvalidPart(s), SettingsPart::kDetector);
 }
 
 TEST(Parameters, AnInconsistentToolOrWorkspaceIsRefused) {
   Settings& s = Fresh();
   s.robot.tool.shaft_radius = 0.012;  // thicker than the 10 mm tip
   EXPECT_EQ(s.Validate(), Status::kInvalidArgument);
+  EXPECT_EQ(InvalidPart(s), SettingsPart::kTool);
   s = Settings();
   s.workspace.height_m = 0.005;  // below its floor
   EXPECT_EQ(s.Validate(), Status::kInvalidArgument);
+  EXPECT_EQ(InvalidPart(s), SettingsPart::kWorkspace);
+  s = Settings();
+  EXPECT_EQ(InvalidPart(s), SettingsPart::kNone);
 }
 
 }  // namespace
