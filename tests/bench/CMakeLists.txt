@@ -79,3 +79,18 @@ endif()
 add_executable(wrist_reach wrist_reach.cc)
 target_include_directories(wrist_reach PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(wrist_reach PRIVATE tactus_robot tactus_core tactus_build_flags)
+
+# The surface model against Open3D's screened Poisson on the same contacts (issue 24; Debian's
+# libopen3d-dev). The ctest explores four planes of the sphere and compares on them.
+find_package(Open3D REQUIRED)
+add_executable(poisson_compare poisson_compare.cc)
+target_include_directories(poisson_compare PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(poisson_compare PRIVATE tactus_model Open3D::Open3D tactus_build_flags)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(poisson_run ${CMAKE_CURRENT_BINARY_DIR}/poisson-run)
+  add_test(NAME bench.poisson_compare
+           COMMAND sh -c "rm -rf '${poisson_run}' && '$<TARGET_FILE:tactus>' explore --quiet \
+--object sphere --planes 4 --out '${poisson_run}' && exec '$<TARGET_FILE:poisson_compare>' \
+--depth 7 --check '${poisson_run}'")
+  set_tests_properties(bench.poisson_compare PROPERTIES TIMEOUT 300)
+endif()
