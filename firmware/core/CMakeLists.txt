@@ -39,6 +39,7 @@ add_library(tactus_core STATIC
   kinematics/inverse.cc
   motion/jerk_profile.cc
   motion/profile_eval.cc
+  motion/profile_stretch.cc
   motion/pose_generator.cc
   safety/force_guard.cc
   safety/supervisor.cc

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/core/motion/monotone_root.h"
+#include "firmware/core/motion/profile_shapes.h"
 
 namespace tactus::motion {
 
@@ -11,65 +12,12 @@ bool Limits::Valid() const {
          velocity > 0.0 && acceleration > 0.0 && jerk > 0.0;
 }
 
-State Integrate(const State& s, double jerk, double t) {
-  return {s.position + t * (s.velocity + t * (s.acceleration / 2.0 + t * jerk / 6.0)),
-          s.velocity + t * (s.acceleration + t * jerk / 2.0), s.acceleration + t * jerk};
-}
-
 namespace {
 
-VelocityChange PlanVelocityChange(double v0, double a0, double v1, const Limits& limits) {
-  const double j = limits.jerk;
-  // Bringing a to zero at once ends at v_stop; the target above it means accelerate.
-  const double v_stop = v0 + a0 * std::fabs(a0) / (2.0 * j);
-  const double dir = v1 >= v_stop ? 1.0 : -1.0;
-  // In the direction's frame: a0' = dir a0, dv = dir (v1 - v0) >= -a0'|a0'|/(2j).
-  const double a0d = dir * a0;
-  const double dv = dir * (v1 - v0);
-  const double unconstrained = std::sqrt(std::fmax(0.0, j * dv + a0d * a0d / 2.0));
-  const double peak = std::fmin(unconstrained, limits.acceleration);
-  VelocityChange c;
-  c.t1 = std::fabs(peak - a0d) / j;
-  c.j1 = dir * (peak >= a0d ? j : -j);
-  const double dv1 = (a0d + peak) / 2.0 * c.t1;
-  c.t3 = peak / j;
-  c.j3 = -dir * j;
-  const double dv3 = peak * c.t3 / 2.0;
-  c.t2 = peak > 0.0 ? std::fmax(0.0, (dv - dv1 - dv3) / peak) : 0.0;
-  c.a_peak = dir * peak;
-  return c;
-}
-
-// Displacement of a velocity change, by exact integration of its segments.
-double Distance(const VelocityChange& c, double v0, double a0) {
-  State s{0.0, v0, a0};
-  s = Integrate(s, c.j1, c.t1);
-  s = Integrate(s, 0.0, c.t2);
-  s = Integrate(s, c.j3, c.t3);
-  return s.position;
-}
-
-// Displacement and duration of accelerate-to-vp then stop, without cruise.
-struct Shape {
-  double distance, duration;
-};
-// The stop from (vp, 0) to rest, PlanVelocityChange(vp, 0, 0) in closed form: its peak
-// deceleration is min(sqrt(j |vp|), a), and its velocity is point-symmetric about its
-// middle, so it covers vp T / 2.
-Shape Stop(double vp, const Limits& limits) {
-  const double a = limits.acceleration, j = limits.jerk, speed = std::fabs(vp);
-  const double t = speed * j <= a * a ? 2.0 * std::sqrt(speed / j) : speed / a + a / j;
-  return {0.5 * vp * t, t};
-}
-Shape ShapeOf(const State& start, const VelocityChange& up, double vp, const Limits& limits) {
-  const Shape down = Stop(vp, limits);
-  return {Distance(up, start.velocity, start.acceleration) + down.distance,
-          up.Duration() + down.duration};
-}
-Shape Unpadded(const State& start, double vp, const Limits& limits) {
-  return ShapeOf(start, PlanVelocityChange(start.velocity, start.acceleration, vp, limits), vp,
-                 limits);
-}
+using shapes::Distance;
+using shapes::PlanVelocityChange;
+using shapes::Shape;
+using shapes::Unpadded;
 
 // The cruise velocity of the time-optimal rest-to-rest move over `distance` (>= 0), in
 // closed form. Accelerating from rest to vp and braking back covers
@@ -130,39 +78,6 @@ double TwoPulsePeak(F residual, const State& s, const Limits& limits, double v_s
 
 }  // namespace
 
-void Profile::Push(double duration, double jerk, double end_acceleration) {
-  if (!(duration > 0.0) || count_ >= kMaxSegments) return;
-  segments_[static_cast<std::size_t>(count_++)] = {duration, jerk, end_acceleration, false, 0.0,
-                                                   false,    0.0};
-  duration_ += duration;
-}
-
-void Profile::PinVelocity(double velocity) {
-  if (count_ == 0) return;
-  Segment& last = segments_[static_cast<std::size_t>(count_ - 1)];
-  last.pins_velocity = true;
-  last.end_velocity = velocity;
-}
-
-void Profile::PinPosition(double position) {
-  if (count_ == 0) return;
-  Segment& last = segments_[static_cast<std::size_t>(count_ - 1)];
-  last.pins_position = true;
-  last.end_position = position;
-}
-
-void Profile::AppendVelocityChange(double v0, double a0, double v1, const Limits& limits) {
-  AppendChange(PlanVelocityChange(v0, a0, v1, limits), v1);
-}
-
-void Profile::AppendChange(const VelocityChange& c, double v1) {
-  const int before = count_;
-  Push(c.t1, c.j1, c.a_peak);
-  Push(c.t2, 0.0, c.a_peak);
-  Push(c.t3, c.j3, 0.0);
-  if (count_ > before) PinVelocity(v1);
-}
-
 Result<Profile> Profile::ToVelocity(const State& start, double velocity, const Limits& limits) {
   Profile p;
   p.start_ = start;
@@ -175,15 +90,6 @@ Result<Profile> Profile::ToVelocity(const State& start, double velocity, const L
   p.cruise_velocity_ = v1;
   return p;
 }
-
-namespace {
-
-bool ValidInput(const State& start, double target, const Limits& limits) {
-  return limits.Valid() && std::isfinite(start.position) && std::isfinite(start.velocity) &&
-         std::isfinite(start.acceleration) && std::isfinite(target);
-}
-
-}  // namespace
 
 Result<Profile> Profile::ToPosition(const State& start, double target, const Limits& limits,
                                     double hint) {
@@ -198,13 +104,6 @@ Status Profile::PlanPosition(const State& start, double target, const Limits& li
   return Plan(start, target, limits, hint, true, p);
 }
 
-double Profile::StretchFrom(const State& start, double target, const Limits& limits,
-                            const Profile& fastest, Profile& scratch) {
-  if (!fastest.one_pulse_) return fastest.duration();
-  if (Plan(start, target, limits, kNoHint, false, scratch) != Status::kOk) return 1e300;
-  return scratch.duration();
-}
-
 Status Profile::Plan(const State& start, double target, const Limits& limits, double hint,
                      bool one_pulse, Profile& p) {
   // Velocity and acceleration below this fraction of their limits count as rest: the end
@@ -216,7 +115,7 @@ Status Profile::Plan(const State& start, double target, const Limits& limits, do
   p.duration_ = 0.0;
   p.cruise_velocity_ = 0.0;
   p.one_pulse_ = false;
-  if (!ValidInput(start, target, limits)) return Status::kInvalidArgument;
+  if (!shapes::ValidInput(start, target, limits)) return Status::kInvalidArgument;
   // Work mirrored so that v_s, the velocity where the acceleration first reaches zero,
   // is not negative; mirror the jerks back at the end.
   const double j = limits.jerk;
@@ -324,98 +223,6 @@ void Profile::Mirror(double m) {
     seg.end_acceleration *= m;
     seg.end_velocity *= m;
   }
-}
-
-Result<Profile> Profile::ToPositionIn(const State& start, double target, const Limits& limits,
-                                      double duration, const Profile* known_fastest, double hint) {
-  Profile fastest;
-  if (known_fastest != nullptr) {
-    fastest = *known_fastest;
-  } else if (PlanPosition(start, target, limits, kNoHint, fastest) != Status::kOk) {
-    return {Status::kInvalidArgument, fastest};
-  }
-  Profile p;
-  const Status status = PlanPositionIn(start, target, limits, duration, fastest, hint, p);
-  if (status != Status::kOk) return {status, fastest};
-  return p;
-}
-
-Status Profile::PlanPositionIn(const State& start, double target, const Limits& limits,
-                               double duration, const Profile& fastest, double hint, Profile& p) {
-  if (!ValidInput(start, target, limits) || !std::isfinite(duration))
-    return Status::kInvalidArgument;
-  if (duration <= fastest.duration() * (1.0 + 1e-12)) {
-    p = fastest;
-    return Status::kOk;
-  }
-  double fastest_s = fastest.duration(), vp_opt = fastest.peak_velocity_target();
-  if (fastest.one_pulse_) {
-    // A one-pulse brake has no cruise to lengthen: the longer profiles are the two-pulse
-    // family's, from its own fastest on (planned into `p`, which it is then stretched
-    // from). The durations in between are blocked.
-    if (Plan(start, target, limits, kNoHint, false, p) != Status::kOk ||
-        duration < p.duration() * (1.0 - 1e-12))
-      return Status::kInvalidArgument;
-    if (duration <= p.duration() * (1.0 + 1e-12)) return Status::kOk;
-    fastest_s = p.duration();
-    vp_opt = p.peak_velocity_target();
-  }
-  const double distance = target - start.position;
-  // Lower |vp| between the optimum and zero, cruising longer: total time grows from the
-  // minimum towards infinity as vp -> 0 (when stopping now falls short of the target).
-  if (vp_opt == 0.0) return Status::kInvalidArgument;
-  auto excess = [&](double vp) {  // duration(vp) - duration, decreasing in |vp|
-    const Shape s = Unpadded(start, vp, limits);
-    return s.duration + (distance - s.distance) / vp - duration;
-  };
-  auto finish = [&](double vp) { return FinishIn(start, target, limits, duration, vp, p); };
-  // In u = |vp| / |vp_opt| in (0, 1], -excess is increasing.
-  auto g = [&](double u) { return -excess(u * vp_opt); };
-  const double ghi = duration - fastest_s;  // g(1): the fastest profile
-  // The previous cycle's cruise velocity, as a fraction of this cycle's fastest: when the
-  // root is next to it (the re-plan of a synchronised move) the wide bracket below is
-  // never needed.
-  const double hint_u = hint / vp_opt;
-  const double ftol = 1e-14 * duration;
-  double u = 0.0, ulo = 0.0, uhi = 1.0, gulo = 0.0, guhi = ghi;
-  if (ghi >= 0.0 && NarrowByHint(g, hint_u, 1e-9 * hint_u, ftol, ulo, uhi, gulo, guhi, u)) {
-    return finish(u * vp_opt);
-  }
-  // Stopping now must fall short of the target, or no slower cruise reaches it.
-  const double stop_gap = distance - Unpadded(start, 0.0, limits).distance;
-  if (stop_gap * vp_opt <= 0.0) return Status::kInvalidArgument;
-  // What is left of (0, 1] after the hint: its low end is found by going down in decades
-  // unless the hint has given one.
-  double lo = ulo, glo = gulo;
-  if (!(lo > 0.0)) {
-    lo = std::fmin(1e-9, 0.5 * uhi);
-    glo = g(lo);
-    while (glo > 0.0 && lo > 1e-300) {
-      lo *= 1e-3;
-      glo = g(lo);
-    }
-  }
-  if (!(glo <= 0.0 && guhi >= 0.0)) return Status::kInvalidArgument;
-  return finish(IncreasingRoot(g, lo, uhi, glo, guhi, ftol) * vp_opt);
-}
-
-Status Profile::FinishIn(const State& start, double target, const Limits& limits, double duration,
-                         double vp, Profile& p) {
-  const VelocityChange up = PlanVelocityChange(start.velocity, start.acceleration, vp, limits);
-  const double cruise = (target - start.position - ShapeOf(start, up, vp, limits).distance) / vp;
-  // Slowing to vp can carry the axis further than the target (it is already committed to
-  // stopping there): the duration is blocked for this family, not something to clamp.
-  if (!(cruise >= -1e-12 * duration)) return Status::kInvalidArgument;
-  p.start_ = start;
-  p.count_ = 0;
-  p.duration_ = 0.0;
-  p.one_pulse_ = false;
-  p.AppendChange(up, vp);
-  p.Push(std::fmax(0.0, cruise), 0.0, 0.0);
-  p.AppendVelocityChange(vp, 0.0, 0.0, limits);
-  p.PinPosition(target);
-  p.cruise_velocity_ = vp;
-  return Status::kOk;
 }
 
 }  // namespace tactus::motion

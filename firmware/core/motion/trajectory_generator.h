@@ -7,9 +7,11 @@
 //                  a re-plan of a straight move) all axes move on the straight line,
 //                  scaled copies of one profile whose limits are the tightest the line
 //                  allows ("phase" synchronisation). Otherwise every axis takes the
-//                  slowest axis's minimum time ("time" synchronisation); an axis for which
-//                  that duration is blocked (it would first have to overshoot) keeps its
-//                  own minimum time, and the step says so.
+//                  slowest axis's minimum time ("time" synchronisation); where that
+//                  duration is blocked for an axis (slowing down would carry it past its
+//                  target first), the common time moves to the end of that axis's blocked
+//                  interval. Only where no end is found does an axis keep its own minimum
+//                  time, and the step says so (Sync::kPartial).
 //   velocity mode  to a target velocity with zero acceleration, on a straight line in
 //                  velocity space when the acceleration is parallel to the change; a
 //                  target above an axis's limit is scaled down as a whole, keeping its
@@ -137,9 +139,11 @@ class TrajectoryGenerator {
         if (Profile::PlanPositionIn(start, length, line, duration, fastest_[0], Profile::kNoHint,
                                     slowed_[0]) == Status::kOk)
           return Finish(current, direction, slowed_[0], dt, Sync::kPhase);
-        // A one-pulse brake cannot take a time between its own and its two-pulse family's
-        // fastest: it takes the end of that interval (at least `duration`, as asked).
-        const double from = Profile::StretchFrom(start, length, line, fastest_[0], slowed_[0]);
+        // A duration the line cannot take (a one-pulse brake's, or one that would carry it
+        // past the target first): it takes the end of that blocked interval (at least
+        // `duration`, as asked).
+        const double from =
+            Profile::NextStretch(start, length, line, fastest_[0], duration, slowed_[0]);
         if (from > duration && from < 1e300 &&
             Profile::PlanPositionIn(start, length, line, from, fastest_[0], Profile::kNoHint,
                                     slowed_[0]) == Status::kOk)
@@ -326,19 +330,34 @@ class TrajectoryGenerator {
     if (any_one_pulse) slowest = PastBlockedTimes(current, target, slowest);
     step.sync = Sync::kTime;
     std::array<const Profile*, kAxes> profiles;
-    for (int i = 0; i < N; ++i) {
-      const Profile& fastest = fastest_[Idx(i)];
-      profiles[Idx(i)] = &fastest;
-      // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
-      // synchronised already.
-      if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
-      if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
-                                  hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
-        profiles[Idx(i)] = &slowed_[Idx(i)];
-        hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
-      } else {
-        step.sync = Sync::kPartial;
+    // An axis that cannot take the common time (it lies in one of its blocked intervals)
+    // moves it to where that interval ends, and every axis is stretched again; each axis
+    // moves it at most once, and only later. kPartial only where no end is found.
+    for (int pass = 0;; ++pass) {
+      double next = slowest;
+      bool blocked = false;
+      for (int i = 0; i < N; ++i) {
+        const Profile& fastest = fastest_[Idx(i)];
+        profiles[Idx(i)] = &fastest;
+        // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
+        // synchronised already.
+        if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
+        if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
+                                    hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
+          profiles[Idx(i)] = &slowed_[Idx(i)];
+          hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
+        } else {
+          blocked = true;
+          next = std::fmax(next, Profile::NextStretch(StateOf(current, i), target(i), Capped(i),
+                                                      fastest, slowest, slowed_[Idx(i)]));
+        }
       }
+      if (!blocked) break;
+      if (pass >= N || !(next > slowest) || !(next < 1e300)) {
+        step.sync = Sync::kPartial;
+        break;
+      }
+      slowest = next;
     }
     Sample(profiles, dt, step);
     step.remaining_s = slowest;
