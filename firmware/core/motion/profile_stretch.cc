@@ -160,8 +160,12 @@ Status Profile::PlanPositionIn(const State& start, double target, const Limits& 
       glo = g(lo);
     }
   }
+  // Searched in w = 1 / u: the cruise's share of the duration grows as 1 / u, so there the
+  // duration is nearly linear and the root search's secants land close (in u, from the
+  // whole bracket, they crawl in from the steep end).
+  auto h = [&](double w) { return -g(1.0 / w); };  // increasing in w
   if (glo <= 0.0 && guhi >= 0.0 &&
-      finish(IncreasingRoot(g, lo, uhi, glo, guhi, ftol) * vp_opt) == Status::kOk)
+      finish(vp_opt / IncreasingRoot(h, 1.0 / uhi, 1.0 / lo, -guhi, -glo, ftol)) == Status::kOk)
     return Status::kOk;
   // No root on the whole bracket, or one whose cruise is negative: the zero-cruise profiles
   // bulge past the target for some vp (FindBulge). The durations up to the bulge's upper end
