@@ -42,6 +42,7 @@ set(TACTUS_CORE_TEST_SOURCES
   unit/kinematics/kinematics_test.cc
   unit/node/fw_node_test.cc
   unit/motion/jerk_profile_test.cc
+  unit/motion/profile_stretch_test.cc
   unit/motion/pose_generator_test.cc
   unit/motion/trajectory_generator_test.cc
   unit/safety/force_guard_test.cc

@@ -29,6 +29,22 @@ Status Controller::Configure(const ControllerConfig& config) {
   const double alpha = config.conditioner.lowpass_alpha;
   config_.explorer.force_filter_time_constant_s =
       alpha < 1.0 ? -config.sensor_period_s / std::log(1.0 - alpha) : 0.0;
+  // The guard's latency and brake follow from the rest of the configuration.
+  config_.guard.latency_s = config.sensor_period_s + config.arm_cycle_s + config.arm_latency_s;
+  config_.guard.deceleration = config.cartesian.acceleration;
+  config_.guard.jerk = config.cartesian.jerk;
+  config_.guard.turn_deceleration = config.angular.acceleration;
+  config_.guard.turn_jerk = config.angular.jerk;
+  config_.guard.shaft_length = config.solver.tool.tip_centre.norm();
+  // The object stands within the explorer's search radius and below its safe height: the
+  // tip's descent at the search radius and its moves over the top are outside it.
+  config_.guard.tip_radius = config.solver.tool.tip_radius;
+  config_.guard.envelope_centre = config.explorer.centre_guess;
+  config_.guard.envelope_radius = std::fmax(
+      0.0, config.explorer.search_radius - config.solver.tool.tip_radius - kEnvelopeMargin);
+  config_.guard.envelope_top =
+      config.explorer.safe_z - config.solver.tool.tip_radius - kEnvelopeMargin;
+  static_cast<void>(guard_.Configure(config_.guard));
   conditioner_ = contact::WrenchConditioner(config.conditioner);
   detector_ = contact::ContactDetector(config.detector);
   friction_ = contact::FrictionLearner(config.friction);
@@ -46,19 +62,6 @@ Status Controller::Configure(const ControllerConfig& config) {
   // The whole tool against the workspace and the table (the tool geometry is validated).
   static_cast<void>(
       supervisor_.SetTool({config.solver.tool.tip_radius, config.solver.tool.shaft_radius}));
-  // The guard's latency and brake follow from the rest of the configuration.
-  config_.guard.latency_s = config.sensor_period_s + config.arm_cycle_s + config.arm_latency_s;
-  config_.guard.deceleration = config.cartesian.acceleration;
-  config_.guard.jerk = config.cartesian.jerk;
-  // The object stands within the explorer's search radius and below its safe height: the
-  // tip's descent at the search radius and its moves over the top are outside it.
-  config_.guard.tip_radius = config.solver.tool.tip_radius;
-  config_.guard.envelope_centre = config.explorer.centre_guess;
-  config_.guard.envelope_radius = std::fmax(
-      0.0, config.explorer.search_radius - config.solver.tool.tip_radius - kEnvelopeMargin);
-  config_.guard.envelope_top =
-      config.explorer.safe_z - config.solver.tool.tip_radius - kEnvelopeMargin;
-  static_cast<void>(guard_.Configure(config_.guard));
   guard_limited_ = 0;
   cross_slide_allowance_n_ = kCrossSlideFrictionRatio * config.explorer.force_setpoint_n;
   static_cast<void>(generator_.SetLimits(config.cartesian, config.angular));
@@ -227,6 +230,10 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   ei.commanded_tilt_velocity = motion_.tilt.velocity;
   ei.wrist = {commanded_(3), commanded_(5)};
   ei.in_contact = in_contact_;
+  // How fast the guard lets the tool turn while it presses at the setpoint on the stiffness it
+  // plans with: a leaned follow's lean turns with the tip no faster (explore/lean.h).
+  ei.turn_rate = guard_.TurnRateCap(Vec3(0.0, 0.0, config_.explorer.force_setpoint_n),
+                                    guard_.PlanningStiffness(explorer_.stiffness_measured()), 0.0);
   ei.rezeroing = conditioner_.rezeroing();
   ei.force = rotation * wrench_.force;
   ei.force_step_n = ft_step_n_;

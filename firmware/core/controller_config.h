@@ -44,10 +44,11 @@ struct ControllerConfig {
   // tilts it by a rotation vector (world frame): R = Exp(tilt) * tool_orientation.
   Mat3 tool_orientation = Vec3(1.0, -1.0, -1.0).asDiagonal();
   // Per axis of the tilt's rotation vector (rad/s, rad/s^2, rad/s^3), which bound the tool's
-  // angular velocity too. The tool turns about the tip centre, unguarded by the force guard
-  // (which sees the tip's motion): at 0.5 rad/s a point of the shaft 50 mm above the tip
-  // moves at 25 mm/s, the speed of a follow.
-  motion::Limits angular{0.5, 2.0, 20.0};
+  // angular velocity too. The tool turns about the tip centre, its rate capped by the force
+  // guard (ForceGuard::TurnRateCap) for what the shaft may meet: at 0.5 rad/s the sensor's end
+  // of a 100 mm shaft moves at 50 mm/s. The brake is the Cartesian one's at that end (0.8 m/s^2
+  // and 100 m/s^3 over 0.1 m), so that a turn stops as soon as a slide does.
+  motion::Limits angular{0.5, 8.0, 1000.0};
   // The largest tilt a skill may command (rad): larger ones are scaled down to it. The
   // contact solver, the gravity compensation and the world transform are checked up to it
   // (tests/unit/sim/tilted_tool_test.cc).

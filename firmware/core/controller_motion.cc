@@ -10,6 +10,12 @@ namespace tactus {
 namespace {
 // A tilt measured at the start below this is the home orientation's rounding (rad).
 constexpr double kHomeTiltRad = 1e-9;
+// The guard's turn rate cap, quantised down to this (rad/s) so that a cap moving with the
+// force's noise does not re-plan the turn every cycle.
+constexpr double kTurnCapQuantum = 0.005;
+// A cap at or above this multiple of the per-axis angular limit cannot bind (the tilt's
+// rate is at most sqrt(3) times it): none is set.
+constexpr double kTurnCapNone = 1.7320508075688772;
 }  // namespace
 
 Result<JointVector> Controller::JointsForTip(const Vec3& tip, const JointVector& near) const {
@@ -90,6 +96,13 @@ void Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& for
   const Vec3& tip = motion_.tip.position;
   const Vec3 tilt = BoundedTilt(eo.tilt);
   bool limited = false;
+  // The turn's rate, quantised down as the line's speed cap is below (5 mrad/s); none where
+  // it does not bind (an upright tool holding its tilt is not re-planned for it).
+  const Vec3 sensor = tip - ToolOrientation(motion_.tilt.position) * config_.solver.tool.tip_centre;
+  double turn = guard_.TurnRateCap(force, k, guard_.ToolClearance(tip, sensor));
+  turn = std::floor(turn / kTurnCapQuantum) * kTurnCapQuantum;
+  generator_.SetTurnCap(turn < kTurnCapNone * config_.angular.velocity ? std::fmax(turn, 1e-6)
+                                                                       : 0.0);
   switch (eo.mode) {
     case explore::MotionMode::kHold:
       generator_.ToVelocity(motion_, Vec3::Zero(), tilt, dt, step);

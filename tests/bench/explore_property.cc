@@ -6,13 +6,14 @@
 //                    [--shard K/N] [--table FILE] [--families]
 //                    [--check] [--check-force] [--check-peak NEWTONS]
 //                    [--verbose] [--around T] [--jump-settle S] [--lean DEG] [--after-trip S]
+//                    [--max-robot-s S]
 //   explore_property --merge TABLE... [--families] [--check] [--check-force] [--check-peak N]
 //
 // Run i of seed S is run 0 of seed S + i: `--seed 18 --runs 1 --verbose` replays run 17
 // (with the same --objects). Reported over all runs: the largest true contact force and its
 // distribution (max, p99.9, p99, median), the deepest penetration, the runs that did not
-// terminate (no end before the robot-time limit, 900 s), that tripped the supervisor, the
-// points recorded while the shaft touched (a contact from bad data).
+// terminate (no end before the robot-time limit, 900 s unless --max-robot-s), that tripped the
+// supervisor, the points recorded while the shaft touched (a contact from bad data).
 //
 // --shard K/N runs only the K-th of N contiguous slices of the runs (K from 1), for one task
 // of a job array; --table FILE writes one CSV row per run (property/table.h); --merge reads
@@ -56,7 +57,7 @@ const char* const kUsage =
     "usage: explore_property [--runs N] [--seed S] [--objects builtin|generated|all] "
     "[--planes P] [--shard K/N] [--table FILE] [--families] [--check] [--check-force] "
     "[--check-peak N] [--verbose] [--around T] [--jump-settle S] [--lean DEG] "
-    "[--after-trip S]\n"
+    "[--after-trip S] [--max-robot-s S]\n"
     "       explore_property --merge TABLE... [--families] [--check] [--check-force] "
     "[--check-peak N]\n";
 
@@ -123,6 +124,10 @@ bool Parse(int argc, char** argv, Options& o) {
       if (!ParseNumber(argv[++i], number) || number > 60.0)
         return Bad("--lean takes degrees, 0 to 60");
       o.run.lean_deg = number;
+    } else if (arg == "--max-robot-s" && has_value) {
+      if (!ParseNumber(argv[++i], number) || !(number > 0.0))
+        return Bad("--max-robot-s takes a robot time in s, > 0");
+      o.run.max_robot_s = number;
     } else if ((arg == "--around" || arg == "--jump-settle" || arg == "--after-trip") &&
                has_value) {
       if (!ParseNumber(argv[++i], number)) return Bad(arg + " takes a time in s, >= 0");

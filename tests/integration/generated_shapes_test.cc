@@ -108,15 +108,16 @@ TEST(GeneratedShapes, AWayUpThatStaysBlockedEndsInASafeStop) {
 
 TEST(GeneratedShapes, ATrappedStopThatHoldsTheToolPressedEasesOff) {
   SKIP_SANITIZED();
-  // Trapped stops that held 2.6 N (a prism, upright) and 6.0 N (a mug, leaning 45 degrees)
-  // before the release; 5 s after the stop it has eased them off along the force, and never
-  // above the run's peak.
+  // Trapped stops that held 2.6 N (a prism, upright) and 4.05 N (a vase, leaning 45 degrees;
+  // a mug whose stop held 6.0 N was this case before the guard slowed the tool's turn, and no
+  // longer stops trapped: ALeanedToolTurnsNoFasterThanItsShaftCanStop) before the release; 5 s
+  // after the stop it has eased them off along the force, and never above the run's peak.
   struct Case {
     std::uint64_t seed;
     const char* family;
     double lean_deg;
   };
-  for (const Case c : {Case{281, "prism", 0.0}, Case{2, "mug", 45.0}}) {
+  for (const Case c : {Case{281, "prism", 0.0}, Case{18, "vase", 45.0}}) {
     RunOptions o;
     o.after_trip_s = 5.0;
     o.lean_deg = c.lean_deg;
@@ -128,6 +129,23 @@ TEST(GeneratedShapes, ATrappedStopThatHoldsTheToolPressedEasesOff) {
     EXPECT_LT(r.end_force_n, 0.3) << r.object;
     EXPECT_LE(r.max_force_n, 6.5) << r.object;
   }
+}
+
+TEST(GeneratedShapes, ALeanedToolTurnsNoFasterThanItsShaftCanStop) {
+  SKIP_SANITIZED();
+  // A mug, the tool leaning 45 degrees (run seed 2). Before the force guard capped the tool's
+  // turn (ForceGuard::TurnRateCap), a follow's back-off met the handle with the shaft while the
+  // lean still turned, the escapes turned the tool back into it, and after the trapped stop
+  // the turn's brake took the shaft's part to 11.5 N (11.7 N in all, with the generator's
+  // blocked-duration synchronisation). With the cap alone, an upright follow later met the
+  // handle at 35 mm/s and peaked at 9.95 N: the guard planned with an oblique press's fit of
+  // 1,979 N/m against 5,530, and now plans with no less than the presses' rise allows.
+  RunOptions o;
+  o.lean_deg = 45.0;
+  o.after_trip_s = 5.0;
+  const Scenario s = Draw(2, ObjectSet::kGenerated);
+  EXPECT_EQ(s.family, "mug");
+  ExpectSafe(property::Run(s, o));
 }
 
 TEST(GeneratedShapes, AnEscapeKeepsNoPointTheShaftMayHaveTouched) {
@@ -215,18 +233,28 @@ TEST(GeneratedShapes, EggsOnTheirNarrowEndAreFollowedBelowTheirWidestSectionLean
   // Under an egg's widest section the surface faces down: the upright tool's shaft meets what
   // leans over the tip, and those planes are left out of reach (no egg of the 400 generated
   // property runs complete). With the shaft leaning out by 45 degrees (--lean 45,
-  // explore/lean.h) they are followed, and the run is complete.
-  for (const std::uint64_t seed : {1u, 17u, 21u}) {
-    const RunRow upright = RunGenerated(seed, "egg");
+  // explore/lean.h) they are followed: more planes, none out of reach, and run seeds 1, 34 and
+  // 54 complete. Seeds 17 and 21 no longer do since the guard slows the tool's turn (22 of the
+  // 37 eggs complete against 28; docs/explore.md): they are still followed leaning out, safely.
+  struct Case {
+    std::uint64_t seed;
+    bool complete;
+  };
+  for (const Case c :
+       {Case{1, true}, Case{34, true}, Case{54, true}, Case{17, false}, Case{21, false}}) {
+    const RunRow upright = RunGenerated(c.seed, "egg");
     ExpectSafe(upright);
     EXPECT_FALSE(upright.complete) << upright.object;
     EXPECT_GE(upright.unreachable, 1u) << upright.object;
     RunOptions o;
     o.lean_deg = 45.0;
-    const RunRow leaned = property::Run(Draw(seed, ObjectSet::kGenerated), o);
+    o.max_robot_s = 1800.0;  // a leaned follow turns no faster than the guard allows
+    const RunRow leaned = property::Run(Draw(c.seed, ObjectSet::kGenerated), o);
     ExpectSafe(leaned);
-    EXPECT_TRUE(leaned.complete) << leaned.object;
-    EXPECT_EQ(leaned.unreachable, 0u) << leaned.object;
+    if (c.complete) {
+      EXPECT_TRUE(leaned.complete) << leaned.object;
+      EXPECT_EQ(leaned.unreachable, 0u) << leaned.object;
+    }
     EXPECT_GT(leaned.planes, upright.planes) << leaned.object;
   }
 }

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "common/math.h"
@@ -56,6 +57,9 @@ namespace tactus::explore {
 class Explorer {
  public:
   static constexpr std::uint16_t kTopPlane = 0xFFFF;
+  // A press's rise (Press::rise_stiffness) reads at most this many times the contact's true
+  // stiffness (0.9-1.6 on the property runs' objects).
+  static constexpr double kRiseOverTruth = 1.6;
 
   Status Configure(const ExplorerConfig& config);
   // Begins from the current tip position.
@@ -90,8 +94,8 @@ class Explorer {
   double stiffness() const { return pool_.value(); }
   // The stiffness the recorded points' deformation is taken out with: the presses' pooled
   // fit; before any press has fitted one, the pooled rise of the presses too short to fit
-  // (stiff contacts: Press::rise_stiffness); before either, the prior. The force loop and the
-  // guard never plan with the rise: it is too noisy to stop on.
+  // (stiff contacts: Press::rise_stiffness); before either, the prior. The force loop never
+  // plans with the rise (too noisy to regulate on); the guard takes a bound from it.
   double DeformationStiffness() const {
     if (pool_.presses() > 0 || rise_pool_.presses() == 0) return pool_.value();
     return rise_pool_.value();
@@ -99,8 +103,16 @@ class Explorer {
   // The stiffest single press since Start (N/m; 0 before the first).
   double stiffest() const { return pool_.stiffest(); }
   // The presses' pooled stiffness, or 0 before the first press (or after a reading jump
-  // restarted the pool): the force guard plans its stops with it.
-  double stiffness_measured() const { return pool_.presses() > 0 ? pool_.value() : 0.0; }
+  // restarted the pool): the force guard plans its stops with it. Never below what the
+  // presses too short to fit say the truth is at least (their rise reads at most
+  // kRiseOverTruth times it): a fit can read low where the tip slides off a thin or curved
+  // part as it presses (a mug's handle, pressed obliquely by a leaned tool: 1,979 N/m fitted
+  // against 5,530, its rises 7,600-11,600), and the guard must not stop on less than the truth.
+  double stiffness_measured() const {
+    if (pool_.presses() == 0) return 0.0;
+    if (rise_pool_.presses() == 0) return pool_.value();
+    return std::fmax(pool_.value(), rise_pool_.value() / kRiseOverTruth);
+  }
   // Since Start: follows left on a jump of the force reading (jump_floor_n), and the
   // largest one-sample step a follow saw as a fraction of its threshold (above 1 leaves).
   std::uint32_t reading_jumps() const { return reading_jumps_; }

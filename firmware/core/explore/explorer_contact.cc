@@ -109,7 +109,8 @@ void Explorer::UpdateFollow(const ExplorerInputs& in, ExplorerOutputs& out) {
   if (lean().leaned()) {
     const Eigen::Vector2d centre = mission_.sweep().SearchCentre();
     lean().Track(in.tip, centre, in.wrist);
-    follow_.SetPlaneLimits(lean().undercut_normal_z(), lean().SpeedCap(in.tip, centre));
+    follow_.SetPlaneLimits(lean().undercut_normal_z(),
+                           lean().SpeedCap(in.tip, centre, in.turn_rate));
   }
   const Follow::Progress progress =
       follow_.Update(in, pool_.value(), mission_.sweep().planner().current_z());

@@ -216,10 +216,12 @@ void Lean::Track(const Vec3& tip, const Eigen::Vector2d& centre, const Wrist& wr
   tilt_ = TiltAt(d);
 }
 
-double Lean::SpeedCap(const Vec3& tip, const Eigen::Vector2d& centre) const {
+double Lean::SpeedCap(const Vec3& tip, const Eigen::Vector2d& centre, double guard_rate) const {
   if (!leaned_) return 0.0;
   const double r = (tip.head<2>() - centre).norm();
-  return std::fmax(config_.turn_rate * r / config_.lean, 1e-3);
+  const double rate =
+      guard_rate > 0.0 ? std::fmin(config_.turn_rate, guard_rate) : config_.turn_rate;
+  return std::fmax(rate * r / config_.lean, kLeastSpeedCap);
 }
 
 }  // namespace tactus::explore

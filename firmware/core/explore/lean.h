@@ -34,7 +34,7 @@ namespace tactus::explore {
 struct LeanConfig {
   double lean = 0.0;  // rad, the shaft's tilt off vertical on a leaned plane; 0 never leans
   // rad/s: a leaned follow's lean turns with the tip; the follow goes no faster than this
-  // turn rate allows (speed <= turn_rate * radius / lean).
+  // turn rate allows (speed <= turn_rate * radius / lean), nor than the force guard's.
   double turn_rate = 0.35;
   Eigen::Vector2d base_xy{0.0, 0.0};  // m, world: the arm's base
   double arc_radius = 0.090;          // m from the plane's centre: where the wrist turns
@@ -50,6 +50,8 @@ struct LeanConfig {
 class Lean {
  public:
   static constexpr double kMaxLean = 1.0471975511965976;  // rad, 60 degrees: the tool's bound
+  // m/s: a leaned follow's speed cap is never below this (a lean that may hardly turn).
+  static constexpr double kLeastSpeedCap = 1e-3;
   // A leaned follow starts this short of the far side (rad of azimuth): on the default arm J4
   // is about minus the azimuth (+-200 degrees) and J6 about it plus J6 at the lean side
   // (+-180 there, of +-360), so one end of the circle is J6's limit; starting there the
@@ -99,10 +101,11 @@ class Lean {
 
   // A leaned follow's cycle: the lean turns with the tip round `centre`, held past the
   // circle's ends and near the wrist's limits. The follow's speed cap for `tip` (m/s; 0
-  // upright: no cap).
+  // upright: no cap): the lean turns no faster than turn_rate nor than `guard_rate`, the
+  // force guard's for the tool pressed (ExplorerInputs::turn_rate; 0: none).
   void Track(const Vec3& tip, const Eigen::Vector2d& centre, const Wrist& wrist);
   bool holding() const { return holding_; }
-  double SpeedCap(const Vec3& tip, const Eigen::Vector2d& centre) const;
+  double SpeedCap(const Vec3& tip, const Eigen::Vector2d& centre, double guard_rate) const;
 
   // The threshold on the tip normal's z above which a contact is an undercut (the surface
   // leans over the shaft) for the tool as it is: leaned, the upright one's angle plus the lean.

@@ -139,6 +139,9 @@ struct ExplorerInputs {
   Vec3 commanded_tilt = Vec3::Zero();
   Vec3 commanded_tilt_velocity = Vec3::Zero();
   Wrist wrist;
+  // rad/s: the force guard's turn rate for the tool pressed at the force setpoint
+  // (ForceGuard::TurnRateCap); a leaned follow's lean turns no faster. 0: no such limit.
+  double turn_rate = 0.0;
   bool in_contact = false;    // the contact detector
   bool rezeroing = false;     // the conditioner is still re-zeroing
   Vec3 force = Vec3::Zero();  // conditioned force on the tip, world

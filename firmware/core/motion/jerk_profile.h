@@ -88,6 +88,12 @@ class Profile {
   // planned into `scratch` (not on the stack: the M7's control step has a stack bound).
   static double StretchFrom(const State& start, double target, const Limits& limits,
                             const Profile& fastest, Profile& scratch);
+  // The shortest duration from `duration` on that PlanPositionIn can stretch `fastest` to:
+  // past a one-pulse brake's blocked times (StretchFrom), and past those where slowing to a
+  // lower cruise velocity would carry the axis beyond the target before it can stop
+  // (profile_stretch.cc). 1e300 when none is found. `scratch` as for StretchFrom.
+  static double NextStretch(const State& start, double target, const Limits& limits,
+                            const Profile& fastest, double duration, Profile& scratch);
   // The time-optimal profile from `start` to `velocity` with zero acceleration.
   static Result<Profile> ToVelocity(const State& start, double velocity, const Limits& limits);
 

@@ -40,6 +40,8 @@ class PoseGenerator {
   Status SetLimits(const Limits& tip, const Limits& tilt);
   // The tip's speed cap on position moves (TrajectoryGenerator::SetSpeedCap).
   void SetSpeedCap(double cap) { tip_.SetSpeedCap(cap); }
+  // The tilt's rate cap (rad/s, its rotation vector's; 0: none), on every turn.
+  void SetTurnCap(double cap) { tilt_.SetSpeedCap(cap); }
 
   // Each writes its step into `out` (a returned ~230-byte step costs the M7's control step a
   // copy of it); `out` must not be `current`'s storage.

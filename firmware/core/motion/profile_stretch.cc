@@ -1,7 +1,9 @@
 // The stretched one-axis profiles (jerk_profile.h): a prescribed duration longer than the
 // minimum, for an axis that must finish with the others. The family is the minimum-time
 // plan's with a lower cruise velocity |vp| and a longer cruise; where slowing to vp would
-// carry the axis beyond its target, those durations are blocked and refused.
+// carry the axis beyond its target, those durations are blocked (NextStretch finds where
+// they end).
+#include <array>
 #include <cmath>
 
 #include "firmware/core/motion/jerk_profile.h"
@@ -14,6 +16,73 @@ using shapes::PlanVelocityChange;
 using shapes::Shape;
 using shapes::ShapeOf;
 using shapes::Unpadded;
+
+namespace {
+
+// Samples of (0, 1) in which the bulge is looked for (below).
+constexpr int kBulgeSamples = 16;
+
+// Lowering the cruise velocity vp = u vp_opt (u in (0, 1]) lengthens the profile while the
+// velocity change to vp and the stop from it, with no cruise, stay short of the target. Where
+// the start is fast and accelerating towards the target, that change can bulge past it for u
+// in (lower, upper): the zero-cruise profiles there overshoot and the durations between
+// theirs at `upper` and at `lower` are blocked. u = 0 for an end not found (no bulge).
+struct Bulge {
+  double lower = 0.0, lower_s = 0.0;  // the lowest u where it begins, and that profile's s
+  double upper = 0.0, upper_s = 0.0;  // the highest u where it ends, and that profile's s
+};
+
+Bulge FindBulge(const State& start, double distance, const Limits& limits, double vp_opt) {
+  const double sign = vp_opt > 0.0 ? 1.0 : -1.0;
+  auto over = [&](double u) {  // > 0: the zero-cruise profile at u passes the target
+    return sign * (Unpadded(start, u * vp_opt, limits).distance - distance);
+  };
+  const double rounding = 1e-13 * (std::fabs(distance) + 1e-12);
+  std::array<double, kBulgeSamples + 1> f{};
+  f[0] = over(0.0);
+  f[kBulgeSamples] = over(1.0);
+  for (int k = 1; k < kBulgeSamples; ++k)
+    f[static_cast<std::size_t>(k)] = over(1.0 * k / kBulgeSamples);
+  Bulge b;
+  for (int k = 1; k <= kBulgeSamples; ++k) {
+    const double flo = f[static_cast<std::size_t>(k - 1)], fhi = f[static_cast<std::size_t>(k)];
+    if (flo <= 0.0 && fhi > 0.0) {
+      b.lower = IncreasingRoot(over, 1.0 * (k - 1) / kBulgeSamples, 1.0 * k / kBulgeSamples, flo,
+                               fhi, rounding);
+      break;
+    }
+  }
+  if (!(b.lower > 0.0)) return Bulge{};
+  for (int k = kBulgeSamples; k >= 1; --k) {
+    const double flo = f[static_cast<std::size_t>(k)], fhi = f[static_cast<std::size_t>(k - 1)];
+    if (flo <= 0.0 && fhi > 0.0) {  // over(u) falls through zero: -over rises
+      auto under = [&](double u) { return -over(u); };
+      b.upper = IncreasingRoot(under, 1.0 * (k - 1) / kBulgeSamples, 1.0 * k / kBulgeSamples, -fhi,
+                               -flo, rounding);
+      break;
+    }
+  }
+  b.lower_s = Unpadded(start, b.lower * vp_opt, limits).duration;
+  if (b.upper > 0.0) b.upper_s = Unpadded(start, b.upper * vp_opt, limits).duration;
+  return b;
+}
+
+}  // namespace
+
+double Profile::NextStretch(const State& start, double target, const Limits& limits,
+                            const Profile& fastest, double duration, Profile& scratch) {
+  const double from = StretchFrom(start, target, limits, fastest, scratch);
+  if (!(from < 1e300)) return 1e300;
+  if (duration < from) return from;
+  const double vp_opt = (fastest.one_pulse_ ? scratch : fastest).peak_velocity_target();
+  const double distance = target - start.position;
+  if (vp_opt == 0.0 || (distance - Unpadded(start, 0.0, limits).distance) * vp_opt <= 0.0)
+    return 1e300;
+  const Bulge b = FindBulge(start, distance, limits, vp_opt);
+  if (!(b.lower > 0.0)) return 1e300;
+  if (b.upper > 0.0 && duration <= b.upper_s) return duration;
+  return std::fmax(duration, b.lower_s);
+}
 
 double Profile::StretchFrom(const State& start, double target, const Limits& limits,
                             const Profile& fastest, Profile& scratch) {
@@ -91,12 +160,34 @@ Status Profile::PlanPositionIn(const State& start, double target, const Limits& 
       glo = g(lo);
     }
   }
-  if (!(glo <= 0.0 && guhi >= 0.0)) return Status::kInvalidArgument;
   // Searched in w = 1 / u: the cruise's share of the duration grows as 1 / u, so there the
   // duration is nearly linear and the root search's secants land close (in u, from the
   // whole bracket, they crawl in from the steep end).
   auto h = [&](double w) { return -g(1.0 / w); };  // increasing in w
-  return finish(vp_opt / IncreasingRoot(h, 1.0 / uhi, 1.0 / lo, -guhi, -glo, ftol));
+  if (glo <= 0.0 && guhi >= 0.0 &&
+      finish(vp_opt / IncreasingRoot(h, 1.0 / uhi, 1.0 / lo, -guhi, -glo, ftol)) == Status::kOk)
+    return Status::kOk;
+  // No root on the whole bracket, or one whose cruise is negative: the zero-cruise profiles
+  // bulge past the target for some vp (FindBulge). The durations up to the bulge's upper end
+  // are found above it, those from its lower end below it, and those between are blocked.
+  const Bulge b = FindBulge(start, distance, limits, vp_opt);
+  if (!(b.lower > 0.0)) return Status::kInvalidArgument;
+  if (b.upper > 0.0 && duration <= b.upper_s) {
+    const double gb = duration - b.upper_s;  // g(upper) <= 0 <= g(1)
+    return finish(IncreasingRoot(g, b.upper, 1.0, gb, ghi, ftol) * vp_opt);
+  }
+  if (duration < b.lower_s * (1.0 - 1e-12)) return Status::kInvalidArgument;
+  if (!(lo < b.lower)) {  // the hint's low end lies above the bulge: from the decades again
+    lo = std::fmin(1e-9, 0.5 * b.lower);
+    glo = g(lo);
+    while (glo > 0.0 && lo > 1e-300) {
+      lo *= 1e-3;
+      glo = g(lo);
+    }
+  }
+  if (!(glo <= 0.0)) return Status::kInvalidArgument;
+  const double ga = std::fmax(0.0, duration - b.lower_s);  // g(lower) >= 0
+  return finish(IncreasingRoot(g, lo, b.lower, glo, ga, ftol) * vp_opt);
 }
 
 Status Profile::FinishIn(const State& start, double target, const Limits& limits, double duration,

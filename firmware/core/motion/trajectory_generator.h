@@ -7,9 +7,11 @@
 //                  a re-plan of a straight move) all axes move on the straight line,
 //                  scaled copies of one profile whose limits are the tightest the line
 //                  allows ("phase" synchronisation). Otherwise every axis takes the
-//                  slowest axis's minimum time ("time" synchronisation); an axis for which
-//                  that duration is blocked (it would first have to overshoot) keeps its
-//                  own minimum time, and the step says so.
+//                  slowest axis's minimum time ("time" synchronisation); where that
+//                  duration is blocked for an axis (slowing down would carry it past its
+//                  target first), the common time moves to the end of that axis's blocked
+//                  interval. Only where no end is found does an axis keep its own minimum
+//                  time, and the step says so (Sync::kPartial).
 //   velocity mode  to a target velocity with zero acceleration, on a straight line in
 //                  velocity space when the acceleration is parallel to the change; a
 //                  target above an axis's limit is scaled down as a whole, keeping its
@@ -137,9 +139,11 @@ class TrajectoryGenerator {
         if (Profile::PlanPositionIn(start, length, line, duration, fastest_[0], Profile::kNoHint,
                                     slowed_[0]) == Status::kOk)
           return Finish(current, direction, slowed_[0], dt, Sync::kPhase);
-        // A one-pulse brake cannot take a time between its own and its two-pulse family's
-        // fastest: it takes the end of that interval (at least `duration`, as asked).
-        const double from = Profile::StretchFrom(start, length, line, fastest_[0], slowed_[0]);
+        // A duration the line cannot take (a one-pulse brake's, or one that would carry it
+        // past the target first): it takes the end of that blocked interval (at least
+        // `duration`, as asked).
+        const double from =
+            Profile::NextStretch(start, length, line, fastest_[0], duration, slowed_[0]);
         if (from > duration && from < 1e300 &&
             Profile::PlanPositionIn(start, length, line, from, fastest_[0], Profile::kNoHint,
                                     slowed_[0]) == Status::kOk)

@@ -1,7 +1,7 @@
 // Time synchronisation for TrajectoryGenerator (trajectory_generator.h, which includes this
 // at its end): every axis stretched to the slowest axis's minimum time, moved past the
-// durations a one-pulse brake cannot take; an axis for which that duration is blocked
-// otherwise keeps its own minimum time (Sync::kPartial).
+// durations an axis cannot take (a one-pulse brake's, or those in which slowing down first
+// carries it past its target: Profile::NextStretch).
 #pragma once
 
 #include "firmware/core/motion/trajectory_generator.h"
@@ -48,19 +48,34 @@ typename TrajectoryGenerator<N>::Step TrajectoryGenerator<N>::TimeSynced(const S
   if (any_one_pulse) slowest = PastBlockedTimes(current, target, slowest);
   step.sync = Sync::kTime;
   std::array<const Profile*, kAxes> profiles;
-  for (int i = 0; i < N; ++i) {
-    const Profile& fastest = fastest_[Idx(i)];
-    profiles[Idx(i)] = &fastest;
-    // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
-    // synchronised already.
-    if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
-    if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
-                                hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
-      profiles[Idx(i)] = &slowed_[Idx(i)];
-      hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
-    } else {
-      step.sync = Sync::kPartial;
+  // An axis that cannot take the common time (it lies in one of its blocked intervals)
+  // moves it to where that interval ends, and every axis is stretched again; each axis
+  // moves it at most once, and only later. kPartial only where no end is found.
+  for (int pass = 0;; ++pass) {
+    double next = slowest;
+    bool blocked = false;
+    for (int i = 0; i < N; ++i) {
+      const Profile& fastest = fastest_[Idx(i)];
+      profiles[Idx(i)] = &fastest;
+      // Within a nanosecond of the slowest, or at its target and at rest (it waits): it is
+      // synchronised already.
+      if (fastest.duration() >= slowest - 1e-9 || fastest.duration() == 0.0) continue;
+      if (Profile::PlanPositionIn(StateOf(current, i), target(i), Capped(i), slowest, fastest,
+                                  hint_slowed_[Idx(i)], slowed_[Idx(i)]) == Status::kOk) {
+        profiles[Idx(i)] = &slowed_[Idx(i)];
+        hint_slowed_[Idx(i)] = slowed_[Idx(i)].peak_velocity_target();
+      } else {
+        blocked = true;
+        next = std::fmax(next, Profile::NextStretch(StateOf(current, i), target(i), Capped(i),
+                                                    fastest, slowest, slowed_[Idx(i)]));
+      }
     }
+    if (!blocked) break;
+    if (pass >= N || !(next > slowest) || !(next < 1e300)) {
+      step.sync = Sync::kPartial;
+      break;
+    }
+    slowest = next;
   }
   Sample(profiles, dt, step);
   step.remaining_s = slowest;

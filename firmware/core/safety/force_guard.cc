@@ -11,13 +11,15 @@ constexpr double kUnlimited = 1e9;  // m/s: no cap from a constraint that does n
 
 Status ForceGuardConfig::Validate() const {
   for (double v : {stop_force_n, max_stiffness_n_per_m, stiffness_margin, latency_s, deceleration,
-                   jerk, direction_force_n, floor_z, envelope_radius, envelope_top, tip_radius}) {
+                   jerk, direction_force_n, turn_deceleration, turn_jerk, shaft_length, floor_z,
+                   envelope_radius, envelope_top, tip_radius}) {
     if (!std::isfinite(v)) return Status::kNotFinite;
   }
   if (!envelope_centre.allFinite()) return Status::kNotFinite;
   if (envelope_radius < 0.0 || tip_radius < 0.0) return Status::kInvalidArgument;
   if (!(stop_force_n > 0.0) || !(max_stiffness_n_per_m > 0.0) || !(stiffness_margin >= 1.0) ||
-      !(latency_s >= 0.0) || !(deceleration > 0.0) || !(jerk > 0.0) || !(direction_force_n > 0.0))
+      !(latency_s >= 0.0) || !(deceleration > 0.0) || !(jerk > 0.0) || !(direction_force_n > 0.0) ||
+      !(turn_deceleration > 0.0) || !(turn_jerk > 0.0) || !(shaft_length > 0.0))
     return Status::kInvalidArgument;
   return Status::kOk;
 }
@@ -36,6 +38,17 @@ Status ForceGuard::Configure(const ForceGuardConfig& config) {
 double ForceGuard::Delay() const {
   const double a = config_.deceleration, j = config_.jerk;
   return config_.latency_s + std::fmax(0.0, a / j - config_.latency_s);
+}
+
+double ForceGuard::TurnDelay() const {
+  return config_.latency_s +
+         std::fmax(0.0, config_.turn_deceleration / config_.turn_jerk - config_.latency_s);
+}
+
+double ForceGuard::TurnStopAngle(double rate) const {
+  const double w = std::fmax(0.0, rate);
+  const double a = config_.turn_deceleration, j = config_.turn_jerk;
+  return TurnDelay() * w + w * w / (2.0 * a) + w * a / (2.0 * j);
 }
 
 double ForceGuard::StopDistance(double speed) const {
@@ -183,6 +196,33 @@ bool ForceGuard::Stoppable(const Vec3& velocity, const Vec3& force, const Vec3& 
                            double stiffness) const {
   const Vec3 limited = LimitForForce(velocity, force, tip, stiffness);
   return (limited - velocity).norm() <= 1e-9 + 1e-6 * velocity.norm();
+}
+
+// As StopSpeed, in angle, with the turn's brake: the largest rate whose stop turns the tool by
+// at most the angle a contact at the shaft's end may take (or its clearance allows).
+double ForceGuard::TurnRateCap(const Vec3& force, double stiffness, double clearance) const {
+  const double budget = std::fmax(0.0, config_.stop_force_n - force.norm());
+  const double lever = config_.shaft_length;
+  const double angle = std::fmax(budget / stiffness, std::fmax(0.0, clearance)) / lever;
+  if (!(angle > 0.0)) return 0.0;
+  const double a = config_.turn_deceleration, j = config_.turn_jerk;
+  const double quad = 1.0 / (2.0 * a);
+  const double lin = TurnDelay() + a / (2.0 * j);
+  return (-lin + std::sqrt(lin * lin + 4.0 * quad * angle)) / (2.0 * quad);
+}
+
+// Every point of the segment is at least as far above the envelope's top as its lower end,
+// and at least as far from its axis as the segment's nearest point (in the horizontal plane):
+// each of the clearance's two parts bounds it from below on the whole segment.
+double ForceGuard::ToolClearance(const Vec3& tip, const Vec3& sensor) const {
+  if (!(config_.envelope_radius > 0.0)) return 0.0;
+  const double above = std::fmin(tip.z(), sensor.z()) - config_.envelope_top;
+  const Eigen::Vector2d a = tip.head<2>() - config_.envelope_centre;
+  const Eigen::Vector2d d = sensor.head<2>() - tip.head<2>();
+  const double dd = d.squaredNorm();
+  const double t = dd > 0.0 ? std::fmin(1.0, std::fmax(0.0, -a.dot(d) / dd)) : 0.0;
+  const double out = (a + t * d).norm() - config_.envelope_radius;
+  return std::fmax(out, above) - config_.tip_radius;
 }
 
 Vec3 ForceGuard::ClampTarget(const Vec3& target) const {

@@ -45,6 +45,12 @@ struct ForceGuardConfig {
   double jerk = 100.0;        // m/s^3
   // Below this force its direction is noise: all motion counts as moving into the contact.
   double direction_force_n = 0.3;
+  // The tool's turn about the tip centre (ForceGuard::TurnRateCap): its brake (rad/s^2,
+  // rad/s^3: the generator's angular limits, per axis of the tilt) and the shaft's length from
+  // the tip centre to the sensor (m), the lever a contact on the shaft turns on.
+  double turn_deceleration = 8.0;
+  double turn_jerk = 1000.0;
+  double shaft_length = 0.100;
   // m, world: the lowest the tip centre may go (the table at z = 0, the tip's 10 mm, one more).
   double floor_z = 0.011;
   // Where the object may be: a vertical cylinder on the table (world). A motion that can stop
@@ -85,8 +91,24 @@ class ForceGuard {
   // The position target held above the floor.
   Vec3 ClampTarget(const Vec3& target) const;
 
+  // The largest rate (rad/s) at which the tool may turn about its tip centre: a point of the
+  // shaft moves at the rate times its distance from the tip centre, and the sensor's end, a
+  // shaft_length away, moves fastest. A contact met there while the tool turns goes on for the
+  // latency and the turn's brake, and may add to the present force whatever its direction
+  // (the present contact may be the shaft's own: the guard does not know where it is), so the
+  // turn stops within stop_force_n - |F| at the stiffness (none left at or above it: the tool
+  // does not turn), or within the tool's clearance from the envelope where that is more. Not
+  // shared with the tip's budget: a turn and a slide together are guarded each on its own.
+  double TurnRateCap(const Vec3& force, double stiffness, double clearance) const;
+  // The angle a stop of the tool's turn from `rate` turns it by (latency included).
+  double TurnStopAngle(double rate) const;
+  // A lower bound on how far the tool (the segment from the tip centre to the sensor, as wide
+  // as the tip sphere) is outside the envelope (<= 0: it may be inside, or there is none).
+  double ToolClearance(const Vec3& tip, const Vec3& sensor) const;
+
  private:
   double Delay() const;
+  double TurnDelay() const;
   Vec3 LimitForForce(const Vec3& target, const Vec3& force, const Vec3& tip,
                      double stiffness) const;
   double Budget(const Vec3& rest, const Vec3& force) const;

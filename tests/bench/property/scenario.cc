@@ -148,6 +148,7 @@ RunRow Run(const Scenario& s, const RunOptions& o) {
   options.seed = s.sensor_seed;
   options.max_planes = o.planes;
   options.after_trip_s = o.after_trip_s;
+  options.max_robot_time_s = o.max_robot_s;
   const Vec3 told(s.x, s.y, 0.0);
   options.world_from_object = Eigen::Translation3d(told + Vec3(s.off_x, s.off_y, 0.0)) *
                               Eigen::AngleAxisd(s.yaw, Vec3::UnitZ());

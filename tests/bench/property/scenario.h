@@ -41,9 +41,10 @@ struct RunOptions {
   double jump_settle_s = -1.0;  // < 0: the explorer's default
   double lean_deg = 0.0;        // ExplorerConfig::undercut_lean, degrees
   bool verbose = false;
-  double around_s = -1.0;     // with verbose: the record round this robot time (< 0: the peak)
-  bool all_points = false;    // with verbose: every recorded point, not only shaft points
-  double after_trip_s = 0.0;  // the rig runs on this long after a trip (ExploreOptions)
+  double around_s = -1.0;      // with verbose: the record round this robot time (< 0: the peak)
+  bool all_points = false;     // with verbose: every recorded point, not only shaft points
+  double after_trip_s = 0.0;   // the rig runs on this long after a trip (ExploreOptions)
+  double max_robot_s = 900.0;  // a run that has not ended by this robot time did not terminate
 };
 
 // The figures of one run: one row of the run table (property/table.h).

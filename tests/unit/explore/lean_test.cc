@@ -217,11 +217,15 @@ TEST(Lean, TheFollowsSpeedAndTheUndercutThresholdFollowTheLean) {
   Lean lean;
   ASSERT_EQ(lean.Configure(Config()), Status::kOk);
   const Vec3 tip(0.49, 0.0, kZ);
-  EXPECT_EQ(lean.SpeedCap(tip, kCentre), 0.0);         // upright: no cap
+  EXPECT_EQ(lean.SpeedCap(tip, kCentre, 0.0), 0.0);    // upright: no cap
   EXPECT_NEAR(lean.undercut_normal_z(), 0.10, 1e-15);  // the upright one
   Lean::Ways ways;
   lean.ToLeanedPlane(Vec3(0.36, 0.0, kZ), kCentre, kZ, 0.05, kWrist, ways);
-  EXPECT_NEAR(lean.SpeedCap(tip, kCentre), 0.35 * 0.04 / kLean, 1e-12);
+  EXPECT_NEAR(lean.SpeedCap(tip, kCentre, 0.0), 0.35 * 0.04 / kLean, 1e-12);
+  // The force guard's turn rate, where it is slower, slows the follow with it.
+  EXPECT_NEAR(lean.SpeedCap(tip, kCentre, 0.1), 0.1 * 0.04 / kLean, 1e-12);
+  EXPECT_NEAR(lean.SpeedCap(tip, kCentre, 1.0), 0.35 * 0.04 / kLean, 1e-12);
+  EXPECT_EQ(lean.SpeedCap(tip, kCentre, 1e-9), Lean::kLeastSpeedCap);
   EXPECT_NEAR(lean.undercut_normal_z(), std::sin(std::asin(0.10) + kLean), 1e-12);
 }
 

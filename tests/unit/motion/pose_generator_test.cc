@@ -119,6 +119,42 @@ TEST(PoseGenerator, ATurnAloneLeavesTheTipStillWithinItsLimits) {
   EXPECT_LE(worst_a, kTilt.acceleration * (1.0 + 1e-9));
 }
 
+// The force guard's turn cap (SetTurnCap): the tilt's rate stays within it on a turn with a
+// move (which waits for the slower turn) and on a turn while the tip slides; 0 lifts it.
+TEST(PoseGenerator, ATurnCapBoundsTheTiltsRateAndTheMoveWaitsForIt) {
+  const Vec3 tilt(0.3, -0.4, 0.0);
+  const Vec3 tip(0.005, 0.0, 0.0);
+  PoseGenerator free = Make();
+  PoseState s;
+  int tip_cycle = 0, tilt_cycle = 0;
+  const int uncapped = CyclesToArrive(free, s, tip, tilt, 5000, tip_cycle, tilt_cycle);
+  for (const bool sliding : {false, true}) {
+    PoseGenerator g = Make();
+    g.SetTurnCap(0.1);
+    PoseState c;
+    double worst = 0.0;
+    int cycles = 0;
+    for (; cycles < 5000 && !AtRest(c.tilt, tilt, 1e-12); ++cycles) {
+      c = sliding ? ToVelocity(g, c, Vec3(0.01, 0.0, 0.0), tilt).next
+                  : ToPose(g, c, tip, tilt).next;
+      worst = std::fmax(worst, c.tilt.velocity.norm());
+    }
+    EXPECT_LE(worst, 0.1 * (1.0 + 1e-9)) << sliding;
+    EXPECT_GT(worst, 0.099) << sliding;
+    // 0.5 rad at 0.1 rad/s: about 5 s, where the uncapped turn takes about 1.5.
+    EXPECT_GT(cycles * kDt, 5.0) << sliding;
+    EXPECT_LT(uncapped * kDt, 2.0);
+    if (!sliding) {
+      EXPECT_TRUE(AtRest(c.tip, tip, 1e-9));  // arrived together
+    }
+  }
+  PoseGenerator lifted = Make();
+  lifted.SetTurnCap(0.1);
+  lifted.SetTurnCap(0.0);
+  PoseState l;
+  EXPECT_EQ(CyclesToArrive(lifted, l, tip, tilt, 5000, tip_cycle, tilt_cycle), uncapped);
+}
+
 // A tilt target that moves every cycle while the tip slides (a follow's lean turning with the
 // surface): the tilt tracks it, and a brake stops both.
 TEST(PoseGenerator, TheTiltTracksAMovingTargetAndABrakeStopsBoth) {

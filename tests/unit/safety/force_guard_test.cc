@@ -183,6 +183,57 @@ TEST(ForceGuard, AStraightMoveIsCappedByItsWorstPart) {
   EXPECT_EQ(g.LineSpeedCap(Vec3::Zero(), force, tip, k), 0.0);
 }
 
+// The tool turning about its tip centre: the sensor's end, a shaft length away, stops within
+// what a contact there may add to the present force, whatever its direction.
+TEST(ForceGuard, ATurnStopsWithinTheForceLeftAtTheShaftsEnd) {
+  ForceGuardConfig c = Config();
+  c.turn_deceleration = 8.0;
+  c.turn_jerk = 1000.0;
+  c.shaft_length = 0.1;
+  const ForceGuard g = Guard(c);
+  // 15.5 ms of latency (A / J = 8 ms is within it), then w^2 / 2A + w A / 2J.
+  EXPECT_NEAR(g.TurnStopAngle(0.2), 0.0155 * 0.2 + 0.04 / 16.0 + 0.2 * 0.004, 1e-15);
+  for (double k : {1500.0, 8000.0}) {
+    for (double f : {0.0, 1.5, 3.0}) {
+      const double w = g.TurnRateCap(Vec3(f, 0.0, 0.0), k, 0.0);
+      EXPECT_NEAR(k * 0.1 * g.TurnStopAngle(w), 4.0 - f, 1e-9) << k << " " << f;
+    }
+  }
+  // The stiffer the contact, the slower; at or above the stop force, no turn at all.
+  EXPECT_LT(g.TurnRateCap(Vec3::Zero(), 8000.0, 0.0), g.TurnRateCap(Vec3::Zero(), 1500.0, 0.0));
+  EXPECT_EQ(g.TurnRateCap(Vec3(0.0, 4.0, 0.0), 8000.0, 0.0), 0.0);
+  EXPECT_EQ(g.TurnRateCap(Vec3(0.0, 0.0, 6.0), 8000.0, 0.0), 0.0);
+  // Clear of the envelope by 5 mm, the end may turn through 5 mm before it can meet anything.
+  const double free = g.TurnRateCap(Vec3(0.0, 0.0, 6.0), 8000.0, 0.005);
+  EXPECT_NEAR(0.1 * g.TurnStopAngle(free), 0.005, 1e-12);
+}
+
+TEST(ForceGuard, TheToolsClearanceBoundsEveryPointOfItFromBelow) {
+  ForceGuardConfig c = Config();
+  c.envelope_centre = Eigen::Vector2d(0.45, 0.0);
+  c.envelope_radius = 0.08;
+  c.envelope_top = 0.20;
+  c.tip_radius = 0.01;
+  const ForceGuard g = Guard(c);
+  // Above the top: the lower end's height.
+  EXPECT_NEAR(g.ToolClearance(Vec3(0.45, 0.0, 0.25), Vec3(0.45, 0.0, 0.35)), 0.04, 1e-12);
+  // Beside it, leaning away: the tip's distance; leaning across the axis: inside.
+  EXPECT_NEAR(g.ToolClearance(Vec3(0.55, 0.0, 0.05), Vec3(0.62, 0.0, 0.12)), 0.01, 1e-12);
+  EXPECT_LT(g.ToolClearance(Vec3(0.55, 0.0, 0.05), Vec3(0.40, 0.0, 0.12)), 0.0);
+  // A shaft that passes the envelope's side nearer than either end: the nearest point counts.
+  EXPECT_NEAR(g.ToolClearance(Vec3(0.55, -0.1, 0.05), Vec3(0.55, 0.1, 0.05)), 0.01, 1e-12);
+  // Sampled along the segment, no point is nearer than the bound says.
+  const Vec3 a(0.56, -0.05, 0.15), b(0.50, 0.09, 0.28);
+  const double bound = g.ToolClearance(a, b);
+  for (int i = 0; i <= 100; ++i) {
+    const Vec3 p = a + (b - a) * (i / 100.0);
+    const double out = (p.head<2>() - c.envelope_centre).norm() - c.envelope_radius;
+    EXPECT_GE(std::fmax(out, p.z() - c.envelope_top) - c.tip_radius, bound - 1e-12);
+  }
+  // No envelope: nothing is known to be clear.
+  EXPECT_EQ(Guard().ToolClearance(Vec3(0.45, 0.0, 0.25), Vec3(0.45, 0.0, 0.35)), 0.0);
+}
+
 TEST(ForceGuard, RefusesABadConfiguration) {
   ForceGuard g;
   ForceGuardConfig c = Config();
@@ -197,6 +248,12 @@ TEST(ForceGuard, RefusesABadConfiguration) {
   c = Config();
   c.envelope_radius = -0.01;
   EXPECT_EQ(g.Configure(c), Status::kInvalidArgument);
+  c = Config();
+  c.shaft_length = 0.0;
+  EXPECT_EQ(g.Configure(c), Status::kInvalidArgument);
+  c = Config();
+  c.turn_jerk = std::nan("");
+  EXPECT_EQ(g.Configure(c), Status::kNotFinite);
 }
 
 }  // namespace
