@@ -12,6 +12,8 @@ constexpr double kEnvelopeMargin = 0.002;  // m between the object's envelope an
 // rough bottles: 0.69 N at a 0.43 ratio): a step of the reading across the slide counts only
 // above that ratio times the force setpoint.
 constexpr double kCrossSlideFrictionRatio = 0.5;
+// rad/s: the turn rate the explorer is told when the guard allows none while pressed.
+constexpr double kLeastTurnRate = 1e-6;
 }  // namespace
 
 Status Controller::Configure(const ControllerConfig& config) {
@@ -231,9 +233,12 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   ei.wrist = {commanded_(3), commanded_(5)};
   ei.in_contact = in_contact_;
   // How fast the guard lets the tool turn while it presses at the setpoint on the stiffness it
-  // plans with: a leaned follow's lean turns with the tip no faster (explore/lean.h).
-  ei.turn_rate = guard_.TurnRateCap(Vec3(0.0, 0.0, config_.explorer.force_setpoint_n),
-                                    guard_.PlanningStiffness(explorer_.stiffness_measured()), 0.0);
+  // plans with: a leaned follow's lean turns with the tip no faster (explore/lean.h). None at
+  // all (a setpoint at the guard's stop force) is the least rate, not 0, which means no limit.
+  ei.turn_rate =
+      std::fmax(kLeastTurnRate,
+                guard_.TurnRateCap(Vec3(0.0, 0.0, config_.explorer.force_setpoint_n),
+                                   guard_.PlanningStiffness(explorer_.stiffness_measured()), 0.0));
   ei.rezeroing = conditioner_.rezeroing();
   ei.force = rotation * wrench_.force;
   ei.force_step_n = ft_step_n_;
