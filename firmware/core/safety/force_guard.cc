@@ -30,40 +30,41 @@ Status ForceGuard::Configure(const ForceGuardConfig& config) {
   return s;
 }
 
+namespace {
+
 // The brake from v at zero acceleration: jerk to -A over A/J, hold, jerk back; it travels
 // v^2 / (2A) + v A / (2J) (at most that when v < A^2 / J and the brake never reaches A).
 // A motion still reaching its speed (accelerating, the acceleration ramping down at J to
 // reach it, within A / J) gets there inside the latency when A / J <= L; otherwise the brake
-// starts up to A / J - L later.
-double ForceGuard::Delay() const {
-  const double a = config_.deceleration, j = config_.jerk;
-  return config_.latency_s + std::fmax(0.0, a / j - config_.latency_s);
+// starts up to A / J - L later. The same for the tip (m) and the tool's turn (rad).
+struct Brake {
+  double latency, a, j;
+  double Delay() const { return latency + std::fmax(0.0, a / j - latency); }
+  double Travel(double speed) const {
+    const double v = std::fmax(0.0, speed);
+    return Delay() * v + v * v / (2.0 * a) + v * a / (2.0 * j);
+  }
+  // The largest speed whose stop travels at most `distance`.
+  double Speed(double distance) const {
+    if (!(distance > 0.0)) return 0.0;
+    const double quad = 1.0 / (2.0 * a);
+    const double lin = Delay() + a / (2.0 * j);
+    return (-lin + std::sqrt(lin * lin + 4.0 * quad * distance)) / (2.0 * quad);
+  }
+};
+
+Brake TipBrake(const ForceGuardConfig& c) { return {c.latency_s, c.deceleration, c.jerk}; }
+Brake TurnBrake(const ForceGuardConfig& c) {
+  return {c.latency_s, c.turn_deceleration, c.turn_jerk};
 }
 
-double ForceGuard::TurnDelay() const {
-  return config_.latency_s +
-         std::fmax(0.0, config_.turn_deceleration / config_.turn_jerk - config_.latency_s);
-}
+}  // namespace
 
-double ForceGuard::TurnStopAngle(double rate) const {
-  const double w = std::fmax(0.0, rate);
-  const double a = config_.turn_deceleration, j = config_.turn_jerk;
-  return TurnDelay() * w + w * w / (2.0 * a) + w * a / (2.0 * j);
-}
+double ForceGuard::TurnStopAngle(double rate) const { return TurnBrake(config_).Travel(rate); }
 
-double ForceGuard::StopDistance(double speed) const {
-  const double v = std::fmax(0.0, speed);
-  const double a = config_.deceleration, j = config_.jerk;
-  return Delay() * v + v * v / (2.0 * a) + v * a / (2.0 * j);
-}
+double ForceGuard::StopDistance(double speed) const { return TipBrake(config_).Travel(speed); }
 
-double ForceGuard::StopSpeed(double distance) const {
-  if (!(distance > 0.0)) return 0.0;
-  const double a = config_.deceleration, j = config_.jerk;
-  const double quad = 1.0 / (2.0 * a);
-  const double lin = Delay() + a / (2.0 * j);
-  return (-lin + std::sqrt(lin * lin + 4.0 * quad * distance)) / (2.0 * quad);
-}
+double ForceGuard::StopSpeed(double distance) const { return TipBrake(config_).Speed(distance); }
 
 double ForceGuard::PlanningStiffness(double stiffest_measured) const {
   if (!(stiffest_measured > 0.0)) return config_.max_stiffness_n_per_m;
@@ -204,11 +205,7 @@ double ForceGuard::TurnRateCap(const Vec3& force, double stiffness, double clear
   const double budget = std::fmax(0.0, config_.stop_force_n - force.norm());
   const double lever = config_.shaft_length;
   const double angle = std::fmax(budget / stiffness, std::fmax(0.0, clearance)) / lever;
-  if (!(angle > 0.0)) return 0.0;
-  const double a = config_.turn_deceleration, j = config_.turn_jerk;
-  const double quad = 1.0 / (2.0 * a);
-  const double lin = TurnDelay() + a / (2.0 * j);
-  return (-lin + std::sqrt(lin * lin + 4.0 * quad * angle)) / (2.0 * quad);
+  return TurnBrake(config_).Speed(angle);
 }
 
 // Every point of the segment is at least as far above the envelope's top as its lower end,

@@ -107,8 +107,6 @@ class ForceGuard {
   double ToolClearance(const Vec3& tip, const Vec3& sensor) const;
 
  private:
-  double Delay() const;
-  double TurnDelay() const;
   Vec3 LimitForForce(const Vec3& target, const Vec3& force, const Vec3& tip,
                      double stiffness) const;
   double Budget(const Vec3& rest, const Vec3& force) const;

@@ -21,6 +21,16 @@ ForceGuardConfig Config() {
   return c;
 }
 
+// With the object's envelope: a cylinder about (0.45, 0) of `radius`, up to `top` (m).
+ForceGuardConfig WithEnvelope(double radius, double top) {
+  ForceGuardConfig c = Config();
+  c.envelope_centre = Eigen::Vector2d(0.45, 0.0);
+  c.envelope_radius = radius;
+  c.envelope_top = top;
+  c.tip_radius = 0.010;
+  return c;
+}
+
 ForceGuard Guard(const ForceGuardConfig& c = Config()) {
   ForceGuard g;
   EXPECT_EQ(g.Configure(c), Status::kOk);
@@ -145,12 +155,7 @@ TEST(ForceGuard, NeverGoesBelowTheFloorAndSlowsDownTowardsIt) {
 }
 
 TEST(ForceGuard, OutsideTheEnvelopeAMotionThatCanStopFirstIsFree) {
-  ForceGuardConfig c = Config();
-  c.envelope_centre = Eigen::Vector2d(0.45, 0.0);
-  c.envelope_radius = 0.078;
-  c.envelope_top = 0.288;
-  c.tip_radius = 0.010;
-  const ForceGuard g = Guard(c);
+  const ForceGuard g = Guard(WithEnvelope(0.078, 0.288));
   const double k = 10000.0;
   // Straight down at the search radius (90 mm): parallel to the envelope, never nearer.
   const Vec3 descent(0.36, 0.0, 0.2);
@@ -209,11 +214,7 @@ TEST(ForceGuard, ATurnStopsWithinTheForceLeftAtTheShaftsEnd) {
 }
 
 TEST(ForceGuard, TheToolsClearanceBoundsEveryPointOfItFromBelow) {
-  ForceGuardConfig c = Config();
-  c.envelope_centre = Eigen::Vector2d(0.45, 0.0);
-  c.envelope_radius = 0.08;
-  c.envelope_top = 0.20;
-  c.tip_radius = 0.01;
+  const ForceGuardConfig c = WithEnvelope(0.08, 0.20);
   const ForceGuard g = Guard(c);
   // Above the top: the lower end's height.
   EXPECT_NEAR(g.ToolClearance(Vec3(0.45, 0.0, 0.25), Vec3(0.45, 0.0, 0.35)), 0.04, 1e-12);
