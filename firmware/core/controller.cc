@@ -235,10 +235,13 @@ void Controller::ArmCycle(ControllerOutputs& out) {
   // How fast the guard lets the tool turn while it presses at the setpoint on the stiffness it
   // plans with: a leaned follow's lean turns with the tip no faster (explore/lean.h). None at
   // all (a setpoint at the guard's stop force) is the least rate, not 0, which means no limit.
-  ei.turn_rate =
-      std::fmax(kLeastTurnRate,
-                guard_.TurnRateCap(Vec3(0.0, 0.0, config_.explorer.force_setpoint_n),
-                                   guard_.PlanningStiffness(explorer_.stiffness_measured()), 0.0));
+  // Only a leaned follow reads it: an explorer that never leans is told none.
+  if (config_.explorer.undercut_lean > 0.0) {
+    ei.turn_rate = std::fmax(
+        kLeastTurnRate,
+        guard_.TurnRateCap(Vec3(0.0, 0.0, config_.explorer.force_setpoint_n),
+                           guard_.PlanningStiffness(explorer_.stiffness_measured()), 0.0));
+  }
   ei.rezeroing = conditioner_.rezeroing();
   ei.force = rotation * wrench_.force;
   ei.force_step_n = ft_step_n_;

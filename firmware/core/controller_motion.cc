@@ -97,12 +97,17 @@ void Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& for
   const Vec3 tilt = BoundedTilt(eo.tilt);
   bool limited = false;
   // The turn's rate, quantised down as the line's speed cap is below (5 mrad/s); none where
-  // it does not bind (an upright tool holding its tilt is not re-planned for it).
-  const Vec3 sensor = tip - ToolOrientation(motion_.tilt.position) * config_.solver.tool.tip_centre;
-  double turn = guard_.TurnRateCap(force, k, guard_.ToolClearance(tip, sensor));
-  turn = std::floor(turn / kTurnCapQuantum) * kTurnCapQuantum;
-  generator_.SetTurnCap(turn < kTurnCapNone * config_.angular.velocity ? std::fmax(turn, 1e-6)
-                                                                       : 0.0);
+  // it does not bind (an upright tool holding its tilt is not re-planned for it). A tilt at
+  // rest on its target does not turn this step and reads no cap: it is left as it is (on the
+  // M7, the turn's guard and the tool's orientation cost about 360 instructions a step).
+  if (!motion::PoseGenerator::TiltAtRest(motion_, tilt)) {
+    const Vec3 sensor =
+        tip - ToolOrientation(motion_.tilt.position) * config_.solver.tool.tip_centre;
+    double turn = guard_.TurnRateCap(force, k, guard_.ToolClearance(tip, sensor));
+    turn = std::floor(turn / kTurnCapQuantum) * kTurnCapQuantum;
+    generator_.SetTurnCap(turn < kTurnCapNone * config_.angular.velocity ? std::fmax(turn, 1e-6)
+                                                                         : 0.0);
+  }
   switch (eo.mode) {
     case explore::MotionMode::kHold:
       generator_.ToVelocity(motion_, Vec3::Zero(), tilt, dt, step);

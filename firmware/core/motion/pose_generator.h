@@ -42,6 +42,10 @@ class PoseGenerator {
   void SetSpeedCap(double cap) { tip_.SetSpeedCap(cap); }
   // The tilt's rate cap (rad/s, its rotation vector's; 0: none), on every turn.
   void SetTurnCap(double cap) { tilt_.SetSpeedCap(cap); }
+  // The tilt at rest exactly on `tilt`: a step to it plans nothing and reads no turn cap.
+  static bool TiltAtRest(const PoseState& current, const Vec3& tilt) {
+    return AtRest(current.tilt, tilt);
+  }
 
   // Each writes its step into `out` (a returned ~230-byte step costs the M7's control step a
   // copy of it); `out` must not be `current`'s storage.

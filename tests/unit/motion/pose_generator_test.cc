@@ -155,6 +155,31 @@ TEST(PoseGenerator, ATurnCapBoundsTheTiltsRateAndTheMoveWaitsForIt) {
   EXPECT_EQ(CyclesToArrive(lifted, l, tip, tilt, 5000, tip_cycle, tilt_cycle), uncapped);
 }
 
+// The controller leaves the turn cap as it is while the tilt rests on its target (it reads no
+// cap then): a tilt exactly at rest there steps the same under any cap, and only then.
+TEST(PoseGenerator, ATiltAtRestOnItsTargetReadsNoTurnCap) {
+  const Vec3 tilt(0.2, 0.0, 0.0);
+  PoseState s;
+  s.tilt.position = tilt;
+  EXPECT_TRUE(PoseGenerator::TiltAtRest(s, tilt));
+  EXPECT_FALSE(PoseGenerator::TiltAtRest(s, Vec3(0.2, 1e-15, 0.0)));
+  PoseState moving = s;
+  moving.tilt.velocity.x() = 1e-12;
+  EXPECT_FALSE(PoseGenerator::TiltAtRest(moving, tilt));
+  PoseGenerator capped = Make(), free = Make();
+  capped.SetTurnCap(1e-6);
+  PoseState a = s, b = s;
+  for (int i = 0; i < 200; ++i) {
+    a = ToVelocity(capped, a, Vec3(0.01, 0.0, 0.0), tilt).next;
+    b = ToVelocity(free, b, Vec3(0.01, 0.0, 0.0), tilt).next;
+    ASSERT_TRUE(PoseGenerator::TiltAtRest(a, tilt)) << i;
+    ASSERT_EQ(a.tip.position, b.tip.position) << i;
+  }
+  // Off its target, the same cap binds.
+  const PoseState turned = ToPose(capped, s, Vec3::Zero(), Vec3::Zero()).next;
+  EXPECT_LE(turned.tilt.velocity.norm(), 1e-6 * (1.0 + 1e-9));
+}
+
 // A tilt target that moves every cycle while the tip slides (a follow's lean turning with the
 // surface): the tilt tracks it, and a brake stops both.
 TEST(PoseGenerator, TheTiltTracksAMovingTargetAndABrakeStopsBoth) {
