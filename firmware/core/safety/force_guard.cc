@@ -128,12 +128,8 @@ double ForceGuard::AwaySpeed(const Vec3& force, double stiffness) const {
 
 double ForceGuard::DownSpeed(double z) const { return StopSpeed(z - config_.floor_z); }
 
-double ForceGuard::Clearance(const Vec3& p) const {
-  if (!(config_.envelope_radius > 0.0)) return 0.0;
-  const double out = (p.head<2>() - config_.envelope_centre).norm() - config_.envelope_radius;
-  const double above = p.z() - config_.envelope_top;
-  return std::fmax(out, above) - config_.tip_radius;
-}
+// A point is the segment from it to itself.
+double ForceGuard::Clearance(const Vec3& p) const { return ToolClearance(p, p); }
 
 // The clearance is a convex function of p (the larger of two distances to convex sets), so a
 // straight stop of length s along d keeps at least c + s grad(c).d of it: a motion whose stop
