@@ -168,12 +168,17 @@ TEST(PoseGenerator, ATiltAtRestOnItsTargetReadsNoTurnCap) {
   EXPECT_FALSE(PoseGenerator::TiltAtRest(moving, tilt));
   PoseGenerator capped = Make(), free = Make();
   capped.SetTurnCap(1e-6);
+  // A move to a pose synchronises the tip with the turn: a cap read here would stretch it.
   PoseState a = s, b = s;
+  const Vec3 tip(0.005, 0.0, 0.0);
   for (int i = 0; i < 200; ++i) {
-    a = ToVelocity(capped, a, Vec3(0.01, 0.0, 0.0), tilt).next;
-    b = ToVelocity(free, b, Vec3(0.01, 0.0, 0.0), tilt).next;
+    const PoseStep sa = ToPose(capped, a, tip, tilt), sb = ToPose(free, b, tip, tilt);
+    a = sa.next;
+    b = sb.next;
     ASSERT_TRUE(PoseGenerator::TiltAtRest(a, tilt)) << i;
     ASSERT_EQ(a.tip.position, b.tip.position) << i;
+    ASSERT_EQ(a.tip.velocity, b.tip.velocity) << i;
+    ASSERT_EQ(sa.remaining_s, sb.remaining_s) << i;
   }
   // Off its target, the same cap binds.
   const PoseState turned = ToPose(capped, s, Vec3::Zero(), Vec3::Zero()).next;
