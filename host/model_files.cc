@@ -165,12 +165,9 @@ std::string MakeModelFiles(const std::vector<model::SurfacePoint>& points, const
   out = ModelOutputs{};
   // The surface model and what it knows first: from the points alone (no planes, no order),
   // so a run too short for the loft still says how much of the object it knows.
-  model::SurfaceModelOptions surface_options;
-  surface_options.table_z = options.loft.table_z;
-  model::SurfaceModel surface_model(surface_options);
-  for (const model::SurfacePoint& p : points) surface_model.Add(p);
+  model::SurfaceModel surface_model;
   const std::string no_surface =
-      surface_model.Mesh(model::kSurfaceCell, model::kSurfaceMargin, out.surface);
+      model::BuildSurface(points, options.loft.table_z, surface_model, out.surface);
   if (no_surface.empty()) {
     model::CoverageOptions coverage;
     coverage.table_z = options.loft.table_z;

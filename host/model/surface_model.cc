@@ -163,4 +163,13 @@ std::string SurfaceModel::Mesh(double cell, double margin, TriMesh& mesh) const 
   return "";
 }
 
+std::string BuildSurface(const std::vector<SurfacePoint>& points, double table_z,
+                         SurfaceModel& model, TriMesh& mesh) {
+  SurfaceModelOptions options;
+  options.table_z = table_z;
+  model = SurfaceModel(options);
+  for (const SurfacePoint& p : points) model.Add(p);
+  return model.Mesh(kSurfaceCell, kSurfaceMargin, mesh);
+}
+
 }  // namespace tactus::host::model

@@ -89,4 +89,11 @@ class SurfaceModel {
   std::unordered_map<Key, std::vector<std::uint32_t>> buckets_;
 };
 
+// The model of `points` (each added in order) with its table at `table_z`, and its mesh at the
+// product's cell and margin (kSurfaceCell, kSurfaceMargin): what surface.stl is made of, for
+// `tactus explore` and `replay` and for the benchmarks that compare with it. "" or why there
+// is no mesh (the model is built either way).
+std::string BuildSurface(const std::vector<SurfacePoint>& points, double table_z,
+                         SurfaceModel& model, TriMesh& mesh);
+
 }  // namespace tactus::host::model

@@ -31,6 +31,9 @@
 
 namespace {
 
+// m, world: the rig's table, as `tactus explore` models it (below it is outside).
+constexpr double kTableZ = 0.0;
+
 using tactus::Vec3;
 namespace model = tactus::host::model;
 
@@ -143,7 +146,7 @@ std::vector<Row> PoissonRows(const std::vector<model::SurfacePoint>& points, int
     cloud.points_.push_back(p.point);
     cloud.normals_.push_back(p.normal);
   }
-  if (table) AddTable(points, 0.0, cloud);
+  if (table) AddTable(points, kTableZ, cloud);
   const auto t0 = std::chrono::steady_clock::now();
   auto [mesh, density] = open3d::geometry::TriangleMesh::CreateFromPointCloudPoisson(
       cloud, static_cast<size_t>(depth));
@@ -233,9 +236,8 @@ int main(int argc, char** argv) {
     {
       const auto t0 = std::chrono::steady_clock::now();
       model::SurfaceModel surface;
-      for (const model::SurfacePoint& p : points) surface.Add(p);
       model::TriMesh mesh;
-      const std::string no_mesh = surface.Mesh(model::kSurfaceCell, model::kSurfaceMargin, mesh);
+      const std::string no_mesh = model::BuildSurface(points, kTableZ, surface, mesh);
       const double ms = MsSince(t0);
       if (no_mesh.empty()) {
         rows.push_back(Measure("surface model", mesh, ms, scene, truth));
