@@ -90,18 +90,19 @@ TEST(GeneratedShapes, ABackOffSlidingAlongAPrismsFaceIsNotReZeroedInContact) {
   EXPECT_GE(r.planes, 5u);
 }
 
-TEST(GeneratedShapes, AWayUpThatStaysBlockedEndsInASafeStop) {
+TEST(GeneratedShapes, AWayUpUnderAnOverhangGoesOutBeforeItRisesAgain) {
   SKIP_SANITIZED();
   // A bottle whose wide top overhangs every plane: the shaft meets it on each, and the way up
   // from under it is blocked. Each back-off pushed down, the next transit went up into it
-  // again, for 850 s without end (an unseen seed). Now: back-offs, then escapes along the
-  // free path, then a trapped stop, within a minute and under the nominal force.
+  // again, for 850 s without end (an unseen seed); then back-offs, escapes along the free path
+  // and a trapped stop after 65 s. Now the way up after the first rise that met it goes out to
+  // the search radius first and rises there: the run ends, no trip, no escape.
   const RunRow r = RunGenerated(12401, "bottle");
   ASSERT_TRUE(r.started) << r.problem;
   EXPECT_TRUE(r.terminated);
-  EXPECT_EQ(r.trip, "trapped");
-  EXPECT_GE(r.escapes, 1u);
-  EXPECT_LT(r.robot_s, 120.0);
+  EXPECT_EQ(r.trip, "none");
+  EXPECT_EQ(r.escapes, 0u);
+  EXPECT_LT(r.robot_s, 60.0);
   EXPECT_LE(r.max_force_n, kNominalPeakN);
   EXPECT_EQ(r.shaft_points, 0u);
 }

@@ -200,7 +200,7 @@ void Explorer::Apply(Recovery::Step step, ExplorerOutputs& out) {
 
 void Explorer::TransitHit(const ExplorerInputs& in, ExplorerOutputs& out) {
   PlaneSweep::BackedOffFrom from = PlaneSweep::BackedOffFrom::kPlane;
-  const bool from_way = mission_.HitFrom(in.commanded, transit_, state_, from);
+  const bool from_way = mission_.HitFrom(in.commanded, transit_, state_, in.force, from);
   switch (transit_.Hit()) {
     case Transit::AfterHit::kTrapped:
       StopTrapped(out);

@@ -117,6 +117,7 @@ class PlaneSweep {
 
   PlanePlanner& planner() { return planner_; }
   const PlanePlanner& planner() const { return planner_; }
+  const SweepConfig& config() const { return config_; }
   std::uint16_t given_up() const { return given_up_; }
   std::uint16_t unreachable() const { return unreachable_; }
 

@@ -82,9 +82,23 @@ void Route::ToLeanedPlane(const Vec3& tip, const PlaneSweep& sweep, const Wrist&
       zone, transit);
 }
 
+Vec3 Route::Out(const Vec3& tip, const Vec3& from, const WideRise& wide, const NearZone& zone,
+                Transit& transit) {
+  if (!(wide.radius > 0.0)) return from;
+  const Eigen::Vector2d r = from.head<2>() - wide.centre;
+  if (r.norm() >= wide.radius) return from;
+  // Horizontal out from the centre (a section is star-shaped about it near enough for the
+  // way in to have been free); from on the centre, the fallback's way.
+  const Eigen::Vector2d dir =
+      r.norm() > PlaneSweep::kOnCentre ? Eigen::Vector2d(r / r.norm()) : wide.fallback;
+  Vec3 out = At(wide.centre + wide.radius * dir, from.z());
+  Add(tip, out, zone, transit);
+  return out;
+}
+
 bool Route::ToTopPoint(const Vec3& tip, const Eigen::Vector2d& centre, TopProbe& probe,
-                       const NearZone& zone, Transit& transit) {
-  const Vec3 from = Upright(tip, centre, zone, transit);
+                       const NearZone& zone, Transit& transit, const WideRise& wide) {
+  const Vec3 from = Out(tip, Upright(tip, centre, zone, transit), wide, zone, transit);
   Add(tip, {from.x(), from.y(), std::fmax(from.z(), probe.z())}, zone, transit);
   Eigen::Vector2d xy;
   if (!probe.Next(xy)) {
@@ -96,8 +110,8 @@ bool Route::ToTopPoint(const Vec3& tip, const Eigen::Vector2d& centre, TopProbe&
 }
 
 void Route::Up(const Vec3& tip, const Eigen::Vector2d& centre, const NearZone& zone,
-               Transit& transit) {
-  const Vec3 from = Upright(tip, centre, zone, transit);
+               Transit& transit, const WideRise& wide) {
+  const Vec3 from = Out(tip, Upright(tip, centre, zone, transit), wide, zone, transit);
   Add(tip, {from.x(), from.y(), config_.safe_z}, zone, transit);
 }
 

@@ -29,6 +29,16 @@ struct RouteConfig {
   Status Validate() const;
 };
 
+// A rise that first goes out, at the height the tool is at, from `centre` to at least `radius`
+// (where the object's envelope ends: nothing stands above it), so that a tool under an
+// overhang (a mushroom's cap, a vase's flare) does not rise into it again. Radius 0: the
+// tool rises where it is.
+struct WideRise {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.0;                                  // m
+  Eigen::Vector2d fallback = Eigen::Vector2d::UnitX();  // the way out from on the centre
+};
+
 class Route {
  public:
   Status Configure(const RouteConfig& config);
@@ -49,12 +59,13 @@ class Route {
   // The way onto the sweep's current plane with the tool leaning out (the plane tried again).
   void ToLeanedPlane(const Vec3& tip, const PlaneSweep& sweep, const Wrist& wrist,
                      const NearZone& zone, Transit& transit);
-  // Upright round `centre`, up to the top probe's height, then over the probe's next point:
-  // true. With no point left, up to safe_z instead: false (the run's end).
+  // Upright round `centre`, out as `wide` says, up to the top probe's height, then over the
+  // probe's next point: true. With no point left, up to safe_z instead: false (the run's end).
   bool ToTopPoint(const Vec3& tip, const Eigen::Vector2d& centre, TopProbe& probe,
-                  const NearZone& zone, Transit& transit);
-  // Upright round `centre`, then up to safe_z (the run's end).
-  void Up(const Vec3& tip, const Eigen::Vector2d& centre, const NearZone& zone, Transit& transit);
+                  const NearZone& zone, Transit& transit, const WideRise& wide = WideRise{});
+  // Upright round `centre`, out as `wide` says, then up to safe_z (the run's end).
+  void Up(const Vec3& tip, const Eigen::Vector2d& centre, const NearZone& zone, Transit& transit,
+          const WideRise& wide = WideRise{});
 
   // The transit heads for its current waypoint: the wrist's plan takes the waypoint's tilt and
   // the lean's azimuth it stands for.
@@ -72,6 +83,10 @@ class Route {
   // way goes on from (`tip` when upright already).
   Vec3 Upright(const Vec3& tip, const Eigen::Vector2d& centre, const NearZone& zone,
                Transit& transit);
+  // The way out before a wide rise (none for radius 0 or a tool out there already): returns
+  // where the way goes on from.
+  Vec3 Out(const Vec3& tip, const Vec3& from, const WideRise& wide, const NearZone& zone,
+           Transit& transit);
 
   RouteConfig config_;
   Lean lean_;

@@ -19,6 +19,13 @@ Status SweepMission::Configure(const ExplorerConfig& config) {
   return Status::kOk;
 }
 
+WideRise SweepMission::NextRise() const {
+  if (!rise_wide_) return WideRise{};
+  const SweepConfig& c = sweep_.config();
+  // Out from on the centre: the first approach's way (its start is search_radius out).
+  return {c.centre_guess, c.search_radius, (start_ - c.centre_guess) / c.search_radius};
+}
+
 bool SweepMission::FollowBegins() {
   if (sweep_.follow_started()) return false;
   sweep_.StartFollow();
@@ -26,7 +33,12 @@ bool SweepMission::FollowBegins() {
 }
 
 bool SweepMission::HitFrom(const Vec3& commanded, const Transit& transit, State state,
-                           PlaneSweep::BackedOffFrom& from) const {
+                           const Vec3& force, PlaneSweep::BackedOffFrom& from) {
+  if (phase_ == Phase::kTop) {
+    // Rising (the leg heads more up than across) into something that pushes the tip down.
+    const Vec3 leg = transit.Target() - commanded;
+    if (leg.z() > kRisingShare * leg.norm() && force.z() < 0.0) rise_wide_ = true;
+  }
   if (state != State::kTransit || phase_ != Phase::kSides) return false;
   // The last leg of a move to a plane runs in at the plane's z (the first approach's last
   // leg is its descent).

@@ -34,6 +34,8 @@ class SweepMission {
   static constexpr int kLeanOnCycles = 20;
   // A search towards the plane's centre goes this far past it.
   static constexpr double kPastCentre = 0.002;  // m
+  // A transit's leg whose rise is more than this share of its length is rising (HitFrom).
+  static constexpr double kRisingShare = 0.7;
 
   // The sweep's, the route's and the top probe's shares of the configuration.
   Status Configure(const ExplorerConfig& config);
@@ -68,9 +70,12 @@ class SweepMission {
   // follow read an undercut), the next is planned.
   template <class Skills>
   void Close(int leaning_cycles, Skills& skills, ExplorerOutputs& out);
-  // A transit met the object: what a back-off from here backs off from, when not the plane.
-  bool HitFrom(const Vec3& commanded, const Transit& transit, State state,
-               PlaneSweep::BackedOffFrom& from) const;
+  // A transit met the object (`force`: world, on the tip): what a back-off from here backs off
+  // from, when not the plane. In the top phase, a transit that met it rising, pushed down (an
+  // overhang over the last plane, not the top it has just touched), makes the next rise a
+  // wide one.
+  bool HitFrom(const Vec3& commanded, const Transit& transit, State state, const Vec3& force,
+               PlaneSweep::BackedOffFrom& from);
   // A back-off ended clear; `from` and `cause` are what it backed off from and why.
   template <class Skills>
   void BackedOff(PlaneSweep::BackedOffFrom from, Event cause, Skills& skills, ExplorerOutputs& out);
@@ -89,6 +94,8 @@ class SweepMission {
   // Where moves run capped, round the plane's centre; horizontal out from it to `tip`.
   NearZone Zone() const { return {sweep_.centre(), search_radius_, safe_z_}; }
   Vec3 Outward(const Vec3& tip) const { return sweep_.Outward(tip); }
+  // The next rise's way out (a default WideRise: none), as rise_wide_ says.
+  WideRise NextRise() const;
   PlaneSweep& sweep() { return sweep_; }
   const PlaneSweep& sweep() const { return sweep_; }
   Route& route() { return route_; }
@@ -107,6 +114,10 @@ class SweepMission {
   TopProbe top_probe_;
   Phase phase_ = Phase::kSides;
   Eigen::Vector2d start_ = Eigen::Vector2d::Zero();  // the first approach's point
+  // Out to the search radius round the centre guess (the envelope's: nothing stands above it)
+  // before the next rise of the top probe or the way up: after a rise where the tool stood
+  // ran into the object (an overhang over the last plane). None: WideRise{}.
+  bool rise_wide_ = false;
   double first_z_ = 0.0;
   double search_radius_ = 0.0;
   double safe_z_ = 0.0;
@@ -122,6 +133,7 @@ void SweepMission::Start(const Vec3& tip, Skills& skills, ExplorerOutputs& out) 
   sweep_.Start();
   route_.Reset();
   phase_ = Phase::kSides;
+  rise_wide_ = false;
   route_.FirstApproach(tip, start_, first_z_, Zone(), skills.transit());
   skills.BeginTransit(State::kTransit, Event::kStart, out);
 }
@@ -288,7 +300,8 @@ void SweepMission::StartTopProbe(Event event, Skills& skills, ExplorerOutputs& o
   skills.Flush();
   const PlanePlanner& planner = sweep_.planner();
   if (planner.count() == 0) {
-    route_.Up(skills.commanded(), sweep_.centre(), Zone(), skills.transit());
+    route_.Up(skills.commanded(), sweep_.centre(), Zone(), skills.transit(), NextRise());
+    rise_wide_ = false;
     skills.BeginTransit(State::kRetract, event, out);
     return;
   }
@@ -298,8 +311,9 @@ void SweepMission::StartTopProbe(Event event, Skills& skills, ExplorerOutputs& o
 
 template <class Skills>
 void SweepMission::NextTopPoint(Event event, Skills& skills, ExplorerOutputs& out) {
-  const bool more =
-      route_.ToTopPoint(skills.commanded(), sweep_.centre(), top_probe_, Zone(), skills.transit());
+  const bool more = route_.ToTopPoint(skills.commanded(), sweep_.centre(), top_probe_, Zone(),
+                                      skills.transit(), NextRise());
+  rise_wide_ = false;
   skills.BeginTransit(more ? State::kTopTransit : State::kRetract, event, out);
 }
 

@@ -204,4 +204,51 @@ TEST(Route, TopPointsAreReachedAtTheProbesHeightAndTheLastWayGoesUp) {
   EXPECT_TRUE(LegOf(transit, 0).position == Vec3(0.45, 0.02, kSafeZ));
 }
 
+// Under an overhang (a mushroom's cap over the plane the tool leaves), a rise where the tool
+// stands runs into it again: a wide rise goes out first, horizontally from the centre to the
+// radius where the envelope ends, at the height the tool is at, and rises there.
+TEST(Route, AWideRiseGoesOutToItsRadiusBeforeItRises) {
+  Route route;
+  ASSERT_EQ(route.Configure(Config()), Status::kOk);
+  const WideRise wide{kCentre, 0.090, Eigen::Vector2d(-1.0, 0.0)};
+  Transit transit;
+  const Vec3 under(0.48, 0.04, 0.05);  // 50 mm from the centre, 5 cm up
+  route.Up(under, kCentre, Zone(), transit, wide);
+  ASSERT_EQ(transit.count(), 2);
+  const Vec3 out = LegOf(transit, 0).position;
+  EXPECT_NEAR((out.head<2>() - kCentre).norm(), 0.090, 1e-12);
+  EXPECT_NEAR(out.z(), under.z(), 1e-15);  // horizontal
+  // Along the way from the centre to the tool: out, not round.
+  const Eigen::Vector2d way = (under.head<2>() - kCentre).normalized();
+  EXPECT_NEAR((out.head<2>() - kCentre).normalized().dot(way), 1.0, 1e-12);
+  EXPECT_TRUE(LegOf(transit, 1).position == Vec3(out.x(), out.y(), kSafeZ));
+  EXPECT_TRUE(LegOf(transit, 0).capped);  // near the object
+
+  // The top probe's way: out, up to its height there, then in over the point.
+  TopProbe probe;
+  TopProbeConfig pc;
+  pc.points = 1;
+  ASSERT_EQ(probe.Configure(pc), Status::kOk);
+  PlaneSummary top;
+  top.z = 0.10;
+  top.centroid = Eigen::Vector2d(0.45, 0.02);
+  top.radius = 0.03;
+  probe.Begin(top, 0.0, 0.05);
+  ASSERT_TRUE(route.ToTopPoint(under, kCentre, probe, Zone(), transit, wide));
+  ASSERT_EQ(transit.count(), 3);
+  EXPECT_TRUE(LegOf(transit, 0).position == out);
+  EXPECT_TRUE(LegOf(transit, 1).position == Vec3(out.x(), out.y(), probe.z()));
+  EXPECT_TRUE(LegOf(transit, 2).position == Vec3(0.45, 0.02, probe.z()));
+
+  // A tool out there already rises where it is; one on the centre goes out the fallback's way.
+  const Vec3 beyond(0.45 + 0.095, 0.0, 0.05);
+  route.Up(beyond, kCentre, Zone(), transit, wide);
+  ASSERT_EQ(transit.count(), 1);
+  EXPECT_TRUE(LegOf(transit, 0).position == Vec3(beyond.x(), beyond.y(), kSafeZ));
+  route.Up(Vec3(0.45, 0.0, 0.05), kCentre, Zone(), transit, wide);
+  ASSERT_EQ(transit.count(), 2);
+  EXPECT_NEAR(LegOf(transit, 0).position.x(), 0.45 - 0.090, 1e-12);
+  EXPECT_NEAR(LegOf(transit, 0).position.y(), 0.0, 1e-12);
+}
+
 }  // namespace tactus::explore

@@ -200,14 +200,14 @@ TEST(SweepMission, AHitOnTheWayToAPlaneSaysWhereFrom) {
   t.Begin(true);
   PlaneSweep::BackedOffFrom from = PlaneSweep::BackedOffFrom::kPlane;
   // On the first leg: the way.
-  ASSERT_TRUE(m.HitFrom(f.commanded_, t, State::kTransit, from));
+  ASSERT_TRUE(m.HitFrom(f.commanded_, t, State::kTransit, Vec3::Zero(), from));
   EXPECT_EQ(from, PlaneSweep::BackedOffFrom::kWay);
   // On the last leg, at the plane's z: the plane is nearer than the planes below said.
   while (!t.last_leg()) t.Update(t.Target(), Vec3::Zero(), true, false, 0.0);
-  ASSERT_TRUE(m.HitFrom(t.Target(), t, State::kTransit, from));
+  ASSERT_TRUE(m.HitFrom(t.Target(), t, State::kTransit, Vec3::Zero(), from));
   EXPECT_EQ(from, PlaneSweep::BackedOffFrom::kSearchHere);
   // A top transit's hit says nothing about a plane.
-  EXPECT_FALSE(m.HitFrom(t.Target(), t, State::kTopTransit, from));
+  EXPECT_FALSE(m.HitFrom(t.Target(), t, State::kTopTransit, Vec3::Zero(), from));
 }
 
 TEST(SweepMission, LossesPastTheLimitGiveThePlaneUp) {
@@ -252,4 +252,71 @@ TEST(SweepMission, TooManyPlanesGivenUpEndTheSidesAndTheRun) {
 }
 
 }  // namespace
+// The run's way up met the object (a mushroom's cap over an empty first plane): after the
+// back-off the way up goes out to the search radius round the centre guess first. A way up
+// that meets nothing rises where the tool is, and so does one after a hit across (a top
+// point's way in at the probe's height).
+TEST(SweepMission, AWayUpThatMetTheObjectRisingGoesOutBeforeItRisesAgain) {
+  const Vec3 kDown(0.1, 0.0, -0.8);  // N: what the tip met pushes it down
+  ExplorerConfig c = Config();
+  Started run(c);
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
+  m.Arrived(f, out);
+  f.state_ = State::kGuardedMove;
+  f.commanded_ = Vec3(c.centre_guess.x() - 0.03, c.centre_guess.y(), c.planes.first_z);
+  m.MaxTravel(f.commanded_, f, out);
+  ASSERT_TRUE(Is(f, "transit", Event::kPlaneEmpty, State::kRetract));
+  // Straight up, the first time.
+  ASSERT_EQ(f.transit_.count(), 1);
+  EXPECT_NEAR((f.transit_.Last().head<2>() - f.commanded_.head<2>()).norm(), 0.0, 1e-15);
+  // It met the cap 20 mm up and backed off 10 mm: out, then up.
+  f.commanded_.z() += 0.020;
+  f.transit_.Begin(false);
+  PlaneSweep::BackedOffFrom from = PlaneSweep::BackedOffFrom::kPlane;
+  EXPECT_FALSE(
+      m.HitFrom(f.commanded_, f.transit_, State::kRetract, kDown, from));  // not the sides'
+  f.commanded_.z() -= 0.010;
+  m.BackedOff(PlaneSweep::BackedOffFrom::kPlane, Event::kUnexpectedContact, f, out);
+  ASSERT_TRUE(Is(f, "transit", Event::kBackedOff, State::kRetract));
+  ASSERT_GE(f.transit_.count(), 2);  // (and up to the top probe's height: none here)
+  f.transit_.Begin(false);
+  const Vec3 first = f.transit_.Target();
+  EXPECT_NEAR((first.head<2>() - c.centre_guess).norm(), c.search_radius, 1e-12);
+  EXPECT_NEAR(first.z(), f.commanded_.z(), 1e-15);
+  EXPECT_NEAR(f.transit_.Last().z(), c.safe_z, 1e-15);
+  EXPECT_NEAR((f.transit_.Last().head<2>() - first.head<2>()).norm(), 0.0, 1e-15);
+
+  // A hit on the way out across (the leg horizontal): the way after it rises where it is.
+  f.commanded_ = first - Vec3(0.01, 0.0, 0.0);
+  ASSERT_TRUE(m.phase() == Phase::kTop);
+  EXPECT_FALSE(m.HitFrom(f.commanded_, f.transit_, State::kRetract, kDown, from));
+  m.BackedOff(PlaneSweep::BackedOffFrom::kPlane, Event::kUnexpectedContact, f, out);
+  f.transit_.Begin(false);
+  EXPECT_NEAR((f.transit_.Target().head<2>() - f.commanded_.head<2>()).norm(), 0.0, 1e-15);
+
+  // Rising off what pushes the tip up (the top a touch has just pressed on): where it is.
+  f.transit_.Clear();
+  f.transit_.Add(Vec3(f.commanded_.x(), f.commanded_.y(), c.safe_z), true, Vec3::Zero());
+  f.transit_.Begin(false);
+  EXPECT_FALSE(m.HitFrom(f.commanded_, f.transit_, State::kRetract, -kDown, from));
+  m.BackedOff(PlaneSweep::BackedOffFrom::kPlane, Event::kUnexpectedContact, f, out);
+  f.transit_.Begin(false);
+  EXPECT_NEAR((f.transit_.Target().head<2>() - f.commanded_.head<2>()).norm(), 0.0, 1e-15);
+
+  // An escape after a rising hit goes out too.
+  f.commanded_ = Vec3(c.centre_guess.x(), c.centre_guess.y() + 0.02, 0.04);
+  f.transit_.Clear();
+  f.transit_.Add(Vec3(f.commanded_.x(), f.commanded_.y(), c.safe_z), true, Vec3::Zero());
+  f.transit_.Begin(false);
+  EXPECT_FALSE(m.HitFrom(f.commanded_, f.transit_, State::kRetract, kDown, from));
+  m.Escaped(f, out);
+  ASSERT_TRUE(Is(f, "transit", Event::kEscaped, State::kRetract));
+  f.transit_.Begin(false);
+  EXPECT_NEAR((f.transit_.Target().head<2>() - c.centre_guess).norm(), c.search_radius, 1e-12);
+  EXPECT_NEAR(f.transit_.Target().z(), 0.04, 1e-15);
+}
+
 }  // namespace tactus::explore
