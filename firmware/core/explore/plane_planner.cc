@@ -22,6 +22,7 @@ void PlanePlanner::Reset(const PlannerConfig& config) {
   count_ = 0;
   have_empty_ = false;
   have_blocked_ = false;
+  faces_below_ = 0;
   tried_count_ = 0;
   tried_next_ = 0;
   Begin(config.first_z);

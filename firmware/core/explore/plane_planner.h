@@ -64,6 +64,20 @@ class PlanePlanner {
     have_empty_ = true;
     MarkTried();
   }
+  // Presses that met a face looking up before any plane closed and still leave the object's
+  // sides to be found higher (a base whose flare reads as one, a foot ring's top).
+  static constexpr int kFacesBelowFirst = 2;
+  // The current plane's press met a face looking up. Below the first closed plane, the first
+  // kFacesBelowFirst of them only move the next plane up (as one out of reach does); any
+  // other is MarkEmpty's (this z is above the object's sides).
+  void MarkFace() {
+    if (count_ == 0 && faces_below_ < kFacesBelowFirst) {
+      ++faces_below_;
+      MarkUnreachable();
+      return;
+    }
+    MarkEmpty();
+  }
   // The current plane was tried and gave nothing to close (empty, or given up): the halving
   // rule does not choose it again (a top face found half way between two planes chose the
   // same plane 3,000 times in the property runs).
@@ -111,6 +125,7 @@ class PlanePlanner {
   bool have_empty_ = false;
   double blocked_above_ = 0.0;
   bool have_blocked_ = false;
+  int faces_below_ = 0;
   static constexpr std::size_t kMaxTried = 32;
   std::array<double, kMaxTried> tried_{};
   std::size_t tried_next_ = 0;

@@ -192,8 +192,13 @@ void SweepMission::MaxTravel(const Vec3& tip, Skills& skills, ExplorerOutputs& o
 template <class Skills>
 void SweepMission::TopFace(Skills& skills, ExplorerOutputs& out) {
   // Touching a face that looks up (or down), not a side: this z is above the object's sides
-  // here. The plane counts as empty; the top is probed from above.
-  sweep_.planner().MarkEmpty();
+  // here. The plane counts as empty; the top is probed from above. A press's first such faces
+  // before any plane closed only move the next plane up (PlanePlanner::MarkFace).
+  if (skills.state() == State::kPress) {
+    sweep_.planner().MarkFace();
+  } else {
+    sweep_.planner().MarkEmpty();
+  }
   PlanNext(Event::kTopFace, skills, out);
 }
 

@@ -88,6 +88,42 @@ TEST(PlanePlanner, EmptyPlaneIsHalvedUntilTheTopIsFound) {
   EXPECT_TRUE(p.NextZ(z) == NextPlane::kTopFound);
 }
 
+TEST(PlanePlanner, APressesFacesLookingUpBelowTheFirstPlaneMoveItUpTwice) {
+  // A cup whose flared base reads as a face looking up at the first plane: the next plane
+  // goes max_step higher, twice; a third face, or any once a plane has closed, is the top.
+  PlanePlanner p;
+  p.Reset(Config());
+  double z = 0.0;
+  for (int k = 0; k < PlanePlanner::kFacesBelowFirst; ++k) {
+    ASSERT_TRUE(p.NextZ(z) == NextPlane::kPlane);
+    EXPECT_NEAR(z, 0.012 + 0.015 * k, 1e-12);
+    p.Begin(z);
+    p.MarkFace();
+  }
+  ASSERT_TRUE(p.NextZ(z) == NextPlane::kPlane);
+  EXPECT_NEAR(z, 0.042, 1e-12);
+  p.Begin(z);
+  p.MarkFace();
+  EXPECT_TRUE(p.NextZ(z) == NextPlane::kTopFound);
+  EXPECT_NEAR(p.empty_z(), 0.042, 1e-12);
+
+  // Once a plane has closed, a face looking up is an empty plane: halved to the top.
+  PlanePlanner q;
+  q.Reset(Config());
+  ClosePlane(q, 0.012, 0.03);
+  ASSERT_TRUE(q.NextZ(z) == NextPlane::kPlane);
+  q.Begin(z);
+  q.MarkFace();
+  EXPECT_NEAR(q.empty_z(), z, 1e-12);
+  // And an empty first plane (no contact) is no object, as before.
+  PlanePlanner r;
+  r.Reset(Config());
+  ASSERT_TRUE(r.NextZ(z) == NextPlane::kPlane);
+  r.Begin(z);
+  r.MarkEmpty();
+  EXPECT_TRUE(r.NextZ(z) == NextPlane::kTopFound);
+}
+
 TEST(PlanePlanner, ANarrowHighestContourIsTheTop) {
   // A cone's apex: the contour shrinks below min_contour_radius (2 mm); no plane above.
   PlanePlanner p;

@@ -168,6 +168,36 @@ TEST(SweepMission, AnEmptyFirstPlaneIsNoObject) {
   EXPECT_TRUE(Is(f, "transit", Event::kPlaneEmpty, State::kRetract));
 }
 
+TEST(SweepMission, APressOnAFaceLookingUpAtTheFirstPlaneTriesHigher) {
+  // A cup's flared base: the first plane's press meets a face looking up. The sides may be
+  // higher: the next plane up, twice; the third such face is no object (the top is below).
+  Started run(Config());
+  ASSERT_TRUE(run.configured);
+  SweepMission& m = run.m;
+  FakeSkills& f = run.f;
+  ExplorerOutputs& out = run.out;
+  m.Arrived(f, out);
+  double last_z = f.transit_.Last().z();
+  for (int k = 0; k < PlanePlanner::kFacesBelowFirst; ++k) {
+    f.state_ = State::kPress;
+    m.TopFace(f, out);
+    ASSERT_TRUE(Is(f, "transit", Event::kTopFace, State::kTransit)) << k;
+    EXPECT_GT(f.transit_.Last().z(), last_z + 0.01) << k;
+    last_z = f.transit_.Last().z();
+    m.Arrived(f, out);
+  }
+  f.state_ = State::kPress;
+  m.TopFace(f, out);
+  EXPECT_TRUE(Is(f, "transit", Event::kTopFace, State::kRetract));
+  // A follow that rides onto such a face leaves the plane empty at once: no object.
+  Started again(Config());
+  ASSERT_TRUE(again.configured);
+  again.m.Arrived(again.f, again.out);
+  again.f.state_ = State::kFollow;
+  again.m.TopFace(again.f, again.out);
+  EXPECT_TRUE(Is(again.f, "transit", Event::kTopFace, State::kRetract));
+}
+
 TEST(SweepMission, AShaftContactsPlaneIsLeftOutOfReach) {
   Started run(Config());
   ASSERT_TRUE(run.configured);
