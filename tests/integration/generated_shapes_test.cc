@@ -96,13 +96,14 @@ TEST(GeneratedShapes, AWayUpUnderAnOverhangGoesOutBeforeItRisesAgain) {
   // from under it is blocked. Each back-off pushed down, the next transit went up into it
   // again, for 850 s without end (an unseen seed); then back-offs, escapes along the free path
   // and a trapped stop after 65 s. Now the way up after the first rise that met it goes out to
-  // the search radius first and rises there: the run ends, no trip, no escape.
+  // the search radius first and rises there (50 s, no trip), and since a press's face looking
+  // up below the first plane tries higher, the run finds the wide top and probes it (100 s).
   const RunRow r = RunGenerated(12401, "bottle");
   ASSERT_TRUE(r.started) << r.problem;
   EXPECT_TRUE(r.terminated);
   EXPECT_EQ(r.trip, "none");
   EXPECT_EQ(r.escapes, 0u);
-  EXPECT_LT(r.robot_s, 60.0);
+  EXPECT_LT(r.robot_s, 120.0);
   EXPECT_LE(r.max_force_n, kNominalPeakN);
   EXPECT_EQ(r.shaft_points, 0u);
 }
