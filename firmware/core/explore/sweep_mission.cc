@@ -19,8 +19,9 @@ Status SweepMission::Configure(const ExplorerConfig& config) {
   return Status::kOk;
 }
 
-WideRise SweepMission::NextRise() const {
+WideRise SweepMission::TakeRise() {
   if (!rise_wide_) return WideRise{};
+  rise_wide_ = false;
   const SweepConfig& c = sweep_.config();
   // Out from on the centre: the first approach's way (its start is search_radius out).
   return {c.centre_guess, c.search_radius, (start_ - c.centre_guess) / c.search_radius};

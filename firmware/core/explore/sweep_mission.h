@@ -94,8 +94,8 @@ class SweepMission {
   // Where moves run capped, round the plane's centre; horizontal out from it to `tip`.
   NearZone Zone() const { return {sweep_.centre(), search_radius_, safe_z_}; }
   Vec3 Outward(const Vec3& tip) const { return sweep_.Outward(tip); }
-  // The next rise's way out (a default WideRise: none), as rise_wide_ says.
-  WideRise NextRise() const;
+  // The next rise's way out (a default WideRise: none), as rise_wide_ said; asked once.
+  WideRise TakeRise();
   PlaneSweep& sweep() { return sweep_; }
   const PlaneSweep& sweep() const { return sweep_; }
   Route& route() { return route_; }
@@ -305,8 +305,7 @@ void SweepMission::StartTopProbe(Event event, Skills& skills, ExplorerOutputs& o
   skills.Flush();
   const PlanePlanner& planner = sweep_.planner();
   if (planner.count() == 0) {
-    route_.Up(skills.commanded(), sweep_.centre(), Zone(), skills.transit(), NextRise());
-    rise_wide_ = false;
+    route_.Up(skills.commanded(), sweep_.centre(), Zone(), skills.transit(), TakeRise());
     skills.BeginTransit(State::kRetract, event, out);
     return;
   }
@@ -317,8 +316,7 @@ void SweepMission::StartTopProbe(Event event, Skills& skills, ExplorerOutputs& o
 template <class Skills>
 void SweepMission::NextTopPoint(Event event, Skills& skills, ExplorerOutputs& out) {
   const bool more = route_.ToTopPoint(skills.commanded(), sweep_.centre(), top_probe_, Zone(),
-                                      skills.transit(), NextRise());
-  rise_wide_ = false;
+                                      skills.transit(), TakeRise());
   skills.BeginTransit(more ? State::kTopTransit : State::kRetract, event, out);
 }
 

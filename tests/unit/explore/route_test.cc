@@ -65,6 +65,20 @@ Leg LegOf(Transit& transit, int i) {
   return {transit.Target(), transit.TargetTilt(), transit.capped()};
 }
 
+// A top probe of the centre alone over a top plane at 100 mm (centroid 0.45, 0.02 m), the
+// tip at 50 mm: false if it would not configure.
+bool BeginCentreProbe(TopProbe& probe) {
+  TopProbeConfig pc;
+  pc.points = 1;
+  if (probe.Configure(pc) != Status::kOk) return false;
+  PlaneSummary top;
+  top.z = 0.10;
+  top.centroid = Eigen::Vector2d(0.45, 0.02);
+  top.radius = 0.03;
+  probe.Begin(top, 0.0, 0.05);
+  return true;
+}
+
 }  // namespace
 
 TEST(Route, RefusesABadConfiguration) {
@@ -178,14 +192,7 @@ TEST(Route, TopPointsAreReachedAtTheProbesHeightAndTheLastWayGoesUp) {
   Route route;
   ASSERT_EQ(route.Configure(Config()), Status::kOk);
   TopProbe probe;
-  TopProbeConfig pc;
-  pc.points = 1;  // the centre alone
-  ASSERT_EQ(probe.Configure(pc), Status::kOk);
-  PlaneSummary top;
-  top.z = 0.10;
-  top.centroid = Eigen::Vector2d(0.45, 0.02);
-  top.radius = 0.03;
-  probe.Begin(top, 0.0, 0.05);
+  ASSERT_TRUE(BeginCentreProbe(probe));
   Transit transit;
   const Vec3 tip(0.50, 0.0, 0.05);
   ASSERT_TRUE(route.ToTopPoint(tip, kCentre, probe, Zone(), transit));
@@ -226,14 +233,7 @@ TEST(Route, AWideRiseGoesOutToItsRadiusBeforeItRises) {
 
   // The top probe's way: out, up to its height there, then in over the point.
   TopProbe probe;
-  TopProbeConfig pc;
-  pc.points = 1;
-  ASSERT_EQ(probe.Configure(pc), Status::kOk);
-  PlaneSummary top;
-  top.z = 0.10;
-  top.centroid = Eigen::Vector2d(0.45, 0.02);
-  top.radius = 0.03;
-  probe.Begin(top, 0.0, 0.05);
+  ASSERT_TRUE(BeginCentreProbe(probe));
   ASSERT_TRUE(route.ToTopPoint(under, kCentre, probe, Zone(), transit, wide));
   ASSERT_EQ(transit.count(), 3);
   EXPECT_TRUE(LegOf(transit, 0).position == out);
