@@ -36,6 +36,7 @@ void Explorer::Fire(Event event, State to, ExplorerOutputs& out) {
 
 void Explorer::Start(const Vec3& tip) {
   reading_jumps_ = 0;
+  shaft_met_ = false;
   follow_.ResetRun();
   transit_.ResetHits();
   recovery_.Reset();
@@ -276,6 +277,7 @@ void Explorer::UpdateGuarded(const ExplorerInputs& in, ExplorerOutputs& out) {
 
 void Explorer::BeginBackOff(const Vec3& away, const Vec3& pushing, const Vec3& fallback,
                             double force_n, ExplorerOutputs& out, Event cause) {
+  if (cause == Event::kShaftContact) shaft_met_ = true;
   Apply(recovery_.BeginBackOff(state_, commanded_, away, pushing, fallback, force_n, cause,
                                mission_.Zone()),
         out);

@@ -116,6 +116,10 @@ class Explorer {
   // Since Start: follows left on a jump of the force reading (jump_floor_n), and the
   // largest one-sample step a follow saw as a fraction of its threshold (above 1 leaves).
   std::uint32_t reading_jumps() const { return reading_jumps_; }
+  // Since Start, the object has met the tool off its tip (a shaft contact), and the tool now
+  // moves into space nothing has touched yet: the tip and the shaft may meet it together
+  // (ForceGuard::kTipAndShaft).
+  bool TipAndShaftMayMeet() const { return shaft_met_ && MovesIntoUnknown(state_); }
   double largest_step_fraction() const { return follow_.largest_step_fraction(); }
 
  private:
@@ -201,6 +205,7 @@ class Explorer {
   Vec3 commanded_ = Vec3::Zero();  // the generator's position at this update
   Wrist wrist_;                    // and the wrist's joints
   std::uint32_t reading_jumps_ = 0;
+  bool shaft_met_ = false;
   // The contacts held back; the back-off and the escape along the free path.
   ContactRecorder recorder_;
   Recovery recovery_;

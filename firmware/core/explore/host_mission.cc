@@ -67,7 +67,7 @@ void HostMission::Start(const Vec3& tilt) {
   pool_.Reset(config_.default_stiffness);
   recorder_.Clear();
   tilt_ = tilt;
-  pending_ = any_taken_ = trapped_ = false;
+  pending_ = any_taken_ = trapped_ = shaft_met_ = false;
   taken_ = ended_ = 0;
   outcome_ = SkillOutcome::kNone;
   refused_ = touches_ = unlisted_ = 0;
@@ -309,6 +309,7 @@ void HostMission::BeginBackOff(const ExplorerInputs& in, const Vec3& away, const
                                const Vec3& fallback, Event event, SkillOutcome outcome,
                                ExplorerOutputs& out) {
   back_off_.Begin(in.commanded, away, pushing, fallback, in.force.norm(), false);
+  if (event == Event::kShaftContact) shaft_met_ = true;
   after_backoff_ = outcome;
   Fire(event, State::kBackOff, out);
   out.mode = MotionMode::kPosition;

@@ -116,6 +116,9 @@ class HostMission {
   std::uint32_t refused() const { return refused_; }
   SkillReport Report() const { return {any_taken_, taken_, ended_, outcome_, refused_}; }
   std::uint32_t touches() const { return touches_; }
+  // As Explorer::TipAndShaftMayMeet: since Start a touch has met the shaft, and the tool now
+  // moves into space nothing has touched yet.
+  bool TipAndShaftMayMeet() const { return shaft_met_ && MovesIntoUnknown(state_); }
   // The presses' pooled stiffness, or 0 before the first (the force guard plans with it).
   double stiffness_measured() const { return pool_.presses() > 0 ? pool_.value() : 0.0; }
 
@@ -146,6 +149,7 @@ class HostMission {
   SkillOutcome after_backoff_ = SkillOutcome::kNone;
   std::uint32_t refused_ = 0;
   std::uint32_t touches_ = 0;
+  bool shaft_met_ = false;
   bool trapped_ = false;
   std::uint32_t unlisted_ = 0;
   Vec3 tilt_ = Vec3::Zero();

@@ -2,6 +2,11 @@
 
 namespace tactus::explore {
 
+bool MovesIntoUnknown(State s) {
+  return s == State::kGuardedMove || s == State::kReacquire || s == State::kSearch ||
+         s == State::kTopMove;
+}
+
 const char* StateName(State s) {
   switch (s) {
     case State::kIdle:

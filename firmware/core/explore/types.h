@@ -118,6 +118,9 @@ enum class Event : std::uint8_t {
 };
 
 const char* StateName(State s);
+// The states that move the tool on into space nothing has touched yet, up to a first contact:
+// a guarded move, a re-acquire, a search and a top touch's descent.
+bool MovesIntoUnknown(State s);
 const char* ReasonName(Reason r);
 const char* EventName(Event e);
 

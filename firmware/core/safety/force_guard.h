@@ -15,7 +15,9 @@
 // half of stop_force_n: what a motion backing out along the force may meet is a new contact,
 // and the present one need not fall as it goes (a shaft dragging on an edge). k is the
 // presses' pooled stiffness (the explorer's running mean, started again after a reading
-// jump) times a margin, or the configuration's max_stiffness until a press has measured one.
+// jump) times a margin, or the configuration's max_stiffness until a press has measured one;
+// the controller doubles it (kTipAndShaft) for a move into untouched space once the run has
+// met the shaft.
 // (Planning with the pool's stiffest press instead cost 1.8 % more robot time for no lower
 // peak on the 400 generated and 200 built-in property runs.)
 // The table is a known surface: the tip's centre never goes below `floor_z`, and it slows
@@ -65,6 +67,13 @@ struct ForceGuardConfig {
 
 class ForceGuard {
  public:
+  // The stiffness a move plans with, as a multiple of one contact's, where the tip and the
+  // shaft may meet the object together: two contacts that begin together press back as one
+  // of their summed stiffness would. A cup's approach at the speed for one contact went from
+  // 0.3 N to 4.6 N in 30 ms, the tip on its side and the shaft on its rim (generated seed
+  // 1060, 5.05 N peak; the controller plans with it once a run has met the shaft).
+  static constexpr double kTipAndShaft = 2.0;
+
   Status Configure(const ForceGuardConfig& config);
   const ForceGuardConfig& config() const { return config_; }
 

@@ -570,6 +570,37 @@ TEST(Explorer, OffTipContactBacksOffAndGivesUpThePlane) {
   EXPECT_EQ(e.unreachable(), 1u);
 }
 
+TEST(Explorer, OnceTheShaftHasMetTheObjectAMoveIntoTheUnknownMayMeetTipAndShaftTogether) {
+  // What the controller plans its stops with (ForceGuard::kTipAndShaft): never before a shaft
+  // contact, then in the states that move on into untouched space, until the next start.
+  Explorer e;
+  ASSERT_EQ(e.Configure(Config()), Status::kOk);
+  World w;
+  w.commanded = Vec3(0.36, 0.0, 0.30);
+  e.Start(w.commanded);
+  bool unknown_before = false;
+  for (int i = 0; i < 200000 && e.state() != State::kFollow; ++i) {
+    w.Apply(e.Update(w.Sense()));
+    unknown_before = unknown_before || MovesIntoUnknown(e.state());
+    EXPECT_FALSE(e.TipAndShaftMayMeet());
+  }
+  EXPECT_TRUE(unknown_before);  // the guarded move came and went
+  w.off_tip = true;
+  ASSERT_GE(RunUntil(e, w, Reason::kShaftContact, 100), 0);
+  w.off_tip = false;
+  EXPECT_FALSE(e.TipAndShaftMayMeet());  // backing off from it: nothing new ahead
+  int unknown_after = 0;
+  for (int i = 0; i < 200000 && e.state() != State::kPress; ++i) {
+    w.Apply(e.Update(w.Sense()));
+    EXPECT_EQ(e.TipAndShaftMayMeet(), MovesIntoUnknown(e.state()));
+    unknown_after += e.TipAndShaftMayMeet() ? 1 : 0;
+  }
+  EXPECT_GT(unknown_after, 0);  // the next plane's approach
+  e.Start(w.commanded);
+  w.Apply(e.Update(w.Sense()));
+  EXPECT_FALSE(e.TipAndShaftMayMeet());
+}
+
 TEST(Explorer, ABackOffTheGuardHoldsEscapes) {
   // Wedged (a shaft on a rim, the tip on a side): the guard lets the back-off go nowhere. It
   // leaves along the path it came by after 5 s, and stops trapped when that is held too.

@@ -213,6 +213,28 @@ TEST(HostMission, ATouchOffTheTipRecordsNothingAndBacksOff) {
   EXPECT_LT(r.world.commanded.x() + kTip, kWallX);
 }
 
+TEST(HostMission, AfterAShaftContactATouchsApproachMayMeetTipAndShaftTogether) {
+  // As the explorer's: the controller plans the approach's stops for two contacts.
+  Session r;
+  EXPECT_EQ(r.mission.Offer(Touch(1, Vec3::UnitX(), 0.08)), Status::kOk);
+  for (int i = 0; i < 20000 && r.mission.state() != State::kPress; ++i) {
+    r.world.Apply(r.mission.Update(r.world.Sense()));
+    EXPECT_FALSE(r.mission.TipAndShaftMayMeet());
+  }
+  r.world.off_tip = true;
+  r.UntilAwait();
+  ASSERT_EQ(r.mission.outcome(), SkillOutcome::kShaftContact);
+  r.world.off_tip = false;
+  EXPECT_EQ(r.mission.Offer(Touch(2, Vec3::UnitX(), 0.08)), Status::kOk);
+  int approach = 0;
+  for (int i = 0; i < 20000 && r.mission.state() != State::kPress; ++i) {
+    r.world.Apply(r.mission.Update(r.world.Sense()));
+    approach += r.mission.TipAndShaftMayMeet() ? 1 : 0;
+    EXPECT_EQ(r.mission.TipAndShaftMayMeet(), MovesIntoUnknown(r.mission.state()));
+  }
+  EXPECT_GT(approach, 0);
+}
+
 TEST(HostMission, AMoveThatMeetsSomethingBacksOffAndEndsHit) {
   Session r;
   EXPECT_EQ(r.mission.Offer(Move(1, Vec3(0.6, 0.0, 0.05))), Status::kOk);
