@@ -116,11 +116,11 @@ class Explorer {
   // Since Start: follows left on a jump of the force reading (jump_floor_n), and the
   // largest one-sample step a follow saw as a fraction of its threshold (above 1 leaves).
   std::uint32_t reading_jumps() const { return reading_jumps_; }
+  double largest_step_fraction() const { return follow_.largest_step_fraction(); }
   // Since Start, the object has met the tool off its tip (a shaft contact), and the tool now
   // moves into space nothing has touched yet: the tip and the shaft may meet it together
   // (ForceGuard::kTipAndShaft).
   bool TipAndShaftMayMeet() const { return shaft_met_ && MovesIntoUnknown(state_); }
-  double largest_step_fraction() const { return follow_.largest_step_fraction(); }
 
  private:
   // What the mission asks of the skills (explore/skill_port.h).

@@ -118,11 +118,11 @@ enum class Event : std::uint8_t {
 };
 
 const char* StateName(State s);
+const char* ReasonName(Reason r);
+const char* EventName(Event e);
 // The states that move the tool on into space nothing has touched yet, up to a first contact:
 // a guarded move, a re-acquire, a search and a top touch's descent.
 bool MovesIntoUnknown(State s);
-const char* ReasonName(Reason r);
-const char* EventName(Event e);
 
 enum class Phase : std::uint8_t { kSides, kTop };
 

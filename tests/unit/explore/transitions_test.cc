@@ -123,5 +123,19 @@ TEST(Transitions, FireTransitionTakesAListedRowAndStopsOnAnUnlistedOne) {
   EXPECT_EQ(reason, Reason::kNoTransition);
 }
 
+TEST(Transitions, FourStatesMoveIntoUntouchedSpace) {
+  // The force guard plans these for the tip and the shaft together once a run has met the
+  // shaft (ForceGuard::kTipAndShaft): the moves that seek a first contact, and no other.
+  int moving = 0;
+  for (int i = 0; i < kStateCount; ++i) {
+    const State s = StateAt(i);
+    const bool seeks = s == State::kGuardedMove || s == State::kReacquire || s == State::kSearch ||
+                       s == State::kTopMove;
+    EXPECT_EQ(MovesIntoUnknown(s), seeks) << StateName(s);
+    moving += MovesIntoUnknown(s) ? 1 : 0;
+  }
+  EXPECT_EQ(moving, 4);
+}
+
 }  // namespace
 }  // namespace tactus::explore
