@@ -91,10 +91,10 @@ safety::MotionCheck Controller::ToolMotion(const motion::PoseState& next) const 
 
 void Controller::GuardedStep(const explore::ExplorerOutputs& eo, const Vec3& force, double dt,
                              motion::PoseStep& step) {
-  double k = guard_.PlanningStiffness(host_mission_ ? host_.stiffness_measured()
-                                                    : explorer_.stiffness_measured());
-  if (host_mission_ ? host_.TipAndShaftMayMeet() : explorer_.TipAndShaftMayMeet())
-    k *= safety::ForceGuard::kTipAndShaft;
+  const double k = host_mission_ ? guard_.PlanningStiffness(host_.stiffness_measured(),
+                                                            host_.TipAndShaftMayMeet())
+                                 : guard_.PlanningStiffness(explorer_.stiffness_measured(),
+                                                            explorer_.TipAndShaftMayMeet());
   const Vec3& tip = motion_.tip.position;
   const Vec3 tilt = BoundedTilt(eo.tilt);
   bool limited = false;

@@ -66,9 +66,12 @@ double ForceGuard::StopDistance(double speed) const { return TipBrake(config_).T
 
 double ForceGuard::StopSpeed(double distance) const { return TipBrake(config_).Speed(distance); }
 
-double ForceGuard::PlanningStiffness(double stiffest_measured) const {
-  if (!(stiffest_measured > 0.0)) return config_.max_stiffness_n_per_m;
-  return std::fmin(config_.max_stiffness_n_per_m, config_.stiffness_margin * stiffest_measured);
+double ForceGuard::PlanningStiffness(double stiffest_measured, bool tip_and_shaft) const {
+  const double one =
+      stiffest_measured > 0.0
+          ? std::fmin(config_.max_stiffness_n_per_m, config_.stiffness_margin * stiffest_measured)
+          : config_.max_stiffness_n_per_m;
+  return tip_and_shaft ? kTipAndShaft * one : one;
 }
 
 // The force a new contact may add while the tip moves along `rest` (the part of its motion

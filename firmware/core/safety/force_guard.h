@@ -16,8 +16,7 @@
 // and the present one need not fall as it goes (a shaft dragging on an edge). k is the
 // presses' pooled stiffness (the explorer's running mean, started again after a reading
 // jump) times a margin, or the configuration's max_stiffness until a press has measured one;
-// the controller doubles it (kTipAndShaft) for a move into untouched space once the run has
-// met the shaft.
+// twice that (kTipAndShaft) for a move into untouched space once the run has met the shaft.
 // (Planning with the pool's stiffest press instead cost 1.8 % more robot time for no lower
 // peak on the 400 generated and 200 built-in property runs.)
 // The table is a known surface: the tip's centre never goes below `floor_z`, and it slows
@@ -71,7 +70,7 @@ class ForceGuard {
   // shaft may meet the object together: two contacts that begin together press back as one
   // of their summed stiffness would. A cup's approach at the speed for one contact went from
   // 0.3 N to 4.6 N in 30 ms, the tip on its side and the shaft on its rim (generated seed
-  // 1060, 5.05 N peak; the controller plans with it once a run has met the shaft).
+  // 1060, 5.05 N peak; PlanningStiffness applies it where the tip and the shaft may meet).
   static constexpr double kTipAndShaft = 2.0;
 
   Status Configure(const ForceGuardConfig& config);
@@ -81,8 +80,9 @@ class ForceGuard {
   double StopSpeed(double distance) const;
   // The distance a stop from `speed` travels (latency included).
   double StopDistance(double speed) const;
-  // The stiffness the guard plans with, from the presses' pooled stiffness (0: none yet).
-  double PlanningStiffness(double stiffest_measured) const;
+  // The stiffness the guard plans with, from the presses' pooled stiffness (0: none yet);
+  // kTipAndShaft times that where `tip_and_shaft` (the mission's TipAndShaftMayMeet).
+  double PlanningStiffness(double stiffest_measured, bool tip_and_shaft = false) const;
 
   // A velocity target limited so that the motion stays stoppable: `force` is the contact
   // force on the tip (world, pushing the tip away from what it touches), `tip` the tip

@@ -63,6 +63,16 @@ TEST(ForceGuard, PlansWithTheStiffestContactUntilOneIsMeasured) {
   EXPECT_EQ(g.PlanningStiffness(50000.0), 10000.0);
 }
 
+TEST(ForceGuard, PlansForTwoContactsWhereTheTipAndTheShaftMayMeetTogether) {
+  // Two contacts that begin together press back as one of their summed stiffness would: the
+  // stiffness planned for one, bound and margin included, times two (not bound again).
+  const ForceGuard g = Guard();
+  EXPECT_EQ(g.PlanningStiffness(0.0, true), 20000.0);
+  EXPECT_NEAR(g.PlanningStiffness(2000.0, true), 4400.0, 1e-9);
+  EXPECT_EQ(g.PlanningStiffness(50000.0, true), 20000.0);
+  EXPECT_EQ(g.PlanningStiffness(2000.0, false), g.PlanningStiffness(2000.0));
+}
+
 // A contact of stiffness k met head on at the allowed speed adds at most the budget.
 TEST(ForceGuard, AMotionIntoTheUnknownStopsBelowTheStopForce) {
   const ForceGuard g = Guard();
